@@ -1,0 +1,28 @@
+# Every target that runs the package depends on the install, so that each one
+# works as the first command on a fresh clone.
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+NAME   ?=
+
+.PHONY: install test test-slow bench study
+install: $(STAMP)
+
+$(STAMP): setup.cfg pyproject.toml
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+	touch $(STAMP)
+
+test: $(STAMP)
+	$(PY) -m pytest -q -m "not slow"
+
+test-slow: $(STAMP)
+	$(PY) -m pytest -q -m slow
+
+bench: $(STAMP)
+	$(PY) bench/run.py
+
+study: $(STAMP)
+	@test -n "$(NAME)" || { echo "usage: make study NAME=<study under studies/>" >&2; exit 2; }
+	@$(VENV)/bin/suspension run --help >/dev/null 2>&1 || { echo "make study: the study runner is not built yet (see the open issue on declarative studies)" >&2; exit 2; }
+	$(VENV)/bin/suspension run studies/$(NAME).yaml

@@ -1,0 +1,76 @@
+"""suspension curves: kinetostatic curves of suspension templates (paper section 2.1)."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..config.templates import load_suspension
+from ..errors import UsageError
+from ..kinetostatics.compare import wheel_load_error
+
+HELP = "kinetostatic curves (positions, lever ratio, wheel load, wheel rate) of suspension templates"
+
+
+def add_arguments(p) -> None:
+    p.add_argument("suspensions", nargs="+", metavar="NAME_OR_PATH")
+    p.add_argument("--out", help="write the table to FILE.csv or FILE.parquet instead of printing it")
+    p.add_argument("--step-mm", type=float, default=1.0, help="WT step (default 1 mm)")
+    p.add_argument("--plot", help="write the WL/WT comparison and the mechanism at several WT to FILE.png")
+
+
+def run(args) -> int:
+    from ..curves_table import curve_frame, summary
+
+    if not args.step_mm > 0:
+        raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
+    if args.out and Path(args.out).suffix not in (".csv", ".parquet"):
+        raise UsageError(f"--out: must end in .csv or .parquet, got {args.out}")
+    if args.plot and Path(args.plot).suffix != ".png":
+        raise UsageError(f"--plot: must end in .png, got {args.plot}")
+    templates = [load_suspension(name) for name in args.suspensions]
+    frames, sols = [], []
+    for t in templates:
+        frame, sol = curve_frame(t, args.step_mm)
+        frames.append(frame)
+        sols.append(sol)
+    table = pd.concat(frames, ignore_index=True)
+    lines = []
+    for t, sol in zip(templates, sols):
+        s = summary(t, sol)
+        lines.append(f"{t.name}: static rear load {s['rear_static_load_N']:.0f} N, suspension share "
+                     f"{s['suspension_static_load_N']:.0f} N, sag {s['sag_mm']:.1f} mm ({s['sag_pct']:.0f} % of "
+                     f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}")
+    for t, sol in zip(templates[1:], sols[1:]):
+        common = _common_grid(templates[0], t, args.step_mm)
+        if common is None:
+            continue
+        from .. import kinetostatics
+
+        err = wheel_load_error(kinetostatics.solve(templates[0].params, common),
+                               kinetostatics.solve(t.params, common))
+        lines.append(f"{t.name} vs {templates[0].name}: max wheel-load error {100 * err['max_rel']:.2f} % "
+                     f"at WT {err['at_wt_mm']:.0f} mm, RMS {100 * err['rms_rel']:.2f} %")
+    if args.out:
+        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        if args.out.endswith(".csv"):
+            table.to_csv(args.out, index=False, float_format="%.17g")
+        else:
+            table.to_parquet(args.out, index=False)
+    else:
+        with pd.option_context("display.max_rows", None, "display.max_columns", None, "display.width", 200):
+            print(table.to_string(index=False))
+    if args.plot:
+        from ..figures.kinetostatics import curves_figure
+
+        curves_figure(templates, sols, args.plot)
+    print("\n".join(lines), file=sys.stderr)
+    return 0
+
+
+def _common_grid(a, b, step_mm):
+    travel = min(a.params["travel.wheel_travel_mm"], b.params["travel.wheel_travel_mm"])
+    n = int(round(travel / step_mm))
+    return np.linspace(0.0, travel, max(n, 1) + 1)

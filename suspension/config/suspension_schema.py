@@ -1,0 +1,77 @@
+"""The keys of a suspension template: type, unit, range and meaning.
+
+Units are in the key names, in the paper's units (mm, deg, N, N/mm, kg).
+Frame coordinates: x forward, y up, origin at the swing-arm pivot; swing-arm
+points are given at full extension (WT = 0).
+"""
+from __future__ import annotations
+
+from .schema import Field
+
+_POS = dict(low=0.0, low_open=True)
+_NONNEG = dict(low=0.0)
+
+COMMON = {
+    "kind": Field(str, choices=("reference", "eccentric"), doc="which mechanism"),
+    "description": Field(str, required=False, default="", doc="free text"),
+    "swingarm.length_mm": Field(float, "mm", **_POS, doc="pivot to wheel axle B"),
+    "swingarm.C_x_mm": Field(float, "mm", doc="damper lower eye C on the swing arm, x at full extension"),
+    "swingarm.C_y_mm": Field(float, "mm", doc="damper lower eye C on the swing arm, y at full extension"),
+    "travel.wo_extended_mm": Field(float, "mm", doc="wheel ordinate WO (axle y) at full extension"),
+    "travel.wheel_travel_mm": Field(float, "mm", **_POS, doc="wheel travel from full extension to full bump"),
+    "spring.preload_mm": Field(float, "mm", **_NONNEG, doc="spring compression at full extension"),
+    "spring.gas_force_N": Field(float, "N", **_NONNEG, doc="damper gas force (constant)"),
+    "damper.curve": Field(str, doc="force-velocity curve: a name under templates/curves/ or a CSV path"),
+    "damper.stroke_mm": Field(float, "mm", **_POS, doc="shock compression from full extension to the bump stop"),
+    "stops.topout_rate_N_per_mm": Field(float, "N/mm", **_POS, doc="top-out stop rate below full extension"),
+    "stops.bumpstop_rate_N_per_mm": Field(float, "N/mm", **_POS, doc="bump-stop rate beyond the stroke"),
+    "masses.wheel_kg": Field(float, "kg", **_POS, doc="wheel, tire, brake disc and hub"),
+    "masses.wheel_inertia_kg_m2": Field(float, "kg m^2", **_POS, doc="wheel spin inertia"),
+    "masses.swingarm_kg": Field(float, "kg", **_POS, doc="swing arm"),
+    "masses.swingarm_cg_from_pivot_mm": Field(float, "mm", **_POS, doc="swing-arm centre of mass from the pivot, along O-B"),
+    "masses.swingarm_inertia_kg_m2": Field(float, "kg m^2", **_POS, doc="swing-arm inertia about its centre of mass"),
+    "vehicle.wheelbase_mm": Field(float, "mm", **_POS, doc="wheelbase i (Eq. 2)"),
+    "vehicle.mass_kg": Field(float, "kg", **_POS, doc="motorcycle mass, weight F_p (Eq. 2)"),
+    "vehicle.cg_from_rear_mm": Field(float, "mm", **_POS, doc="p: centre of mass from the rear contact (Eq. 2)"),
+    "vehicle.payload_kg": Field(float, "kg", **_NONNEG, doc="rider, passenger and luggage, F_pr (Eq. 2)"),
+    "vehicle.payload_from_rear_mm": Field(float, "mm", **_NONNEG, doc="a: payload from the rear contact (Eq. 2)"),
+    "tire": Field(str, required=False, default="rear_190_55_17", doc="tire: a name under templates/tires/ or a path"),
+}
+
+REFERENCE = {
+    "frame.A_x_mm": Field(float, "mm", doc="shock upper eye A on the frame, x"),
+    "frame.A_y_mm": Field(float, "mm", doc="shock upper eye A on the frame, y"),
+    "spring.rate1_N_per_mm": Field(float, "N/mm", **_POS, doc="first spring rate"),
+    "spring.rate2_N_per_mm": Field(float, "N/mm", **_POS, doc="second spring rate"),
+    "spring.rate_change_mm": Field(float, "mm", **_POS, doc="shock compression where the rate changes"),
+}
+
+ECCENTRIC = {
+    "geometry.CH_mm": Field(float, "mm", **_POS, doc="damper lower body: C to H (Table 1)"),
+    "geometry.DH_mm": Field(float, "mm", **_POS, doc="rod eye D on the lower body, from H towards C (Table 1)"),
+    "geometry.DE_mm": Field(float, "mm", **_POS, doc="connecting rod D-E (Table 1)"),
+    "geometry.EF_mm": Field(float, "mm", **_POS, doc="eccentric: pivot F to rod eye E (Table 1)"),
+    "geometry.FG_mm": Field(float, "mm", **_POS, doc="eccentric: pivot F to damper head G (Table 1)"),
+    "geometry.omega_deg": Field(float, "deg", low=0.0, high=180.0, low_open=True, high_open=True,
+                                doc="angle E-F-G at F; E lies omega counter-clockwise from G (Table 1)"),
+    "geometry.branch": Field(int, choices=(1, -1), doc="assembly closure: sign of the crank-rod transmission"),
+    "frame.F_x_mm": Field(float, "mm", doc="eccentric pivot F on the frame, x"),
+    "frame.F_y_mm": Field(float, "mm", doc="eccentric pivot F on the frame, y"),
+    "spring.rate_N_per_mm": Field(float, "N/mm", **_POS, doc="spring rate K (Table 1)"),
+    "limits.transmission_min_deg": Field(float, "deg", low=0.0, high=90.0, low_open=True, required=False,
+                                         default=20.0, doc="smallest crank-rod angle allowed over the travel"),
+}
+
+SCHEMAS = {"reference": {**COMMON, **REFERENCE}, "eccentric": {**COMMON, **ECCENTRIC}}
+
+
+def cross_checks(p: dict) -> list[tuple[str, str]]:
+    """Problems between keys that each look fine alone: (key, message)."""
+    out = []
+    if abs(p.get("travel.wo_extended_mm", 0.0)) >= p.get("swingarm.length_mm", float("inf")):
+        out.append(("travel.wo_extended_mm", "must be smaller in size than swingarm.length_mm"))
+    if p.get("kind") == "eccentric" and p.get("geometry.DH_mm", 0) >= p.get("geometry.CH_mm", float("inf")):
+        out.append(("geometry.DH_mm", f"must be < geometry.CH_mm ({p['geometry.CH_mm']:g}): D lies on the lower body"))
+    if p.get("kind") == "reference" and p.get("spring.rate_change_mm", 0) >= p.get("damper.stroke_mm", float("inf")):
+        out.append(("spring.rate_change_mm", "must be < damper.stroke_mm"))
+    return out

@@ -1,0 +1,135 @@
+"""Finding, loading and validating templates (suspensions, scenarios, tires, curves).
+
+A template is referred to by name (its file stem under ``templates/<kind>/``)
+or by path. A template copied anywhere still works: the names it uses
+(``extends``, curves, tires) always resolve to the shipped files first, then
+beside the file itself.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import ConfigError, Problem
+from .schema import raise_if, suggest, validate
+from .suspension_schema import SCHEMAS, cross_checks
+from .yamlio import flatten, load_yaml
+
+TEMPLATES_DIR = Path(os.environ.get("SUSPENSION_TEMPLATES", Path(__file__).resolve().parents[2] / "templates"))
+
+
+@dataclass
+class Template:
+    """A resolved template: flat dotted params, their sources, and where it came from."""
+
+    name: str
+    kind: str
+    params: dict[str, Any]
+    sources: dict[str, str] = field(default_factory=dict)
+    file: str = ""
+    lines: dict[str, int] = field(default_factory=dict)
+
+
+def shipped(category: str) -> list[str]:
+    """Names of the shipped templates of a category (e.g. 'suspensions')."""
+    folder = TEMPLATES_DIR / category
+    return sorted(p.stem for p in folder.glob("*.yaml")) + sorted(p.stem for p in folder.glob("*.csv"))
+
+
+def find(name_or_path: str, category: str, *, near: str | Path | None = None, suffix: str = ".yaml") -> Path:
+    """Path of a template given by name or path; ConfigError naming the choices."""
+    given = Path(name_or_path)
+    if given.suffix and given.is_file():
+        return given
+    candidates = [TEMPLATES_DIR / category / f"{name_or_path}{suffix}"]
+    if near is not None:
+        candidates.append(Path(near).parent / f"{name_or_path}{suffix}")
+    for path in candidates:
+        if path.is_file():
+            return path
+    if given.suffix:
+        raise ConfigError(f"{name_or_path}: no such file")
+    names = shipped(category)
+    hint = suggest(name_or_path, names)
+    raise ConfigError(f"unknown {category[:-1]} template '{name_or_path}'{hint} (shipped: {', '.join(names)})")
+
+
+def _merged_params(path: Path, seen: tuple = ()) -> tuple[dict, dict, dict, dict]:
+    """Flat params, sources and lines of a file with its ``extends`` chain applied."""
+    doc = load_yaml(path)
+    sources = doc.pop("sources", None) or {}
+    if not isinstance(sources, dict):
+        raise ConfigError([Problem("must be a mapping of key to source", str(path), doc.lines.get("sources"), "sources")])
+    flat = flatten(doc)
+    lines = dict(doc.lines)
+    base_name = flat.pop("extends", None)
+    if base_name is None:
+        return flat, {k: str(v) for k, v in flatten(sources).items()}, lines, {k: str(path) for k in flat}
+    if not isinstance(base_name, str):
+        raise ConfigError([Problem("must be a template name", str(path), lines.get("extends"), "extends")])
+    try:
+        base_path = find(base_name, "suspensions", near=path)
+    except ConfigError as err:
+        raise ConfigError([Problem(p.message, str(path), lines.get("extends"), "extends")
+                           for p in err.problems]) from None
+    if base_path.resolve() in seen:
+        raise ConfigError([Problem(f"template '{base_name}' extends itself", str(path), lines.get("extends"), "extends")])
+    bflat, bsrc, blines, bfiles = _merged_params(base_path, seen + (base_path.resolve(),))
+    bflat.update(flat)
+    bsrc.update({k: str(v) for k, v in flatten(sources).items()})
+    blines = {k: v for k, v in blines.items() if k not in flat}
+    bfiles.update({k: str(path) for k in flat})
+    return bflat, bsrc, {**blines, **lines}, bfiles
+
+
+def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, *,
+                    override_where: str = "--set", override_lines: dict | None = None) -> Template:
+    """Load, inherit, override and validate a suspension template.
+
+    ``overrides`` are flat dotted keys (a study's ``set``, a factor, ``--set``);
+    their problems are reported at ``override_where`` (a file or '--set').
+    """
+    path = find(name_or_path, "suspensions")
+    flat, sources, lines, files = _merged_params(path, (path.resolve(),))
+    kind = flat.get("kind")
+    if kind not in SCHEMAS:
+        raise ConfigError([Problem(f"must be one of {', '.join(SCHEMAS)}; got {kind!r}", str(path),
+                                   lines.get("kind"), "kind")])
+    schema = SCHEMAS[kind]
+    problems = []
+    # Each key is reported in the file that set it (a template may extend another).
+    for file in dict.fromkeys(files.values()):
+        part = {k: v for k, v in flat.items() if files.get(k) == file}
+        _, found = validate(part, {k: f for k, f in schema.items()}, file=file, lines=lines)
+        problems += [p for p in found if p.message != "missing key"]
+    values, found = validate(flat, schema, file=str(path), lines=lines)
+    problems += [p for p in found if p.message == "missing key"]
+    raise_if(problems)
+    if overrides:
+        values, problems = _apply_overrides(values, overrides, schema, override_where, override_lines or {})
+        raise_if(problems)
+    raise_if([Problem(msg, override_where if overrides and key in overrides else str(path),
+                      (override_lines or {}).get(key) if overrides and key in overrides else lines.get(key), key)
+              for key, msg in cross_checks(values)])
+    return Template(name=path.stem, kind=kind, params=values, sources=sources, file=str(path), lines=lines)
+
+
+def _apply_overrides(values, overrides, schema, where, lines):
+    out = dict(values)
+    problems = []
+    for key, value in overrides.items():
+        if key not in schema:
+            problems.append(Problem(f"unknown parameter{suggest(key, list(schema))}", where, lines.get(key), key))
+            continue
+        text = schema[key].check(value)
+        if text:
+            problems.append(Problem(text, where, lines.get(key), key))
+        out[key] = value
+    return out, problems
+
+
+def template_path_for_error(template: Template, key: str) -> str:
+    line = template.lines.get(key)
+    return f"{template.file}:{line}" if line else template.file

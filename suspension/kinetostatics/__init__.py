@@ -1,0 +1,84 @@
+"""Kinetostatics of both suspensions (paper sections 2.1-2.3): numpy and scipy only.
+
+``solve(params, wt_mm)`` is the single entry point the fit, the study
+pre-pass and the multibody initial positions all use.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import InfeasibleError
+from . import eccentric, reference, statics
+from .feasibility import Feasibility, assess
+from .shock_force import HingeLaw, shock_law
+
+_SOLVERS = {"reference": reference.solve, "eccentric": eccentric.solve}
+POINTS = {"reference": ("B", "C", "A"), "eccentric": ("B", "C", "D", "E", "F", "G", "H")}
+
+
+def positions(params: dict, wt_mm) -> dict:
+    """Mechanism points, shock length and dl/dWO at each wheel travel (mm)."""
+    wt = np.atleast_1d(np.asarray(wt_mm, dtype=float))
+    sol = _SOLVERS[params["kind"]](params, wt)
+    sol["wt_mm"] = wt
+    return sol
+
+
+def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0) -> dict:
+    """Positions, lever ratio, shock force, wheel load and wheel rate over the travel.
+
+    Returns a dict of equal-length arrays plus ``points`` (name -> (n, 2)) and
+    ``extended_length_mm``. Raises InfeasibleError when the loop cannot close.
+    """
+    travel = params["travel.wheel_travel_mm"]
+    if wt_mm is None:
+        n = int(round(travel / step_mm))
+        wt_mm = np.linspace(0.0, travel, n + 1) if abs(n * step_mm - travel) < 1e-9 \
+            else np.append(np.arange(0.0, travel, step_mm), travel)
+    wt = np.atleast_1d(np.asarray(wt_mm, dtype=float))
+    n = wt.size
+    # One batched solve: the table, +-h beside it for the curvature of the lever
+    # (a re-solve, so the rate does not depend on the table's grid), and WT = 0.
+    h = 1e-3
+    both = positions(params, np.concatenate([wt, wt + h, wt - h, [0.0]]))
+    sol = {k: (v[:n] if isinstance(v, np.ndarray) else v) for k, v in both.items()}
+    sol["points"] = {k: v[:n] for k, v in both["points"].items()}
+    sol["wt_mm"] = wt
+    l_ext = float(both["shock_length_mm"][-1])
+    dlever = (np.abs(both["dl_dwo"][n:2 * n]) - np.abs(both["dl_dwo"][2 * n:3 * n])) / (2 * h)
+    law = shock_law(params)
+    s = l_ext - sol["shock_length_mm"]
+    force = law.force_N(s)
+    sol.update(
+        extended_length_mm=l_ext,
+        compression_mm=s,
+        lever_ratio=statics.lever_ratio(sol["dl_dwo"]),
+        spring_force_N=force,
+        wheel_load_N=statics.wheel_load_N(force, sol["dl_dwo"]),
+        wheel_rate_N_per_mm=law.rate_N_per_mm(s) * sol["dl_dwo"] ** 2 + force * dlever,
+    )
+    return sol
+
+
+def wheel_load_at(params: dict, wt_mm: float) -> float:
+    """Wheel load at one wheel travel (a fresh solve)."""
+    sol = solve(params, [wt_mm])
+    return float(sol["wheel_load_N"][0])
+
+
+def sag_mm(params: dict) -> float:
+    """Static sag: WT where the wheel load equals the suspension's static share."""
+    return statics.sag_mm(lambda w: wheel_load_at(params, w), statics.suspension_static_load_N(params),
+                          params["travel.wheel_travel_mm"])
+
+
+def check(params: dict, step_mm: float = 1.0) -> Feasibility:
+    """Feasibility over the whole travel, never raising: the study pre-pass."""
+    try:
+        sol = solve(params, step_mm=step_mm)
+    except InfeasibleError as err:
+        return Feasibility(False, err.reason, err.wt_mm)
+    return assess(params, sol)
+
+
+__all__ = ["solve", "positions", "sag_mm", "check", "Feasibility", "HingeLaw", "shock_law", "POINTS", "statics"]

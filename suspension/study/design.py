@@ -1,0 +1,421 @@
+"""Expand a study's ``design:`` block into an ordered list of design points.
+
+The block arrives as a plain dict (already parsed; file/line mapping of errors
+is the config layer's job). Every error this module can detect on its own is
+raised as :class:`ValueError` with a short message naming the offending
+factor or key.
+
+Factor specifications
+---------------------
+``[v0, v1, ...]``
+    Explicit levels. In a sampling design these are *categorical*: a unit
+    sample ``u`` picks ``values[min(int(u * len), len - 1)]``.
+``{"start", "stop", "num"}``
+    ``num`` evenly spaced float levels, both ends included (``numpy.linspace``).
+``{"start", "stop", "step"}``
+    ``start, start + step, ...`` up to ``stop`` inclusive (within 1e-9 of a
+    step, so float round-off never drops the last level).
+``{"low", "high"}``
+    Continuous bounds; sampling methods only.
+scalar
+    A constant: one level in grid designs, no sampling dimension otherwise.
+
+Grid specs (list, start/stop/num, start/stop/step) used in a sampling design
+are categorical over their levels.
+
+Types: all-``int`` levels (explicit, or start/stop/step with int arguments)
+stay ``int``; other numeric levels, linspace and sampled values are ``float``;
+strings/mixed lists are kept as given; numpy scalars become Python scalars.
+
+Point numbering is positional: callers number points ``0 .. n-1``.
+"""
+from __future__ import annotations
+
+import itertools
+import math
+import numbers
+import warnings
+
+import numpy as np
+from scipy.stats import qmc
+
+GRID_METHODS = ("full_factorial", "zip")
+SAMPLING_METHODS = ("latin_hypercube", "sobol", "random")
+METHODS = GRID_METHODS + ("list",) + SAMPLING_METHODS
+
+_STEP_TOL = 1e-9
+
+
+# --- scalar helpers --------------------------------------------------------
+def _is_int(x) -> bool:
+    """True for integers, excluding ``bool`` (YAML ``true`` is not a level 1)."""
+    return isinstance(x, numbers.Integral) and not isinstance(x, (bool, np.bool_))
+
+
+def _is_number(x) -> bool:
+    """True for real numbers, excluding ``bool``."""
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
+
+
+def _is_scalar(x) -> bool:
+    """True for values allowed as a level: numbers, strings and booleans."""
+    return isinstance(x, (numbers.Real, str, bool, np.bool_))
+
+
+def _plain(x):
+    """Convert a numpy scalar to the matching Python scalar.
+
+    Downstream code serialises points (YAML/CSV/JSON), which chokes on
+    numpy types.
+    """
+    return x.item() if isinstance(x, np.generic) else x
+
+
+def _finite(name: str, key: str, x) -> float:
+    """Return ``x`` as a float, or raise if it is not a finite number."""
+    if not _is_number(x) or not math.isfinite(float(x)):
+        raise ValueError(f"factor {name!r}: {key} must be a finite number, got {x!r}")
+    return float(x)
+
+
+def _normalise_levels(name: str, values) -> list:
+    """Apply the type rules of the module docstring to a list of levels."""
+    values = [_plain(v) for v in values]
+    for v in values:
+        if not _is_scalar(v):
+            raise ValueError(f"factor {name!r}: level {v!r} is not a scalar")
+    if all(_is_int(v) for v in values):
+        return [int(v) for v in values]
+    if all(_is_number(v) for v in values):
+        return [_finite(name, "level", v) for v in values]
+    return values
+
+
+# --- factor levels ---------------------------------------------------------
+def _step_levels(name: str, spec: dict) -> list:
+    """Levels of a ``{start, stop, step}`` spec, ``stop`` included."""
+    start = _finite(name, "start", spec["start"])
+    stop = _finite(name, "stop", spec["stop"])
+    step = _finite(name, "step", spec["step"])
+    if step == 0.0:
+        raise ValueError(f"factor {name!r}: step must be non-zero")
+    ratio = (stop - start) / step
+    if ratio < -_STEP_TOL:
+        raise ValueError(f"factor {name!r}: step points away from stop")
+    count = int(math.floor(ratio + _STEP_TOL)) + 1
+    if all(_is_int(spec[k]) for k in ("start", "stop", "step")):
+        return [int(spec["start"]) + i * int(spec["step"]) for i in range(count)]
+    levels = [start + i * step for i in range(count)]
+    # Snap the last level onto stop so 0..1 step 0.1 ends at 1.0, not 0.9999...
+    if abs(levels[-1] - stop) <= _STEP_TOL * abs(step):
+        levels[-1] = stop
+    return levels
+
+
+def _linspace_levels(name: str, spec: dict) -> list:
+    """Levels of a ``{start, stop, num}`` spec (both ends included)."""
+    start = _finite(name, "start", spec["start"])
+    stop = _finite(name, "stop", spec["stop"])
+    num = _plain(spec["num"])
+    if not _is_int(num) or num < 1:
+        raise ValueError(f"factor {name!r}: num must be an integer >= 1, got {num!r}")
+    return [float(v) for v in np.linspace(start, stop, int(num))]
+
+
+def factor_levels(spec, name: str = "?") -> list:
+    """Levels of one grid factor.
+
+    Parameters
+    ----------
+    spec : list, dict or scalar
+        ``[v, ...]``, ``{start, stop, num}``, ``{start, stop, step}`` or a
+        scalar constant (one level).
+    name : str, optional
+        Factor name, used only in error messages.
+
+    Returns
+    -------
+    list
+        The levels, in order, as Python scalars.
+
+    Raises
+    ------
+    ValueError
+        Empty list, ``num < 1``, zero or wrong-signed step, bounds given
+        (those belong to sampling methods), or an unrecognised spec.
+    """
+    spec = _plain(spec)
+    if isinstance(spec, (list, tuple)):
+        if not spec:
+            raise ValueError(f"factor {name!r}: empty list of levels")
+        return _normalise_levels(name, spec)
+    if isinstance(spec, dict):
+        if set(spec) == {"start", "stop", "num"}:
+            return _linspace_levels(name, spec)
+        if set(spec) == {"start", "stop", "step"}:
+            return _step_levels(name, spec)
+        if set(spec) == {"low", "high"}:
+            raise ValueError(
+                f"factor {name!r}: low/high bounds need a sampling method "
+                f"({', '.join(SAMPLING_METHODS)})")
+        raise ValueError(
+            f"factor {name!r}: expected start/stop/num, start/stop/step or "
+            f"low/high, got keys {sorted(spec)}")
+    if _is_scalar(spec):
+        return _normalise_levels(name, [spec])
+    raise ValueError(f"factor {name!r}: unsupported specification {spec!r}")
+
+
+def _bounds(name: str, spec: dict) -> tuple[float, float]:
+    """Validated ``(low, high)`` of a continuous factor."""
+    low = _finite(name, "low", spec["low"])
+    high = _finite(name, "high", spec["high"])
+    if not low < high:
+        raise ValueError(f"factor {name!r}: low ({low:g}) must be < high ({high:g})")
+    return low, high
+
+
+# --- grid designs ----------------------------------------------------------
+def _full_factorial(factors: dict) -> list[dict]:
+    """Cartesian product of the levels; the LAST factor varies fastest.
+
+    This is ``itertools.product`` order, i.e. nested loops written in file
+    order, so the design table reads like an odometer.
+    """
+    names = list(factors)
+    levels = [factor_levels(factors[n], n) for n in names]
+    return [dict(zip(names, combo)) for combo in itertools.product(*levels)]
+
+
+def _zip(factors: dict) -> list[dict]:
+    """Element-wise pairing; scalar constants are broadcast to every point."""
+    names = list(factors)
+    levels = {n: factor_levels(factors[n], n) for n in names}
+    varying = {n: lv for n, lv in levels.items() if not _is_scalar(_plain(factors[n]))}
+    if not varying:
+        return [{n: lv[0] for n, lv in levels.items()}]
+    lengths = {n: len(lv) for n, lv in varying.items()}
+    length = next(iter(lengths.values()))
+    for n, k in lengths.items():
+        if k != length:
+            first = next(iter(lengths))
+            raise ValueError(
+                f"zip design: factor {n!r} has {k} levels but {first!r} has {length}")
+    return [{n: (levels[n][i] if n in varying else levels[n][0]) for n in names}
+            for i in range(length)]
+
+
+def _rows(rows) -> list[dict]:
+    """Points of a ``list`` design, as given (numpy scalars made plain)."""
+    if not isinstance(rows, (list, tuple)) or not rows:
+        raise ValueError("list design: rows must be a non-empty list")
+    points = []
+    for i, row in enumerate(rows):
+        if not isinstance(row, dict):
+            raise ValueError(f"list design: row {i} is not a mapping")
+        point = {}
+        for name, value in row.items():
+            value = _plain(value)
+            if not isinstance(name, str) or not _is_scalar(value):
+                raise ValueError(f"list design: row {i}, factor {name!r}: bad entry")
+            point[name] = float(value) if _is_number(value) and not _is_int(value) else value
+        points.append(point)
+    return points
+
+
+# --- sampling designs ------------------------------------------------------
+def unit_sample(method: str, n: int, d: int, seed: int) -> np.ndarray:
+    """Deterministic ``(n, d)`` sample of the unit hypercube ``[0, 1)^d``.
+
+    Parameters
+    ----------
+    method : {"latin_hypercube", "sobol", "random"}
+    n : int
+        Number of samples (>= 1).
+    d : int
+        Number of dimensions (>= 1).
+    seed : int
+        Non-negative seed; passed as scipy's ``rng=`` (``seed=`` is the
+        legacy keyword scheduled for deprecation).
+
+    Notes
+    -----
+    Sobol uses ``random_base2`` when ``n`` is a power of two. Otherwise it
+    draws ``random(n)``: the balance properties are weaker but the points are
+    still valid and deterministic, so scipy's warning about it is silenced on
+    purpose rather than surfaced to every user of a 100-sample study.
+    """
+    if method == "latin_hypercube":
+        return qmc.LatinHypercube(d, rng=seed).random(n)
+    if method == "sobol":
+        engine = qmc.Sobol(d, scramble=True, rng=seed)
+        if n & (n - 1) == 0:
+            return engine.random_base2(n.bit_length() - 1)
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message=".*balance properties of Sobol.*")
+            return engine.random(n)
+    if method == "random":
+        return np.random.default_rng(seed).random((n, d))
+    raise ValueError(f"unknown sampling method {method!r}")
+
+
+def _pick(values: list, u: float):
+    """Categorical level selected by unit sample ``u`` (u = 1 maps to the last)."""
+    return values[min(int(u * len(values)), len(values) - 1)]
+
+
+def _classify(factors: dict) -> tuple[dict, list]:
+    """Split sampling factors into constants and sampled columns.
+
+    Returns
+    -------
+    constants : dict
+        ``name -> value`` for scalar factors (they use no dimension).
+    columns : list of (name, kind, payload)
+        ``kind`` is ``"continuous"`` with ``(low, high)`` or
+        ``"categorical"`` with the list of levels; one sample dimension each,
+        in factor order.
+    """
+    constants, columns = {}, []
+    for name, spec in factors.items():
+        spec = _plain(spec)
+        if isinstance(spec, dict) and set(spec) == {"low", "high"}:
+            columns.append((name, "continuous", _bounds(name, spec)))
+        elif isinstance(spec, (list, tuple, dict)):
+            columns.append((name, "categorical", factor_levels(spec, name)))
+        else:
+            constants[name] = factor_levels(spec, name)[0]
+    return constants, columns
+
+
+def _sampled(method: str, design: dict, factors: dict) -> list[dict]:
+    """Points of a latin_hypercube / sobol / random design."""
+    n = _plain(design.get("samples"))
+    if not _is_int(n) or n < 1:
+        raise ValueError(f"{method} design: samples must be an integer >= 1, got {n!r}")
+    seed = _plain(design.get("seed"))
+    if not _is_int(seed) or seed < 0:
+        raise ValueError(f"{method} design: seed must be an integer >= 0, got {seed!r}")
+    constants, columns = _classify(factors)
+    if not columns:
+        return [dict(constants) for _ in range(n)]
+    unit = unit_sample(method, int(n), len(columns), int(seed))
+    cont = [j for j, (_, kind, _) in enumerate(columns) if kind == "continuous"]
+    values = unit.copy()
+    if cont:
+        lows = [columns[j][2][0] for j in cont]
+        highs = [columns[j][2][1] for j in cont]
+        # Clip: low + u*(high-low) may overshoot high by an ulp in floats.
+        values[:, cont] = np.clip(qmc.scale(unit[:, cont], lows, highs), lows, highs)
+    points = []
+    for i in range(n):
+        point = {name: (float(values[i, j]) if kind == "continuous"
+                        else _pick(payload, float(unit[i, j])))
+                 for j, (name, kind, payload) in enumerate(columns)}
+        # Rebuild in file order so constants sit where they were declared.
+        points.append({name: constants.get(name, point.get(name)) for name in factors})
+    return points
+
+
+# --- public entry points ---------------------------------------------------
+def expand(design: dict | None) -> list[dict]:
+    """Expand a ``design:`` block into its ordered list of points.
+
+    Parameters
+    ----------
+    design : dict or None
+        Keys ``method`` (default ``"full_factorial"``), ``factors`` (ordered
+        mapping name -> spec), ``rows`` (``list`` method), ``samples`` and
+        ``seed`` (sampling methods).
+
+    Returns
+    -------
+    list of dict
+        One ``{factor: value}`` per point; the point index is the position.
+        ``None`` or no factors gives ``[{}]`` (the base configuration once).
+        The same input always gives the same points in the same order.
+
+    Raises
+    ------
+    ValueError
+        Unknown method, unequal zip lengths, ``num < 1``, ``low >= high``,
+        ``samples < 1``, missing seed, or a malformed factor spec.
+    """
+    if design is None:
+        return [{}]
+    method = design.get("method", "full_factorial")
+    if method not in METHODS:
+        raise ValueError(f"unknown design method {method!r}; expected one of {', '.join(METHODS)}")
+    if method == "list":
+        return _rows(design.get("rows"))
+    factors = design.get("factors") or {}
+    if not isinstance(factors, dict):
+        raise ValueError("design: factors must be a mapping")
+    for name in factors:
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"design: factor name {name!r} must be a non-empty string")
+    if not factors:
+        return [{}]
+    if method == "full_factorial":
+        return _full_factorial(factors)
+    if method == "zip":
+        return _zip(factors)
+    return _sampled(method, design, factors)
+
+
+def road_seed(base_seed: int, replicate_k: int) -> int:
+    """Road seed of replicate ``k``, derived from ``base_seed`` and ``k`` only.
+
+    It is the first 32-bit word of ``SeedSequence(base_seed, spawn_key=(k,))``,
+    i.e. of ``SeedSequence(base_seed).spawn(...)[k]``: statistically
+    independent streams per replicate, and a value small enough for any
+    consumer's RNG (collisions between replicates are ~2**-32 unlikely).
+    """
+    seq = np.random.SeedSequence(base_seed, spawn_key=(replicate_k,))
+    return int(seq.generate_state(1, dtype=np.uint32)[0])
+
+
+def replicate(points: list[dict], replicates: int, base_seed: int) -> list[tuple[dict, int, int]]:
+    """Repeat every point ``replicates`` times with common random numbers.
+
+    Parameters
+    ----------
+    points : list of dict
+        Design points from :func:`expand`.
+    replicates : int
+        Runs per point (>= 1).
+    base_seed : int
+        Non-negative study seed.
+
+    Returns
+    -------
+    list of (point, replicate_k, road_seed)
+        Point-major order (all replicates of point 0 first). Replicate ``k``
+        gets the same :func:`road_seed` at every point, so points differ only
+        by their factors, never by the road they drive.
+    """
+    replicates, base_seed = _plain(replicates), _plain(base_seed)
+    if not _is_int(replicates) or replicates < 1:
+        raise ValueError(f"replicates must be an integer >= 1, got {replicates!r}")
+    if not _is_int(base_seed) or base_seed < 0:
+        raise ValueError(f"base seed must be an integer >= 0, got {base_seed!r}")
+    seeds = [road_seed(int(base_seed), k) for k in range(replicates)]
+    return [(dict(p), k, seeds[k]) for p in points for k in range(replicates)]
+
+
+def _cell(value) -> str:
+    """Compact text of one table cell (``%g`` keeps floats short)."""
+    return format(value, "g") if isinstance(value, float) else str(value)
+
+
+def design_table(points: list[dict]) -> list[str]:
+    """Tab-separated header + one line per point, for logs and dry runs.
+
+    Columns are ``point`` then every factor in first-seen order; a factor a
+    point lacks (ragged ``list`` rows) shows as empty.
+    """
+    names = list(dict.fromkeys(k for p in points for k in p))
+    lines = ["\t".join(["point", *names])]
+    for i, p in enumerate(points):
+        lines.append("\t".join([str(i), *(_cell(p[n]) if n in p else "" for n in names)]))
+    return lines

@@ -1,0 +1,73 @@
+# Reference rear suspension, Ducati Multistrada MY2010 class: shock straight between
+# frame (A) and swing arm (C), dual-rate spring.
+# RECONSTRUCTION: the paper gives none of these numbers. Geometry, rates, rate
+# change and preload were chosen (a minimax fit against the eccentric template
+# with Table 1 values, then rounded) so that the paper's claim holds: the
+# eccentric approximates this curve within 3.8 % over the travel. The first rate
+# is the public 85 N/mm Ohlins figure. Frame coordinates: x forward, y up,
+# origin at the swing-arm pivot, mm.
+kind: reference
+description: Reference suspension (Multistrada MY2010 class), reconstructed; dual-rate spring.
+frame:
+  A_x_mm: -212.0
+  A_y_mm: 269.0
+swingarm:
+  length_mm: 541.0
+  C_x_mm: -253.0
+  C_y_mm: -32.0
+travel:
+  wo_extended_mm: -101.0
+  wheel_travel_mm: 170.0
+spring:
+  rate1_N_per_mm: 85.0
+  rate2_N_per_mm: 209.5
+  rate_change_mm: 67.1
+  preload_mm: 17.4
+  gas_force_N: 84.5
+damper:
+  curve: damper
+  stroke_mm: 82.0
+stops:
+  topout_rate_N_per_mm: 5000.0
+  bumpstop_rate_N_per_mm: 2000.0
+masses:
+  wheel_kg: 14.7
+  wheel_inertia_kg_m2: 0.638
+  swingarm_kg: 9.0
+  swingarm_cg_from_pivot_mm: 250.0
+  swingarm_inertia_kg_m2: 0.22
+vehicle:
+  wheelbase_mm: 1530.0
+  mass_kg: 217.0
+  cg_from_rear_mm: 796.8
+  payload_kg: 200.0
+  payload_from_rear_mm: 220.0
+tire: rear_190_55_17
+sources:
+  frame.A_x_mm: reconstruction (fit to the paper's 3.8 % claim)
+  frame.A_y_mm: reconstruction
+  swingarm.length_mm: estimate, DOMAIN 0.55-0.60 m class (same arm as the eccentric)
+  swingarm.C_x_mm: reconstruction
+  swingarm.C_y_mm: reconstruction
+  travel.wo_extended_mm: same swing arm as the eccentric
+  travel.wheel_travel_mm: estimate, ~170 mm for the model class (DOMAIN)
+  spring.rate1_N_per_mm: public figure, Ohlins 85 N/mm (DOMAIN)
+  spring.rate2_N_per_mm: reconstruction
+  spring.rate_change_mm: reconstruction (WT ~143 mm)
+  spring.preload_mm: reconstruction
+  spring.gas_force_N: paper Table 1 (same damper)
+  damper.curve: estimate (templates/curves/damper.csv), same curve in both models as in the paper
+  damper.stroke_mm: estimate (79.6 mm used over the travel)
+  stops.topout_rate_N_per_mm: estimate
+  stops.bumpstop_rate_N_per_mm: estimate
+  masses.wheel_kg: DOMAIN (14.7 kg)
+  masses.wheel_inertia_kg_m2: DOMAIN (0.638 kg m^2)
+  masses.swingarm_kg: DOMAIN (8-10 kg)
+  masses.swingarm_cg_from_pivot_mm: estimate
+  masses.swingarm_inertia_kg_m2: estimate
+  vehicle.wheelbase_mm: DOMAIN (1530 mm, owner report)
+  vehicle.mass_kg: DOMAIN (~217 kg ready to ride)
+  vehicle.cg_from_rear_mm: estimate (Eq. 2 total 2700 N)
+  vehicle.payload_kg: estimate (rider, passenger, luggage)
+  vehicle.payload_from_rear_mm: estimate
+  tire: DOMAIN (190/55 ZR17 rear)

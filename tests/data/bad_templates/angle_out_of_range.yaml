@@ -1,0 +1,3 @@
+extends: eccentric
+geometry:
+  omega_deg: 190.0

@@ -1,0 +1,3 @@
+extends: eccentric
+spring:
+  rate_N_per_mm: true

@@ -1,0 +1,3 @@
+extends: eccentric
+sprung:
+  rate_N_per_mm: 90.0

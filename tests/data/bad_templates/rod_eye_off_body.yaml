@@ -1,0 +1,3 @@
+extends: eccentric
+geometry:
+  DH_mm: 60.0

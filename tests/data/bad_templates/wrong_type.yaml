@@ -1,0 +1,3 @@
+extends: eccentric
+geometry:
+  FG_mm: eight

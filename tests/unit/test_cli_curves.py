@@ -1,0 +1,57 @@
+"""`suspension curves` and `describe` as a user runs them."""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from suspension.cli import main
+
+
+def test_curves_csv_has_tidy_columns_full_precision(tmp_path, capsys):
+    out = tmp_path / "c.csv"
+    assert main(["curves", "reference", "eccentric", "--out", str(out), "--step-mm", "2"]) == 0
+    err = capsys.readouterr().err
+    assert "eccentric vs reference: max wheel-load error" in err
+    df = pd.read_csv(out)
+    for col in ["suspension", "wt_mm", "wo_mm", "shock_length_mm", "lever_ratio", "spring_force_N",
+                "wheel_load_N", "wheel_rate_N_per_mm"]:
+        assert col in df.columns
+    for p in "BCDEFGH":
+        assert f"{p}_x_mm" in df.columns and f"{p}_y_mm" in df.columns
+    assert {"A_x_mm", "A_y_mm"} <= set(df.columns)
+    assert df.groupby("suspension").size().to_dict() == {"eccentric": 86, "reference": 86}
+    ecc = df[df.suspension == "eccentric"]
+    assert np.isnan(df[df.suspension == "reference"]["D_x_mm"]).all()
+    # full precision: the CSV round-trips the float exactly
+    text = out.read_text().splitlines()[1]
+    assert len(text.split(",")[3]) > 12
+    assert ecc.wt_mm.iloc[-1] == 170.0
+
+
+def test_curves_parquet_and_plot(tmp_path):
+    out, png = tmp_path / "c.parquet", tmp_path / "c.png"
+    assert main(["curves", "eccentric", "--out", str(out), "--plot", str(png)]) == 0
+    assert len(pd.read_parquet(out)) == 171
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["curves", "eccentirc"], "unknown suspension template 'eccentirc'; did you mean 'eccentric'?"),
+    (["curves", "eccentric", "--step-mm", "0"], "--step-mm: must be > 0, got 0"),
+    (["curves", "eccentric", "--out", "x.txt"], "--out: must end in .csv or .parquet, got x.txt"),
+    (["curves", "eccentric", "--step-mm", "abc"], "suspension curves: argument --step-mm: invalid float value: 'abc'"),
+    (["curves"], "suspension curves: the following arguments are required: NAME_OR_PATH"),
+    (["nope"], "suspension: argument command: invalid choice: 'nope'"),
+])
+def test_bad_arguments_one_line_exit_2(argv, message, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(message)
+
+
+def test_describe_lists_units_ranges_values_sources(capsys):
+    assert main(["describe", "eccentric"]) == 0
+    out = capsys.readouterr().out
+    line = next(l for l in out.splitlines() if l.startswith("geometry.FG_mm"))
+    assert "mm" in line and "> 0" in line and "8.8" in line and "paper Table 1" in line
