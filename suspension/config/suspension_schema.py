@@ -62,6 +62,46 @@ ECCENTRIC = {
                                          default=20.0, doc="smallest crank-rod angle allowed over the travel"),
 }
 
+
+def _link(name: str, section: str, depth_mm: float, width_mm: float, wall_mm: float, what: str) -> dict:
+    """Optional keys of one link's cross-section and mass overrides (kinetostatics/sections.py, masses.py).
+
+    Optional with defaults, so that templates written before these keys
+    existed still load; the shipped templates set every one with a source.
+    """
+    k = f"links.{name}."
+    opt = dict(required=False)
+    return {
+        k + "section": Field(str, choices=("rect", "round"), default=section, **opt,
+                             doc=f"{what}: cross-section shape (rect, or round; hollow when wall_mm > 0)"),
+        k + "depth_mm": Field(float, "mm", **_POS, default=depth_mm, **opt,
+                              doc=f"{what}: in-plane section size (rect height, round outer diameter)"),
+        k + "width_mm": Field(float, "mm", **_NONNEG, default=width_mm, **opt,
+                              doc=f"{what}: out-of-plane section size (rect only)"),
+        k + "wall_mm": Field(float, "mm", **_NONNEG, default=wall_mm, **opt, doc=f"{what}: wall, 0 = solid"),
+        k + "mass_kg": Field(float, "kg", **_POS, **opt, doc=f"{what}: mass override (default: from section)"),
+        k + "inertia_kg_m2": Field(float, "kg m^2", **_POS, **opt,
+                                   doc=f"{what}: inertia about its centre of mass, override (default: from section)"),
+    }
+
+
+# Avional 14 (Al 2014-T6): paper section 2.3 for E and yield; density of 2014 alloy.
+MATERIAL = {
+    "material.name": Field(str, required=False, default="Avional 14 (Al 2014-T6)", doc="link material"),
+    "material.E_MPa": Field(float, "MPa", **_POS, required=False, default=72500.0, doc="Young's modulus"),
+    "material.yield_MPa": Field(float, "MPa", **_POS, required=False, default=345.0, doc="yield stress"),
+    "material.density_kg_per_m3": Field(float, "kg/m^3", **_POS, required=False, default=2800.0, doc="density"),
+    "structure.safety_factor_min": Field(float, "", **_POS, required=False, default=3.0,
+                                         doc="smallest safety factor a link may have (paper: > 3)"),
+}
+COMMON.update(MATERIAL)
+COMMON.update(_link("swingarm", "rect", 110.0, 60.0, 4.0, "swing arm O-B, box section"))
+REFERENCE.update(_link("shock", "round", 46.0, 0.0, 3.0, "shock body A-C"))
+ECCENTRIC.update(_link("rod", "round", 14.0, 0.0, 0.0, "connecting rod D-E"))
+ECCENTRIC.update(_link("eccentric", "rect", 26.0, 12.0, 0.0, "eccentric plate EFG, each arm from F"))
+ECCENTRIC.update(_link("damper_lower", "round", 40.0, 0.0, 5.0, "damper lower body C-D-H"))
+ECCENTRIC.update(_link("damper_upper", "round", 46.0, 0.0, 3.0, "damper upper body G-H"))
+
 SCHEMAS = {"reference": {**COMMON, **REFERENCE}, "eccentric": {**COMMON, **ECCENTRIC}}
 
 

@@ -49,6 +49,19 @@ vehicle:
 tire: rear_190_55_17
 limits:
   transmission_min_deg: 20.0
+material:
+  name: Avional 14 (Al 2014-T6)
+  E_MPa: 72500.0
+  yield_MPa: 345.0
+  density_kg_per_m3: 2800.0
+structure:
+  safety_factor_min: 3.0
+links:
+  swingarm: {section: rect, depth_mm: 110.0, width_mm: 60.0, wall_mm: 4.0}
+  rod: {section: round, depth_mm: 14.0, width_mm: 0.0, wall_mm: 0.0}
+  eccentric: {section: rect, depth_mm: 26.0, width_mm: 12.0, wall_mm: 0.0}
+  damper_lower: {section: round, depth_mm: 40.0, width_mm: 0.0, wall_mm: 5.0, mass_kg: 1.2}
+  damper_upper: {section: round, depth_mm: 46.0, width_mm: 0.0, wall_mm: 3.0, mass_kg: 0.9}
 sources:
   geometry.CH_mm: paper Table 1
   geometry.DH_mm: paper Table 1
@@ -83,3 +96,30 @@ sources:
   vehicle.payload_from_rear_mm: estimate (Eq. 2 total 2700 N, paper section 3)
   tire: DOMAIN (190/55 ZR17 rear)
   limits.transmission_min_deg: this project (customary linkage minimum)
+  material.name: paper section 2.3 (Avional 14, Ducati's usual alloy)
+  material.E_MPa: paper section 2.3
+  material.yield_MPa: paper section 2.3
+  material.density_kg_per_m3: estimate (2014 aluminium alloy, ~2800 kg/m^3)
+  structure.safety_factor_min: paper section 2.3 (safety factors greater than 3)
+  links.swingarm.section: estimate (box section; stresses only, mass from masses.swingarm_kg)
+  links.swingarm.depth_mm: estimate (single-sided cast arm, ~110 mm deep at the shock bracket)
+  links.swingarm.width_mm: estimate
+  links.swingarm.wall_mm: estimate
+  links.rod.section: this project (solid round rod; buckling governs, safety factor 5.6 at full bump)
+  links.rod.depth_mm: this project (14 mm; sized by `suspension check`)
+  links.rod.width_mm: unused for a round section
+  links.rod.wall_mm: this project (solid)
+  links.eccentric.section: this project (plate, Fig. 7 render)
+  links.eccentric.depth_mm: this project (26 mm arm around 10-12 mm pins; sized by `suspension check`)
+  links.eccentric.width_mm: this project (12 mm plate)
+  links.eccentric.wall_mm: this project (solid)
+  links.damper_lower.section: estimate (damper body as an Avional tube, as the paper checks every component in it)
+  links.damper_lower.depth_mm: estimate (40 mm body with the rod clevis D)
+  links.damper_lower.width_mm: unused for a round section
+  links.damper_lower.wall_mm: estimate
+  links.damper_lower.mass_kg: estimate (steel damper body with oil and the spring's lower half; not an Avional part)
+  links.damper_upper.mass_kg: estimate (piston rod, head and the spring's upper half)
+  links.damper_upper.section: estimate (damper upper body as a tube)
+  links.damper_upper.depth_mm: estimate (46 mm, Ohlins-class body)
+  links.damper_upper.width_mm: unused for a round section
+  links.damper_upper.wall_mm: estimate

@@ -43,6 +43,16 @@ vehicle:
   payload_kg: 200.0
   payload_from_rear_mm: 220.0
 tire: rear_190_55_17
+material:
+  name: Avional 14 (Al 2014-T6)
+  E_MPa: 72500.0
+  yield_MPa: 345.0
+  density_kg_per_m3: 2800.0
+structure:
+  safety_factor_min: 3.0
+links:
+  swingarm: {section: rect, depth_mm: 110.0, width_mm: 60.0, wall_mm: 4.0}
+  shock: {section: round, depth_mm: 46.0, width_mm: 0.0, wall_mm: 3.0, mass_kg: 2.1}
 sources:
   frame.A_x_mm: reconstruction (fit to the paper's 3.8 % claim)
   frame.A_y_mm: reconstruction
@@ -71,3 +81,17 @@ sources:
   vehicle.payload_kg: estimate (rider, passenger, luggage)
   vehicle.payload_from_rear_mm: estimate
   tire: DOMAIN (190/55 ZR17 rear)
+  material.name: paper section 2.3 (Avional 14, Ducati's usual alloy)
+  material.E_MPa: paper section 2.3
+  material.yield_MPa: paper section 2.3
+  material.density_kg_per_m3: estimate (2014 aluminium alloy, ~2800 kg/m^3)
+  structure.safety_factor_min: paper section 2.3 (safety factors greater than 3)
+  links.swingarm.section: estimate (box section; stresses only, mass from masses.swingarm_kg)
+  links.swingarm.depth_mm: estimate (single-sided cast arm, ~110 mm deep at the shock bracket)
+  links.swingarm.width_mm: estimate
+  links.swingarm.wall_mm: estimate
+  links.shock.mass_kg: estimate (the same damper and spring as the eccentric's two damper bodies, 1.2 + 0.9 kg)
+  links.shock.section: estimate (shock body as one tube A-C)
+  links.shock.depth_mm: estimate (46 mm, Ohlins-class body)
+  links.shock.width_mm: unused for a round section
+  links.shock.wall_mm: estimate
