@@ -1,0 +1,106 @@
+"""Damper force-velocity curves: CSV loading, validation, and the hinge-sum form.
+
+A curve file has two columns ``velocity_m_per_s,force_N`` (lines starting with
+'#' are comments): velocity > 0 is compression (bump), force > 0 pushes the
+eyes apart, so bump and rebound are the two branches of one table through the
+origin. Between points the force is linear; beyond the table the last slope
+continues. As a hinge sum F(v) = a + b v + sum c_i max(v - v_i, 0) the same
+curve evaluates in numpy and in a compiled Exudyn user function.
+"""
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ConfigError, Problem
+from .templates import find
+
+COLUMNS = ("velocity_m_per_s", "force_N")
+
+
+def load_damper_curve(name_or_path: str, *, near: str | None = None) -> dict:
+    """{"velocity_m_per_s": [...], "force_N": [...], "file": path}; ConfigError on any problem."""
+    path = find(name_or_path, "curves", near=near, suffix=".csv")
+    file = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as err:
+        raise ConfigError([Problem(f"cannot read file: {err.strerror}", file)]) from None
+    rows = [(n, line) for n, line in enumerate(text.splitlines(), 1) if line.strip() and not line.lstrip().startswith("#")]
+    if not rows:
+        raise ConfigError([Problem("no data", file)])
+    header_line, header = rows[0]
+    names = [c.strip() for c in next(csv.reader([header]))]
+    if tuple(names) != COLUMNS:
+        raise ConfigError([Problem(f"header must be '{','.join(COLUMNS)}', got '{header.strip()}'", file, header_line)])
+    problems, v, f = [], [], []
+    for n, line in rows[1:]:
+        cells = next(csv.reader([line]))
+        try:
+            vals = [float(c) for c in cells]
+        except ValueError:
+            problems.append(Problem(f"not two numbers: '{line.strip()}'", file, n))
+            continue
+        if len(vals) != 2 or not all(math.isfinite(x) for x in vals):
+            problems.append(Problem(f"not two finite numbers: '{line.strip()}'", file, n))
+            continue
+        v.append(vals[0])
+        f.append(vals[1])
+    problems += _check(v, f, file, [n for n, _ in rows[1:]])
+    if problems:
+        raise ConfigError(problems)
+    return {"velocity_m_per_s": v, "force_N": f, "file": file}
+
+
+def validate_curve(curve: dict, where: str = "damper_curve") -> None:
+    """Check a curve given by value (e.g. in a run spec)."""
+    v, f = list(curve.get("velocity_m_per_s", [])), list(curve.get("force_N", []))
+    problems = [] if len(v) == len(f) else [Problem("velocity_m_per_s and force_N differ in length", key=where)]
+    problems += _check(v, f, None, [None] * len(v), where)
+    if problems:
+        raise ConfigError(problems)
+
+
+def _check(v, f, file, lines, key=None):
+    problems = []
+    if len(v) < 2:
+        return [Problem("needs at least two points", file, key=key)]
+    for i in range(1, len(v)):
+        if not v[i] > v[i - 1]:
+            problems.append(Problem("velocities must increase strictly", file, lines[i], key))
+    if problems:
+        return problems
+    if not v[0] < 0.0 < v[-1]:
+        problems.append(Problem("must span rebound (v < 0) and bump (v > 0)", file, key=key))
+    f0 = float(np.interp(0.0, v, f))
+    if abs(f0) > 1e-9:
+        problems.append(Problem(f"force at zero velocity must be 0 (the gas force is in the template), got {f0:g}",
+                                file, key=key))
+    # A damper dissipates: force has the sign of the velocity on both branches.
+    for i, (vi, fi) in enumerate(zip(v, f)):
+        if vi * fi < 0.0:
+            problems.append(Problem(f"force {fi:g} N opposes velocity {vi:g} m/s (a damper must dissipate)",
+                                    file, lines[i], key))
+    return problems
+
+
+def hinge_coefficients(v, f) -> tuple[float, float, tuple, tuple]:
+    """(a, b, knots, slope changes) of the piecewise-linear curve through (v, f)."""
+    v, f = np.asarray(v, float), np.asarray(f, float)
+    slopes = np.diff(f) / np.diff(v)
+    b = float(slopes[0])
+    a = float(f[0] - b * v[0])
+    return a, b, tuple(float(x) for x in v[1:-1]), tuple(float(x) for x in np.diff(slopes))
+
+
+def hinge_eval(coeffs, x):
+    """Evaluate a hinge sum (numpy) -- the reference for the compiled version."""
+    a, b, knots, changes = coeffs
+    x = np.asarray(x, float)
+    out = a + b * x
+    for k, c in zip(knots, changes):
+        out = out + c * np.maximum(x - k, 0.0)
+    return out

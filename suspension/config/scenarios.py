@@ -1,0 +1,159 @@
+"""Scenario and tire templates: schema, loading, overrides, cross-checks.
+
+A scenario says what the bench does (``leyni``: frame lowered to the static
+load then held and moved over a road; ``quarter_vehicle``: the same with the
+frame free vertically; ``static_sweep``: equilibrium at a list of axle loads).
+The road section is checked by ``suspension.multibody.road`` (pure numpy),
+whose problems are reported here with the scenario's file and line.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..errors import ConfigError, Problem
+from ..multibody.road import bump_windows_m, course_length_m
+from .schema import Field, raise_if, suggest, validate
+from .templates import find
+from .yamlio import flatten, load_yaml
+
+KINDS = ("leyni", "quarter_vehicle", "static_sweep")
+#: The flat road a bench needs before the first obstacle, whatever the speed.
+MIN_RUN_IN_S = 0.5
+_POS = dict(low=0.0, low_open=True)
+
+TIRE_SCHEMA = {
+    "radius_m": Field(float, "m", low=0.1, high=1.0, doc="unloaded radius R0"),
+    "vertical.stiffness_N_per_m": Field(float, "N/m", **_POS, doc="radial stiffness"),
+    "vertical.damping_N_s_per_m": Field(float, "N s/m", low=0.0, doc="radial damping"),
+    "contact.model": Field(str, choices=("tandem", "single_point"), doc="enveloping tandem cams or a point follower"),
+    "contact.cam_a_m": Field(float, "m", **_POS, doc="cam half length a"),
+    "contact.cam_b_m": Field(float, "m", **_POS, doc="cam half height b"),
+    "contact.cam_exponent": Field(float, "", low=1.0, high=10.0, low_open=True, doc="cam exponent c"),
+    "contact.cam_spacing_m": Field(float, "m", **_POS, doc="distance ls between the two cams"),
+    "contact.table_step_mm": Field(float, "mm", low=0.0, high=10.0, low_open=True,
+                                   doc="grid of the tabulated effective road"),
+    "magic_formula.Fz0_N": Field(float, "N", **_POS, doc="nominal load"),
+    "magic_formula.pcx1": Field(float, "", **_POS, doc="shape factor C"),
+    "magic_formula.pdx1": Field(float, "", **_POS, doc="peak friction coefficient"),
+    "magic_formula.pkx1": Field(float, "", **_POS, doc="slip stiffness / Fz at Fz0"),
+    "magic_formula.pkx2": Field(float, "", doc="slip stiffness load dependence"),
+    "magic_formula.pkx3": Field(float, "", doc="slip stiffness exponential load dependence"),
+    "magic_formula.pex1": Field(float, "", high=1.0, doc="curvature factor E"),
+    "slip.min_speed_m_per_s": Field(float, "m/s", **_POS, doc="speed below which the slip ratio is regularised"),
+}
+
+SCENARIO_SCHEMA = {
+    "kind": Field(str, choices=KINDS, doc="what the bench does"),
+    "description": Field(str, required=False, default="", doc="free text"),
+    "speed_kmh": Field(float, "km/h", low=0.0, high=72.0, required=False, default=0.0,
+                       doc="forward speed of the frame over the road"),
+    "static_load_N": Field(float, "N", **_POS, required=False,
+                           doc="static tire-road load; default: paper Eq. 2 from the suspension template"),
+    "duration_s": Field(float, "s", **_POS, required=False, doc="simulated time; default: the course at speed_kmh"),
+    "release.wt_mm": Field(float, "mm", low=0.0, required=False,
+                           doc="start at rest from this wheel travel (frame held at its static height)"),
+    "model.damper_enabled": Field(bool, required=False, default=True, doc="damper curve on"),
+    "model.tire_damping_enabled": Field(bool, required=False, default=True, doc="tire radial damping on"),
+    "model.slip_enabled": Field(bool, required=False, default=True, doc="Magic Formula longitudinal force on"),
+    "model.gravity_enabled": Field(bool, required=False, default=True, doc="weights of the parts on"),
+    "loads_N": Field(list, "N", required=False, doc="static_sweep: wheel loads at the axle"),
+    **{f"tire.{k}": Field(f.type, f.unit, f.low, f.high, f.low_open, f.high_open, required=False,
+                          choices=f.choices, doc=f"override of the tire template: {f.doc}")
+       for k, f in TIRE_SCHEMA.items()},
+}
+
+
+@dataclass
+class Scenario:
+    name: str
+    kind: str
+    params: dict[str, Any]
+    file: str = ""
+    lines: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def road(self) -> dict:
+        return {k[5:]: v for k, v in self.params.items() if k.startswith("road.")}
+
+    @property
+    def tire_overrides(self) -> dict:
+        return {k[5:]: v for k, v in self.params.items() if k.startswith("tire.")}
+
+
+def load_scenario(name_or_path: str, overrides: dict | None = None, override_where: str = "--set") -> Scenario:
+    """Load and check a scenario; ``overrides`` are flat keys without the 'scenario.' prefix."""
+    path = find(name_or_path, "scenarios")
+    doc = load_yaml(path)
+    flat, lines, file = flatten(doc), dict(doc.lines), str(path)
+    values, problems = validate(flat, SCENARIO_SCHEMA, file=file, lines=lines, ignore=("road.",))
+    raise_if(problems)
+    overrides = dict(overrides or {})
+    problems = []
+    for key, value in overrides.items():
+        if key in SCENARIO_SCHEMA:
+            text = SCENARIO_SCHEMA[key].check(value)
+            if text:
+                problems.append(Problem(text, override_where, None, f"scenario.{key}"))
+        elif not key.startswith("road."):
+            known = list(SCENARIO_SCHEMA) + [k for k in values if k.startswith("road.")]
+            problems.append(Problem(f"unknown parameter{suggest(key, known)}", override_where, None, f"scenario.{key}"))
+        values[key] = value
+    raise_if(problems)
+
+    def where(key):  # file/line of a key: the override if it came from one
+        if key in overrides:
+            return override_where, None, f"scenario.{key}"
+        return file, lines.get(key), key
+
+    problems = _cross_checks(values, where)
+    raise_if(problems)
+    return Scenario(name=path.stem, kind=values["kind"], params=values, file=file, lines=lines)
+
+
+def _cross_checks(v: dict, where) -> list[Problem]:
+    kind = v["kind"]
+    road = {k[5:]: x for k, x in v.items() if k.startswith("road.")}
+    if kind == "static_sweep":
+        loads = v.get("loads_N")
+        if loads is None:
+            return [Problem("missing key", *where("loads_N")[:2], "loads_N")]
+        bad = [x for x in loads if isinstance(x, bool) or not isinstance(x, (int, float)) or not x > 0]
+        if bad or len(loads) < 1:
+            return [Problem(f"must be a list of positive loads in N, got {loads!r}", *where("loads_N"))]
+        return []
+    problems = []
+    if not road:
+        return [Problem("missing section (the bench needs a road)", *where("road"))]
+    try:
+        length_m = course_length_m(road)
+        windows = bump_windows_m(road)
+    except ConfigError as err:
+        for p in err.problems:  # road problems come with key 'road.<key>'
+            problems.append(Problem(p.message, *where(p.key)))
+        return problems
+    speed = v["speed_kmh"] / 3.6
+    if speed == 0.0 and "duration_s" not in v:
+        problems.append(Problem("is 0: give duration_s too", *where("speed_kmh")))
+    if speed > 0.0 and windows:
+        flat_s = windows[0][0] / speed
+        if flat_s < MIN_RUN_IN_S - 1e-12:
+            problems.append(Problem(f"gives {flat_s:.2f} s of flat road before the first obstacle at "
+                                    f"{v['speed_kmh']:g} km/h; needs >= {MIN_RUN_IN_S:g} s", *where("road.run_in_m")))
+    if speed > 0.0 and "duration_s" not in v:
+        v["duration_s"] = length_m / speed
+    return problems
+
+
+def load_tire(name_or_path: str, overrides: dict | None = None, *, override_where: str = "--set",
+              near: str | None = None) -> tuple[str, dict]:
+    """(name, flat params) of a tire template with scenario overrides applied."""
+    path = find(name_or_path, "tires", near=near)
+    doc = load_yaml(path)
+    doc.pop("sources", None)
+    flat, lines = flatten(doc), dict(doc.lines)
+    values, problems = validate(flat, TIRE_SCHEMA, file=str(path), lines=lines)
+    raise_if(problems)
+    for key, value in (overrides or {}).items():
+        values[key] = value  # already checked against SCENARIO_SCHEMA's tire.* fields
+    return path.stem, values

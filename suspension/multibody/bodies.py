@@ -1,0 +1,67 @@
+"""Planar Exudyn building blocks: rigid bodies, markers, joints, coordinate constraints.
+
+Every body's node sits at its centre of mass with reference rotation 0 in the
+initial configuration, so a point's body-local position is simply its world
+position minus the node's: no angles to get wrong, and the closed loop of the
+eccentric starts exactly as the kinetostatics closed it.
+"""
+from __future__ import annotations
+
+import numpy as np
+import exudyn as exu
+import exudyn.itemInterface as eii
+
+class Planar:
+    """Adds planar items to ``mbs``; positions in world metres (x forward, y up)."""
+
+    def __init__(self, mbs, gravity_m_per_s2: float):
+        self.mbs = mbs
+        self.g = gravity_m_per_s2
+        self.ground = mbs.AddObject(eii.ObjectGround())
+        self.ground_node = mbs.AddNode(eii.NodePointGround(referenceCoordinates=[0.0, 0.0, 0.0]))
+        self.bodies: dict[str, dict] = {}
+
+    def body(self, name: str, com_m, mass_kg: float, inertia_kg_m2: float, *, weight: bool = True):
+        """A rigid body with its node at ``com_m``; gravity added when ``weight``."""
+        com = np.asarray(com_m, float)
+        node = self.mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=[com[0], com[1], 0.0],
+                                                    initialVelocities=[0.0, 0.0, 0.0]))
+        obj = self.mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=mass_kg, inertia=inertia_kg_m2))
+        if weight and self.g != 0.0 and mass_kg > 0.0:
+            m_mass = self.mbs.AddMarker(eii.MarkerBodyMass(bodyNumber=obj))
+            self.mbs.AddLoad(eii.LoadMassProportional(markerNumber=m_mass, loadVector=[0.0, -self.g, 0.0]))
+        self.bodies[name] = {"node": node, "object": obj, "com": com, "mass": mass_kg, "inertia": inertia_kg_m2}
+        return self.bodies[name]
+
+    def local(self, name: str, point_m):
+        return (np.asarray(point_m, float) - self.bodies[name]["com"]).tolist() + [0.0]
+
+    def marker(self, name: str, point_m, rigid: bool = False):
+        cls = eii.MarkerBodyRigid if rigid else eii.MarkerBodyPosition
+        return self.mbs.AddMarker(cls(bodyNumber=self.bodies[name]["object"], localPosition=self.local(name, point_m)))
+
+    def revolute(self, name0: str, name1: str, point_m):
+        """Hinge of two bodies at a world point; returns its two markers."""
+        m0, m1 = self.marker(name0, point_m), self.marker(name1, point_m)
+        self.mbs.AddObject(eii.ObjectJointRevolute2D(markerNumbers=[m0, m1]))
+        return m0, m1
+
+    def prismatic(self, name0: str, point0_m, name1: str, point1_m):
+        """Slider: body 1's point stays on the line of body 0 through both points, rotation locked."""
+        p0, p1 = np.asarray(point0_m, float), np.asarray(point1_m, float)
+        u = (p1 - p0) / np.linalg.norm(p1 - p0)
+        m0, m1 = self.marker(name0, p0, rigid=True), self.marker(name1, p1, rigid=True)
+        self.mbs.AddObject(eii.ObjectJointPrismatic2D(markerNumbers=[m0, m1], axisMarker0=[u[0], u[1], 0.0],
+                                                      normalMarker1=[-u[1], u[0], 0.0], constrainRotation=True))
+        return m0, m1
+
+    def hold(self, name: str, coordinate: int, offset: float = 0.0, active: bool = True):
+        """Constrain one coordinate of a body's node to ``offset`` (its displacement)."""
+        m_ground = self.mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.ground_node, coordinate=0))
+        m_body = self.mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.bodies[name]["node"],
+                                                             coordinate=coordinate))
+        return self.mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[m_ground, m_body], offset=offset,
+                                                                activeConnector=active))
+
+
+__all__ = ["Planar", "exu"]

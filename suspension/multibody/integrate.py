@@ -1,0 +1,145 @@
+"""Quiet solver settings and a step that is fine only where the contact needs it.
+
+Generalized-alpha error on force and acceleration peaks is set by how finely
+the contact event is resolved; on the flat between bumps the response is
+smooth and a coarse step is exact enough. So the run is split into segments:
+``bump_step_s`` while the tire's cams can touch an obstacle (plus a ring-down
+tail), ``step_s`` elsewhere. One solver is initialised once and stepped
+through the segments, so sensor histories and the integrator state carry over.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import exudyn as exu
+
+from .road import bump_windows_m
+
+
+class SolverFailure(RuntimeError):
+    """The integrator did not converge: a failed run (not bad input, so not a SuspensionError)."""
+
+
+def quiet() -> None:
+    exu.config.printToConsole = False
+    exu.config.suppressWarnings = True
+
+
+def settings(solver: dict, *, end_s: float = 1.0) -> "exu.SimulationSettings":
+    ss = exu.SimulationSettings()
+    ss.solution.file.write = False
+    ss.solution.sensors.writePeriod = 0.0      # store every step; resampled afterwards
+    ss.solution.sensors.writeHeader = False
+    ss.show.computationTime = False
+    ss.show.statistics = False
+    ss.timeIntegration.verboseMode = 0
+    ss.staticSolver.verboseMode = 0
+    ss.timeIntegration.endTime = end_s
+    ss.timeIntegration.generalizedAlpha.spectralRadius = solver["spectral_radius"]
+    ss.timeIntegration.newton.relativeTolerance = solver["newton_rtol"]
+    ss.timeIntegration.newton.absoluteTolerance = 1e-10
+    # Statics: full Newton (modified Newton stalls at round-off on the stiff stops), to 1e-9 of the load.
+    ss.staticSolver.newton.useModifiedNewton = False
+    # A connector's analytic Jacobian uses its stiffness parameter, not the user function:
+    # differentiate connectors numerically so Newton sees the shock's real rate.
+    ss.staticSolver.newton.numericalDifferentiation.forODE2Connectors = True
+    ss.staticSolver.newton.relativeTolerance = 1e-9
+    ss.staticSolver.newton.absoluteTolerance = 1e-8
+    ss.staticSolver.newton.maxIterations = 50
+    ss.linearSolverType = exu.LinearSolverType.EXUdense  # ~20 coordinates: dense is fastest
+    return ss
+
+
+def event_windows_s(scenario: dict, tire: dict, solver: dict, end_s: float) -> list[tuple[float, float]]:
+    """Time intervals in which the step is refined, merged and clipped to [0, end_s]."""
+    speed = scenario["speed_kmh"] / 3.6
+    tail = solver["event_tail_s"]
+    if scenario.get("release.wt_mm") is not None:
+        return [(0.0, end_s)]  # released from rest: the whole run is one event
+    if speed <= 0.0:
+        return []
+    road = {k[5:]: v for k, v in scenario.items() if k.startswith("road.")}
+    windows = bump_windows_m(road, where="scenario.road")
+    if road["kind"] == "iso8608":
+        windows = [(road["run_in_m"], road["run_in_m"] + road["length_m"])]
+    reach = _cam_reach_m(tire, road)
+    out = []
+    for x0, x1 in windows:
+        t0 = max(0.0, (x0 - reach) / speed - 0.005)
+        t1 = min(end_s, (x1 + reach) / speed + tail)
+        if out and t0 <= out[-1][1]:
+            out[-1] = (out[-1][0], max(out[-1][1], t1))
+        elif t1 > t0:
+            out.append((t0, t1))
+    return out
+
+
+def _cam_reach_m(tire: dict, road: dict) -> float:
+    """How far ahead of the wheel centre the tire can first touch an obstacle."""
+    if tire["contact.model"] == "single_point":
+        return 0.01
+    a, b, c = tire["contact.cam_a_m"], tire["contact.cam_b_m"], tire["contact.cam_exponent"]
+    h = max(abs(road.get("height_mm", 0.0)), abs(road.get("amplitude_mm", 0.0)), 50.0) / 1000.0
+    lift = min(h / b, 1.0)  # cam base rises b (1 - g(u)): solve g(u) = 1 - lift
+    u = a * (1.0 - (1.0 - lift) ** c) ** (1.0 / c)
+    return 0.5 * tire["contact.cam_spacing_m"] + u
+
+
+def segments(windows, end_s: float, step_s: float, fine_s: float, sample_s: float) -> list[tuple[float, float]]:
+    """[(segment end time, step)] covering [0, end_s].
+
+    Segment ends lie on the output sample grid and the fine step divides the
+    sample period, so on obstacles every output sample is a solver step: a
+    sharp peak is then read from the solution, not from an interpolation.
+    """
+    def steps_per_period(h):  # a step that divides (h < period) or is a multiple of the period
+        return sample_s / math.ceil(sample_s / h - 1e-9) if h < sample_s else sample_s * math.floor(h / sample_s + 1e-9)
+
+    coarse, fine = steps_per_period(step_s), steps_per_period(min(fine_s, step_s))
+    marks, t = [], 0.0
+    for t0, t1 in windows:
+        t0 = max(t, math.floor(t0 / sample_s) * sample_s)
+        t1 = min(end_s, math.ceil(t1 / sample_s) * sample_s)
+        if t0 > t:
+            marks.append((t0, coarse))
+        if t1 > t0:
+            marks.append((t1, fine))
+            t = t1
+    if t < end_s:
+        marks.append((end_s, coarse))
+    out, start = [], 0.0
+    for t_end, h in marks:
+        if t_end - start > 1e-12:
+            n = max(1, math.ceil((t_end - start) / h - 1e-6))  # never a step above h
+            out.append((t_end, (t_end - start) / n))
+            start = t_end
+    return out
+
+
+def run_segments(mbs, ss, plan) -> dict:
+    """Integrate with generalized-alpha through ``plan``; returns solver statistics."""
+    solver = exu.MainSolverImplicitSecondOrder()
+    ss.timeIntegration.endTime = plan[-1][0]
+    ss.timeIntegration.numberOfSteps = max(1, int(round(plan[0][0] / plan[0][1])))
+    try:
+        solver.InitializeSolver(mbs, ss)
+        for t_end, h in plan:
+            solver.it.endTime = t_end
+            solver.it.currentStepSize = h
+            solver.it.minStepSize = min(h, solver.it.minStepSize)
+            solver.it.maxStepSize = h
+            if not solver.SolveSteps(mbs, ss):
+                raise SolverFailure(f"integrator failed near t = {solver.it.currentTime:.4f} s")
+        stats = {"newton_iterations": int(solver.it.newtonStepsCount), "jacobians": int(solver.it.newtonJacobiCount)}
+        solver.FinalizeSolver(mbs, ss)
+    except exu.ExudynError as err:  # solver errors are run failures with a reason
+        raise SolverFailure(f"integrator failed: {str(err).splitlines()[0] if str(err) else type(err).__name__}") \
+            from None
+    return stats
+
+
+def unique_history(data: np.ndarray) -> np.ndarray:
+    """Sensor history without the repeated rows at segment boundaries."""
+    keep = np.concatenate([[True], np.diff(data[:, 0]) > 1e-12])
+    return data[keep]

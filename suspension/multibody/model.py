@@ -1,0 +1,144 @@
+"""Assemble one suspension on its bench as an Exudyn system (SI units, world frame).
+
+World: x forward, y up, the flat road at y = 0; the frame's swing-arm pivot O
+starts at height ``frame_y_m``. The frame body can only move vertically (its
+x and rotation are held); on the bench its height is held after the static
+preload, in the quarter vehicle it is free. The bench stands still in x and
+the road moves under the wheel at the scenario speed: the same relative
+motion, without a growing coordinate.
+
+The frame's weight is a constant force: static load less the parts' weight
+(gravity on), so the static tire load is the scenario's static load exactly;
+in the quarter vehicle the frame's mass is that force over g.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import exudyn as exu
+import exudyn.itemInterface as eii
+
+from .. import kinetostatics
+from ..errors import ConfigError
+from .bodies import Planar
+from .linkages import BUILDERS
+from .road import build_road
+from .shock import add_shock, shock_coefficients
+from .tire import TireForce
+
+G_M_PER_S2 = 9.81
+OVT = exu.OutputVariableType
+
+
+@dataclass
+class Model:
+    SC: object
+    mbs: object
+    planar: Planar
+    spec: dict
+    frame_y_m: float
+    points_m: dict
+    extended_length_m: float
+    spring: tuple
+    damper: tuple
+    tire: TireForce | None = None
+    holds: dict = field(default_factory=dict)
+    sensors: dict = field(default_factory=dict)
+    keep: list = field(default_factory=list)      # symbolic functions must outlive the system
+    axle_load: int | None = None
+    loop_markers: list = field(default_factory=list)
+    parts_mass_kg: float = 0.0
+    frame_mass_kg: float = 0.0
+
+    def node(self, name):
+        return self.planar.bodies[name]["node"]
+
+
+def world_points(params: dict, wt_mm: float, frame_y_m: float) -> dict:
+    """Kinetostatic points at ``wt_mm`` in world metres (pivot O at height ``frame_y_m``)."""
+    sol = kinetostatics.positions(params, [wt_mm])
+    pts = {k: np.array([v[0, 0] / 1000.0, v[0, 1] / 1000.0 + frame_y_m]) for k, v in sol["points"].items()}
+    pts["O"] = np.array([0.0, frame_y_m])
+    return pts
+
+
+def build(spec: dict, *, wt0_mm: float, frame_y_m: float, mode: str = "bench") -> Model:
+    """Build the system at wheel travel ``wt0_mm``; ``mode`` 'bench' (tire, road) or 'sweep' (axle load)."""
+    p, sc = spec["params"], spec["scenario"]
+    bench = mode == "bench"
+    gravity = G_M_PER_S2 if bench and sc.get("model.gravity_enabled", True) else 0.0
+    SC = exu.SystemContainer()
+    mbs = SC.AddSystem()
+    pl = Planar(mbs, gravity)
+    pts = world_points(p, wt0_mm, frame_y_m)
+    pl.body("frame", pts["O"], 1.0, 1.0, weight=False)  # mass set below once the parts are known
+    holds = {"frame_x": pl.hold("frame", 0), "frame_phi": pl.hold("frame", 2),
+             "frame_y": pl.hold("frame", 1, active=not bench)}
+    mech = BUILDERS[spec["kind"]](pl, p, pts, weight=gravity > 0.0)
+    # Sweep: the arm's angle is prescribed and its reaction read (see simulate.static_sweep).
+    holds["arm"] = pl.hold("swingarm", 2, active=not bench)
+    l_ext = kinetostatics.positions(p, [0.0])["shock_length_mm"][0] / 1000.0
+    spring, damper = shock_coefficients(p, spec["damper_curve"], sc.get("model.damper_enabled", True) if bench else False)
+    o_shock, handle = add_shock(mbs, *mech["shock_markers"], l_ext, spring, damper)
+    model = Model(SC, mbs, pl, spec, frame_y_m, pts, l_ext, spring, damper, holds=holds, keep=[handle],
+                  loop_markers=mech["loop"])
+    model.parts_mass_kg = sum(b["mass"] for n, b in pl.bodies.items() if n != "frame")
+    m_frame_marker = pl.marker("frame", pts["O"])
+    wheel_marker = mbs.AddMarker(eii.MarkerNodeRigid(nodeNumber=model.node("wheel")))
+    if bench:
+        load_N = sc["static_load_N"]
+        frame_force = load_N - model.parts_mass_kg * gravity
+        if frame_force <= 0.0:
+            raise ConfigError(f"scenario.static_load_N: {load_N:g} N does not exceed the parts' own weight "
+                              f"{model.parts_mass_kg * gravity:.0f} N")
+        model.frame_mass_kg = frame_force / G_M_PER_S2
+        mbs.SetObjectParameter(pl.bodies["frame"]["object"], "mass", model.frame_mass_kg)
+        mbs.AddLoad(eii.LoadForceVector(markerNumber=m_frame_marker, loadVector=[0.0, -frame_force, 0.0]))
+        _add_tire(model, wheel_marker)
+    else:
+        model.axle_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=pl.marker("wheel", pts["B"]),
+                                                          loadVector=[0.0, 0.0, 0.0]))
+    holds["spin"] = pl.hold("wheel", 2)  # statics: the spin is singular, lock it (released for dynamics)
+    _add_sensors(model, o_shock)
+    mbs.Assemble()
+    return model
+
+
+def _add_tire(model: Model, wheel_marker: int) -> None:
+    spec, sc, mbs = model.spec, model.spec["scenario"], model.mbs
+    road = build_road({k[5:]: v for k, v in sc.items() if k.startswith("road.")}, where="scenario.road")
+    model.tire = TireForce(spec["tire"], road, speed_m_per_s=sc["speed_kmh"] / 3.6, x_ref_m=model.points_m["B"][0],
+                           damping_on=sc.get("model.tire_damping_enabled", True),
+                           slip_on=sc.get("model.slip_enabled", True))
+    m_ground = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=model.planar.ground, localPosition=[0.0, 0.0, 0.0]))
+    uf = model.tire.user_function()
+    model.keep.append(uf)
+    model.sensors["tire_object"] = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(
+        markerNumbers=[m_ground, wheel_marker], stiffness=np.zeros((6, 6)), damping=np.zeros((6, 6)),
+        springForceTorqueUserFunction=uf))
+
+
+def _sensor(mbs, **kw):
+    return mbs.AddSensor(eii.SensorNode(storeInternal=True, writeToFile=False, **kw)) if "nodeNumber" in kw else \
+        mbs.AddSensor(eii.SensorMarker(storeInternal=True, writeToFile=False, **kw)) if "markerNumber" in kw else \
+        mbs.AddSensor(eii.SensorObject(storeInternal=True, writeToFile=False, **kw))
+
+
+def _add_sensors(model: Model, o_shock: int) -> None:
+    mbs, s = model.mbs, model.sensors
+    wheel, frame = model.node("wheel"), model.node("frame")
+    s["wheel_pos"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Position)
+    s["wheel_vel"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Velocity)
+    s["wheel_acc"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Acceleration)
+    s["wheel_omega"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.AngularVelocity)
+    s["frame_pos"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Position)
+    s["frame_acc"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Acceleration)
+    s["shock_length"] = _sensor(mbs, objectNumber=o_shock, outputVariableType=OVT.Distance)
+    s["loop"] = [(_sensor(mbs, markerNumber=a, outputVariableType=OVT.Position),
+                  _sensor(mbs, markerNumber=b, outputVariableType=OVT.Position)) for a, b in model.loop_markers]
+    if model.spec["solver"].get("record_energy"):
+        s["energy"] = {name: (_sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.Position),
+                              _sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.Velocity),
+                              _sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.AngularVelocity))
+                       for name, b in model.planar.bodies.items()}

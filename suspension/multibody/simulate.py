@@ -1,0 +1,226 @@
+"""One run: build the model, static preload, dynamic run, signals and metrics.
+
+``simulate(spec)`` takes a run spec (``suspension.runspec.resolve``) and
+returns plain data. The Exudyn system lives and dies inside this call, so the
+function can run in any worker process.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import exudyn as exu
+from scipy.optimize import brentq
+
+from .. import kinetostatics
+from ..errors import InfeasibleError
+from ..kinetostatics import shock_law
+from ..metrics import compute_metrics
+from .integrate import SolverFailure, event_windows_s, quiet, run_segments, segments, settings, unique_history
+from .model import G_M_PER_S2, OVT, build, world_points
+
+INITIAL = exu.ConfigurationType.Initial
+#: Largest WT change of one static solve in the sweep [mm].
+_SWEEP_STEP_MM = 5.0
+
+
+def simulate(spec: dict) -> dict:
+    """Run one spec; see the module doc. Raises InfeasibleError for a geometry that cannot assemble."""
+    quiet()
+    feasibility = kinetostatics.check(spec["params"])
+    feasibility.raise_if_infeasible()
+    if spec["scenario"]["kind"] == "static_sweep":
+        return static_sweep(spec)
+    return _bench(spec)
+
+
+# ------------------------------------------------------------------ statics
+
+def _solve_static(model, ss) -> None:
+    if not model.mbs.SolveStatic(ss, updateInitialValues=True):
+        raise SolverFailure("static equilibrium not found")
+
+
+def static_sweep(spec: dict) -> dict:
+    """Equilibrium WT under each axle load: frame fixed, no tire, the parts weightless.
+
+    A free static solve of the loop converges only linearly (the joints' analytic
+    Jacobians lack part of the constraint-force stiffness) and can cycle on the
+    stops' kinks. So the arm's angle is prescribed by a constraint, Exudyn solves
+    the loop and the forces at that angle, and the constraint's reaction -- the
+    out-of-balance torque of shock force against axle load -- is driven to zero
+    by a bracketing root finder over the travel.
+    """
+    p = spec["params"]
+    travel = p["travel.wheel_travel_mm"]
+    wt_start = 0.5 * travel  # built mid-travel, away from the kinetostatic answer
+    model = build(spec, wt0_mm=wt_start, frame_y_m=0.0, mode="sweep")
+    ss = settings(spec["solver"])
+    ss.staticSolver.adaptiveStep = False
+    mbs, hold = model.mbs, model.holds["arm"]
+    b_start = model.points_m["B"] - model.points_m["O"]
+
+    at = [wt_start]
+
+    def reaction(wt_mm: float) -> float:
+        # Walk there in small steps: one big jump could close the loop on its other branch.
+        n = max(1, math.ceil(abs(wt_mm - at[0]) / _SWEEP_STEP_MM))
+        for wt in np.linspace(at[0], wt_mm, n + 1)[1:]:
+            b = world_points(p, wt, 0.0)["B"]
+            turn = math.atan2(b_start[0] * b[1] - b_start[1] * b[0], b_start[0] * b[0] + b_start[1] * b[1])
+            mbs.SetObjectParameter(hold, "offset", float(turn))
+            _solve_static(model, ss)
+        at[0] = wt_mm
+        return float(mbs.GetObjectOutput(hold, OVT.Force))
+
+    rows = []
+    for load in spec["scenario"]["loads_N"]:
+        mbs.SetLoadParameter(model.axle_load, "loadVector", [0.0, float(load), 0.0])
+        bracket = _bracket(reaction, at[0], travel)
+        wt = math.nan if bracket is None else brentq(reaction, *bracket, xtol=1e-7, rtol=1e-12)
+        rows.append({"wheel_load_N": float(load), "wt_mm": float(wt)})  # NaN: load beyond the travel
+    return {"sweep": rows, "metrics": {}, "signals": {}, "static": {}}
+
+
+def _bracket(fun, x0: float, x_max: float):
+    """A sign-changing interval of ``fun`` next to x0 within [0, x_max], walking downhill in |fun|."""
+    f0 = fun(x0)
+    up = fun(min(x0 + _SWEEP_STEP_MM, x_max))
+    direction = 1.0 if abs(up) < abs(f0) or x0 <= 0.0 else -1.0
+    x, f = x0, f0
+    while True:
+        x_next = min(max(x + direction * _SWEEP_STEP_MM, 0.0), x_max)
+        if x_next == x:
+            return None
+        f_next = fun(x_next)
+        if f * f_next <= 0.0:
+            return (min(x, x_next), max(x, x_next))
+        x, f = x_next, f_next
+
+
+# -------------------------------------------------------------------- bench
+
+def _bench(spec: dict) -> dict:
+    p, sc, tire_p, solver = spec["params"], spec["scenario"], spec["tire"], spec["solver"]
+    load = sc["static_load_N"]
+    sag_ks = kinetostatics.sag_mm(p)
+    wt0 = sag_ks if math.isfinite(sag_ks) else 0.5 * p["travel.wheel_travel_mm"]
+    b_y_m = kinetostatics.positions(p, [wt0])["points"]["B"][0, 1] / 1000.0
+    # Quasi-static guess: the tire deflected by the static load under the kinetostatic sag.
+    frame_y = tire_p["radius_m"] - load / tire_p["vertical.stiffness_N_per_m"] - b_y_m
+    model = build(spec, wt0_mm=wt0, frame_y_m=frame_y)
+    ss = settings(solver)
+    _solve_static(model, ss)
+    frame_dy = model.mbs.GetNodeOutput(model.node("frame"), OVT.Displacement)[1]
+    if sc.get("release.wt_mm") is not None:
+        model = _released(spec, sc["release.wt_mm"], frame_y + frame_dy)
+        frame_dy = 0.0
+    mbs, tire = model.mbs, model.tire
+    if sc["kind"] != "quarter_vehicle":
+        mbs.SetObjectParameter(model.holds["frame_y"], "offset", float(frame_dy))
+        mbs.SetObjectParameter(model.holds["frame_y"], "activeConnector", True)
+    mbs.SetObjectParameter(model.holds["spin"], "activeConnector", False)
+    tire.moving, tire.slip_on = True, tire.slip_on_config
+    _set_rolling_spin(model)
+    end_s = sc["duration_s"]
+    plan = segments(event_windows_s(sc, tire_p, solver, end_s), end_s, solver["step_s"], solver["bump_step_s"],
+                    1.0 / solver["sample_hz"])
+    stats = run_segments(mbs, ss, plan)
+    signals, static, checks = _signals(model, end_s, solver["sample_hz"])
+    checks.update(stats, steps=int(sum(round((t1 - t0) / h) for (t0, _), (t1, h) in zip([(0.0, 0)] + plan, plan))),
+                  kinetostatic_sag_mm=float(sag_ks))
+    metrics = compute_metrics(signals, static=static, scenario_kind=sc["kind"])
+    return {"metrics": metrics, "signals": signals, "static": static, "checks": checks}
+
+
+def _released(spec: dict, wt_mm: float, frame_y_m: float):
+    """The same bench rebuilt at rest at ``wt_mm``, frame held at its static height."""
+    if not 0.0 <= wt_mm <= spec["params"]["travel.wheel_travel_mm"]:
+        raise InfeasibleError("release position outside the travel", wt_mm)
+    model = build(spec, wt0_mm=wt_mm, frame_y_m=frame_y_m)
+    return model
+
+
+def _set_rolling_spin(model) -> None:
+    """Start the wheel rolling without slip at the bench speed."""
+    mbs, tire = model.mbs, model.tire
+    if tire.speed == 0.0:
+        return
+    y = mbs.GetNodeOutput(model.node("wheel"), OVT.Position, configuration=INITIAL)[1]
+    w, s, _ = tire.road_at(tire.x_start)
+    rho = max(tire.r0 - (y - w) / math.sqrt(1.0 + s * s), 0.0)
+    v = mbs.systemData.GetODE2Coordinates_t(configuration=INITIAL)
+    v[mbs.GetNodeODE2Index(model.node("wheel")) + 2] = tire.rolling_spin(rho, tire.speed)
+    mbs.systemData.SetODE2Coordinates_t(v, configuration=INITIAL)
+
+
+# ------------------------------------------------------------------ signals
+
+def _history(model, key):
+    return unique_history(model.mbs.GetSensorStoredData(model.sensors[key]))
+
+
+def _signals(model, end_s: float, sample_hz: float):
+    mbs, tire, p = model.mbs, model.tire, model.spec["params"]
+    t = np.arange(0.0, end_s + 0.5 / sample_hz, 1.0 / sample_hz)
+    t = t[t <= end_s + 1e-12]
+    pos, vel, acc = _history(model, "wheel_pos"), _history(model, "wheel_vel"), _history(model, "wheel_acc")
+    omega, frame_acc = _history(model, "wheel_omega"), _history(model, "frame_acc")
+    shock = _history(model, "shock_length")
+    ts = pos[:, 0]
+
+    def at(data, col):
+        return np.interp(t, data[:, 0], data[:, col])
+
+    x, y, vx, vy, wz = at(pos, 1), at(pos, 2), at(vel, 1), at(vel, 2), at(omega, 3)
+    # The tire law evaluated at the samples (on obstacles every sample is a solver step).
+    force = tire.force
+    forces = np.array([force(*row) for row in zip(t, x, y, vx, vy, wz)])
+    signals = {
+        "t_s": t,
+        "wheel_y_mm": 1000.0 * y,
+        "wheel_ay_ms2": at(acc, 2),
+        "tire_fz_N": forces[:, 1],
+        "tire_fx_N": forces[:, 0],
+        "shock_length_mm": 1000.0 * at(shock, 1),
+        "frame_ay_ms2": at(frame_acc, 2),
+    }
+    frame_y0 = _history(model, "frame_pos")[0, 2]
+    static = {
+        "sag_mm": float(1000.0 * (y[0] - frame_y0) - p["travel.wo_extended_mm"]),
+        "shock_length_extended_mm": 1000.0 * model.extended_length_m,
+        "tire_fz_static_N": float(forces[0, 1]),
+        "wheel_y_static_mm": float(1000.0 * y[0]),
+        "tire_deflection_static_mm": float(1000.0 * forces[0, 4]),
+        "frame_mass_kg": float(model.frame_mass_kg),
+        "parts_mass_kg": float(model.parts_mass_kg),
+    }
+    checks = {"loop_gap_max_m": 0.0}
+    for sa, sb in model.sensors["loop"]:
+        da, db = mbs.GetSensorStoredData(sa), mbs.GetSensorStoredData(sb)
+        checks["loop_gap_max_m"] = max(checks["loop_gap_max_m"],
+                                       float(np.max(np.hypot(da[:, 1] - db[:, 1], da[:, 2] - db[:, 2]))))
+    if "energy" in model.sensors:
+        e_t, e = _energy(model, ts)
+        signals["energy_J"] = np.interp(t, e_t, e)
+    return signals, static, checks
+
+
+def _energy(model, ts):
+    """Total mechanical energy at the solver steps: kinetic + weight + shock spring + tire."""
+    mbs, pl, tire = model.mbs, model.planar, model.tire
+    total = np.zeros(ts.size)
+    for name, (s_pos, s_vel, s_om) in model.sensors["energy"].items():
+        body = pl.bodies[name]
+        pos, vel, om = (unique_history(mbs.GetSensorStoredData(s)) for s in (s_pos, s_vel, s_om))
+        total += 0.5 * body["mass"] * (vel[:, 1] ** 2 + vel[:, 2] ** 2) + 0.5 * body["inertia"] * om[:, 3] ** 2
+        weight = (model.frame_mass_kg if name == "frame" else body["mass"]) * pl.g
+        if name == "frame":  # the frame's weight is a force: the static load less the parts'
+            weight = (model.frame_mass_kg * G_M_PER_S2) if pl.g else model.spec["scenario"]["static_load_N"]
+        total += weight * pos[:, 2]
+    s_mm = 1000.0 * (model.extended_length_m - unique_history(mbs.GetSensorStoredData(model.sensors["shock_length"]))[:, 1])
+    total += shock_law(model.spec["params"]).energy_J(0.0, s_mm)
+    wheel = unique_history(mbs.GetSensorStoredData(model.sensors["wheel_pos"]))
+    rho = np.array([tire.force(ti, xi, yi, 0.0, 0.0, 0.0)[4] for ti, xi, yi in wheel[:, :3]])
+    total += 0.5 * tire.k * np.maximum(rho, 0.0) ** 2
+    return ts, total

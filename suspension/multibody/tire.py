@@ -1,0 +1,206 @@
+"""Rear tire: radial spring-damper over an enveloping contact, Magic Formula Fx.
+
+Pure Python and numpy (no Exudyn): the force law here is wrapped into an
+Exudyn connector user function by ``suspension.multibody.model``.
+
+Contact (2D tandem-cam enveloping model, Schmeitz 2004, as in PAC2002): two
+elliptical cams (|x|/a)^c + (|z|/b)^c = 1, spaced ``ls``, slide over the road;
+each rests on the highest point of the road under it. Their mean height is the
+effective road height w, their height difference over ``ls`` the effective slope.
+The cams depend only on the road and on where along it the wheel is, not on the
+wheel's height, so w(X), slope(X) and dw/dX are tabulated once per road
+(vectorised numpy) and the per-step evaluation is two table look-ups in plain
+Python: the contact is called several times per time step.
+
+The radial force acts along the normal of the effective plane through the
+wheel centre: on a rising bump edge it also pushes the wheel backwards. No
+adhesion (the normal force never pulls) and the wheel may lift off. The
+longitudinal force along the plane comes from the slip ratio by the Magic
+Formula (Pacejka, pure longitudinal slip), proportional to the normal load.
+"""
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+
+#: Road length beyond the course ends that the tables cover [m] (cams look ahead and back).
+_TABLE_MARGIN_M = 1.0
+
+
+# ------------------------------------------------------------ cam envelope
+
+def _cam_g(u, a, c):
+    """Upper cam profile g(u) = (1 - (|u|/a)^c)^(1/c), 0 outside |u| <= a."""
+    r = np.clip(np.abs(u) / a, 0.0, 1.0)
+    return (1.0 - r ** c) ** (1.0 / c)
+
+
+def _cam_dg(u, a, c):
+    """dg/du; bounded near the cam's ends (where it matters only for cliffs)."""
+    r = np.clip(np.abs(u) / a, 0.0, 1.0 - 1e-9)
+    return -np.sign(u) / a * r ** (c - 1.0) * (1.0 - r ** c) ** (1.0 / c - 1.0)
+
+
+def cam_height_exact(x_m, y_m, xc: float, a: float, b: float, c: float) -> float:
+    """Height of one cam's base (centre height - b) resting on the road at ``xc``.
+
+    Reference implementation by brute force over a dense sampling of the cam
+    window; used by the tests to check the tabulated envelope.
+    """
+    xs = np.linspace(xc - a, xc + a, 20001)
+    road = np.interp(xs, x_m, y_m)
+    return float(np.max(road + b * _cam_g(xs - xc, a, c)) - b)
+
+
+def cam_envelope(x_m: np.ndarray, y_m: np.ndarray, xc: np.ndarray, a: float, b: float, c: float):
+    """Cam base height w(xc) and its derivative dw/dxc for an array of cam positions.
+
+    w(xc) = max over road points x in the cam window of road(x) + b g(x - xc) - b.
+    On each straight segment the function is concave in x, so the maximum is at
+    a vertex or at the segment's stationary point m + b g'(u) = 0, which has
+    the closed form (|u|/a)^c = K / (1 + K), K = |m a / b|^(c / (c - 1)).
+    dw/dxc follows from the envelope theorem: -b g'(u) at the maximiser.
+    """
+    xc = np.asarray(xc, dtype=float)
+    best = np.full(xc.shape, -np.inf)
+    slope = np.zeros(xc.shape)
+    # Beyond the polyline the road continues flat: extend it by one vertex each side.
+    x = np.concatenate([[min(x_m[0], xc.min()) - 2 * a], x_m, [max(x_m[-1], xc.max()) + 2 * a]])
+    y = np.concatenate([[y_m[0]], y_m, [y_m[-1]]])
+
+    def consider(idx, value, deriv):
+        better = value > best[idx]
+        best[idx[better]] = value[better]
+        slope[idx[better]] = deriv[better]
+
+    for i in range(x.size):  # vertices inside the window
+        lo, hi = np.searchsorted(xc, [x[i] - a, x[i] + a])
+        if hi > lo:
+            idx = np.arange(lo, hi)
+            u = x[i] - xc[idx]
+            consider(idx, y[i] + b * _cam_g(u, a, c) - b, -b * _cam_dg(u, a, c))
+    for j in range(x.size - 1):  # stationary point of each segment
+        m = (y[j + 1] - y[j]) / (x[j + 1] - x[j])
+        k = abs(m * a / b) ** (c / (c - 1.0))
+        u_star = math.copysign(a * (k / (1.0 + k)) ** (1.0 / c), m) if m != 0.0 else 0.0
+        # the stationary point x = xc + u_star must lie on the segment
+        lo, hi = np.searchsorted(xc, [x[j] - u_star, x[j + 1] - u_star])
+        if hi > lo:
+            idx = np.arange(lo, hi)
+            xs = xc[idx] + u_star
+            consider(idx, y[j] + m * (xs - x[j]) + b * float(_cam_g(u_star, a, c)) - b, np.full(idx.size, m))
+    return best, slope
+
+
+@lru_cache(maxsize=32)
+def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float, ls: float, dx: float):
+    """Effective height, slope and dw/dX on a uniform grid in X (cached per road)."""
+    x_m, y_m = np.array(x_key), np.array(y_key)
+    grid = np.arange(x_m[0] - _TABLE_MARGIN_M, x_m[-1] + _TABLE_MARGIN_M + dx, dx)
+    if model == "single_point":
+        w = np.interp(grid, x_m, y_m)
+        dw = np.interp(grid, 0.5 * (x_m[1:] + x_m[:-1]), np.diff(y_m) / np.diff(x_m), left=0.0, right=0.0)
+        s = np.zeros_like(grid)  # a point follower pushes vertically only
+    else:
+        wf, dwf = cam_envelope(x_m, y_m, grid + 0.5 * ls, a, b, c)
+        wr, dwr = cam_envelope(x_m, y_m, grid - 0.5 * ls, a, b, c)
+        w, s, dw = 0.5 * (wf + wr), (wf - wr) / ls, 0.5 * (dwf + dwr)
+    return float(grid[0]), list(w), list(s), list(dw)
+
+
+# ------------------------------------------------------------ force law
+
+class TireForce:
+    """The tire's force on the wheel as a function of the wheel's planar state.
+
+    ``p`` is the flat tire template (see ``suspension.config.scenarios.TIRE_SCHEMA``).
+    Positions are world metres with the flat road at y = 0; X, the wheel
+    centre's position along the road, is ``x_start_m + speed * t + (x - x_ref)``.
+    """
+
+    def __init__(self, p: dict, road, *, speed_m_per_s: float, x_ref_m: float, x_start_m: float = 0.0,
+                 damping_on: bool = True, slip_on: bool = True):
+        self.r0 = p["radius_m"]
+        self.k = p["vertical.stiffness_N_per_m"]
+        self.c = p["vertical.damping_N_s_per_m"] if damping_on else 0.0
+        dx = p["contact.table_step_mm"] / 1000.0
+        self.x_lo, self.w, self.s, self.dw = _tables(
+            tuple(road.x_m.tolist()), tuple(road.y_m.tolist()), p["contact.model"], p["contact.cam_a_m"],
+            p["contact.cam_b_m"], p["contact.cam_exponent"], p["contact.cam_spacing_m"], dx)
+        self.inv_dx, self.n = 1.0 / dx, len(self.w)
+        self.fz0 = p["magic_formula.Fz0_N"]
+        self.pcx1, self.pdx1 = p["magic_formula.pcx1"], p["magic_formula.pdx1"]
+        self.pkx1, self.pkx2, self.pkx3 = p["magic_formula.pkx1"], p["magic_formula.pkx2"], p["magic_formula.pkx3"]
+        self.pex1 = p["magic_formula.pex1"]
+        self.v_min = p["slip.min_speed_m_per_s"]
+        self.speed, self.x_ref, self.x_start = speed_m_per_s, x_ref_m, x_start_m
+        self.slip_on_config = slip_on
+        # Switched by the simulation: statics holds the road still and the slip force off.
+        self.moving = False
+        self.slip_on = False
+
+    def road_at(self, X: float):
+        """Effective height [m], slope [-] and dw/dX [-] at road position X (linear in the table)."""
+        f = (X - self.x_lo) * self.inv_dx
+        i = int(f)
+        if i < 0:
+            return self.w[0], self.s[0], 0.0
+        if i >= self.n - 1:
+            return self.w[-1], self.s[-1], 0.0
+        f -= i
+        w, s, dw = self.w, self.s, self.dw
+        return (w[i] + f * (w[i + 1] - w[i]), s[i] + f * (s[i + 1] - s[i]), dw[i] + f * (dw[i + 1] - dw[i]))
+
+    def force(self, t, x, y, vx, vy, wz):
+        """(Fx, Fy, Mz, Fn, rho): road force on the wheel (world), torque, normal load, deflection."""
+        if self.moving:
+            X, Xdot = self.x_start + self.speed * t + (x - self.x_ref), self.speed + vx
+        else:
+            X, Xdot = self.x_start + (x - self.x_ref), vx
+        w, s, dw = self.road_at(X)
+        cos_b = 1.0 / math.sqrt(1.0 + s * s)
+        rho = self.r0 - (y - w) * cos_b
+        if rho <= 0.0:
+            return 0.0, 0.0, 0.0, 0.0, rho
+        rho_dot = -(vy - dw * Xdot) * cos_b
+        fn = self.k * rho + self.c * rho_dot
+        if fn <= 0.0:  # no adhesion: the damper may not pull the wheel down
+            return 0.0, 0.0, 0.0, 0.0, rho
+        fx = self._fx(fn, rho, Xdot, wz) if self.slip_on else 0.0
+        # normal (-s, 1) and tangent (1, s) of the effective plane, both times cos_b
+        force_x = (-s * fn + fx) * cos_b
+        force_y = (fn + s * fx) * cos_b
+        return force_x, force_y, fx * (self.r0 - rho), fn, rho
+
+    def _fx(self, fn, rho, v_x, wz):
+        """Magic Formula longitudinal force from the slip ratio (pure slip)."""
+        re = self.r0 - rho / 3.0  # effective rolling radius of a radial tire
+        kappa = (-wz * re - v_x) / max(abs(v_x), self.v_min)
+        dfz = (fn - self.fz0) / self.fz0
+        d = self.pdx1 * fn
+        kx = fn * (self.pkx1 + self.pkx2 * dfz) * math.exp(self.pkx3 * dfz)
+        bx = kx / (self.pcx1 * d)
+        bk = bx * kappa
+        return d * math.sin(self.pcx1 * math.atan(bk - self.pex1 * (bk - math.atan(bk))))
+
+    def rolling_spin(self, rho: float, v_x: float) -> float:
+        """Spin rate wz [rad/s] (negative = rolling forward) for zero slip."""
+        return -v_x / (self.r0 - rho / 3.0)
+
+    def user_function(self):
+        """The connector user function (its 6-vector acts negatively on the wheel)."""
+        force = self.force
+
+        def uf(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity, stiffness, damping,
+               rotJ0, rotJ1, offset):
+            fx, fy, mz, _, _ = force(t, displacement[0], displacement[1], velocity[0], velocity[1],
+                                     angularVelocity[2])
+            return [-fx, -fy, 0.0, 0.0, 0.0, -mz]
+
+        return uf
+
+    def energy_J(self, rho: float) -> float:
+        """Elastic energy of the radial spring at deflection ``rho``."""
+        return 0.5 * self.k * rho * rho if rho > 0.0 else 0.0

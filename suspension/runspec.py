@@ -1,0 +1,122 @@
+"""Run specs: everything one simulation needs, by value, as plain JSON-able data.
+
+A run spec crosses process boundaries (study workers) and is hashed for run
+ids, so it carries values, never file names to re-read: the suspension's flat
+params, the damper curve's points, the tire's params, the scenario (with its
+road and the static load resolved) and the solver settings with defaults.
+Pure: no Exudyn here.
+"""
+from __future__ import annotations
+
+import yaml
+
+from .config.curves import load_damper_curve
+from .config.scenarios import load_tire
+from .config.schema import Field, suggest, validate, raise_if
+from .errors import ConfigError, Problem, UsageError
+from .kinetostatics import statics
+
+SOLVER_SCHEMA = {
+    "step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=4e-3,
+                    doc="largest time step anywhere (caps every other step setting)"),
+    "bump_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=1e-3,
+                         doc="time step while the tire passes an obstacle and its response rings down"),
+    "event_tail_s": Field(float, "s", low=0.0, high=2.0, required=False, default=0.06,
+                          doc="how long the fine step continues after the tire leaves an obstacle"),
+    "sample_hz": Field(float, "Hz", low=1000.0, high=100000.0, required=False, default=1000.0,
+                       doc="sampling rate of the output signals"),
+    "newton_rtol": Field(float, "", low=1e-12, high=1e-3, required=False, default=1e-4,
+                         doc="Newton relative tolerance (1e-4 moves the Leyni peaks < 1 um, 0.01 % from 1e-6)"),
+    "spectral_radius": Field(float, "", low=0.0, high=1.0, required=False, default=0.8,
+                             doc="generalized-alpha spectral radius at infinity"),
+    "record_energy": Field(bool, required=False, default=False, doc="add the total mechanical energy signal"),
+}
+
+
+def solver_settings(solver: dict | None, where: str = "--set") -> dict:
+    """Solver settings with defaults; ConfigError naming any unknown or bad key."""
+    solver = dict(solver or {})
+    problems = []
+    for key, value in solver.items():
+        if key not in SOLVER_SCHEMA:
+            problems.append(Problem(f"unknown parameter{suggest(key, list(SOLVER_SCHEMA))}", where, None,
+                                    f"solver.{key}"))
+        else:
+            text = SOLVER_SCHEMA[key].check(value)
+            if text:
+                problems.append(Problem(text, where, None, f"solver.{key}"))
+    raise_if(problems)
+    values, _ = validate(solver, SOLVER_SCHEMA)
+    return values
+
+
+def resolve(template, scenario, solver: dict | None = None) -> dict:
+    """The run spec of one suspension template in one scenario (see module doc)."""
+    p = dict(template.params)
+    curve = load_damper_curve(p["damper.curve"], near=template.file)
+    tire_name, tire = load_tire(p["tire"], scenario.tire_overrides, near=template.file)
+    scen = dict(scenario.params)
+    if "static_load_N" not in scen:
+        scen["static_load_N"] = statics.rear_static_load_N(p)  # paper Eq. 2
+    return {
+        "suspension": template.name,
+        "kind": template.kind,
+        "params": p,
+        "damper_curve": {"velocity_m_per_s": list(curve["velocity_m_per_s"]), "force_N": list(curve["force_N"])},
+        "tire_name": tire_name,
+        "tire": tire,
+        "scenario_name": scenario.name,
+        "scenario": scen,
+        "solver": solver_settings(solver),
+    }
+
+
+def parse_value(text: str):
+    """A --set value as YAML would read it: 95 -> int, 1e-4 -> float, true -> bool, [1, 2] -> list."""
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError:
+        return text
+    # YAML 1.1 reads '1e-4' as a string; a number is meant.
+    if isinstance(value, str):
+        try:
+            return float(value)
+        except ValueError:
+            return value
+    return value
+
+
+def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dict, dict]:
+    """Split ``KEY=VALUE`` assignments into (per-suspension, scenario, solver) overrides.
+
+    Addressing as a study's factors: ``<suspension>.<key path>``,
+    ``scenario.<key path>``, ``solver.<key>``. Suspension and scenario keys are
+    checked when their templates load; solver keys here.
+    """
+    per_suspension: dict[str, dict] = {name: {} for name in suspensions}
+    scenario: dict = {}
+    solver: dict = {}
+    problems = []
+    targets = list(suspensions) + ["scenario", "solver"]
+    for item in assignments or []:
+        key, sep, text = item.partition("=")
+        key = key.strip()
+        if not sep or not key:
+            raise UsageError(f"--set: expected KEY=VALUE, got '{item}'")
+        head, dot, rest = key.partition(".")
+        if not dot or not rest:
+            problems.append(Problem(f"must be <suspension>.<key>, scenario.<key> or solver.<key>", "--set", None, key))
+            continue
+        value = parse_value(text)
+        if head == "scenario":
+            scenario[rest] = value
+        elif head == "solver":
+            solver[rest] = value
+        elif head in per_suspension:
+            per_suspension[head][rest] = value
+        else:
+            problems.append(Problem(f"unknown target '{head}' (expected one of {', '.join(targets)})"
+                                    f"{suggest(head, targets)}", "--set", None, key))
+    raise_if(problems)
+    solver_settings(solver)  # report a bad solver key before any simulation runs
+    return per_suspension, scenario, solver

@@ -1,0 +1,145 @@
+"""Multibody runs: statics vs kinetostatics, loop closure, energy, metrics, CLI."""
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+pytest.importorskip("exudyn")
+
+from suspension import kinetostatics  # noqa: E402
+from suspension.config.scenarios import load_scenario  # noqa: E402
+from suspension.config.templates import load_suspension  # noqa: E402
+from suspension.multibody.simulate import simulate  # noqa: E402
+from suspension.runspec import resolve  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+BOTH = ["reference", "eccentric"]
+
+
+def run(name, scenario, over=None, solver=None):
+    return simulate(resolve(load_suspension(name), load_scenario(scenario, over), solver))
+
+
+@pytest.fixture(scope="module")
+def leyni():
+    return {n: run(n, "leyni") for n in BOTH}
+
+
+@pytest.mark.parametrize("name", BOTH)
+def test_static_sweep_matches_kinetostatics(name):
+    res = run(name, "static_sweep")
+    assert len(res["sweep"]) >= 5
+    p = load_suspension(name).params
+    for row in res["sweep"]:
+        ks = float(kinetostatics.solve(p, [row["wt_mm"]])["wheel_load_N"][0])
+        assert abs(ks - row["wheel_load_N"]) <= 0.005 * row["wheel_load_N"]
+    wts = [r["wt_mm"] for r in res["sweep"]]
+    assert wts == sorted(wts) and wts[-1] - wts[0] > 100.0  # spans the travel
+
+
+@pytest.mark.parametrize("name", BOTH)
+def test_leyni_run(leyni, name):
+    res = leyni[name]
+    m, sig, st = res["metrics"], res["signals"], res["static"]
+    assert st["tire_fz_static_N"] == pytest.approx(2700.0, rel=1e-4)  # lowered to the Eq. 2 load
+    # t = 0 is static equilibrium: the signals start flat
+    first = sig["t_s"] < 0.3
+    assert np.ptp(sig["wheel_y_mm"][first]) < 0.05 and np.ptp(sig["tire_fz_N"][first]) < 5.0
+    # static axle height below road + R0 by the tire deflection
+    assert sig["wheel_y_mm"][0] == pytest.approx(320.0 - st["tire_deflection_static_mm"], abs=1e-6)
+    assert 15.0 < st["tire_deflection_static_mm"] < 19.0
+    assert abs(st["sag_mm"] - kinetostatics.sag_mm(load_suspension(name).params)) < 3.0
+    assert 20.0 < m["wheel_rise_max_mm"] < 60.0 and m["wheel_acc_max_ms2"] > 50.0
+    assert math.isnan(m["frame_vdv_ms175"])  # frame driven on the bench: n/a, not 0
+    assert np.all(np.diff(sig["t_s"]) == pytest.approx(1e-3))
+    # four bumps: four separate peaks of the wheel height
+    peaks = np.flatnonzero(np.diff((sig["wheel_y_mm"] > sig["wheel_y_mm"][0] + 15.0).astype(int)) == 1)
+    assert peaks.size == 4
+
+
+def test_eccentric_loop_stays_closed(leyni):
+    assert leyni["eccentric"]["checks"]["loop_gap_max_m"] < 1e-6
+
+
+def test_quarter_vehicle_has_ride_metrics():
+    res = run("reference", "quarter_vehicle", {"road.count": 1, "road.run_out_m": 3.0})
+    m = res["metrics"]
+    assert m["frame_acc_wk_rms_ms2"] > 0.0 and m["frame_vdv_ms175"] > 0.0
+    load = kinetostatics.statics.rear_static_load_N(load_suspension("reference").params)
+    assert res["static"]["frame_mass_kg"] == pytest.approx(load / 9.81 - res["static"]["parts_mass_kg"], rel=1e-9)
+    assert res["static"]["tire_fz_static_N"] == pytest.approx(load, rel=1e-6)
+
+
+@pytest.mark.parametrize("name", BOTH)
+def test_energy_conserved_without_damping_and_slip(name):
+    over = {"speed_kmh": 0.0, "duration_s": 1.0, "model.damper_enabled": False,
+            "model.tire_damping_enabled": False, "model.slip_enabled": False}
+    solver = {"record_energy": True}
+    eq = run(name, "leyni", over, solver)["signals"]["energy_J"]
+    sag = kinetostatics.sag_mm(load_suspension(name).params)
+    res = run(name, "leyni", {**over, "release.wt_mm": sag + 9.0}, solver)
+    e = res["signals"]["energy_J"]
+    oscillation = e[0] - eq[0]
+    assert oscillation > 1.0 and res["metrics"]["tire_load_min_N"] > 0.0  # in contact, inside the stops
+    assert np.max(np.abs(e - e[0])) <= 0.005 * oscillation
+
+
+def _cli(*args, cwd):
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    return subprocess.run([sys.executable, "-m", "suspension", *args], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_cli_writes_files_and_figures(tmp_path):
+    out = tmp_path / "out"
+    r = _cli("simulate", "reference", "eccentric", "--scenario", "leyni", "--out", str(out), "--plot",
+             "--set", "scenario.road.count=1", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "wheel_rise_max_mm" in r.stdout and "eccentric" in r.stdout
+    table = pd.read_csv(out / "metrics.csv")
+    assert list(table["suspension"]) == BOTH and table.columns[0] == "suspension"
+    ts = pd.read_parquet(out / "timeseries.parquet")
+    assert list(ts.columns) == ["suspension", "t_s", "signal", "value"]
+    assert {"wheel_y_mm", "wheel_ay_ms2", "tire_fz_N", "tire_fx_N", "shock_length_mm", "frame_ay_ms2"} <= set(ts["signal"])
+    assert sorted(p.name for p in out.iterdir()) == ["fig10_wheel_height.png", "fig11_wheel_acceleration.png",
+                                                     "metrics.csv", "timeseries.parquet"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]  # no stray files (solution/, ...)
+    assert "EXUDYN" not in r.stdout + r.stderr
+
+
+def test_cli_static_sweep_table(tmp_path):
+    r = _cli("simulate", "eccentric", "--scenario", "static_sweep", "--out", str(tmp_path / "o"), cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    table = pd.read_csv(tmp_path / "o" / "metrics.csv")
+    assert list(table.columns[:3]) == ["suspension", "wheel_load_N", "wt_mm"] and len(table) >= 5
+
+
+@pytest.mark.parametrize("args, text", [
+    (["--scenario", "leyn"], "did you mean 'leyni'"),
+    (["--scenario", "leyni", "--set", "eccentric.spring.rate_N_per_m=95"], "did you mean 'rate_N_per_mm'"),
+    (["--scenario", "leyni", "--set", "scenario.speed_kmh=500"], "scenario.speed_kmh: must be <= 72"),
+    (["--scenario", "leyni", "--set", "solver.stepsize=1"], "solver.stepsize: unknown parameter"),
+])
+def test_cli_errors_exit_2_with_one_line(tmp_path, args, text):
+    r = _cli("simulate", "eccentric", *args, cwd=tmp_path)
+    assert r.returncode == 2
+    assert len(r.stderr.strip().splitlines()) == 1 and text in r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("name", BOTH)
+def test_default_step_converged(name):
+    from suspension.multibody.accuracy import finer, peak_errors
+    from suspension.multibody.integrate import event_windows_s
+
+    spec = resolve(load_suspension(name), load_scenario("leyni"))
+    res, ref = simulate(spec), simulate({**spec, "solver": finer(spec["solver"])})
+    windows = event_windows_s(spec["scenario"], spec["tire"], {**spec["solver"], "event_tail_s": 0.3},
+                              spec["scenario"]["duration_s"])
+    err = peak_errors(res, ref, windows)
+    assert err["worst_force_acc_rel"] <= 0.01 and err["worst_disp_mm"] <= 0.2
