@@ -41,7 +41,9 @@ from scipy.stats import qmc
 
 GRID_METHODS = ("full_factorial", "zip")
 SAMPLING_METHODS = ("latin_hypercube", "sobol", "random")
-METHODS = GRID_METHODS + ("list",) + SAMPLING_METHODS
+#: Sensitivity designs, built by SALib in :mod:`suspension.study.salib_designs`.
+SALIB_METHODS = ("saltelli", "morris")
+METHODS = GRID_METHODS + ("list",) + SAMPLING_METHODS + SALIB_METHODS
 
 _STEP_TOL = 1e-9
 
@@ -326,7 +328,8 @@ def expand(design: dict | None) -> list[dict]:
     design : dict or None
         Keys ``method`` (default ``"full_factorial"``), ``factors`` (ordered
         mapping name -> spec), ``rows`` (``list`` method), ``samples`` and
-        ``seed`` (sampling methods).
+        ``seed`` (sampling methods); ``saltelli`` and ``morris`` take the
+        options documented in :mod:`suspension.study.salib_designs`.
 
     Returns
     -------
@@ -360,62 +363,8 @@ def expand(design: dict | None) -> list[dict]:
         return _full_factorial(factors)
     if method == "zip":
         return _zip(factors)
+    if method in SALIB_METHODS:
+        # Imported here: salib_designs builds on this module's helpers.
+        from .salib_designs import salib_points
+        return salib_points(method, design, factors)
     return _sampled(method, design, factors)
-
-
-def road_seed(base_seed: int, replicate_k: int) -> int:
-    """Road seed of replicate ``k``, derived from ``base_seed`` and ``k`` only.
-
-    It is the first 32-bit word of ``SeedSequence(base_seed, spawn_key=(k,))``,
-    i.e. of ``SeedSequence(base_seed).spawn(...)[k]``: statistically
-    independent streams per replicate, and a value small enough for any
-    consumer's RNG (collisions between replicates are ~2**-32 unlikely).
-    """
-    seq = np.random.SeedSequence(base_seed, spawn_key=(replicate_k,))
-    return int(seq.generate_state(1, dtype=np.uint32)[0])
-
-
-def replicate(points: list[dict], replicates: int, base_seed: int) -> list[tuple[dict, int, int]]:
-    """Repeat every point ``replicates`` times with common random numbers.
-
-    Parameters
-    ----------
-    points : list of dict
-        Design points from :func:`expand`.
-    replicates : int
-        Runs per point (>= 1).
-    base_seed : int
-        Non-negative study seed.
-
-    Returns
-    -------
-    list of (point, replicate_k, road_seed)
-        Point-major order (all replicates of point 0 first). Replicate ``k``
-        gets the same :func:`road_seed` at every point, so points differ only
-        by their factors, never by the road they drive.
-    """
-    replicates, base_seed = _plain(replicates), _plain(base_seed)
-    if not _is_int(replicates) or replicates < 1:
-        raise ValueError(f"replicates must be an integer >= 1, got {replicates!r}")
-    if not _is_int(base_seed) or base_seed < 0:
-        raise ValueError(f"base seed must be an integer >= 0, got {base_seed!r}")
-    seeds = [road_seed(int(base_seed), k) for k in range(replicates)]
-    return [(dict(p), k, seeds[k]) for p in points for k in range(replicates)]
-
-
-def _cell(value) -> str:
-    """Compact text of one table cell (``%g`` keeps floats short)."""
-    return format(value, "g") if isinstance(value, float) else str(value)
-
-
-def design_table(points: list[dict]) -> list[str]:
-    """Tab-separated header + one line per point, for logs and dry runs.
-
-    Columns are ``point`` then every factor in first-seen order; a factor a
-    point lacks (ragged ``list`` rows) shows as empty.
-    """
-    names = list(dict.fromkeys(k for p in points for k in p))
-    lines = ["\t".join(["point", *names])]
-    for i, p in enumerate(points):
-        lines.append("\t".join([str(i), *(_cell(p[n]) if n in p else "" for n in names)]))
-    return lines

@@ -9,7 +9,9 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from suspension.study.design import (
-    design_table, expand, factor_levels, replicate, road_seed, unit_sample)
+    expand, factor_levels, unit_sample)
+from suspension.study.replicates import replicate, road_seed  # noqa: E402
+from suspension.commands.validate import design_table  # noqa: E402
 
 
 def sampled(method, factors, n=16, seed=1):

@@ -1,0 +1,19 @@
+"""suspension gc: delete stored runs that the study's current design no longer has."""
+from __future__ import annotations
+
+HELP = "delete the stored runs of a study that are not in its current design (old points, old code)"
+
+
+def add_arguments(p) -> None:
+    p.add_argument("name", metavar="NAME", help="study name (or path); its results are under results/NAME/")
+    p.add_argument("--results", metavar="DIR", help="results folder (default results/)")
+
+
+def run(args) -> int:
+    from ..results import results_root
+    from ..study.runner import gc
+
+    out = gc(args.name, results_dir=results_root(args.results))
+    print(f"{out['study']}: deleted {out['deleted']} stored runs not in the current design "
+          f"({out['bytes'] / 1024:.0f} kB); {out['kept']} kept")
+    return 0

@@ -1,0 +1,42 @@
+"""suspension list: the studies there are and the state of their results."""
+from __future__ import annotations
+
+from pathlib import Path
+
+HELP = "list the studies (./studies and the shipped ones) and the state of their results"
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--results", metavar="DIR", help="results folder (default results/)")
+
+
+def _state(root: Path, file: Path) -> str:
+    import hashlib
+
+    from ..study.store import Store
+
+    store = Store(root)
+    manifest = store.manifest()
+    if manifest is None:
+        return "no results"
+    counts = manifest.get("status_counts", {})
+    text = ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+    state = "interrupted" if manifest.get("interrupted") else "done"
+    if manifest.get("study_sha256") != hashlib.sha256(file.read_bytes()).hexdigest():
+        state += ", study edited since (run again to update)"
+    return f"{state}: {manifest.get('rows', '?')} rows ({text or 'none'}), last run {manifest.get('end', '?')}"
+
+
+def run(args) -> int:
+    from ..config.studies import STUDIES_DIR
+    from ..results import results_root
+
+    files: dict[str, Path] = {}
+    for folder in (STUDIES_DIR, Path("studies")):  # local studies shadow shipped ones, as in `run`
+        if folder.is_dir():
+            files.update({p.stem: p for p in sorted(folder.glob("*.yaml"))})
+    root = results_root(args.results)
+    width = max((len(n) for n in files), default=4)
+    for name, file in sorted(files.items()):
+        print(f"{name.ljust(width)}  {_state(root / name, file)}")
+    return 0

@@ -1,0 +1,84 @@
+"""suspension rerun: reproduce one stored run, with its time series and figures.
+
+How an engineer looks into a failed or surprising row: the run's spec is
+stored with it (by value), so the run is repeated exactly, in this process,
+with the full traceback if it fails, whatever the study file says today.
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+import traceback
+from pathlib import Path
+
+from ..errors import UsageError
+
+HELP = "reproduce one row of a study's results (NAME RUN_ID), writing its metrics, time series and figures"
+
+
+def add_arguments(p) -> None:
+    p.add_argument("name", metavar="NAME", help="study name: results/NAME/")
+    p.add_argument("run_id", metavar="RUN_ID", help="the run_id of the row (a unique prefix is enough)")
+    p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME/rerun/RUN_ID/)")
+    p.add_argument("--plot", action="store_true", help="also draw every signal against time (signals.png)")
+    p.add_argument("--results", metavar="DIR", help="results folder (default results/)")
+
+
+def run(args) -> int:
+    import pandas as pd
+
+    from ..results import results_root
+    from ..study.store import Store, _long_form
+    from ..study.worker import DEFAULT_SIMULATE, load_callable
+
+    store = Store(results_root(args.results) / Path(args.name).stem)
+    if not store.runs_dir.is_dir():
+        raise UsageError(f"{store.root}: no stored runs; run the study first")
+    run_id = store.find(args.run_id)
+    record = store.read(run_id)
+    spec = record.get("spec")
+    if spec is None:
+        raise UsageError(f"run {run_id} has no run spec to repeat ({record['status']}: {record['error']})")
+    out = Path(args.out) if args.out else store.root / "rerun" / run_id
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "spec.json").write_text(json.dumps(spec, indent=2))
+    print(f"{run_id}: stored status {record['status']}{': ' + record['error'] if record['error'] else ''}",
+          file=sys.stderr)
+    try:
+        result = load_callable(DEFAULT_SIMULATE)(spec)
+    except Exception:  # the point of rerun: show the whole story of a failure
+        traceback.print_exc()
+        return 1
+    metrics = result.get("metrics", {})
+    pd.DataFrame([{"run_id": run_id, **metrics}]).to_csv(out / "metrics.csv", index=False)
+    signals = result.get("signals", {})
+    if signals:
+        (out / "timeseries.parquet").write_bytes(_long_form(run_id, signals))
+    width = max((len(k) for k in metrics), default=0)
+    for key, value in metrics.items():
+        before = record["metrics"].get(key, math.nan)
+        print(f"{key.ljust(width)}  {value:12.6g}  (stored {before:.6g})")
+    if args.plot and signals:
+        _plot(signals, out / "signals.png", run_id)
+    print(f"wrote {out}", file=sys.stderr)
+    return 0
+
+
+def _plot(signals: dict, path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = [k for k in signals if k != "t_s"]
+    fig, axes = plt.subplots(len(names), 1, figsize=(8, 1.8 * len(names)), sharex=True, squeeze=False)
+    for ax, name in zip(axes[:, 0], names):
+        ax.plot(signals["t_s"], signals[name], lw=0.8)
+        ax.set_ylabel(name, fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("t_s")
+    fig.suptitle(f"run {title}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

@@ -1,0 +1,38 @@
+"""suspension run: execute a study, skipping every run already stored."""
+from __future__ import annotations
+
+import sys
+
+from ..errors import UsageError
+
+HELP = "run a study (a path or a name under studies/): only the runs not yet stored, in parallel"
+
+
+def positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise UsageError(f"--workers: must be an integer >= 1, got '{text}'") from None
+    if value < 1:
+        raise UsageError(f"--workers: must be an integer >= 1, got {value}")
+    return value
+
+
+def add_arguments(p) -> None:
+    p.add_argument("study", metavar="STUDY", help="studies/NAME.yaml, any path, or NAME")
+    p.add_argument("--workers", type=positive_int, help="worker processes (default: execution.workers, else CPUs)")
+    p.add_argument("--executor", choices=("serial", "process", "dask"),
+                   help="where runs execute (default: execution.executor, else process)")
+    p.add_argument("--scheduler", metavar="ADDR", help="an existing Dask scheduler, tcp://HOST:PORT (implies dask)")
+    p.add_argument("--results", metavar="DIR", help="put NAME/ under DIR instead of results/")
+    p.add_argument("--force", action="store_true", help="run every run again, stored or not")
+
+
+def run(args) -> int:
+    from ..results import results_root
+    from ..study.runner import run as run_study
+
+    summary = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
+                        results_dir=results_root(args.results), force=args.force)
+    print(summary["line"], file=sys.stderr)
+    return 0

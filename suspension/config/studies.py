@@ -1,0 +1,396 @@
+"""Study files: schema, loading and every problem with file, line and key.
+
+A study names its suspensions (templates, optionally with ``set`` overrides),
+one scenario, solver settings, a design, outputs, execution settings and tags::
+
+    suspensions: [reference, eccentric]          # or {name: {template: T, set: {KEY: VALUE}}}
+    scenario: leyni                              # or {template: T, set: {...}}
+    design: {method: full_factorial, factors: {eccentric.spring.rate_N_per_mm: [80, 100]}}
+
+A factor key addresses a value the way ``simulate --set`` does:
+``<suspension>.<template key>`` (that suspension only), ``scenario.<key>``
+(every run) or ``solver.<key>``. This module checks the file's shape and what
+every factor and override addresses; the design itself (levels, ranges,
+expansion) is checked by :mod:`suspension.study.spec`, which adds its problems
+to :attr:`Study.problems` so the user still sees them all at once.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import ConfigError, Problem, UsageError
+from .schema import Field, suggest, validate
+from .suspension_schema import SCHEMAS
+from .templates import Template, load_suspension
+from .yamlio import flatten, load_yaml
+
+STUDIES_DIR = Path(os.environ.get("SUSPENSION_STUDIES", Path(__file__).resolve().parents[2] / "studies"))
+
+TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
+            "nightly")
+#: Options of the sensitivity designs (saltelli: calc_second_order; morris: trajectories, levels).
+DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_order", "trajectories", "levels")
+RESERVED = ("scenario", "solver")
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
+
+OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run")}
+EXECUTION_SCHEMA = {
+    "workers": Field(int, low=1, required=False, doc="worker processes (default: the number of CPUs)"),
+    "timeout_s": Field(float, "s", low=0.0, low_open=True, required=False, doc="wall-time limit of one run"),
+    "executor": Field(str, choices=("serial", "process", "dask"), required=False, doc="default executor"),
+}
+#: Keys a factor may not vary: they change what a template *is*, not a value in it.
+NOT_FACTORS = ("kind", "description")
+
+
+@dataclass
+class Member:
+    """One suspension of a study: the name it has here and its resolved template."""
+
+    name: str
+    template: Template
+    overrides: dict[str, Any]
+
+
+@dataclass
+class Study:
+    """A parsed study. ``problems`` is empty when the file is valid so far."""
+
+    name: str
+    file: str
+    sha256: str
+    lines: dict[str, int]
+    raw: dict
+    description: str = ""
+    members: dict[str, Member] = field(default_factory=dict)
+    scenario_name: str = ""
+    scenario_overrides: dict[str, Any] = field(default_factory=dict)
+    scenario: Any = None
+    solver: dict[str, Any] = field(default_factory=dict)
+    design: dict | None = None
+    outputs: dict = field(default_factory=lambda: {"timeseries": False})
+    execution: dict = field(default_factory=dict)
+    tags: list[str] = field(default_factory=list)
+    nightly: dict = field(default_factory=dict)
+    problems: list[Problem] = field(default_factory=list)
+
+    def problem(self, message: str, key: str) -> None:
+        self.problems.append(Problem(message, self.file, line_of(key, self.lines), key))
+
+    def field_of(self, factor: str) -> Field | None:
+        """The schema Field a factor addresses (None for scenario keys: see check_value)."""
+        head, _, rest = factor.partition(".")
+        if head == "solver":
+            return solver_schema().get(_solver_key(rest))
+        if head in self.members:
+            return SCHEMAS[self.members[head].template.kind].get(rest)
+        return None
+
+    def check_value(self, factor: str, value) -> str | None:
+        """Why ``value`` is not allowed for ``factor``, or None (the templates' own checks)."""
+        fld = self.field_of(factor)
+        if fld is not None:
+            return fld.check(value)
+        head, _, rest = factor.partition(".")
+        if head != "scenario":
+            return None
+        try:
+            load_scenario_with(self.scenario_name, {**self.scenario_overrides, rest: value}, self.file)
+        except ConfigError as err:
+            return "; ".join(p.message for p in err.problems)
+        return None
+
+
+def line_of(key: str, lines: dict[str, int]) -> int | None:
+    """Line of ``key``, else of its nearest parent in the file."""
+    while key:
+        if key in lines:
+            return lines[key]
+        key = re.sub(r"(\.[^.]*|\[\d+\])$", "", key) if ("." in key or "[" in key) else ""
+    return None
+
+
+def find_study(name_or_path: str) -> Path:
+    """A study file by path, or by name under ./studies/ or the shipped studies/."""
+    given = Path(name_or_path)
+    if given.is_file():
+        return given
+    for folder in (Path("studies"), STUDIES_DIR):
+        path = folder / f"{name_or_path}.yaml"
+        if path.is_file():
+            return path
+    names = sorted({p.stem for d in (Path("studies"), STUDIES_DIR) if d.is_dir() for p in d.glob("*.yaml")})
+    hint = suggest(name_or_path, names)
+    raise UsageError(f"{name_or_path}: no such study file or study name{hint} (studies: {', '.join(names)})")
+
+
+def solver_schema() -> dict[str, Field]:
+    """Solver keys without their ``solver.`` prefix (from runspec.SOLVER_SCHEMA)."""
+    from ..runspec import SOLVER_SCHEMA
+
+    return {_solver_key(k): f for k, f in SOLVER_SCHEMA.items()}
+
+
+def scenario_keys(study: Study) -> list[str]:
+    """Keys a scenario factor may address: the scenario schema and the road of this scenario."""
+    from .scenarios import SCENARIO_SCHEMA
+
+    road = [k for k in getattr(study.scenario, "params", {}) if k.startswith("road.")]
+    return [k for k in SCENARIO_SCHEMA if k not in NOT_FACTORS] + road
+
+
+def _solver_key(key: str) -> str:
+    return key[len("solver."):] if key.startswith("solver.") else key
+
+
+def load_scenario_with(name: str, overrides: dict, where: str):
+    """``load_scenario`` with overrides, called the way its signature allows."""
+    from .scenarios import load_scenario
+
+    return load_scenario(name, overrides or None, override_where=where)
+
+
+def parse_study(name_or_path: str) -> Study:
+    """Read and check a study file; problems are collected in ``Study.problems``.
+
+    Raises ConfigError only when the file cannot be read as YAML at all.
+    """
+    path = find_study(name_or_path)
+    data = path.read_bytes()
+    doc = load_yaml(path)
+    study = Study(name=path.stem, file=str(path), sha256=hashlib.sha256(data).hexdigest(),
+                  lines=dict(doc.lines), raw=dict(doc))
+    for key in doc:
+        if key not in TOP_KEYS:
+            study.problem(f"unknown key{suggest(key, list(TOP_KEYS))}", key)
+    if not isinstance(doc.get("description", ""), str):
+        study.problem("must be free text", "description")
+    study.description = doc.get("description") if isinstance(doc.get("description"), str) else ""
+    _suspensions(study, doc.get("suspensions"), path)
+    _scenario(study, doc.get("scenario"))
+    study.solver = _flat_block(study, doc, "solver", None)
+    study.outputs = _flat_block(study, doc, "outputs", OUTPUTS_SCHEMA)
+    study.execution = _flat_block(study, doc, "execution", EXECUTION_SCHEMA)
+    _tags(study, doc.get("tags", []))
+    _nightly(study, doc.get("nightly"))
+    _design(study, doc.get("design"))
+    return study
+
+
+# --- sections ---------------------------------------------------------------
+def _template_path(template: str, study_file: Path) -> str:
+    """A template given as a path relative to the study file's folder, or a name."""
+    beside = study_file.parent / template
+    return str(beside) if Path(template).suffix and not Path(template).is_absolute() and beside.is_file() else template
+
+
+def _suspensions(study: Study, value, path: Path) -> None:
+    if value is None:
+        study.problem("missing key", "suspensions")
+        return
+    entries: dict[str, tuple[Any, dict, str]] = {}
+    if isinstance(value, list):
+        for i, item in enumerate(value):
+            if not isinstance(item, str) or not item:
+                study.problem(f"item {i} must be a template name, got {item!r}", "suspensions")
+                continue
+            name = Path(item).stem
+            if name in entries:
+                study.problem(f"suspension '{name}' is listed twice", "suspensions")
+            entries[name] = (item, {}, "suspensions")
+    elif isinstance(value, dict):
+        for name, spec in value.items():
+            key = f"suspensions.{name}"
+            if isinstance(spec, str) or spec is None:
+                entries[name] = (spec or name, {}, key)
+                continue
+            if not isinstance(spec, dict):
+                study.problem("must be a template name or {template: NAME, set: {KEY: VALUE}}", key)
+                continue
+            for sub in spec:
+                if sub not in ("template", "set"):
+                    study.problem(f"unknown key{suggest(sub, ['template', 'set'])}", f"{key}.{sub}")
+            overrides = spec.get("set") or {}
+            if not isinstance(overrides, dict):
+                study.problem("must be a mapping of template keys to values", f"{key}.set")
+                overrides = {}
+            template = spec.get("template", name)
+            if not isinstance(template, str):
+                study.problem("must be a template name", f"{key}.template")
+                continue
+            entries[name] = (template, flatten(overrides), key)
+    else:
+        study.problem("must be a list of template names or a mapping name -> {template, set}", "suspensions")
+        return
+    if not entries:
+        study.problem("must name at least one suspension", "suspensions")
+    for name, (template, overrides, key) in entries.items():
+        if not _NAME.match(name) or name in RESERVED:
+            study.problem(f"'{name}' cannot name a suspension (letters, digits, _ and -; "
+                          f"not {' or '.join(RESERVED)})", key)
+            continue
+        set_key = f"{key}.set"
+        lines = {k: line_of(f"{set_key}.{k}", study.lines) for k in overrides}
+        try:
+            t = load_suspension(_template_path(template, path), overrides, override_where=study.file,
+                                override_lines=lines)
+        except ConfigError as err:
+            _relocate(study, err, f"{set_key}.", key if key != "suspensions" else "suspensions",
+                      template_key=f"{key}.template" if isinstance(value, dict) else key)
+            continue
+        study.members[name] = Member(name, t, overrides)
+
+
+def _relocate(study: Study, err: ConfigError, prefix: str, fallback: str, template_key: str) -> None:
+    """Problems raised for our overrides (or a missing template) placed in the study file."""
+    for p in err.problems:
+        if p.file == study.file or p.file == "--set":
+            key = p.key or ""
+            if prefix.startswith("scenario.") and key.startswith("scenario."):
+                key = key[len("scenario."):]  # the scenario loader names its keys scenario.<key>
+            study.problem(p.message, prefix + key if key else fallback)
+        elif p.file is None:
+            study.problem(p.message, template_key)
+        else:
+            study.problems.append(p)  # the template's own problem: its file and line
+
+
+def _scenario(study: Study, value) -> None:
+    if value is None:
+        study.problem("missing key (a scenario template, e.g. leyni)", "scenario")
+        return
+    overrides: dict = {}
+    if isinstance(value, dict):
+        for sub in value:
+            if sub not in ("template", "set"):
+                study.problem(f"unknown key{suggest(sub, ['template', 'set'])}", f"scenario.{sub}")
+        name, overrides = value.get("template"), value.get("set") or {}
+        if not isinstance(overrides, dict):
+            study.problem("must be a mapping of scenario keys to values", "scenario.set")
+            overrides = {}
+        overrides = flatten(overrides)
+        key = "scenario.template"
+    else:
+        name, key = value, "scenario"
+    if not isinstance(name, str) or not name:
+        study.problem("must be a scenario template name", key)
+        return
+    study.scenario_name, study.scenario_overrides = name, overrides
+    try:
+        study.scenario = load_scenario_with(name, overrides, study.file)
+    except ConfigError as err:
+        _relocate(study, err, "scenario.set.", "scenario", key)
+
+
+def _flat_block(study: Study, doc: dict, section: str, schema: dict | None) -> dict:
+    value = doc.get(section)
+    if value is None:
+        return validate({}, schema or {})[0]
+    if not isinstance(value, dict):
+        study.problem("must be a mapping of keys to values", section)
+        return validate({}, schema or {})[0]
+    flat = flatten(value)
+    if schema is None:  # solver: keys and ranges belong to runspec
+        schema = solver_schema()
+    lines = {k: line_of(f"{section}.{k}", study.lines) for k in flat}
+    out, problems = validate(flat, schema, file=study.file, lines=lines, prefix=f"{section}.")
+    study.problems += problems
+    return out
+
+
+def _tags(study: Study, value) -> None:
+    if not isinstance(value, list) or not all(isinstance(t, str) and t for t in value):
+        study.problem("must be a list of names", "tags")
+        return
+    study.tags = list(value)
+
+
+def _nightly(study: Study, value) -> None:
+    """The nightly gate's tolerances: ``{tolerances: {metric: '1%' | '0.5mm'}, default: '0.5%'}``."""
+    if value is None:
+        return
+    if not isinstance(value, dict):
+        study.problem("must be a mapping with tolerances and default", "nightly")
+        return
+    from ..metrics import METRIC_NAMES
+    from ..nightly.tolerances import gate
+
+    for key in value:
+        if key not in ("tolerances", "default"):
+            study.problem(f"unknown key{suggest(key, ['tolerances', 'default'])}", f"nightly.{key}")
+    if not isinstance(value.get("tolerances", {}), dict):
+        study.problem("must be a mapping of metric to tolerance", "nightly.tolerances")
+        return
+    for key, message in gate(value, METRIC_NAMES)[1]:
+        study.problem(message, key)
+    study.nightly = dict(value)
+
+
+def _design(study: Study, value) -> None:
+    """Shape of ``design`` and what each factor addresses; levels are spec.py's job."""
+    if value is None:
+        return
+    if not isinstance(value, dict):
+        study.problem("must be a mapping with method, factors, ...", "design")
+        return
+    for key in value:
+        if key not in DESIGN_KEYS:
+            study.problem(f"unknown key{suggest(key, list(DESIGN_KEYS))}", f"design.{key}")
+    factors = value.get("factors")
+    if factors is not None and not isinstance(factors, dict):
+        study.problem("must be a mapping of factor -> levels", "design.factors")
+        factors = None
+    for name in factors or {}:
+        _check_target(study, name, f"design.factors.{name}")
+    rows = value.get("rows")
+    if isinstance(rows, list):
+        for i, row in enumerate(rows):
+            if not isinstance(row, dict):
+                study.problem("must be a mapping of factor -> value", f"design.rows[{i}]")
+                continue
+            for name in row:
+                _check_target(study, name, f"design.rows[{i}].{name}")
+    study.design = dict(value)
+
+
+def _check_target(study: Study, name: str, key: str) -> None:
+    """Problem unless the factor ``name`` addresses a key of what it names."""
+    head, dot, rest = name.partition(".")
+    targets = [*study.members, *RESERVED]
+    if not dot or not rest:
+        study.problem("must be <suspension>.<key path>, scenario.<key path> or solver.<key>", key)
+    elif head == "solver":
+        known = list(solver_schema())
+        if rest not in known:
+            study.problem(f"unknown solver setting{suggest(rest, known)}", key)
+    elif head == "scenario":
+        known = scenario_keys(study)
+        if study.scenario is not None and rest not in known:
+            study.problem(f"unknown parameter{suggest(rest, known)}", key)
+    elif head in study.members:
+        schema = SCHEMAS[study.members[head].template.kind]
+        if rest in NOT_FACTORS:
+            study.problem(f"'{rest}' cannot be a factor", key)
+        elif rest not in schema:
+            study.problem(f"unknown parameter{suggest(rest, list(schema))}", key)
+    elif head not in targets and not _member_failed(study, head):
+        study.problem(f"unknown suspension '{head}'{suggest(head, targets)}", key)
+
+
+def _member_failed(study: Study, head: str) -> bool:
+    """A suspension named in the study whose template had problems (already reported)."""
+    value = study.raw.get("suspensions")
+    names = [Path(v).stem for v in value if isinstance(v, str)] if isinstance(value, list) else list(value or {})
+    return head in names
+
+
+def raise_problems(study: Study) -> None:
+    if study.problems:
+        order = {p: i for i, p in enumerate(study.problems)}
+        raise ConfigError(sorted(dict.fromkeys(study.problems),
+                                 key=lambda p: (p.file != study.file, p.file or "", p.line or 0, order[p])))

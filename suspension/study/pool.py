@@ -1,0 +1,159 @@
+"""A process pool that survives its workers: one task per worker at a time.
+
+``concurrent.futures.ProcessPoolExecutor`` cannot kill one task (a timeout)
+and treats one dead worker as a broken pool (every pending run lost). Here
+each worker has its own pipe; the driver waits on the pipes and the process
+sentinels together, so a worker that exits, segfaults or overruns its
+``timeout_s`` costs exactly the run it held, and a fresh worker takes its
+place. Workers are started with ``spawn``: nothing of the driver (threads,
+open files, a half-built model) leaks into them, and the model is built in
+the worker from the plain spec it receives.
+"""
+from __future__ import annotations
+
+import multiprocessing as mp
+import signal
+import time
+from collections import deque
+from multiprocessing.connection import wait
+
+from . import worker
+
+#: Longest the driver sleeps between checks; bounds how late a timeout is seen.
+_POLL_S = 0.5
+
+
+_READY = "ready"
+
+
+def _serve(conn, preload: str | None) -> None:
+    """Worker loop: receive a task, send its record, until told to stop."""
+    # The driver owns Ctrl-C: it stops the workers itself and keeps what finished.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # Import the model before the first run's clock starts: a run's timeout and
+    # wall_s measure the run, not the start-up of a fresh worker.
+    try:
+        worker.load_callable(preload or worker.DEFAULT_SIMULATE)
+    except Exception:
+        pass  # the run itself reports the import error as its failure
+    conn.send(_READY)
+    while True:
+        try:
+            task = conn.recv()
+        except EOFError:
+            return
+        if task is None:
+            return
+        conn.send(worker.execute(task))
+
+
+def _death_text(exitcode: int | None) -> str:
+    if exitcode is not None and exitcode < 0:
+        try:
+            return f"worker died (signal {signal.Signals(-exitcode).name})"
+        except ValueError:
+            return f"worker died (signal {-exitcode})"
+    return f"worker died (exit code {exitcode})"
+
+
+class _Slot:
+    """One worker process, its pipe and the task it holds (None when idle)."""
+
+    def __init__(self, ctx, preload: str | None):
+        self.conn, child = ctx.Pipe(duplex=True)
+        self.proc = ctx.Process(target=_serve, args=(child, preload), daemon=True)
+        self.proc.start()
+        child.close()  # so that the driver sees EOF when the worker dies
+        self.ready = False
+        self.task: dict | None = None
+        self.started = 0.0
+
+    def give(self, task: dict) -> None:
+        """Send a task; a worker still starting holds it in its pipe until ready."""
+        self.task, self.started = task, time.monotonic()
+        self.conn.send(task)
+
+    def overdue(self) -> bool:
+        limit = self.task.get("timeout_s") if self.task else None
+        return bool(limit) and self.ready and time.monotonic() - self.started > limit
+
+    def kill(self) -> None:
+        if self.proc.is_alive():
+            self.proc.kill()
+        self.proc.join(5)
+        self.conn.close()
+
+
+class ProcessPool:
+    """Executor: ``run(tasks)`` yields one record per task as each finishes."""
+
+    def __init__(self, workers: int, start_method: str = "spawn"):
+        self.workers = max(1, int(workers))
+        self._ctx = mp.get_context(start_method)
+        self._slots: list[_Slot] = []
+
+    def run(self, tasks: list[dict]):
+        pending = deque(tasks)
+        finished = False
+        try:
+            while pending or any(s.task for s in self._slots):
+                self._assign(pending)
+                yield from self._collect()
+            finished = True
+        finally:
+            self.close(graceful=finished)
+
+    def _assign(self, pending: deque) -> None:
+        for slot in self._slots:
+            if pending and slot.task is None:
+                slot.give(pending.popleft())
+        while pending and len(self._slots) < self.workers:
+            slot = _Slot(self._ctx, pending[0].get("simulate"))
+            self._slots.append(slot)
+            slot.give(pending.popleft())
+
+    def _collect(self):
+        busy = [s for s in self._slots if s.task is not None]
+        now = time.monotonic()
+        deadlines = [s.started + s.task["timeout_s"] for s in busy if s.task.get("timeout_s") and s.ready]
+        wait_s = min([_POLL_S] + [max(0.0, d - now) for d in deadlines])
+        ready = set(wait([s.conn for s in busy] + [s.proc.sentinel for s in busy], timeout=wait_s))
+        for slot in busy:
+            record = None
+            if slot.conn in ready or slot.proc.sentinel in ready:
+                try:
+                    if slot.conn.poll():
+                        record = slot.conn.recv()
+                except (EOFError, OSError):
+                    record = None
+                if record == _READY:
+                    slot.ready, slot.started, record = True, time.monotonic(), None
+                    continue
+                if record is None and not slot.proc.is_alive():
+                    slot.proc.join()
+                    record = worker.base_record(slot.task, "failed", _death_text(slot.proc.exitcode),
+                                                time.monotonic() - slot.started)
+                    self._replace(slot)
+            elif slot.overdue():
+                record = worker.timeout_record(slot.task)
+                self._replace(slot)
+            if record is not None:
+                slot.task = None
+                yield record
+
+    def _replace(self, slot: _Slot) -> None:
+        """Drop a dead or overrunning worker; _assign starts a new one when needed."""
+        slot.kill()
+        self._slots.remove(slot)
+
+    def close(self, graceful: bool = False) -> None:
+        """Stop every worker: politely after a complete run, at once otherwise."""
+        for slot in self._slots:
+            if graceful and slot.proc.is_alive():
+                try:
+                    slot.conn.send(None)
+                except OSError:
+                    pass
+                slot.proc.join(2)
+            slot.kill()
+        self._slots = []

@@ -1,0 +1,59 @@
+"""Progress of a study on stderr: a bar on a terminal, plain lines in a log.
+
+Both show finished/total, failures and an ETA. Plain lines are throttled (every
+10 % or 10 s, whichever comes first) so that a nightly log stays readable.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+_PLAIN_EVERY_S = 10.0
+
+
+def _clock(seconds: float) -> str:
+    seconds = int(round(seconds))
+    return f"{seconds // 3600}:{seconds // 60 % 60:02d}:{seconds % 60:02d}"
+
+
+class Progress:
+    """Call :meth:`update` once per finished run, :meth:`close` at the end."""
+
+    def __init__(self, total: int, label: str, stream=None):
+        self.total, self.label = total, label
+        self.stream = stream if stream is not None else sys.stderr
+        self.done = self.failed = 0
+        self.start = time.monotonic()
+        self._last_line = self.start
+        self._last_pct = 0
+        self._bar = None
+        if total and getattr(self.stream, "isatty", lambda: False)():
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=total, desc=label, file=self.stream, unit="run", dynamic_ncols=True)
+
+    def update(self, status: str) -> None:
+        self.done += 1
+        if status not in ("ok", "infeasible"):
+            self.failed += 1
+        if self._bar is not None:
+            self._bar.set_postfix_str(f"{self.failed} failed", refresh=False)
+            self._bar.update(1)
+            return
+        now = time.monotonic()
+        pct = 100 * self.done // self.total
+        if self.done == self.total or pct >= self._last_pct + 10 or now - self._last_line >= _PLAIN_EVERY_S:
+            self._last_line, self._last_pct = now, pct
+            print(self.line(), file=self.stream, flush=True)
+
+    def line(self) -> str:
+        elapsed = time.monotonic() - self.start
+        eta = elapsed / self.done * (self.total - self.done) if self.done else float("nan")
+        eta_text = _clock(eta) if self.done else "?"
+        return (f"{self.label}: {self.done}/{self.total} runs, {self.failed} failed, "
+                f"{_clock(elapsed)} elapsed, ETA {eta_text}")
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None

@@ -1,0 +1,217 @@
+"""The result store of one study: ``results/NAME/``.
+
+Layout::
+
+    runs.parquet        one row per (design point, suspension) of the current design
+    timeseries.parquet  long form (run_id, t_s, signal, value), when outputs.timeseries
+    manifest.json       what was run, with which code, where and when
+    runs/RUN_ID.json    one fragment per finished run: the record and its spec
+    timeseries/RUN_ID.parquet
+
+A fragment is written to a temporary name and renamed into place, so a killed
+study leaves whole fragments or none: it loses at most the runs in flight.
+The tables are rebuilt from the fragments of the current design only, so
+results of removed points or older code stay cached on disk (a design edited
+back finds them again) but never appear in the tables; :meth:`Store.gc`
+deletes them. JSON fragments (not Parquet) because re-reading a thousand of
+them must take milliseconds, not seconds.
+"""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+
+from ..errors import UsageError
+from ..metrics import METRIC_NAMES
+
+STATUSES = ("ok", "failed", "infeasible", "timeout")
+TAIL_COLUMNS = ("status", "error", "wall_s")
+
+
+def atomic_write(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` so that readers see the old file or the new one."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+class Store:
+    """Fragments, tables and manifest of one study, under ``root``."""
+
+    def __init__(self, root: str | Path):
+        self.root = Path(root)
+        self.runs_dir = self.root / "runs"
+        self.ts_dir = self.root / "timeseries"
+        self.table_path = self.root / "runs.parquet"
+        self.timeseries_path = self.root / "timeseries.parquet"
+        self.manifest_path = self.root / "manifest.json"
+
+    # --- locking -----------------------------------------------------------
+    @contextmanager
+    def lock(self):
+        """Hold the study's lock; a second run of the same study is refused at once.
+
+        ``filelock`` uses ``flock``: the kernel drops it when its holder dies,
+        so a study killed with -9 never leaves a stale lock behind.
+        """
+        from filelock import FileLock, Timeout
+
+        self.root.mkdir(parents=True, exist_ok=True)
+        lock = FileLock(str(self.root / ".lock"), timeout=0)
+        try:
+            lock.acquire()
+        except Timeout:
+            raise UsageError(f"{self.root}: another run of this study is in progress; "
+                             "wait for it to finish (the lock is released when it ends)") from None
+        try:
+            yield
+        finally:
+            lock.release()
+
+    # --- fragments ---------------------------------------------------------
+    def stored_ids(self) -> set[str]:
+        if not self.runs_dir.is_dir():
+            return set()
+        return {name[:-5] for name in os.listdir(self.runs_dir) if name.endswith(".json")}
+
+    def timeseries_ids(self) -> set[str]:
+        if not self.ts_dir.is_dir():
+            return set()
+        return {name[:-8] for name in os.listdir(self.ts_dir) if name.endswith(".parquet")}
+
+    def write(self, record: dict, spec: dict | None) -> None:
+        """Store one finished run (its signals first, so a record implies its series)."""
+        record = dict(record)
+        signals = record.pop("signals", None)
+        if signals and "t_s" in signals:
+            atomic_write(self.ts_dir / f"{record['run_id']}.parquet", _long_form(record["run_id"], signals))
+        record["spec"] = spec
+        atomic_write(self.runs_dir / f"{record['run_id']}.json",
+                     json.dumps(record, default=_json_default).encode())
+
+    def read(self, run_id: str) -> dict:
+        with open(self.runs_dir / f"{run_id}.json", encoding="utf-8") as fh:
+            return json.load(fh)
+
+    def find(self, prefix: str) -> str:
+        """The stored run_id starting with ``prefix`` (UsageError unless exactly one)."""
+        hits = sorted(i for i in self.stored_ids() if i.startswith(prefix))
+        if len(hits) != 1:
+            what = "no stored run" if not hits else f"{len(hits)} stored runs"
+            raise UsageError(f"{self.root}: {what} with run_id {prefix!r}")
+        return hits[0]
+
+    # --- tables ------------------------------------------------------------
+    def compact(self, rows: list[dict], factors: list[str], timeseries: bool):
+        """Rewrite the tables from the fragments of ``rows`` (the current design).
+
+        ``rows`` carry ``run_id, point, suspension`` and the factor values; a
+        row whose run has no fragment yet (an interrupted study) is left out.
+        Returns the DataFrame written.
+        """
+        import pandas as pd
+
+        records = {}
+        for run_id in dict.fromkeys(r["run_id"] for r in rows):
+            path = self.runs_dir / f"{run_id}.json"
+            if path.is_file():
+                records[run_id] = self.read(run_id)
+        extra = sorted({m for rec in records.values() for m in rec["metrics"]} - set(METRIC_NAMES))
+        metric_cols = list(METRIC_NAMES) + extra
+        out = []
+        for row in rows:
+            rec = records.get(row["run_id"])
+            if rec is None:
+                continue
+            line = {"run_id": row["run_id"], "point": row["point"], "suspension": row["suspension"]}
+            line.update({f: row["factors"].get(f) for f in factors})
+            line.update({m: rec["metrics"].get(m, float("nan")) for m in metric_cols})
+            line.update(status=rec["status"], error=rec["error"] or "", wall_s=rec["wall_s"])
+            out.append(line)
+        columns = ["run_id", "point", "suspension", *factors, *metric_cols, *TAIL_COLUMNS]
+        frame = pd.DataFrame(out, columns=columns)
+        for m in metric_cols:
+            frame[m] = frame[m].astype(float)
+        frame["point"] = frame["point"].astype("int64")
+        self.root.mkdir(parents=True, exist_ok=True)
+        tmp = self.root / ".runs.parquet.tmp"
+        frame.to_parquet(tmp, index=False)
+        os.replace(tmp, self.table_path)
+        if timeseries:
+            self._compact_timeseries([i for i, rec in records.items() if rec["status"] == "ok"])
+        return frame
+
+    def _compact_timeseries(self, run_ids: list[str]) -> None:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        parts = [pq.read_table(self.ts_dir / f"{i}.parquet") for i in run_ids
+                 if (self.ts_dir / f"{i}.parquet").is_file()]
+        table = pa.concat_tables(parts) if parts else pa.table(
+            {"run_id": pa.array([], pa.string()), "t_s": pa.array([], pa.float64()),
+             "signal": pa.array([], pa.string()), "value": pa.array([], pa.float64())})
+        tmp = self.root / ".timeseries.parquet.tmp"
+        pq.write_table(table, tmp)
+        os.replace(tmp, self.timeseries_path)
+
+    # --- manifest and clean-up --------------------------------------------
+    def write_manifest(self, manifest: dict) -> None:
+        atomic_write(self.manifest_path, json.dumps(manifest, indent=2, default=_json_default).encode())
+
+    def manifest(self) -> dict | None:
+        try:
+            return json.loads(self.manifest_path.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return None
+
+    def gc(self, keep: set[str]) -> tuple[int, int]:
+        """Delete fragments whose run_id is not in ``keep``: (runs deleted, bytes freed)."""
+        count = freed = 0
+        for run_id in self.stored_ids() | self.timeseries_ids():
+            if run_id in keep:
+                continue
+            count += 1
+            for path in (self.runs_dir / f"{run_id}.json", self.ts_dir / f"{run_id}.parquet"):
+                if path.is_file():
+                    freed += path.stat().st_size
+                    path.unlink()
+        return count, freed
+
+
+def _long_form(run_id: str, signals: dict) -> bytes:
+    """Parquet bytes of one run's signals as rows (run_id, t_s, signal, value)."""
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    t = np.asarray(signals["t_s"], dtype=float)
+    names = [k for k in signals if k != "t_s"]
+    values = [np.asarray(signals[k], dtype=float) for k in names]
+    table = pa.table({
+        "run_id": pa.array([run_id] * (t.size * len(names)), pa.string()),
+        "t_s": pa.array(np.tile(t, len(names))),
+        "signal": pa.array([n for n in names for _ in range(t.size)], pa.string()),
+        "value": pa.array(np.concatenate(values) if values else np.array([], dtype=float)),
+    })
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink)
+    return sink.getvalue().to_pybytes()
+
+
+def _json_default(value):
+    """numpy scalars and arrays inside specs and records, as plain JSON."""
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    raise TypeError(f"not JSON-serialisable: {type(value).__name__}")

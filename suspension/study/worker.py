@@ -1,0 +1,107 @@
+"""One run, inside whatever process executes it: spec in, plain record out.
+
+This is the only code that executors ship to their workers. It takes a task
+(plain data: the run spec by value, the versions the driver expects, the
+simulate target) and returns a record (plain data: status, metrics, signals).
+The model is built by ``simulate`` here, inside the worker, and never leaves it.
+
+A worker whose package or Exudyn differs from the driver's refuses the task
+(status ``refused``): its numbers would be stored under a run_id that does
+not describe them.
+"""
+from __future__ import annotations
+
+import importlib
+import math
+import os
+import socket
+import threading
+import time
+
+import numpy as np
+
+from . import code_version
+
+#: The production simulate; tests pass another importable target (see runner.run).
+DEFAULT_SIMULATE = "suspension.multibody.simulate:simulate"
+
+#: Error texts longer than this are cut: the table's ``error`` column is for reading.
+MAX_ERROR_CHARS = 500
+
+_loaded: dict = {}
+
+
+def load_callable(target: str):
+    """``"package.module:function"`` -> the function (imported once per process)."""
+    if target not in _loaded:
+        module, _, name = target.partition(":")
+        if not module or not name:
+            raise ValueError(f"simulate target must be 'module:function', got {target!r}")
+        _loaded[target] = getattr(importlib.import_module(module), name)
+    return _loaded[target]
+
+
+def _error_text(err: BaseException) -> str:
+    text = f"{type(err).__name__}: {err}".replace("\n", " ")
+    return text if len(text) <= MAX_ERROR_CHARS else text[:MAX_ERROR_CHARS - 3] + "..."
+
+
+def _plain_float(value) -> float:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def base_record(task: dict, status: str, error: str = "", wall_s: float = 0.0) -> dict:
+    """A record with no results: for refusals, failures, timeouts and dead workers."""
+    return {"run_id": task["run_id"], "status": status, "error": error, "wall_s": float(wall_s),
+            "metrics": {}, "static": {}, "host": socket.gethostname(), "pid": os.getpid()}
+
+
+def execute(task: dict) -> dict:
+    """Run ``task`` and return its record; never raises for a run's own failure."""
+    why = code_version.mismatch(task["expect"])
+    if why:
+        return base_record(task, "refused", f"{socket.gethostname()}: {why}")
+    from ..errors import InfeasibleError
+
+    start = time.perf_counter()
+    try:
+        simulate = load_callable(task.get("simulate") or DEFAULT_SIMULATE)
+        out = simulate(task["spec"])
+    except InfeasibleError as err:
+        return base_record(task, "infeasible", err.reason, time.perf_counter() - start)
+    except Exception as err:  # a run's failure is data, not a crash of the study
+        return base_record(task, "failed", _error_text(err), time.perf_counter() - start)
+    record = base_record(task, "ok", "", time.perf_counter() - start)
+    record["metrics"] = {str(k): _plain_float(v) for k, v in (out.get("metrics") or {}).items()}
+    record["static"] = {str(k): _plain_float(v) for k, v in (out.get("static") or {}).items()
+                        if isinstance(v, (int, float, np.floating, np.integer))}
+    if task.get("timeseries"):
+        record["signals"] = {str(k): np.asarray(v, dtype=float) for k, v in (out.get("signals") or {}).items()}
+    return record
+
+
+def execute_guarded(task: dict) -> dict:
+    """:func:`execute` with ``task["timeout_s"]`` enforced by a watchdog thread.
+
+    For executors that cannot kill the process running the task (serial, Dask).
+    The abandoned thread keeps running until the simulation returns; it is a
+    daemon, so it never keeps the process alive. Executors that own their
+    processes (the process pool) kill them instead, which also frees the CPU.
+    """
+    timeout_s = task.get("timeout_s")
+    if not timeout_s:
+        return execute(task)
+    box: dict = {}
+    thread = threading.Thread(target=lambda: box.setdefault("record", execute(task)), daemon=True)
+    thread.start()
+    thread.join(timeout_s)
+    if "record" in box:
+        return box["record"]
+    return timeout_record(task)
+
+
+def timeout_record(task: dict) -> dict:
+    return base_record(task, "timeout", f"exceeded timeout_s = {task['timeout_s']:g} s", task["timeout_s"])

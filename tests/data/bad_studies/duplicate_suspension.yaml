@@ -1,0 +1,2 @@
+suspensions: [eccentric, reference, eccentric]
+scenario: leyni

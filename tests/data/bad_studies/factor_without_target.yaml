@@ -1,0 +1,5 @@
+suspensions: [eccentric]
+scenario: leyni
+design:
+  factors:
+    speed_kmh: [30, 45]

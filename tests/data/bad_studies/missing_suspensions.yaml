@@ -1,0 +1,2 @@
+description: forgot what to simulate
+scenario: leyni

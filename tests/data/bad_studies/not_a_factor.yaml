@@ -1,0 +1,5 @@
+suspensions: [eccentric]
+scenario: leyni
+design:
+  factors:
+    eccentric.kind: [reference, eccentric]

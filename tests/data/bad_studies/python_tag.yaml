@@ -1,0 +1,2 @@
+suspensions: [eccentric]
+scenario: !!python/object/apply:os.system ["echo owned"]

@@ -1,0 +1,4 @@
+suspensions:
+  scenario: {template: eccentric}
+scenario: leyni
+outputs: {timeseries: maybe}

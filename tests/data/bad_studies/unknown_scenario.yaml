@@ -1,0 +1,2 @@
+suspensions: [eccentric]
+scenario: leyny

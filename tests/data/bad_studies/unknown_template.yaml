@@ -1,0 +1,4 @@
+suspensions:
+  reference: {template: reference}
+  novel: {template: eccentirc}
+scenario: leyni

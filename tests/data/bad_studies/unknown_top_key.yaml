@@ -1,0 +1,3 @@
+suspensions: [eccentric]
+scenario: leyni
+desription: typo in a top-level key

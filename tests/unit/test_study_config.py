@@ -1,0 +1,135 @@
+"""Study files: every malformed file gives its lines (file:line: key: message), exit 2."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from suspension.cli import main
+from suspension.config.studies import STUDIES_DIR
+from suspension.errors import ConfigError
+from suspension.study import spec
+
+BAD = Path(__file__).parents[1] / "data" / "bad_studies"
+
+# file -> the exact lines after the "path" prefix
+EXPECTED = {
+    "unknown_top_key.yaml": [":3: desription: unknown key; did you mean 'description'?"],
+    "unknown_factor_param.yaml": [":5: design.factors.eccentric.spring.rate_N_per_m: unknown parameter; "
+                                  "did you mean 'rate_N_per_mm'?"],
+    "unknown_suspension_in_factor.yaml": [":5: design.factors.eccentirc.spring.rate_N_per_mm: unknown suspension "
+                                          "'eccentirc'; did you mean 'eccentric'?"],
+    "factor_of_other_kind.yaml": [":5: design.factors.reference.spring.rate_N_per_mm: unknown parameter; "
+                                  "did you mean 'rate2_N_per_mm'?"],
+    "unknown_template.yaml": [":3: suspensions.novel.template: unknown suspension template 'eccentirc'; "
+                              "did you mean 'eccentric'? (shipped: eccentric, reference)"],
+    "unknown_scenario.yaml": [":2: scenario: unknown scenario template 'leyny'; did you mean 'leyni'? "
+                              "(shipped: leyni, quarter_vehicle, static_sweep)"],
+    "negative_length_level.yaml": [":6: design.factors.eccentric.geometry.FG_mm: must be > 0, got -2"],
+    "negative_speed.yaml": [":5: design.factors.scenario.speed_kmh: must be >= 0, got -10"],
+    "speed_range_too_fast.yaml": [":5: design.factors.scenario.speed_kmh: must be <= 72, got 80"],
+    "duplicate_factor.yaml": [":6: design.factors.eccentric.geometry.FG_mm: duplicate key (first on line 5)"],
+    "duplicate_suspension.yaml": [":1: suspensions: suspension 'eccentric' is listed twice"],
+    "sampling_without_seed.yaml": [":3: design.seed: missing key (required by latin_hypercube)"],
+    "unknown_method.yaml": [":4: design.method: must be one of full_factorial, zip, list, latin_hypercube, "
+                            "sobol, random, saltelli, morris; got 'factorial'"],
+    "zip_unequal.yaml": [":7: design.factors.scenario.speed_kmh: zip design: factor 'scenario.speed_kmh' "
+                         "has 2 levels but 'eccentric.geometry.FG_mm' has 3"],
+    "bounds_in_grid.yaml": [":6: design.factors.eccentric.geometry.FG_mm: low/high bounds need a sampling "
+                            "method (latin_hypercube, sobol, random)"],
+    "low_not_below_high.yaml": [":8: design.factors.eccentric.geometry.FG_mm: low (12) must be < high (6)"],
+    "bad_set_key.yaml": [":6: suspensions.eccentric.set.spring.rate_N_per_m: unknown parameter; "
+                         "did you mean 'rate_N_per_mm'?"],
+    "bad_set_value.yaml": [":6: suspensions.short_link.set.geometry.FG_mm: must be > 0, got 0",
+                           ":7: scenario.set.speed_kmh: must be <= 72, got 200"],
+    "unknown_solver_key.yaml": [":6: design.factors.solver.step: unknown solver setting; did you mean 'step_s'?"],
+    "bad_execution.yaml": [":4: execution.workers: must be >= 1, got 0",
+                           ":5: execution.timeout_s: must be > 0, got -1",
+                           ":6: execution.executr: unknown key; did you mean 'executor'?"],
+    "missing_suspensions.yaml": [": suspensions: missing key"],
+    "samples_in_grid.yaml": [":5: design.samples: only used by latin_hypercube | sobol | random | saltelli"],
+    "list_rows_bad.yaml": [":7: design.rows[1].eccentric.geometry.FG_m: unknown parameter; did you mean 'FG_mm'?",
+                           ":8: design.rows[2].eccentric.geometry.FG_mm: must be > 0, got -9"],
+    "python_tag.yaml": [":2: scenario: tag 'tag:yaml.org,2002:python/object/apply:os.system' is not allowed "
+                        "(plain YAML values only)"],
+    "not_a_factor.yaml": [":5: design.factors.eccentric.kind: 'kind' cannot be a factor"],
+    "factor_without_target.yaml": [":5: design.factors.speed_kmh: must be <suspension>.<key path>, "
+                                   "scenario.<key path> or solver.<key>"],
+    "zero_step.yaml": [":5: design.factors.scenario.speed_kmh: step must be non-zero"],
+    "reserved_name.yaml": [":2: suspensions.scenario: 'scenario' cannot name a suspension (letters, digits, _ "
+                           "and -; not scenario or solver)",
+                           ":4: outputs.timeseries: must be true or false, got 'maybe'"],
+    "many_problems.yaml": [":5: design.seed: must be >= 0, got -1",
+                           ":6: design.samples: must be >= 1, got 0",
+                           ":9: design.factors.eccentric.geometry.omega_deg: must be < 180, got 190",
+                           ":10: design.factors.reference.spring.rate_N_per_m: unknown parameter; "
+                           "did you mean 'rate2_N_per_mm'?",
+                           ":11: tags: must be a list of names"],
+    "syntax_error.yaml": [":2: YAML syntax error: expected ',' or ']', but got ':'"],
+}
+
+
+def test_corpus_is_complete():
+    assert len(EXPECTED) >= 20
+    assert sorted(EXPECTED) == sorted(p.name for p in BAD.glob("*.yaml"))
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_bad_study_messages(name, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # `run` must write nothing, not even results/
+    code = main(["run", str(BAD / name), "--executor", "serial"])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.splitlines() == [f"{BAD / name}{line}" for line in EXPECTED[name]]
+    assert "Traceback" not in err
+    assert not any(tmp_path.iterdir()), "nothing written for a bad study"
+
+
+def test_validate_reports_the_same(capsys):
+    assert main(["validate", str(BAD / "many_problems.yaml")]) == 2
+    assert len(capsys.readouterr().err.splitlines()) == len(EXPECTED["many_problems.yaml"])
+
+
+@pytest.mark.parametrize("name", ["leyni", "spring_rate_speed", "eccentric_geometry_lhs", "speed_sweep"])
+def test_shipped_studies_are_valid(name):
+    study, points = spec.load(name)
+    assert study.file == str(STUDIES_DIR / f"{name}.yaml") or Path(study.file).resolve() == \
+        (STUDIES_DIR / f"{name}.yaml").resolve()
+    assert points
+
+
+def test_shipped_study_sizes():
+    assert len(spec.load("leyni")[1]) == 1
+    assert len(spec.load("spring_rate_speed")[1]) == 27
+    assert len(spec.load("eccentric_geometry_lhs")[1]) >= 64
+    assert len(spec.load("speed_sweep")[1]) == 6
+
+
+def test_a_study_anywhere_uses_shipped_templates(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    path = tmp_path / "elsewhere" / "mine.yaml"
+    path.parent.mkdir()
+    path.write_text("suspensions: [eccentric]\nscenario: leyni\n")
+    study, points = spec.load(str(path))
+    assert study.name == "mine" and points == [{}]
+    assert Path(study.members["eccentric"].template.file).name == "eccentric.yaml"
+
+
+def test_study_by_unknown_name_suggests(capsys):
+    assert main(["validate", "spring_rate_sped"]) == 2
+    assert "did you mean 'spring_rate_speed'?" in capsys.readouterr().err
+
+
+def test_validate_prints_count_and_table(capsys):
+    assert main(["validate", "spring_rate_speed"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert "27 points x 2 suspensions" in out[0] and "54 rows, 18 distinct runs" in out[0]
+    assert out[1].split("\t") == ["point", "reference.spring.rate1_N_per_mm", "eccentric.spring.rate_N_per_mm",
+                                  "scenario.speed_kmh"]
+    assert len(out) == 2 + 27
+
+
+def test_problems_are_a_config_error():
+    with pytest.raises(ConfigError) as err:
+        spec.load(str(BAD / "many_problems.yaml"))
+    assert len(err.value.problems) == 5

@@ -1,0 +1,124 @@
+"""Run specs and run_ids: determinism, sharing, and what changes an id."""
+from __future__ import annotations
+
+import json
+
+from hypothesis import given, settings, strategies as st
+
+from suspension.study import code_version, spec
+
+
+def write(tmp_path, text: str, name: str = "s.yaml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
+FACTORIAL = """\
+suspensions: [reference, eccentric]
+scenario: leyni
+design:
+  factors:
+    eccentric.spring.rate_N_per_mm: [80.0, 90.4, 100.0]
+    scenario.speed_kmh: [30, 45]
+"""
+
+
+def test_rows_are_point_major_and_share_equal_runs(tmp_path):
+    study, points = spec.load(write(tmp_path, FACTORIAL))
+    rows = spec.plan(study, points)
+    assert [(r["point"], r["suspension"]) for r in rows] == [(i, s) for i in range(6) for s in ("reference", "eccentric")]
+    ref = {r["run_id"] for r in rows if r["suspension"] == "reference"}
+    ecc = {r["run_id"] for r in rows if r["suspension"] == "eccentric"}
+    assert len(ref) == 2, "the reference only sees the speed"
+    assert len(ecc) == 6 and not ref & ecc
+
+
+def test_run_ids_are_deterministic_and_independent_of_the_file(tmp_path):
+    a = spec.plan(*spec.load(write(tmp_path, FACTORIAL, "a.yaml")))
+    b = spec.plan(*spec.load(write(tmp_path, "# a comment\n" + FACTORIAL, "b.yaml")))
+    assert [r["run_id"] for r in a] == [r["run_id"] for r in b]
+
+
+def test_int_and_float_levels_are_the_same_run(tmp_path):
+    a = spec.plan(*spec.load(write(tmp_path, FACTORIAL, "a.yaml")))
+    b = spec.plan(*spec.load(write(tmp_path, FACTORIAL.replace("[30, 45]", "[30.0, 45.0]"), "b.yaml")))
+    assert [r["run_id"] for r in a] == [r["run_id"] for r in b]
+
+
+def test_spec_carries_everything_by_value(tmp_path):
+    study, points = spec.load(write(tmp_path, FACTORIAL))
+    row = spec.plan(study, points)[5]  # point 2 (rate 90.4, 30 km/h), eccentric
+    s = row["spec"]
+    assert s["params"]["spring.rate_N_per_mm"] == 90.4 and s["scenario"]["speed_kmh"] == 30
+    assert s["damper_curve"]["force_N"] and s["tire"]
+    json.dumps(s)  # plain data
+
+
+def test_model_version_and_exudyn_change_the_id(monkeypatch):
+    s = {"params": {"a": 1.0}}
+    before = spec.run_id(s)
+    monkeypatch.setattr(code_version, "model_version", lambda: "other")
+    assert spec.run_id(s) != before
+    monkeypatch.undo()
+    monkeypatch.setattr(code_version, "exudyn_version", lambda: "0.0")
+    assert spec.run_id(s) != before
+
+
+def test_a_test_double_never_shares_ids_with_the_model():
+    s = {"params": {"a": 1.0}}
+    assert spec.run_id(s, "tests:fake") != spec.run_id(s)
+    assert spec.run_id(s, None) == spec.run_id(s, "suspension.multibody.simulate:simulate")
+
+
+def test_model_version_hashes_model_sources_only():
+    files = [p.relative_to(code_version.PACKAGE_DIR).as_posix() for p in code_version._files()]
+    assert "metrics.py" in files and "runspec.py" in files
+    assert any(f.startswith("kinetostatics/") for f in files)
+    assert not any(f.startswith(("commands/", "analysis/")) or f == "cli.py" for f in files)
+
+
+def test_combination_rejected_by_cross_checks_is_infeasible(tmp_path):
+    text = """\
+suspensions: [eccentric]
+scenario: leyni
+design:
+  factors:
+    eccentric.geometry.DH_mm: [36.2, 60.0]
+"""
+    rows = spec.plan(*spec.load(write(tmp_path, text)))
+    assert rows[0]["status"] is None
+    assert rows[1]["status"] == "infeasible" and "geometry.DH_mm must be < geometry.CH_mm" in rows[1]["error"]
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), samples=st.integers(1, 12),
+       low=st.floats(6.0, 9.0), width=st.floats(0.1, 3.0))
+def test_sampled_studies_are_reproducible_and_in_bounds(tmp_path_factory, seed, samples, low, width):
+    text = f"""\
+suspensions: [eccentric]
+scenario: leyni
+design:
+  method: latin_hypercube
+  seed: {seed}
+  samples: {samples}
+  factors:
+    eccentric.geometry.FG_mm: {{low: {low!r}, high: {low + width!r}}}
+    scenario.speed_kmh: [30, 45, 60]
+"""
+    folder = tmp_path_factory.mktemp("lhs")
+    first = spec.load(write(folder, text))
+    again = spec.load(write(folder, text, "copy.yaml"))
+    assert first[1] == again[1] and len(first[1]) == samples
+    for p in first[1]:
+        assert low <= p["eccentric.geometry.FG_mm"] <= low + width
+        assert p["scenario.speed_kmh"] in (30, 45, 60)
+    ids = [r["run_id"] for r in spec.plan(*first)]
+    assert ids == [r["run_id"] for r in spec.plan(*again)]
+
+
+def test_canonical_refuses_objects():
+    import pytest
+
+    with pytest.raises(TypeError):
+        spec.canonical({"x": object()})

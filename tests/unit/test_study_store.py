@@ -1,0 +1,97 @@
+"""The result store: atomic fragments, tables of the current design only, gc, lock."""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from suspension import load_results
+from suspension.errors import UsageError
+from suspension.metrics import METRIC_NAMES
+from suspension.study.store import Store
+
+
+def record(run_id, status="ok", **metrics):
+    return {"run_id": run_id, "status": status, "error": "" if status == "ok" else "boom", "wall_s": 0.5,
+            "metrics": metrics, "static": {}, "host": "h", "pid": 1}
+
+
+def rows(*pairs):
+    return [{"run_id": rid, "point": p, "suspension": s, "factors": {"scenario.speed_kmh": 30 + p}}
+            for p, s, rid in pairs]
+
+
+def test_compact_holds_exactly_the_given_rows(tmp_path):
+    store = Store(tmp_path / "x")
+    store.write(record("a", sag_mm=1.0), {"spec": 1})
+    store.write(record("b", "failed"), None)
+    store.write(record("old", sag_mm=9.0), None)
+    frame = store.compact(rows((0, "reference", "a"), (0, "eccentric", "b"), (1, "reference", "a"),
+                               (1, "eccentric", "missing")), ["scenario.speed_kmh"], timeseries=False)
+    assert list(frame.columns) == ["run_id", "point", "suspension", "scenario.speed_kmh", *METRIC_NAMES,
+                                   "status", "error", "wall_s"]
+    assert list(frame["run_id"]) == ["a", "b", "a"], "unfinished rows are left out, old runs too"
+    assert frame.loc[0, "sag_mm"] == 1.0 and math.isnan(frame.loc[1, "sag_mm"])
+    assert list(frame["status"]) == ["ok", "failed", "ok"]
+    assert load_results(tmp_path / "x").equals(frame)
+
+
+def test_fragments_are_whole_files(tmp_path):
+    store = Store(tmp_path / "x")
+    store.write(record("a", sag_mm=1.0), {"k": [1, 2]})
+    assert store.stored_ids() == {"a"}
+    assert not [p for p in store.runs_dir.iterdir() if p.name.startswith(".")], "no temporary left behind"
+    assert store.read("a")["spec"] == {"k": [1, 2]}
+
+
+def test_timeseries_long_form(tmp_path):
+    import numpy as np
+
+    store = Store(tmp_path / "x")
+    rec = record("a", sag_mm=1.0)
+    rec["signals"] = {"t_s": np.array([0.0, 0.1]), "wheel_y_mm": np.array([1.0, 2.0]), "tire_fz_N": np.array([3.0, 4.0])}
+    store.write(rec, None)
+    store.compact(rows((0, "eccentric", "a")), [], timeseries=True)
+    ts = load_results(tmp_path / "x", timeseries=True)
+    assert list(ts.columns) == ["run_id", "t_s", "signal", "value"]
+    assert len(ts) == 4 and set(ts["signal"]) == {"wheel_y_mm", "tire_fz_N"}
+
+
+def test_gc_deletes_what_is_not_kept(tmp_path):
+    store = Store(tmp_path / "x")
+    for rid in "abc":
+        store.write(record(rid), None)
+    assert store.gc({"a"})[0] == 2
+    assert store.stored_ids() == {"a"}
+
+
+def test_second_lock_is_refused(tmp_path):
+    store = Store(tmp_path / "x")
+    with store.lock():
+        with pytest.raises(UsageError, match="another run of this study is in progress"):
+            with Store(tmp_path / "x").lock():
+                pass
+    with store.lock():  # released
+        pass
+
+
+def test_find_by_prefix(tmp_path):
+    store = Store(tmp_path / "x")
+    store.write(record("abc123"), None)
+    store.write(record("abd456"), None)
+    assert store.find("abc") == "abc123"
+    with pytest.raises(UsageError, match="2 stored runs"):
+        store.find("ab")
+
+
+def test_load_results_without_a_run_says_so(tmp_path):
+    with pytest.raises(UsageError, match="run `suspension run nothing` first"):
+        load_results("nothing", tmp_path)
+
+
+def test_import_suspension_stays_light():
+    import subprocess
+    import sys
+
+    code = "import sys, suspension; assert 'pandas' not in sys.modules and 'exudyn' not in sys.modules"
+    subprocess.run([sys.executable, "-c", code], check=True)
