@@ -1,0 +1,23 @@
+"""Design-of-experiments analysis of a study's result tables (reads the store only).
+
+Tables in, tables out; every result says what it left out (``attrs["excluded"]``,
+see :mod:`suspension.analysis.table`). Figures are in :mod:`.plots` and the HTML
+report in :mod:`.report`, imported on demand so that the analyses need no matplotlib.
+
+>>> from suspension.analysis import main_effects, pareto
+>>> me = main_effects(runs, "wheel_acc_max_ms2", by="suspension")
+>>> front = pareto(runs, {"wheel_acc_rms_ms2": "min", "tire_load_min_N": "max"})
+"""
+from __future__ import annotations
+
+from .curves import curves_records
+from .effects import curve_effects, failure_rates, interactions, main_effects
+from .factors import factor_columns, response_columns
+from .pareto import pareto
+from .sensitivity import sensitivity
+from .surface import Surface, fit_surface
+from .table import AnalysisError
+
+__all__ = ["AnalysisError", "Surface", "curve_effects", "curves_records", "factor_columns",
+           "failure_rates", "fit_surface", "interactions", "main_effects", "pareto",
+           "response_columns", "sensitivity"]

@@ -1,0 +1,235 @@
+"""Main effects, two-factor interactions, failure rates and curve effects.
+
+All functions take the tidy result table (one row per design point and
+suspension) and return a long DataFrame stamped with the exclusion record of
+:mod:`suspension.analysis.table` (``attrs["excluded"]``, ``attrs["n_used"]``,
+``attrs["not_applicable"]``).
+
+Main effects and interactions are meant for grid designs. A numeric factor
+with more than ``max_levels`` distinct values (a sampled design) is binned
+into ``bins`` quantile bins, each shown at the mean factor value of its rows;
+the binned factors are listed in ``attrs["binned"]`` so nobody mistakes a
+binned mean for a grid level.
+"""
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pandas as pd
+
+from .factors import is_numeric, resolve_factors
+from .table import (OK, SHARED, STATUSES, AnalysisError, dedupe_shared, mask_foreign_factors, require,
+                    split_usable, stamp)
+
+
+def _levels(series: pd.Series, bins: int, max_levels: int) -> tuple[pd.Series, bool]:
+    """Level of each row, binned when a numeric factor has too many values."""
+    if is_numeric(series) and series.nunique() > max_levels:
+        codes = pd.qcut(series, bins, labels=False, duplicates="drop")
+        return series.groupby(codes).transform("mean"), True
+    return series, False
+
+
+def _sorted(frame: pd.DataFrame, keys) -> pd.DataFrame:
+    """Sort by ``keys`` where possible; mixed-type level columns keep group order."""
+    try:
+        return frame.sort_values(list(keys), kind="stable").reset_index(drop=True)
+    except TypeError:
+        return frame.reset_index(drop=True)
+
+
+def _by_keys(by) -> list[str]:
+    return [] if by is None else [by]
+
+
+def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None = None,
+                 *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
+    """Mean response per level of each factor.
+
+    Parameters
+    ----------
+    df : DataFrame
+        The tidy result table.
+    response : str
+        Response column, e.g. ``"wheel_acc_max_ms2"``.
+    factors : list of str, optional
+        Factor columns; default every varying recognised factor (except ``by``).
+    by : str, optional
+        Column to split by (typically ``"suspension"``): one effect per group.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``factor, [by], level, mean, std, count``; rows where the
+        factor is NaN (another suspension's factor) get no level and are
+        counted in ``attrs["not_applicable"]``.
+    """
+    used, excluded = split_usable(df, [response] + _by_keys(by))
+    factors = resolve_factors(used, factors, exclude=_by_keys(by))
+    frames, not_applicable, binned = [], {}, []
+    for f in factors:
+        sub = used[used[f].notna()]
+        not_applicable[f] = int(len(used) - len(sub))
+        if sub.empty:
+            continue
+        level, was_binned = _levels(sub[f], bins, max_levels)
+        if was_binned:
+            binned.append(f)
+        g = sub.assign(level=level).groupby(_by_keys(by) + ["level"], sort=False)[response]
+        out = g.agg(mean="mean", std="std", count="count").reset_index()
+        out.insert(0, "factor", f)
+        frames.append(_sorted(out, _by_keys(by) + ["level"]))
+    cols = ["factor", *_by_keys(by), "level", "mean", "std", "count"]
+    result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=cols)
+    return stamp(result[cols], excluded, len(used), not_applicable=not_applicable,
+                 binned=binned, response=response)
+
+
+def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None = None,
+                 *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
+    """Mean response per pair of levels of every pair of factors.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``factor_a, factor_b, [by], level_a, level_b, mean, std, count``;
+        ``attrs["not_applicable"]`` counts, per pair ``"a x b"``, ok rows where
+        either factor is NaN.
+    """
+    used, excluded = split_usable(df, [response] + _by_keys(by))
+    factors = resolve_factors(used, factors, exclude=_by_keys(by))
+    frames, not_applicable, binned = [], {}, set()
+    for a, b in itertools.combinations(factors, 2):
+        sub = used[used[a].notna() & used[b].notna()]
+        not_applicable[f"{a} x {b}"] = int(len(used) - len(sub))
+        if sub.empty:
+            continue
+        la, ba = _levels(sub[a], bins, max_levels)
+        lb, bb = _levels(sub[b], bins, max_levels)
+        binned.update(f for f, flag in ((a, ba), (b, bb)) if flag)
+        g = sub.assign(level_a=la, level_b=lb).groupby(
+            _by_keys(by) + ["level_a", "level_b"], sort=False)[response]
+        out = g.agg(mean="mean", std="std", count="count").reset_index()
+        out.insert(0, "factor_b", b)
+        out.insert(0, "factor_a", a)
+        frames.append(_sorted(out, _by_keys(by) + ["level_a", "level_b"]))
+    cols = ["factor_a", "factor_b", *_by_keys(by), "level_a", "level_b", "mean", "std", "count"]
+    result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=cols)
+    return stamp(result[cols], excluded, len(used), not_applicable=not_applicable,
+                 binned=sorted(binned), response=response)
+
+
+def failure_rates(df: pd.DataFrame, factors=None, by: str | None = None,
+                  *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
+    """Run counts by status and the fraction not ok, per factor level.
+
+    Every run is the subject here, so nothing is excluded but rows repeating a
+    shared run (counted once); rows where the factor is NaN are counted in
+    ``not_applicable``.
+
+    Returns
+    -------
+    DataFrame
+        ``factor, [by], level, n, n_<status> for each status present,
+        frac_<status> for each status other than ok, frac_not_ok``.
+    """
+    require(df, ["status"] + _by_keys(by))
+    df, shared = dedupe_shared(mask_foreign_factors(df))
+    factors = resolve_factors(df, factors, exclude=_by_keys(by))
+    present = set(df["status"].astype(str))
+    statuses = [OK, *(s for s in STATUSES[1:] if s in present), *sorted(present - set(STATUSES))]
+    frames, not_applicable, binned = [], {}, []
+    for f in factors:
+        sub = df[df[f].notna()]
+        not_applicable[f] = int(len(df) - len(sub))
+        if sub.empty:
+            continue
+        level, was_binned = _levels(sub[f], bins, max_levels)
+        if was_binned:
+            binned.append(f)
+        counts = pd.crosstab([sub[k] for k in _by_keys(by)] + [level.rename("level")],
+                             sub["status"].astype(str))
+        counts = counts.reindex(columns=statuses, fill_value=0)
+        out = pd.DataFrame({"n": counts.sum(axis=1)})
+        for s in statuses:
+            out[f"n_{s}"] = counts[s]
+        for s in statuses[1:]:
+            out[f"frac_{s}"] = counts[s] / out["n"]
+        out["frac_not_ok"] = 1.0 - counts[OK] / out["n"]
+        out = out.reset_index()
+        out.insert(0, "factor", f)
+        frames.append(_sorted(out, _by_keys(by) + ["level"]))
+    result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+    return stamp(result, {SHARED: shared} if shared else {}, len(df),
+                 not_applicable=not_applicable, binned=binned)
+
+
+def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
+                  runs: pd.DataFrame | None = None, by: str | None = "suspension") -> pd.DataFrame:
+    """Mean kinetostatic curve per factor level (e.g. WL/WT per spring rate).
+
+    Parameters
+    ----------
+    curves : DataFrame
+        ``curves.parquet`` long form: ``run_id, point, suspension, wt_mm,
+        quantity, value``.
+    factor : str
+        Factor column; taken from ``runs`` (joined on ``run_id``) when
+        ``curves`` does not carry it.
+    quantity : str
+        ``lever_ratio``, ``wheel_load_N`` or ``wheel_rate_N_per_mm``.
+    runs : DataFrame, optional
+        The run table; needed for the factor values, and used to count the runs
+        that have no curves (by status: an infeasible geometry has none).
+    by : str or None
+        Split column, default ``suspension`` (ignored when it is the factor).
+
+    Returns
+    -------
+    DataFrame
+        ``[by], level, wt_mm, mean, std, count`` (count = runs averaged at that WT).
+        ``attrs``: ``excluded``, ``n_used`` and ``not_applicable`` count RUNS
+        (``unit == "runs"``), except curve points with a NaN value.
+        Curves are kinetostatic, hence valid whatever the dynamic run did: a
+        run with curves is used even if its status is not ok.
+    """
+    by = None if by == factor else by
+    require(curves, ["run_id", "wt_mm", "quantity", "value"])
+    cur = curves[curves["quantity"] == quantity]
+    if cur.empty:
+        raise AnalysisError(f"curves table has no quantity {quantity!r}; it has "
+                            f"{', '.join(map(str, curves['quantity'].unique()))}")
+    excluded: dict[str, int] = {}
+    if runs is not None:
+        require(runs, ["run_id", "status"])
+        lacking = runs[~runs["run_id"].isin(cur["run_id"])].drop_duplicates("run_id")
+        for s, n in lacking["status"].astype(str).value_counts(sort=False).items():
+            excluded[f"no curves: status={s}"] = int(n)
+    if factor not in cur.columns or (by is not None and by not in cur.columns):
+        if runs is None:
+            raise AnalysisError(f"curves table has no column {factor!r}; pass runs= to join it")
+        keys = [c for c in dict.fromkeys([factor, *_by_keys(by)]) if c not in cur.columns]
+        require(runs, keys)
+        runs = mask_foreign_factors(runs)
+        cur = cur.merge(runs[["run_id", *keys]].drop_duplicates("run_id"), on="run_id", how="left")
+    # A run shared by several points (same run_id) counts once per level.
+    cur = cur.drop_duplicates(["run_id", factor, "wt_mm"])
+    no_level = cur[factor].isna()
+    not_applicable = {factor: int(cur.loc[no_level, "run_id"].nunique())}
+    cur = cur[~no_level]
+    missing = cur["value"].isna()
+    if missing.any():
+        excluded["missing value (curve points)"] = int(missing.sum())
+        cur = cur[~missing]
+    g = cur.groupby(_by_keys(by) + [factor, "wt_mm"], sort=True)["value"]
+    out = g.agg(mean="mean", std="std", count="count").reset_index().rename(columns={factor: "level"})
+    return stamp(out, excluded, int(cur["run_id"].nunique()), factor=factor, quantity=quantity,
+                 unit="runs", not_applicable=not_applicable)
+
+
+def level_label(value) -> str:
+    """Short text of a level for legends and tables."""
+    if isinstance(value, (float, np.floating)):
+        return format(float(value), ".4g")
+    return str(value)

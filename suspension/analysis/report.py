@@ -1,0 +1,280 @@
+"""``results/NAME/report/index.html``: the analyses that apply to a study's design.
+
+Sections, in order, each present only when it applies:
+
+Study (always)            description, design method and options, factors, responses
+Runs by status (always)   counts per suspension and status; when any run is not ok,
+                          the distinct error messages and the failure rates per factor level
+Main effects (always)     per response, one line per suspension
+Interactions              full-factorial designs with two or more varying factors
+Response surface          full-factorial and sampled designs (quadratic when the
+                          design supports it, else linear), per suspension
+Sensitivity               Sobol (saltelli design) or Morris (morris design)
+Pareto front              two or more responses
+Kinetostatic curves       WL/WT per factor level, when curves.parquet exists
+Time series (Fig. 10/11)  chosen runs, when timeseries.parquet exists
+
+A section that cannot be computed (an :class:`AnalysisError`: too few runs,
+lost Sobol blocks, ...) shows the reason instead of numbers. Images are PNGs
+beside ``index.html``, so the folder is self-contained.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from . import html as h
+from . import plots
+from .effects import curve_effects, failure_rates, interactions, level_label, main_effects
+from .factors import default_responses, factor_columns, is_numeric, varying
+from .pareto import default_sense, pareto
+from .sensitivity import sensitivity
+from .surface import fit_surface
+from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
+
+BY = "suspension"
+_SAMPLED = ("latin_hypercube", "sobol", "random")
+
+
+def read_results(results_dir) -> tuple[pd.DataFrame, dict, pd.DataFrame | None, pd.DataFrame | None]:
+    """``runs, manifest, curves or None, timeseries or None`` of a results folder."""
+    d = Path(results_dir)
+    runs_path = d / "runs.parquet"
+    if not runs_path.exists():
+        raise AnalysisError(f"{runs_path}: no result table (run the study first)")
+    manifest = json.loads((d / "manifest.json").read_text()) if (d / "manifest.json").exists() else {}
+    optional = [pd.read_parquet(d / n) if (d / n).exists() else None
+                for n in ("curves.parquet", "timeseries.parquet")]
+    return pd.read_parquet(runs_path), manifest, optional[0], optional[1]
+
+
+class _Writer:
+    """Holds the page, the output folder and the tables while sections are added."""
+
+    def __init__(self, out: Path, runs: pd.DataFrame, manifest: dict, responses: list[str]):
+        self.out, self.runs, self.responses = out, runs, responses
+        # The resolved study: under "resolved_study" (the store), or "study" itself when a dict.
+        study = manifest.get("resolved_study", manifest.get("study"))
+        self.study = study if isinstance(study, dict) else {}
+        self.design = self.study.get("design") or {}
+        self.method = self.design.get("method", "full_factorial")
+        self.runs = runs = mask_foreign_factors(runs)
+        self.factors = varying(runs, [f for f in factor_columns(runs) if f != BY])
+        self.page = h.Page(f"Study report: {out.parent.name}")
+
+    def figure(self, parts: list, name: str, draw, *args, **kwargs) -> None:
+        """Draw a PNG beside the page and reference it."""
+        path = self.out / f"{h.slug(name)}.png"
+        draw(*args, path, **kwargs)
+        parts.append(h.image(path.name, name))
+
+    def guarded(self, parts: list, what: str, fn) -> None:
+        """Run one analysis; an AnalysisError becomes a visible note, not a crash."""
+        try:
+            fn()
+        except AnalysisError as err:
+            parts.append(h.para(f"{what}: not computed: {err}", "warn"))
+
+    # ------------------------------------------------------------ sections
+    def study_section(self) -> None:
+        s = self.page.section("Study")
+        s.append(h.para(self.study.get("description") or "(no description in manifest.json)"))
+        opts = {k: v for k, v in self.design.items() if k != "factors"}
+        options = {"method": self.method, **opts}
+        s.append(h.para("Design: " + ", ".join(f"{k} = {v}" for k, v in options.items())))
+        specs = self.design.get("factors") or {f: "(from table)" for f in self.factors}
+        s.append(h.table(pd.DataFrame({"factor": list(specs),
+                                       "specification": [json.dumps(v) for v in specs.values()]})))
+        s.append(h.para(f"{len(self.runs)} rows, {self.runs['point'].nunique()} design points; "
+                        f"responses shown: {', '.join(self.responses)}", "note"))
+
+    def status_section(self) -> None:
+        s = self.page.section("Runs by status")
+        runs, shared = dedupe_shared(mask_foreign_factors(self.runs))
+        counts = pd.crosstab(runs[BY], runs["status"], margins=True, margins_name="all")
+        s.append(h.table(counts, "{:.0f}", index=True))
+        s.append(h.para(f"Distinct simulations; {len(self.runs)} table rows, of which {shared} repeat a "
+                        "run shared by several points.", "note"))
+        bad = runs[runs["status"] != OK]
+        if len(bad):
+            errors = (bad.assign(error=bad["error"].fillna("").astype(str).str.slice(0, 160))
+                      .groupby(["status", "error"]).size().rename("runs").reset_index()
+                      .sort_values("runs", ascending=False).head(12))
+            s.append(h.para("Most frequent errors:"))
+            s.append(h.table(errors))
+            s.append(self._failure_rates())
+
+    def _failure_rates(self) -> str:
+        if not self.factors:
+            return ""
+        fr = failure_rates(self.runs, self.factors, by=BY)
+        cols = [c for c in fr.columns if c == "factor" or c == BY or c == "level" or c == "n"
+                or c.startswith("frac_")]
+        return h.para("Failure rates per factor level:") + h.table(fr[cols])
+
+    def main_effects_section(self) -> None:
+        s = self.page.section("Main effects")
+        for r in self.responses:
+            def one(r=r):
+                me = main_effects(self.runs, r, self.factors or None, by=BY)
+                self.figure(s, f"main_effects_{r}", plots.main_effects_plot, me)
+                s.append(h.para(describe_excluded(me.attrs), "note"))
+                counts = me.groupby(["factor", BY])["count"].nunique()
+                if (counts > 1).any() and not me.attrs["binned"]:
+                    # Lost runs unbalance a grid: a level mean then mixes other factors unevenly.
+                    s.append(h.para("Unbalanced: some levels have fewer runs than others (see count); "
+                                    "their means are not adjusted for the missing combinations.", "warn"))
+                s.append(h.table(me.assign(level=me["level"].map(level_label))))
+            self.guarded(s, f"main effects of {r}", one)
+
+    def interactions_section(self) -> None:
+        if self.method != "full_factorial" or len(self.factors) < 2:
+            return
+        s = self.page.section("Interactions")
+        for r in self.responses:
+            def one(r=r):
+                it = interactions(self.runs, r, self.factors, by=BY)
+                self.figure(s, f"interactions_{r}", plots.interaction_plot, it)
+                s.append(h.para(describe_excluded(it.attrs), "note"))
+            self.guarded(s, f"interactions of {r}", one)
+
+    def surface_section(self) -> None:
+        if self.method not in ("full_factorial", *_SAMPLED) or not self.factors:
+            return
+        s = self.page.section("Response surface")
+        for r in self.responses:
+            for key, g in self.runs.groupby(BY, sort=True):
+                self.guarded(s, f"surface of {r} ({key})",
+                             lambda r=r, key=key, g=g: self._surface(s, r, key, g))
+
+    def _surface(self, s: list, r: str, key, g: pd.DataFrame) -> None:
+        try:
+            surf = fit_surface(g, r, order=2)
+        except AnalysisError:
+            surf = fit_surface(g, r, order=1)
+        s.append(f"<h3>{h.esc(r)} — {h.esc(key)}</h3>")
+        s.append(h.para(f"order {surf.order}: R² = {surf.r2:.4f}, LOO Q² = {surf.q2:.4f}; "
+                        + describe_excluded(surf.attrs), "note"))
+        s.append(h.table(surf.coefficients, index=True))
+        s.append(h.para("Ranking by |standardised coefficient|: "
+                        + ", ".join(surf.ranking["term"].head(6))))
+        numeric = [f for f in surf.ranking["term"] if f in surf.coding and surf.coding[f][0] == "numeric"]
+        if len(numeric) >= 2:
+            used, _ = split_usable(g, [r, *surf.factors])
+            self.figure(s, f"surface_{r}_{key}", plots.surface_contour, surf, numeric[0], numeric[1],
+                        data=used)
+
+    def sensitivity_section(self) -> None:
+        method = {"saltelli": "sobol", "morris": "morris"}.get(self.method)
+        if method is None:
+            return
+        s = self.page.section("Sensitivity")
+        for r in self.responses:
+            self.guarded(s, f"{method} of {r}", lambda r=r: self._sensitivity(s, r, method))
+
+    def _sensitivity(self, s: list, r: str, method: str) -> None:
+        s.append(f"<h3>{h.esc(r)}</h3>")
+        try:
+            res = sensitivity(self.runs, r, method, design=self.design or None)
+        except AnalysisError as err:
+            if "missing='drop'" not in str(err):
+                raise
+            res = sensitivity(self.runs, r, method, design=self.design or None, missing="drop")
+            s.append(h.para(f"{err} — shown below with the complete blocks only: "
+                            + ", ".join(f"{k}: {v['blocks_used']} of {v['blocks_total']}"
+                                        for k, v in res.attrs["groups"].items()), "warn"))
+        self.figure(s, f"{method}_{r}", plots.sensitivity_plot, res)
+        skipped = ", ".join(map(str, res.attrs["skipped"]))
+        s.append(h.para(describe_excluded(res.attrs)
+                        + (f"; not analysed (the design's factors are not theirs): {skipped}"
+                           if skipped else ""),
+                        "note"))
+        s.append(h.table(res))
+
+    def pareto_section(self, objectives: dict | None) -> None:
+        objectives = objectives or {r: default_sense(r) for r in self.responses[:2]}
+        if len(objectives) < 2:
+            return
+        s = self.page.section("Pareto front")
+
+        def one():
+            front = pareto(self.runs, objectives)
+            used, _ = split_usable(self.runs, list(objectives))
+            self.figure(s, "pareto", plots.pareto_plot, used, front)
+            s.append(h.para(", ".join(f"{k}: {v}" for k, v in objectives.items()) + "; "
+                            + describe_excluded(front.attrs), "note"))
+            cols = ["run_id", "point", BY, *self.factors, *objectives]
+            s.append(h.table(front[[c for c in dict.fromkeys(cols) if c in front.columns]]))
+        self.guarded(s, "Pareto front", one)
+
+    def curves_section(self, curves: pd.DataFrame | None) -> None:
+        if curves is None or curves.empty:
+            return
+        s = self.page.section("Kinetostatic curves")
+        # Scenario factors (speed, road) cannot change a kinetostatic curve.
+        geometric = [f for f in self.factors if not f.startswith("scenario.")]
+        for f in (geometric or [BY])[:4]:
+            def one(f=f):
+                ce = curve_effects(curves, f, "wheel_load_N", runs=self.runs)
+                self.figure(s, f"curves_wheel_load_{f}", plots.curves_plot, ce)
+                s.append(h.para(describe_excluded(ce.attrs), "note"))
+            self.guarded(s, f"WL/WT per level of {f}", one)
+
+    def timeseries_section(self, ts: pd.DataFrame | None, chosen: dict | None) -> None:
+        if ts is None or ts.empty:
+            return
+        s = self.page.section("Time series (Fig. 10/11)")
+        if chosen is None:
+            have = self.runs[self.runs["run_id"].isin(ts["run_id"].unique())].sort_values("point")
+            first = have[have["point"] == have["point"].iloc[0]] if len(have) else have
+            chosen = {row.run_id: f"{row.suspension} (point {row.point})" for row in first.itertuples()}
+        signals = [sig for sig in ("wheel_y_mm", "wheel_ay_ms2") if sig in set(ts["signal"])]
+        if not chosen or not signals:
+            s.append(h.para("no stored wheel_y_mm / wheel_ay_ms2 signals for the chosen runs", "warn"))
+            return
+        self.figure(s, "timeseries", plots.timeseries_plot, ts, chosen, signals=signals)
+        s.append(h.para("runs: " + ", ".join(f"{v} = {k}" for k, v in chosen.items()), "note"))
+
+
+def write_report(results_dir, responses=None, *, objectives: dict | None = None,
+                 timeseries_runs: dict | None = None) -> str:
+    """Write ``results_dir/report/index.html`` and its PNGs; return the page's path.
+
+    Parameters
+    ----------
+    results_dir : path
+        A results folder (``runs.parquet``, ``manifest.json``, optional
+        ``curves.parquet`` and ``timeseries.parquet``).
+    responses : list of str, optional
+        Responses to analyse; default :func:`~suspension.analysis.factors.default_responses`.
+    objectives : dict, optional
+        Pareto objectives ``{response: "min"|"max"}``; default the first two
+        responses with :func:`~suspension.analysis.pareto.default_sense`.
+    timeseries_runs : dict, optional
+        ``run_id -> label`` for Fig. 10/11; default the lowest point with stored series.
+    """
+    runs, manifest, curves, ts = read_results(results_dir)
+    responses = list(responses) if responses else default_responses(runs)
+    unknown = [r for r in responses if r not in runs.columns]
+    if unknown:
+        raise AnalysisError(f"unknown response(s) {', '.join(unknown)}; the table has "
+                            f"{', '.join(c for c in runs.columns if is_numeric(runs[c]))}")
+    out = Path(results_dir) / "report"
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.glob("*.png"):  # stale figures of a previous report would mislead
+        old.unlink()
+    w = _Writer(out, runs, manifest, responses)
+    w.study_section()
+    w.status_section()
+    w.main_effects_section()
+    w.interactions_section()
+    w.surface_section()
+    w.sensitivity_section()
+    w.pareto_section(objectives)
+    w.curves_section(curves)
+    w.timeseries_section(ts, timeseries_runs)
+    path = out / "index.html"
+    path.write_text(w.page.render(), encoding="utf-8")
+    return str(path)

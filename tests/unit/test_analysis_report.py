@@ -1,0 +1,186 @@
+"""The HTML report of small synthetic results folders (contract of the store)."""
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import math
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from suspension.analysis.curves import curves_records
+from suspension.analysis.report import write_report
+from suspension.commands import report as report_command
+from suspension.errors import UsageError
+from suspension.study.design import expand
+
+RATE, SPEED, FG = "eccentric.spring.rate_N_per_mm", "scenario.speed_kmh", "eccentric.geometry.FG_mm"
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def _row(run_id, point, suspension, factors, acc, status="ok"):
+    ok = status == "ok"
+    return {"run_id": run_id, "point": point, "suspension": suspension, **factors,
+            "wheel_acc_max_ms2": acc if ok else np.nan, "wheel_rise_max_mm": 20 + 0.3 * acc if ok else np.nan,
+            "tire_load_min_N": 2000 - 40 * acc if ok else np.nan, "status": status,
+            "error": None if ok else "integration failed: step size too small <t=0.31 s>", "wall_s": 2.0}
+
+
+def _write(folder: Path, rows, design, curves=None, ts=None) -> Path:
+    folder.mkdir(parents=True)
+    pd.DataFrame(rows).to_parquet(folder / "runs.parquet", index=False)
+    (folder / "manifest.json").write_text(json.dumps(
+        {"study": {"description": f"Synthetic {design['method']} study & <check>", "design": design}}))
+    if curves:
+        pd.DataFrame(curves).to_parquet(folder / "curves.parquet", index=False)
+    if ts:
+        pd.DataFrame(ts).to_parquet(folder / "timeseries.parquet", index=False)
+    return folder
+
+
+def grid_results(root: Path) -> Path:
+    """spring_rate_speed-like: rate (eccentric only) x speed, both suspensions, 2 lost runs."""
+    design = {"method": "full_factorial", "factors": {RATE: [80.0, 90.4, 100.0], SPEED: [30, 45, 60]}}
+    rows, curves, ts = [], [], []
+    t = np.linspace(0.0, 1.0, 101)
+    for p, pt in enumerate(expand(design)):
+        for s in ("reference", "eccentric"):
+            # The reference run does not depend on the eccentric rate: one run_id for 3 points.
+            rid = f"ecc-{p}" if s == "eccentric" else f"ref-{pt[SPEED]}"
+            rate = pt[RATE] if s == "eccentric" else 90.0
+            status = {(8, "eccentric"): "failed", (5, "eccentric"): "infeasible"}.get((p, s), "ok")
+            factors = {RATE: pt[RATE] if s == "eccentric" else np.nan, SPEED: pt[SPEED]}
+            rows.append(_row(rid, p, s, factors, 5 + 0.1 * pt[SPEED] + 0.02 * rate, status))
+            if status != "infeasible":
+                wt = np.linspace(0.0, 160.0, 17)
+                curves += curves_records(rid, p, s, {"wt_mm": wt, "lever_ratio": 2 + 0 * wt,
+                                                     "wheel_load_N": 900 + rate * wt / 8,
+                                                     "wheel_rate_N_per_mm": rate / 8 + 0 * wt})
+            if p == 0:
+                for sig, v in (("wheel_y_mm", 320 + 15 * np.sin(9 * t)), ("wheel_ay_ms2", 40 * np.cos(9 * t))):
+                    ts += [{"run_id": rid, "t_s": a, "signal": sig, "value": b} for a, b in zip(t, v)]
+    return _write(root / "spring_rate_speed", rows, design, curves, ts)
+
+
+def saltelli_results(root: Path) -> Path:
+    """eccentric_sobol-like: saltelli over two eccentric dimensions, one lost run."""
+    design = {"method": "saltelli", "samples": 16, "seed": 3, "calc_second_order": False,
+              "factors": {FG: {"low": 6.0, "high": 12.0}, RATE: {"low": 80.0, "high": 100.0}}}
+    rows = []
+    for p, pt in enumerate(expand(design)):
+        acc = 3.0 + math.sin(pt[FG]) + 0.05 * pt[RATE]
+        rows.append(_row(f"e-{p}", p, "eccentric", pt, acc, "infeasible" if p == 6 else "ok"))
+        rows.append(_row(f"r-{p}", p, "reference", {FG: np.nan, RATE: np.nan}, 9.0))
+    return _write(root / "eccentric_sobol", rows, design)
+
+
+def lhs_results(root: Path) -> Path:
+    """eccentric_geometry_lhs-like: latin hypercube, quadratic law."""
+    design = {"method": "latin_hypercube", "samples": 30, "seed": 2,
+              "factors": {FG: {"low": 6.0, "high": 12.0}, RATE: {"low": 80.0, "high": 100.0}}}
+    rows = [_row(f"e-{p}", p, "eccentric", pt, 1 + 0.3 * (pt[FG] - 9) ** 2 + 0.04 * pt[RATE])
+            for p, pt in enumerate(expand(design))]
+    return _write(root / "eccentric_geometry_lhs", rows, design)
+
+
+def sections(page: str) -> list[str]:
+    return re.findall(r"<h2>(.*?)</h2>", page)
+
+
+def images_exist(index: Path) -> list[str]:
+    page = index.read_text()
+    srcs = re.findall(r'<img src="([^"]+)"', page)
+    assert srcs, "report references no image"
+    for src in srcs:
+        assert "/" not in src and not src.startswith("http"), src  # beside the page, no network
+        assert (index.parent / src).read_bytes()[:8] == PNG, src
+    assert "http" not in page.replace("http-equiv", "")
+    return srcs
+
+
+def test_grid_report_sections_images_and_counts(tmp_path):
+    index = Path(write_report(grid_results(tmp_path)))
+    assert index == tmp_path / "spring_rate_speed" / "report" / "index.html"
+    page = index.read_text()
+    assert sections(page) == ["Study", "Runs by status", "Main effects", "Interactions", "Response surface",
+                              "Pareto front", "Kinetostatic curves", "Time series (Fig. 10/11)"]
+    srcs = images_exist(index)
+    assert {"main_effects_wheel_acc_max_ms2.png", "interactions_wheel_acc_max_ms2.png", "pareto.png",
+            f"curves_wheel_load_{RATE}.png", "timeseries.png"} <= set(srcs)
+    assert "Synthetic full_factorial study &amp; &lt;check&gt;" in page   # escaped, not raw
+    assert "&lt;t=0.31 s&gt;" in page                                    # error message shown, escaped
+    assert "excluded: status=failed 1, status=infeasible 1" in page      # lost runs are reported
+    assert "Failure rates per factor level" in page
+    for s in ("eccentric", "reference"):                                 # main effects for both
+        assert f"<td>{s}</td>" in page
+
+
+def test_saltelli_report_has_sensitivity_and_reports_lost_blocks(tmp_path):
+    index = Path(write_report(saltelli_results(tmp_path), ["wheel_acc_max_ms2"]))
+    page = index.read_text()
+    assert sections(page) == ["Study", "Runs by status", "Main effects", "Sensitivity"]
+    assert "sobol_wheel_acc_max_ms2.png" in images_exist(index)
+    assert "1 of 64 runs lost (status=infeasible 1)" in page
+    assert "eccentric: 15 of 16" in page          # the complete base samples that were analysed
+
+
+def test_lhs_report_has_surface_and_pareto(tmp_path):
+    index = Path(write_report(lhs_results(tmp_path)))
+    page = index.read_text()
+    assert "Response surface" in sections(page) and "Pareto front" in sections(page)
+    assert "order 2: R² = 1.0000" in page
+    assert "surface_wheel_acc_max_ms2_eccentric.png" in images_exist(index)
+
+
+def test_unknown_response_and_missing_folder(tmp_path):
+    folder = lhs_results(tmp_path)
+    with pytest.raises(Exception, match="unknown response"):
+        write_report(folder, ["wheel_acc_max_m_s2"])
+    parser = argparse.ArgumentParser()
+    report_command.add_arguments(parser)
+    with pytest.raises(UsageError, match="no results"):
+        report_command.run(parser.parse_args(["nothing", "--results", str(tmp_path)]))
+
+
+def test_report_command(tmp_path, capsys):
+    lhs_results(tmp_path)
+    parser = argparse.ArgumentParser()
+    report_command.add_arguments(parser)
+    args = parser.parse_args(["eccentric_geometry_lhs", "--results", str(tmp_path),
+                              "--response", "wheel_acc_max_ms2", "--response", "tire_load_min_N"])
+    assert report_command.run(args) == 0
+    out = capsys.readouterr().out.strip()
+    assert out.endswith("report/index.html") and Path(out).exists()
+    assert "responses shown: wheel_acc_max_ms2, tire_load_min_N" in Path(out).read_text()
+
+
+def chromium() -> str | None:
+    return shutil.which("chromium") or shutil.which("chromium-browser")
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(chromium() is None, reason="headless chromium not installed (apt-get install chromium)")
+def test_report_renders_in_headless_chromium(tmp_path):
+    index = Path(write_report(grid_results(tmp_path)))
+    shot = tmp_path / "shot.png"
+    cmd = [chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+           "--disable-component-update", "--disable-sync", "--no-first-run",
+           f"--user-data-dir={tmp_path / 'profile'}", "--window-size=1280,2400",
+           f"--screenshot={shot}", index.as_uri()]
+    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
+    dom = subprocess.run([*cmd[:-2], "--dump-dom", index.as_uri()], check=True, capture_output=True,
+                         text=True, timeout=120).stdout
+    assert "<h2>Main effects</h2>" in dom
+    from matplotlib.image import imread
+
+    pixels = imread(shot)[..., :3]
+    # The page is mostly white; the plots' coloured lines and dark text must be there.
+    assert pixels.std() > 0.05
+    colourful = (pixels.max(axis=2) - pixels.min(axis=2)) > 0.3
+    assert colourful.mean() > 0.001
