@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 NAME   ?=
 
-.PHONY: install test test-slow bench study
+.PHONY: install test test-slow bench study report nightly
 install: $(STAMP)
 
 $(STAMP): setup.cfg pyproject.toml
@@ -26,3 +26,10 @@ study: $(STAMP)
 	@test -n "$(NAME)" || { echo "usage: make study NAME=<study under studies/>" >&2; exit 2; }
 	@$(VENV)/bin/suspension run --help >/dev/null 2>&1 || { echo "make study: the study runner is not built yet (see the open issue on declarative studies)" >&2; exit 2; }
 	$(VENV)/bin/suspension run studies/$(NAME).yaml
+
+report: $(STAMP)
+	@test -n "$(NAME)" || { echo "usage: make report NAME=<study>" >&2; exit 2; }
+	$(VENV)/bin/suspension report $(NAME)
+
+nightly: $(STAMP)
+	$(VENV)/bin/suspension nightly $(if $(TAG),--tag $(TAG))

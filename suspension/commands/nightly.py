@@ -1,0 +1,46 @@
+"""suspension nightly: run tagged studies incrementally and gate them against baselines."""
+from __future__ import annotations
+
+import sys
+
+HELP = "run every tagged study incrementally and compare it with its accepted baseline (exit 1 on regression)"
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--tag", default="nightly", help="run the studies carrying this tag (default: nightly)")
+    p.add_argument("--results", metavar="DIR", help="results folder (default: results/)")
+    p.add_argument("--accept", nargs="*", metavar="STUDY",
+                   help="record the current results as baseline (every tagged study when none is named)")
+    p.add_argument("--baselines", metavar="DIR", help="baselines folder (default: baselines/, tracked in git)")
+    p.add_argument("--executor", choices=("serial", "process", "dask"))
+    p.add_argument("--workers", type=int)
+    p.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address, e.g. tcp://HOST:8786")
+
+
+def run(args) -> int:
+    from ..errors import UsageError
+    from ..nightly import night as nights
+    from ..nightly import summary
+    from ..results import results_root
+
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers: must be >= 1, got {args.workers}")
+    opts = dict(results_dir=args.results, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
+                baselines_root=args.baselines)
+    if args.accept is not None:
+        for line in nights.accept(nights.tagged_studies(args.tag, args.accept or None), **opts):
+            print(line)
+        return 0
+    paths = nights.tagged_studies(args.tag)
+    if not paths:
+        raise UsageError(f"no study under studies/ carries the tag '{args.tag}'")
+    results = nights.night(paths, **opts)
+    date = nights.today()
+    path = summary.write(results, results_root(args.results) / "nightly" / date, date, nights.commit_range(results))
+    for r in results:
+        state = "REGRESSED" if r.regressed else ("no baseline" if not r.has_baseline and not r.error else "ok")
+        print(f"{r.name}: {state}; {r.executed} runs executed, {r.reused} reused"
+              + (f"; {r.error}" if r.error else "")
+              + "".join(f"\n  {f.what} at {f.where}: {f.old} -> {f.new}" for f in r.findings if f.regression))
+    print(f"summary: {path}", file=sys.stderr)
+    return 1 if any(r.regressed for r in results) else 0

@@ -1,0 +1,1 @@
+"""Nightly sweeps with a regression gate: run tagged studies, compare with baselines."""

@@ -1,0 +1,82 @@
+"""Accepted baselines: small, git-tracked summaries of a study's results.
+
+``baselines/NAME/`` holds ``runs.csv`` (suspension, factor values, status and
+metrics of every row: what a comparison needs, nothing a re-run could not
+make again), ``effects.json`` (the factor effect sizes per response that the
+ranking check compares) and ``manifest.json`` (where the numbers came from).
+CSV and JSON keep the baseline small and its changes readable in a diff.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..metrics import METRIC_NAMES
+
+BASELINES_DIR = Path(os.environ.get("SUSPENSION_BASELINES", Path(__file__).resolve().parents[2] / "baselines"))
+
+
+def metric_columns(df: pd.DataFrame) -> list[str]:
+    return [m for m in METRIC_NAMES if m in df.columns]
+
+
+def factor_columns(df: pd.DataFrame) -> list[str]:
+    """Factors are the study-named columns: they contain a dot (``scenario.speed_kmh``)."""
+    return [c for c in df.columns if "." in c]
+
+
+def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
+    """Range of the level means of every factor, per metric: the factors' ranking.
+
+    ``suspension`` counts as a factor like any other. Metrics that are NaN on
+    every row, and designs with fewer than two factors, give no ranking.
+    """
+    from ..analysis import main_effects
+    from ..analysis.table import AnalysisError
+
+    factors = factor_columns(df) + (["suspension"] if df["suspension"].nunique() > 1 else [])
+    out: dict[str, dict[str, float]] = {}
+    if len(factors) < 2:
+        return out
+    for metric in metric_columns(df):
+        if df.loc[df["status"] == "ok", metric].isna().all():
+            continue
+        try:
+            me = main_effects(df, metric, factors=factors)
+        except AnalysisError:
+            continue
+        sizes = me.groupby("factor")["mean"].agg(lambda s: float(s.max() - s.min()))
+        out[metric] = {f: float(v) for f, v in sizes.items() if not math.isnan(v)}
+    return out
+
+
+def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = None) -> Path:
+    """Record the current table and its effects as the baseline of study ``name``."""
+    folder = Path(root or BASELINES_DIR) / name
+    folder.mkdir(parents=True, exist_ok=True)
+    cols = ["suspension", *factor_columns(table), "status", *metric_columns(table)]
+    table[cols].to_csv(folder / "runs.csv.tmp", index=False, float_format="%.17g")
+    (folder / "effects.json.tmp").write_text(json.dumps(effect_sizes(table), indent=1, sort_keys=True))
+    (folder / "manifest.json.tmp").write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str))
+    for part in ("runs.csv", "effects.json", "manifest.json"):  # all three or none look updated
+        os.replace(folder / f"{part}.tmp", folder / part)
+    return folder
+
+
+def load(name: str, root: Path | None = None) -> tuple[pd.DataFrame, dict, dict] | None:
+    """(table, effects, manifest) of the accepted baseline, or None when there is none."""
+    folder = Path(root or BASELINES_DIR) / name
+    if not (folder / "runs.csv").is_file():
+        return None
+    table = pd.read_csv(folder / "runs.csv")
+    for col in factor_columns(table):  # categorical factor values come back as text
+        if table[col].dtype == object:
+            table[col] = table[col].where(table[col].notna(), np.nan)
+    effects = json.loads((folder / "effects.json").read_text()) if (folder / "effects.json").is_file() else {}
+    manifest = json.loads((folder / "manifest.json").read_text()) if (folder / "manifest.json").is_file() else {}
+    return table, effects, manifest

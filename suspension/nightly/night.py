@@ -1,0 +1,130 @@
+"""One night: run every tagged study incrementally, compare with its baseline.
+
+A study that fails to run is itself a regression and never stops the others.
+"""
+from __future__ import annotations
+
+import datetime as dt
+import io
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import SuspensionError, UsageError
+from . import baseline
+from .compare import Finding, compare_rankings, compare_tables
+from .tolerances import gate
+
+
+@dataclass
+class StudyNight:
+    """What one study did tonight and what changed against its baseline."""
+
+    name: str
+    executed: int = 0
+    reused: int = 0
+    findings: list[Finding] = field(default_factory=list)
+    error: str = ""
+    has_baseline: bool = False
+    baseline_commit: str | None = None
+
+    @property
+    def regressed(self) -> bool:
+        return bool(self.error) or any(f.regression for f in self.findings)
+
+
+def tagged_studies(tag: str, only: list[str] | None = None) -> list[Path]:
+    """Study files under studies/ carrying ``tag`` (or exactly ``only``, when given)."""
+    from ..config.studies import STUDIES_DIR, find_study, parse_study
+
+    if only:
+        return [find_study(name) for name in only]
+    found = []
+    for path in sorted(STUDIES_DIR.glob("*.yaml")):
+        try:
+            if tag in parse_study(str(path)).tags:
+                found.append(path)
+        except SuspensionError:
+            found.append(path)  # a broken study file is reported when it runs, not skipped
+    return found
+
+
+def run_study(path: Path, *, results_dir, executor, workers, scheduler, simulate=None):
+    """Run one study incrementally; return (summary, table, manifest, study).
+
+    ``simulate`` is the runner's test hook (see ``runner.run``); None = the model.
+    """
+    from ..results import load_results, results_root
+    from ..study import runner, spec
+    from ..study.store import Store
+
+    study, points = spec.load(str(path))
+    quiet = io.StringIO()  # per-run progress would drown the night's summary
+    summary = runner.run((study, points), executor=executor, workers=workers, scheduler=scheduler,
+                         results_dir=results_dir, stream=quiet, simulate=simulate)
+    table = load_results(study.name, results_dir)
+    manifest = Store(results_root(results_dir) / study.name).manifest() or {}
+    return summary, table, manifest, study
+
+
+def night(paths: list[Path], *, results_dir=None, executor=None, workers=None, scheduler=None,
+          baselines_root=None, simulate=None) -> list[StudyNight]:
+    """Run and compare every study; exceptions become that study's error."""
+    out = []
+    for path in paths:
+        s = StudyNight(name=path.stem)
+        try:
+            summary, table, _, study = run_study(path, results_dir=results_dir, executor=executor,
+                                                 workers=workers, scheduler=scheduler, simulate=simulate)
+            s.executed, s.reused = summary["runs_executed"], summary["runs_cached"]
+            base = baseline.load(study.name, baselines_root)
+            if base is not None:
+                s.has_baseline = True
+                old, old_effects, old_manifest = base
+                s.baseline_commit = old_manifest.get("git_commit")
+                tolerances, problems = gate(study.nightly, baseline.metric_columns(table))
+                if problems:
+                    raise UsageError("; ".join(f"{k}: {m}" for k, m in problems))
+                factors = baseline.factor_columns(table)
+                s.findings = compare_tables(old, table, factors, tolerances)
+                s.findings += compare_rankings(old_effects, baseline.effect_sizes(table), tolerances)
+        except KeyboardInterrupt:
+            raise
+        except Exception as err:  # noqa: BLE001 -- any failure of one study is that study's regression
+            s.error = f"{type(err).__name__}: {err}".splitlines()[0] if not isinstance(err, SuspensionError) \
+                else str(err).replace("\n", "; ")
+        out.append(s)
+    return out
+
+
+def accept(paths: list[Path], *, results_dir=None, executor=None, workers=None, scheduler=None,
+           baselines_root=None, simulate=None) -> list[str]:
+    """Run each study (incrementally) and record its table as the baseline."""
+    lines = []
+    for path in paths:
+        summary, table, manifest, study = run_study(path, results_dir=results_dir, executor=executor,
+                                                    workers=workers, scheduler=scheduler, simulate=simulate)
+        folder = baseline.accept(study.name, table, manifest, baselines_root)
+        lines.append(f"{study.name}: baseline of {len(table)} rows written to {folder}")
+    return lines
+
+
+def commit_range(results: list[StudyNight]) -> str:
+    """``<baseline commit>..<HEAD>`` for the summary, as far as git can tell."""
+    head = _git("rev-parse", "--short", "HEAD")
+    bases = {r.baseline_commit[:12] for r in results if r.baseline_commit}
+    base = ", ".join(sorted(bases)) if bases else "no baseline"
+    return f"{base}..{head or 'unknown'}"
+
+
+def _git(*args) -> str | None:
+    try:
+        out = subprocess.run(["git", *args], capture_output=True, text=True, timeout=10,
+                             cwd=Path(__file__).resolve().parents[2])
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    return out.stdout.strip() if out.returncode == 0 else None
+
+
+def today() -> str:
+    return dt.date.today().isoformat()

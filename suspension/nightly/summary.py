@@ -1,0 +1,65 @@
+"""The morning answer: summary.md and summary.html of one night."""
+from __future__ import annotations
+
+import html
+from pathlib import Path
+
+from .night import StudyNight
+
+
+def markdown(results: list[StudyNight], date: str, commits: str) -> str:
+    regressed = [r.name for r in results if r.regressed]
+    lines = [f"# Nightly {date}", "", f"Commits: `{commits}`", "",
+             f"**{'REGRESSION in ' + ', '.join(regressed) if regressed else 'No regression'}** "
+             f"({len(results)} studies)", ""]
+    for r in results:
+        lines += [f"## {r.name}: {'REGRESSED' if r.regressed else 'ok'}", "",
+                  f"Runs executed: {r.executed}, reused: {r.reused}.", ""]
+        if r.error:
+            lines += [f"The study failed to run: `{r.error}`", ""]
+            continue
+        if not r.has_baseline:
+            lines += ["no baseline (accept one with `suspension nightly --accept " + r.name + "`)", ""]
+            continue
+        if not r.findings:
+            lines += ["Every metric and ranking within tolerance of the baseline.", ""]
+            continue
+        lines += ["| kind | where | what | baseline | tonight | tolerance | regression |",
+                  "|---|---|---|---|---|---|---|"]
+        for f in r.findings:
+            lines.append(f"| {f.kind} | {f.where} | {f.what} | {f.old} | {f.new} | {f.tolerance} | "
+                         f"{'yes' if f.regression else 'no'} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def page(results: list[StudyNight], date: str, commits: str) -> str:
+    """The same content as a self-contained HTML page."""
+    parts = [f"<h1>Nightly {html.escape(date)}</h1>", f"<p>Commits: <code>{html.escape(commits)}</code></p>"]
+    for r in results:
+        parts.append(f"<h2>{html.escape(r.name)}: {'REGRESSED' if r.regressed else 'ok'}</h2>")
+        parts.append(f"<p>Runs executed: {r.executed}, reused: {r.reused}.</p>")
+        if r.error:
+            parts.append(f"<p>The study failed to run: <code>{html.escape(r.error)}</code></p>")
+        elif not r.has_baseline:
+            parts.append("<p>no baseline</p>")
+        elif not r.findings:
+            parts.append("<p>Every metric and ranking within tolerance of the baseline.</p>")
+        else:
+            rows = "".join(
+                "<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in
+                                 (f.kind, f.where, f.what, f.old, f.new, f.tolerance,
+                                  "yes" if f.regression else "no")) + "</tr>" for f in r.findings)
+            parts.append("<table><tr><th>kind</th><th>where</th><th>what</th><th>baseline</th><th>tonight</th>"
+                         f"<th>tolerance</th><th>regression</th></tr>{rows}</table>")
+    style = ("body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}"
+             "td,th{border:1px solid #ccc;padding:.2em .5em;font-size:90%}")
+    return (f"<!doctype html><html><head><meta charset='utf-8'><title>Nightly {html.escape(date)}</title>"
+            f"<style>{style}</style></head><body>{''.join(parts)}</body></html>")
+
+
+def write(results: list[StudyNight], folder: Path, date: str, commits: str) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "summary.md").write_text(markdown(results, date, commits))
+    (folder / "summary.html").write_text(page(results, date, commits))
+    return folder / "summary.md"
