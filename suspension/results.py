@@ -1,8 +1,11 @@
 """Reading a study's results: ``load_results("leyni")`` is ``runs.parquet`` as a DataFrame.
 
-Columns: ``run_id, point, suspension``, one per factor (named as in the study),
-the metrics (units in their names), ``status`` (ok | failed | infeasible |
-timeout), ``error`` and ``wall_s``. Rows of equal simulations share a run_id.
+Columns: ``run_id, point, suspension``, ``replicate, road_seed`` (replicated
+designs only), one per factor (named as in the study), the metrics (units in
+their names), ``kin_max_error_pct`` (wheel-load error against the reference,
+see ``study.kin_error``), ``status`` (ok | failed | infeasible | timeout),
+``error`` and ``wall_s``. Rows of equal simulations share a run_id. The
+kinetostatic curves of every feasible run are beside it in ``curves.parquet``.
 """
 from __future__ import annotations
 

@@ -248,7 +248,8 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         A results folder (``runs.parquet``, ``manifest.json``, optional
         ``curves.parquet`` and ``timeseries.parquet``).
     responses : list of str, optional
-        Responses to analyse; default :func:`~suspension.analysis.factors.default_responses`.
+        Responses to analyse; default the study's ``responses:`` (from the
+        manifest), else :func:`~suspension.analysis.factors.default_responses`.
     objectives : dict, optional
         Pareto objectives ``{response: "min"|"max"}``; default the first two
         responses with :func:`~suspension.analysis.pareto.default_sense`.
@@ -256,7 +257,8 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         ``run_id -> label`` for Fig. 10/11; default the lowest point with stored series.
     """
     runs, manifest, curves, ts = read_results(results_dir)
-    responses = list(responses) if responses else default_responses(runs)
+    declared = (manifest.get("resolved_study") or {}).get("responses") or []
+    responses = list(responses) if responses else (list(declared) or default_responses(runs))
     unknown = [r for r in responses if r not in runs.columns]
     if unknown:
         raise AnalysisError(f"unknown response(s) {', '.join(unknown)}; the table has "

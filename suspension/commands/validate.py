@@ -20,7 +20,9 @@ def run(args) -> int:
     known = len({r["run_id"] for r in rows if r["status"]})
     stored = len(ids & Store(results_root(args.results) / study.name).stored_ids())
     method = (study.design or {}).get("method", "full_factorial") if study.design else "single point"
-    print(f"{study.file}: valid; {method}, {len(points)} points x {len(study.members)} suspensions "
+    reps = (study.design or {}).get("replicates")
+    print(f"{study.file}: valid; {method}, {len(points)} points x "
+          f"{f'{reps} replicates (road seeds) x ' if reps else ''}{len(study.members)} suspensions "
           f"({', '.join(study.members)}) = {len(rows)} rows, {len(ids)} distinct runs"
           f"{f', {known} known infeasible or unresolvable' if known else ''}; {stored} already stored")
     for line in design_table(points):

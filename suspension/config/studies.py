@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ConfigError, Problem, UsageError
+from .responses import check_responses
 from .schema import Field, suggest, validate
 from .suspension_schema import SCHEMAS
 from .templates import Template, load_suspension
@@ -32,9 +33,10 @@ from .yamlio import flatten, load_yaml
 STUDIES_DIR = Path(os.environ.get("SUSPENSION_STUDIES", Path(__file__).resolve().parents[2] / "studies"))
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
-            "nightly")
-#: Options of the sensitivity designs (saltelli: calc_second_order; morris: trajectories, levels).
-DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_order", "trajectories", "levels")
+            "nightly", "responses")
+#: Sensitivity-design options (study/salib_designs.py) and replicates (study/replicates.py) included.
+DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_order", "trajectories", "levels",
+               "replicates")
 RESERVED = ("scenario", "solver")
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 
@@ -77,6 +79,7 @@ class Study:
     execution: dict = field(default_factory=dict)
     tags: list[str] = field(default_factory=list)
     nightly: dict = field(default_factory=dict)
+    responses: list[str] = field(default_factory=list)
     problems: list[Problem] = field(default_factory=list)
 
     def problem(self, message: str, key: str) -> None:
@@ -178,6 +181,7 @@ def parse_study(name_or_path: str) -> Study:
     study.execution = _flat_block(study, doc, "execution", EXECUTION_SCHEMA)
     _tags(study, doc.get("tags", []))
     _nightly(study, doc.get("nightly"))
+    study.responses = check_responses(study, doc.get("responses"))
     _design(study, doc.get("design"))
     return study
 

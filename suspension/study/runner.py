@@ -107,7 +107,7 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
         progress.close()
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
     factors = factor_names(study, points)
-    table = store.compact(rows, factors, timeseries)
+    table = store.compact(rows, factors, timeseries, _derived(study, by_id, store))
     executed = sum(counts.values())
     summary = {
         "study": study.name, "rows": len(rows), "runs_total": len(by_id), "runs_executed": executed,
@@ -135,6 +135,14 @@ def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None
     with store.lock():
         deleted, freed = store.gc(keep)
     return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": len(keep & store.stored_ids())}
+
+
+def _derived(study, by_id: dict, store: Store) -> dict:
+    """Curves of every stored run (computed here, ~8 ms each, once) and the responses made from them."""
+    from . import curves, kin_error
+
+    curves.fill_missing(store, by_id)
+    return {kin_error.COLUMN: kin_error.errors(by_id, kin_error.reference_curve(study), store.read_curves)}
 
 
 def _feasibility(params: dict) -> str | None:

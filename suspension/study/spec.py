@@ -21,7 +21,7 @@ from dataclasses import replace
 from ..config.studies import Study, parse_study, raise_problems
 from ..config.suspension_schema import cross_checks
 from ..errors import ConfigError, InfeasibleError
-from . import code_version, design
+from . import code_version, design, replicates
 from .worker import DEFAULT_SIMULATE
 
 _FACTOR_IN_MESSAGE = re.compile(r"factor '([^']+)'")
@@ -36,6 +36,7 @@ def load(name_or_path: str) -> tuple[Study, list[dict]]:
     """Parse, check and expand a study: (study, design points). ConfigError lists all problems."""
     study = parse_study(name_or_path)
     points = _check_design(study)
+    replicates.check(study)
     raise_problems(study)
     return study, points
 
@@ -208,13 +209,14 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
 
 
 def _plan(study: Study, points: list[dict], simulate: str | None = None) -> list[dict]:
-    """One row per (point, suspension), in point-major order.
+    """One row per (point, [replicate,] suspension), in point-major order.
 
     Row keys: ``point, suspension, factors, run_id, spec`` (None when it could
     not be resolved), ``params`` (for the feasibility pre-pass), and
     ``status``/``error`` when the row's outcome is known without simulating
     (``infeasible`` for a combination the geometry checks reject, ``failed``
-    for a scenario or spec that cannot be resolved).
+    for a scenario or spec that cannot be resolved); ``replicate, road_seed``
+    in a replicated design (see :func:`.replicates.planned`).
     """
     from ..config.studies import load_scenario_with
     from ..runspec import resolve
@@ -222,8 +224,9 @@ def _plan(study: Study, points: list[dict], simulate: str | None = None) -> list
     scenarios: dict = {}
     resolved: dict = {}
     rows = []
-    for index, point in enumerate(points):
+    for index, point, road_over, extra in replicates.planned(study, points):
         members, scen_over, solver_over = _split(study, point)
+        scen_over.update(road_over)
         scen_key = _key(scen_over)
         if scen_key not in scenarios:
             try:
@@ -239,7 +242,7 @@ def _plan(study: Study, points: list[dict], simulate: str | None = None) -> list
             if key not in resolved:
                 resolved[key] = _resolve(member, members[name], scenario, scen_error, solver, resolve, simulate)
             row = dict(resolved[key])
-            row.update(point=index, suspension=name, factors=point)
+            row.update(point=index, suspension=name, factors=point, **extra)
             rows.append(row)
     return rows
 

@@ -2,11 +2,22 @@
 
 Layout::
 
-    runs.parquet        one row per (design point, suspension) of the current design
+    runs.parquet        one row per (design point, [replicate,] suspension) of the current design
+    curves.parquet      long form (run_id, point, suspension, wt_mm, quantity, value), see .curves
     timeseries.parquet  long form (run_id, t_s, signal, value), when outputs.timeseries
     manifest.json       what was run, with which code, where and when
     runs/RUN_ID.json    one fragment per finished run: the record and its spec
+    curves/RUN_ID.json  its kinetostatic curves (not for infeasible runs)
     timeseries/RUN_ID.parquet
+
+Columns of ``runs.parquet``, in this order::
+
+    run_id, point, suspension,
+    replicate, road_seed          only when the design has ``replicates``
+    <factors>                     named as in the study, file order
+    <metrics>                     metrics.METRIC_NAMES, then any others the model returned
+    kin_max_error_pct             RESULT_COLUMNS: responses computed by the driver (.kin_error)
+    status, error, wall_s
 
 A fragment is written to a temporary name and renamed into place, so a killed
 study leaves whole fragments or none: it loses at most the runs in flight.
@@ -24,11 +35,16 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
+# RESULT_COLUMNS: responses the driver derives from the stored curves, after the metrics
+# (see .kin_error); one list for the study schema's `responses:` and the table.
+from ..config.responses import RESULT_COLUMNS
 from ..errors import UsageError
 from ..metrics import METRIC_NAMES
 
 STATUSES = ("ok", "failed", "infeasible", "timeout")
 TAIL_COLUMNS = ("status", "error", "wall_s")
+#: Bookkeeping of replicated designs, after ``suspension`` (see .replicates).
+REPLICATE_COLUMNS = ("replicate", "road_seed")
 
 
 def atomic_write(path: Path, data: bytes) -> None:
@@ -54,6 +70,8 @@ class Store:
         self.root = Path(root)
         self.runs_dir = self.root / "runs"
         self.ts_dir = self.root / "timeseries"
+        self.curves_dir = self.root / "curves"
+        self.curves_path = self.root / "curves.parquet"
         self.table_path = self.root / "runs.parquet"
         self.timeseries_path = self.root / "timeseries.parquet"
         self.manifest_path = self.root / "manifest.json"
@@ -91,6 +109,22 @@ class Store:
             return set()
         return {name[:-8] for name in os.listdir(self.ts_dir) if name.endswith(".parquet")}
 
+    def curves_ids(self) -> set[str]:
+        if not self.curves_dir.is_dir():
+            return set()
+        return {name[:-5] for name in os.listdir(self.curves_dir) if name.endswith(".json")}
+
+    def write_curves(self, run_id: str, curve: dict) -> None:
+        """Store one run's curves: ``wt_mm`` and each quantity as lists (see .curves)."""
+        atomic_write(self.curves_dir / f"{run_id}.json", json.dumps(curve).encode())
+
+    def read_curves(self, run_id: str) -> dict | None:
+        try:
+            with open(self.curves_dir / f"{run_id}.json", encoding="utf-8") as fh:
+                return json.load(fh)
+        except FileNotFoundError:
+            return None
+
     def write(self, record: dict, spec: dict | None) -> None:
         """Store one finished run (its signals first, so a record implies its series)."""
         record = dict(record)
@@ -114,12 +148,14 @@ class Store:
         return hits[0]
 
     # --- tables ------------------------------------------------------------
-    def compact(self, rows: list[dict], factors: list[str], timeseries: bool):
+    def compact(self, rows: list[dict], factors: list[str], timeseries: bool, results: dict | None = None):
         """Rewrite the tables from the fragments of ``rows`` (the current design).
 
-        ``rows`` carry ``run_id, point, suspension`` and the factor values; a
-        row whose run has no fragment yet (an interrupted study) is left out.
-        Returns the DataFrame written.
+        ``rows`` carry ``run_id, point, suspension`` (and ``replicate,
+        road_seed`` in a replicated design) and the factor values; a row whose
+        run has no fragment yet (an interrupted study) is left out.
+        ``results`` maps each of :data:`RESULT_COLUMNS` to ``{run_id: value}``
+        (missing: NaN). Returns the DataFrame written.
         """
         import pandas as pd
 
@@ -130,28 +166,59 @@ class Store:
                 records[run_id] = self.read(run_id)
         extra = sorted({m for rec in records.values() for m in rec["metrics"]} - set(METRIC_NAMES))
         metric_cols = list(METRIC_NAMES) + extra
+        results = results or {}
+        replicated = [c for c in REPLICATE_COLUMNS if any(c in row for row in rows)]
         out = []
         for row in rows:
             rec = records.get(row["run_id"])
             if rec is None:
                 continue
             line = {"run_id": row["run_id"], "point": row["point"], "suspension": row["suspension"]}
+            line.update({c: row[c] for c in replicated})
             line.update({f: row["factors"].get(f) for f in factors})
             line.update({m: rec["metrics"].get(m, float("nan")) for m in metric_cols})
+            line.update({c: results.get(c, {}).get(row["run_id"], float("nan")) for c in RESULT_COLUMNS})
             line.update(status=rec["status"], error=rec["error"] or "", wall_s=rec["wall_s"])
             out.append(line)
-        columns = ["run_id", "point", "suspension", *factors, *metric_cols, *TAIL_COLUMNS]
+        columns = ["run_id", "point", "suspension", *replicated, *factors, *metric_cols, *RESULT_COLUMNS,
+                   *TAIL_COLUMNS]
         frame = pd.DataFrame(out, columns=columns)
-        for m in metric_cols:
+        for m in (*metric_cols, *RESULT_COLUMNS):
             frame[m] = frame[m].astype(float)
-        frame["point"] = frame["point"].astype("int64")
+        for c in ("point", *replicated):
+            frame[c] = frame[c].astype("int64")
         self.root.mkdir(parents=True, exist_ok=True)
         tmp = self.root / ".runs.parquet.tmp"
         frame.to_parquet(tmp, index=False)
         os.replace(tmp, self.table_path)
+        self._compact_curves(rows, records)
         if timeseries:
             self._compact_timeseries([i for i, rec in records.items() if rec["status"] == "ok"])
         return frame
+
+    def _compact_curves(self, rows: list[dict], records: dict) -> None:
+        """``curves.parquet``: one block per table row (a shared run repeats under each point)."""
+        import pandas as pd
+
+        from .curves import COLUMNS, curves_records
+
+        cache: dict = {}
+        out = []
+        for row in rows:
+            rec = records.get(row["run_id"])
+            if rec is None or rec["status"] == "infeasible":
+                continue  # an infeasible geometry has no curve, whatever an old fragment says
+            if row["run_id"] not in cache:
+                cache[row["run_id"]] = self.read_curves(row["run_id"])
+            curve = cache[row["run_id"]]
+            if curve is not None:
+                out += curves_records(row["run_id"], row["point"], row["suspension"], curve)
+        frame = pd.DataFrame(out, columns=list(COLUMNS))
+        frame = frame.astype({"run_id": str, "point": "int64", "suspension": str, "wt_mm": float,
+                              "quantity": str, "value": float})
+        tmp = self.root / ".curves.parquet.tmp"
+        frame.to_parquet(tmp, index=False)
+        os.replace(tmp, self.curves_path)
 
     def _compact_timeseries(self, run_ids: list[str]) -> None:
         import pyarrow as pa
@@ -179,11 +246,12 @@ class Store:
     def gc(self, keep: set[str]) -> tuple[int, int]:
         """Delete fragments whose run_id is not in ``keep``: (runs deleted, bytes freed)."""
         count = freed = 0
-        for run_id in self.stored_ids() | self.timeseries_ids():
+        for run_id in self.stored_ids() | self.timeseries_ids() | self.curves_ids():
             if run_id in keep:
                 continue
             count += 1
-            for path in (self.runs_dir / f"{run_id}.json", self.ts_dir / f"{run_id}.parquet"):
+            for path in (self.runs_dir / f"{run_id}.json", self.ts_dir / f"{run_id}.parquet",
+                         self.curves_dir / f"{run_id}.json"):
                 if path.is_file():
                     freed += path.stat().st_size
                     path.unlink()

@@ -184,3 +184,13 @@ def test_report_renders_in_headless_chromium(tmp_path):
     assert pixels.std() > 0.05
     colourful = (pixels.max(axis=2) - pixels.min(axis=2)) > 0.3
     assert colourful.mean() > 0.001
+
+
+def test_the_studys_declared_responses_are_the_default(tmp_path):
+    folder = saltelli_results(tmp_path)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    manifest["resolved_study"] = {**manifest["study"], "responses": ["tire_load_min_N"]}
+    (folder / "manifest.json").write_text(json.dumps(manifest))
+    page = Path(write_report(folder)).read_text()
+    assert "responses shown: tire_load_min_N<" in page
+    assert "responses shown: wheel_acc_max_ms2" in Path(write_report(folder, ["wheel_acc_max_ms2"])).read_text()

@@ -66,6 +66,10 @@ EXPECTED = {
                            "did you mean 'rate2_N_per_mm'?",
                            ":11: tags: must be a list of names"],
     "syntax_error.yaml": [":2: YAML syntax error: expected ',' or ']', but got ':'"],
+    "replicates_on_bumps.yaml": [":4: design.replicates: needs a random road (road.kind: iso8608), but scenario "
+                                 "'leyni' drives a 'bumps' road: every replicate would be the same run"],
+    "unknown_response.yaml": [":3: responses: unknown response 'kin_max_eror_pct'; "
+                              "did you mean 'kin_max_error_pct'?"],
 }
 
 
@@ -90,7 +94,8 @@ def test_validate_reports_the_same(capsys):
     assert len(capsys.readouterr().err.splitlines()) == len(EXPECTED["many_problems.yaml"])
 
 
-@pytest.mark.parametrize("name", ["leyni", "spring_rate_speed", "eccentric_geometry_lhs", "speed_sweep"])
+@pytest.mark.parametrize("name", ["leyni", "spring_rate_speed", "eccentric_geometry_lhs", "speed_sweep",
+                                  "eccentric_sobol"])
 def test_shipped_studies_are_valid(name):
     study, points = spec.load(name)
     assert study.file == str(STUDIES_DIR / f"{name}.yaml") or Path(study.file).resolve() == \
@@ -103,6 +108,7 @@ def test_shipped_study_sizes():
     assert len(spec.load("spring_rate_speed")[1]) == 27
     assert len(spec.load("eccentric_geometry_lhs")[1]) >= 64
     assert len(spec.load("speed_sweep")[1]) == 6
+    assert len(spec.load("eccentric_sobol")[1]) == 16 * (2 * 7 + 2)
 
 
 def test_a_study_anywhere_uses_shipped_templates(tmp_path, monkeypatch):

@@ -29,7 +29,7 @@ def test_compact_holds_exactly_the_given_rows(tmp_path):
     frame = store.compact(rows((0, "reference", "a"), (0, "eccentric", "b"), (1, "reference", "a"),
                                (1, "eccentric", "missing")), ["scenario.speed_kmh"], timeseries=False)
     assert list(frame.columns) == ["run_id", "point", "suspension", "scenario.speed_kmh", *METRIC_NAMES,
-                                   "status", "error", "wall_s"]
+                                   "kin_max_error_pct", "status", "error", "wall_s"]
     assert list(frame["run_id"]) == ["a", "b", "a"], "unfinished rows are left out, old runs too"
     assert frame.loc[0, "sag_mm"] == 1.0 and math.isnan(frame.loc[1, "sag_mm"])
     assert list(frame["status"]) == ["ok", "failed", "ok"]

@@ -1,0 +1,118 @@
+"""Kinetostatic curves of every run: computed by the driver, stored per run, compacted long.
+
+``results/NAME/curves.parquet`` holds, per row of ``runs.parquet``, the curves
+of :func:`suspension.kinetostatics.solve` over the travel in long form
+``run_id, point, suspension, wt_mm, quantity, value`` so that curves of any
+number of runs stack in one table and ``analysis.curve_effects`` can average
+them per factor level.
+
+Why the driver and not the worker: a curve is a function of the suspension
+params alone (~8 ms with numpy), not of the dynamic run. Computing it from the
+stored run's params before each compaction means it exists for runs stored
+before curves did (no re-simulation), for runs whose simulation failed or
+timed out (the geometry is still valid), and it keeps this code out of the
+model's hash (``code_version.MODEL_SOURCES``), so adding curves changed no
+run_id. Infeasible runs have no curves: their loop does not close over the travel.
+
+The grid is coarse on purpose: :data:`STEP_MM` = 2 mm (86 points over 170 mm).
+The curves are smooth (lever ratio and wheel load vary on a scale of tens of
+mm), so a 2 mm grid draws them and locates their extremes to within 1 mm.
+
+This module is the study layer's (the analysis reads the tables only);
+``suspension.analysis.curves_records`` re-exports :func:`curves_records`.
+"""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+#: Curve quantities stored per run, as named in the kinetostatics solution.
+QUANTITIES = ("lever_ratio", "wheel_load_N", "wheel_rate_N_per_mm")
+COLUMNS = ("run_id", "point", "suspension", "wt_mm", "quantity", "value")
+#: WT step of the stored curves (mm).
+STEP_MM = 2.0
+
+
+def curves_records(run_id: str, point: int, suspension: str, sol: dict) -> list[dict]:
+    """Rows of ``curves.parquet`` for one run.
+
+    Parameters
+    ----------
+    run_id, point, suspension
+        The run's keys, as in ``runs.parquet``.
+    sol : dict
+        ``kinetostatics.solve(params)``: equal-length arrays ``wt_mm`` and each
+        of :data:`QUANTITIES` (other keys are ignored).
+
+    Returns
+    -------
+    list of dict
+        ``len(wt_mm) * len(QUANTITIES)`` plain-Python rows (str, int, float
+        only, so they cross process boundaries and pickle cheaply), quantity-major.
+
+    Raises
+    ------
+    ValueError
+        A quantity is missing or its length differs from ``wt_mm``.
+    """
+    wt = np.asarray(sol["wt_mm"], dtype=float).ravel()
+    rows = []
+    for q in QUANTITIES:
+        if q not in sol:
+            raise ValueError(f"curves_records: solution has no {q!r}")
+        values = np.asarray(sol[q], dtype=float).ravel()
+        if values.shape != wt.shape:
+            raise ValueError(f"curves_records: {q} has {values.size} values for {wt.size} WT points")
+        rows.extend({"run_id": str(run_id), "point": int(point), "suspension": str(suspension),
+                     "wt_mm": float(w), "quantity": q, "value": float(v)}
+                    for w, v in zip(wt, values))
+    return rows
+
+
+def solve_curves(params: dict) -> dict | None:
+    """``wt_mm`` and :data:`QUANTITIES` as float lists on the :data:`STEP_MM` grid, or None.
+
+    None when the geometry cannot move over its travel (InfeasibleError) and,
+    deliberately, for any other error: curves are an extra output, and a
+    suspension whose curves cannot be computed must not fail the study; its
+    row simply has none (``curve_effects`` counts such runs as excluded).
+    """
+    from .. import kinetostatics
+
+    try:
+        sol = kinetostatics.solve(params, step_mm=STEP_MM)
+        out = {k: np.asarray(sol[k], dtype=float) for k in ("wt_mm", *QUANTITIES)}
+    except Exception:  # noqa: BLE001 -- see docstring
+        return None
+    if not all(np.all(np.isfinite(v)) for v in out.values()):
+        return None
+    return {k: v.tolist() for k, v in out.items()}
+
+
+def params_of(row: dict) -> dict:
+    """The resolved suspension params of a planned row (the spec's, else the plan's)."""
+    spec = row.get("spec")
+    return spec["params"] if spec is not None else row["params"]
+
+
+def fill_missing(store, rows_by_id: dict) -> int:
+    """Compute and store the curves of every stored, not infeasible run that lacks them.
+
+    Runs that share their suspension params (the same geometry at several
+    speeds or road seeds) are solved once. Returns the number of fragments written.
+    """
+    stored, have = store.stored_ids(), store.curves_ids()
+    solved: dict[str, dict | None] = {}
+    written = 0
+    for run_id, row in rows_by_id.items():
+        if run_id not in stored or run_id in have or store.read(run_id)["status"] == "infeasible":
+            continue
+        params = params_of(row)
+        key = json.dumps(params, sort_keys=True, default=str)
+        if key not in solved:
+            solved[key] = solve_curves(params)
+        if solved[key] is not None:
+            store.write_curves(run_id, solved[key])
+            written += 1
+    return written

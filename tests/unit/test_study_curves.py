@@ -1,0 +1,124 @@
+"""Kinetostatic curves of every run (curves.parquet) and kin_max_error_pct."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from suspension import kinetostatics
+from suspension.config.templates import load_suspension
+from suspension.kinetostatics.compare import wheel_load_error
+from suspension.study import curves, kin_error
+from suspension.study.store import Store
+
+ECC = load_suspension("eccentric").params
+REF = load_suspension("reference").params
+INFEASIBLE = {**ECC, "geometry.DE_mm": 240.0}  # the loop does not close (see test_runner)
+
+
+def test_analysis_reexports_the_record_builder():
+    import suspension.analysis as analysis
+    from suspension.analysis import curves as analysis_curves
+
+    assert analysis.curves_records is curves.curves_records
+    assert analysis_curves.QUANTITIES == curves.QUANTITIES
+
+
+def test_solve_curves_on_the_coarse_grid():
+    c = curves.solve_curves(ECC)
+    assert set(c) == {"wt_mm", *curves.QUANTITIES}
+    assert c["wt_mm"][0] == 0.0 and c["wt_mm"][-1] == ECC["travel.wheel_travel_mm"]
+    assert np.allclose(np.diff(c["wt_mm"]), curves.STEP_MM)
+    sol = kinetostatics.solve(ECC, c["wt_mm"])
+    assert np.allclose(c["wheel_load_N"], sol["wheel_load_N"])
+    assert all(isinstance(v, float) for v in c["lever_ratio"]), "plain lists: JSON fragments"
+
+
+def test_infeasible_geometry_has_no_curves():
+    assert not kinetostatics.check(INFEASIBLE).feasible
+    assert curves.solve_curves(INFEASIBLE) is None
+
+
+def test_max_error_is_the_fit_error_in_percent():
+    ref, ecc = curves.solve_curves(REF), curves.solve_curves(ECC)
+    expected = 100 * wheel_load_error(kinetostatics.solve(REF, ref["wt_mm"]),
+                                      kinetostatics.solve(ECC, ecc["wt_mm"]))["max_rel"]
+    got = kin_error.max_error_pct(ref, ecc)
+    assert got == pytest.approx(expected, rel=1e-12)
+    assert 1.0 < got < 10.0, "the paper's eccentric is within a few % of the reference"
+    assert kin_error.max_error_pct(ref, ref) == 0.0
+    assert math.isnan(kin_error.max_error_pct(ref, None)) and math.isnan(kin_error.max_error_pct(None, ecc))
+
+
+def test_max_error_on_the_common_grid_of_unequal_travels():
+    short = {**ECC, "travel.wheel_travel_mm": 151.0}
+    got = kin_error.max_error_pct(curves.solve_curves(REF), curves.solve_curves(short))
+    grid = np.append(np.arange(0.0, 151.0, 2.0), 151.0)
+    expected = 100 * wheel_load_error(kinetostatics.solve(REF, grid), kinetostatics.solve(short, grid))["max_rel"]
+    assert got == pytest.approx(expected, rel=1e-3)  # interpolated at 151 mm only
+
+
+def test_errors_are_nan_for_reference_rows_and_rows_without_curves():
+    ref = curves.solve_curves(REF)
+    rows = {"r": {"params": REF, "spec": None}, "e": {"params": ECC, "spec": None},
+            "x": {"params": INFEASIBLE, "spec": None}}
+    stored = {"r": ref, "e": curves.solve_curves(ECC)}
+    out = kin_error.errors(rows, ref, stored.get)
+    assert math.isnan(out["r"]) and math.isnan(out["x"]) and out["e"] > 0
+
+
+class _Study:
+    def __init__(self, members):
+        self.members = members
+
+
+class _Member:
+    def __init__(self, template):
+        self.template = template
+
+
+def test_reference_is_the_studys_reference_template_else_the_shipped_one():
+    soft = load_suspension("reference", {"spring.rate1_N_per_mm": 60.0})
+    assert kin_error.reference_template(_Study({"r": _Member(soft)})).params["spring.rate1_N_per_mm"] == 60.0
+    shipped = kin_error.reference_template(_Study({"e": _Member(load_suspension("eccentric"))}))
+    assert shipped.kind == "reference" and shipped.params == REF
+
+
+def _record(run_id, status="ok"):
+    return {"run_id": run_id, "status": status, "error": "", "wall_s": 0.1, "metrics": {}, "static": {},
+            "host": "h", "pid": 1}
+
+
+def test_store_compacts_curves_per_row_and_never_for_infeasible_runs(tmp_path):
+    store = Store(tmp_path / "x")
+    ecc = curves.solve_curves(ECC)
+    for rid, status in (("a", "ok"), ("b", "failed"), ("c", "infeasible")):
+        store.write_curves(rid, ecc)  # even a stale fragment of an infeasible run must not show
+        store.write(_record(rid, status), None)
+    rows = [{"run_id": rid, "point": p, "suspension": "eccentric", "factors": {}}
+            for p, rid in ((0, "a"), (1, "a"), (2, "b"), (3, "c"))]
+    frame = store.compact(rows, [], timeseries=False, results={"kin_max_error_pct": {"a": 3.0}})
+    assert list(frame["kin_max_error_pct"].fillna(-1)) == [3.0, 3.0, -1, -1]
+    c = pd.read_parquet(store.curves_path)
+    assert list(c.columns) == list(curves.COLUMNS)
+    n = len(ecc["wt_mm"]) * len(curves.QUANTITIES)
+    # The shared run appears under each of its points; a failed dynamic run keeps its curve.
+    assert c.groupby("point").size().to_dict() == {0: n, 1: n, 2: n}
+    assert set(c["quantity"]) == set(curves.QUANTITIES)
+    assert store.gc({"a"})[0] == 2 and store.curves_ids() == {"a"}
+
+
+def test_fill_missing_solves_each_geometry_once(tmp_path, monkeypatch):
+    store = Store(tmp_path / "x")
+    rows = {rid: {"params": p, "spec": None} for rid, p in (("a", ECC), ("b", ECC), ("c", INFEASIBLE), ("d", ECC))}
+    for rid, status in (("a", "ok"), ("b", "timeout"), ("c", "infeasible")):
+        store.write(_record(rid, status), None)
+    calls = []
+    real = curves.solve_curves
+    monkeypatch.setattr(curves, "solve_curves", lambda p: calls.append(1) or real(p))
+    assert curves.fill_missing(store, rows) == 2
+    assert store.curves_ids() == {"a", "b"}, "not the infeasible one, not the unfinished one"
+    assert len(calls) == 1
+    assert curves.fill_missing(store, rows) == 0
