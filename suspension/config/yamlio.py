@@ -8,6 +8,7 @@ type -- nothing is ever constructed from a tag -- (b) refuse duplicate keys and
 """
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 from typing import Any
 
@@ -88,14 +89,32 @@ def parse_yaml(text: str, file: str) -> Located:
     return doc
 
 
+_PARSED: dict[tuple, Located] = {}
+_PARSED_MAX = 256
+
+
 def load_yaml(path: str | Path) -> Located:
-    """Read and parse a YAML file (see :func:`parse_yaml`)."""
+    """Read and parse a YAML file (see :func:`parse_yaml`).
+
+    A study resolves the same templates once per design point and level, so
+    parsed files are kept, keyed by path and content (reading is cheap, parsing
+    is not; an edited file is parsed again however quickly it was edited), and
+    each caller gets its own deep copy.
+    """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise ConfigError([Problem(f"cannot read file: {err.strerror}", str(path))]) from None
-    return parse_yaml(text, str(path))
+    key = (str(path), text)
+    if key not in _PARSED:
+        if len(_PARSED) >= _PARSED_MAX:
+            _PARSED.clear()
+        _PARSED[key] = parse_yaml(text, str(path))
+    cached = _PARSED[key]
+    doc = Located(copy.deepcopy(dict(cached)))
+    doc.lines, doc.file = dict(cached.lines), str(path)
+    return doc
 
 
 def flatten(data: dict, prefix: str = "") -> dict[str, Any]:

@@ -74,11 +74,19 @@ def sag_mm(params: dict) -> float:
 
 def check(params: dict, step_mm: float = 1.0) -> Feasibility:
     """Feasibility over the whole travel, never raising: the study pre-pass."""
+    return check_with_curves(params, step_mm)[0]
+
+
+def check_with_curves(params: dict, step_mm: float = 1.0) -> tuple[Feasibility, dict | None]:
+    """Feasibility and, when the loop closes everywhere, the solution it was judged on.
+
+    One solve serves both the pre-pass and the stored curves of a study run.
+    """
     try:
         sol = solve(params, step_mm=step_mm)
     except InfeasibleError as err:
-        return Feasibility(False, err.reason, err.wt_mm)
-    return assess(params, sol)
+        return Feasibility(False, err.reason, err.wt_mm), None
+    return assess(params, sol), sol
 
 
-__all__ = ["solve", "positions", "sag_mm", "check", "Feasibility", "HingeLaw", "shock_law", "POINTS", "statics"]
+__all__ = ["solve", "positions", "sag_mm", "check", "check_with_curves", "Feasibility", "HingeLaw", "shock_law", "POINTS", "statics"]

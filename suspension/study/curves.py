@@ -81,10 +81,14 @@ def solve_curves(params: dict) -> dict | None:
     from .. import kinetostatics
 
     try:
-        sol = kinetostatics.solve(params, step_mm=STEP_MM)
-        out = {k: np.asarray(sol[k], dtype=float) for k in ("wt_mm", *QUANTITIES)}
+        return curve_of(kinetostatics.solve(params, step_mm=STEP_MM))
     except Exception:  # noqa: BLE001 -- see docstring
         return None
+
+
+def curve_of(sol: dict) -> dict | None:
+    """The stored form of a kinetostatic solution (float lists), or None if not finite."""
+    out = {k: np.asarray(sol[k], dtype=float) for k in ("wt_mm", *QUANTITIES)}
     if not all(np.all(np.isfinite(v)) for v in out.values()):
         return None
     return {k: v.tolist() for k, v in out.items()}

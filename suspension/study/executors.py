@@ -1,7 +1,8 @@
 """Where runs execute: ``serial``, ``process`` (default) or ``dask``.
 
-Every executor has ``run(tasks)``, a generator yielding one record per task
-in completion order, and ``close()``. Tasks and records are plain data (see
+Every executor has ``start(simulate)`` (get workers ready before the tasks are
+known), ``run(tasks)``, a generator yielding one record per task in
+completion order, and ``close()``. Tasks and records are plain data (see
 :mod:`.worker`); each executor only decides where :func:`worker.execute` runs.
 """
 from __future__ import annotations
@@ -23,6 +24,9 @@ class Serial:
     Timeouts are watched by a thread (the run cannot be killed); a hard crash
     of a run here ends the study, which is why ``process`` is the default.
     """
+
+    def start(self, simulate: str | None = None) -> None:
+        pass
 
     def run(self, tasks):
         for task in tasks:
@@ -73,10 +77,14 @@ class Dask:
                                          dashboard_address=None, silence_logs=logging.ERROR)
             self._client = self._cluster.get_client()
 
+    def start(self, simulate: str | None = None) -> None:
+        if self._client is None:
+            self._connect()
+
     def run(self, tasks):
         from distributed import as_completed
 
-        self._connect()
+        self.start()
         finished = False
         try:
             # Unique keys: a long-lived scheduler may still remember a run_id from another study.

@@ -92,6 +92,11 @@ class ProcessPool:
         self._ctx = mp.get_context(start_method)
         self._slots: list[_Slot] = []
 
+    def start(self, simulate: str | None = None) -> None:
+        """Start every worker now, so that their start-up overlaps the driver's own work."""
+        while len(self._slots) < self.workers:
+            self._slots.append(_Slot(self._ctx, simulate))
+
     def run(self, tasks: list[dict]):
         pending = deque(tasks)
         finished = False

@@ -81,13 +81,16 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
     interrupted, refused = False, None
     expect = code_version.versions()
     try:
+        if todo:
+            # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
+            pool.start(simulate)
         tasks = []
         for row in todo:
             stub = {"run_id": row["run_id"]}
             if row["status"]:
                 keep(base_record(stub, row["status"], row["error"]), row["spec"])
                 continue
-            verdict = _feasibility(row["params"])
+            verdict = _feasibility(row["params"], row["run_id"], store)
             if verdict is not None:
                 keep(base_record(stub, "infeasible", verdict), row["spec"])
                 continue
@@ -104,6 +107,7 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
     except KeyboardInterrupt:
         interrupted = True
     finally:
+        pool.close()  # workers started for runs that all turned out infeasible or cached
         progress.close()
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
     factors = factor_names(study, points)
@@ -145,12 +149,20 @@ def _derived(study, by_id: dict, store: Store) -> dict:
     return {kin_error.COLUMN: kin_error.errors(by_id, kin_error.reference_curve(study), store.read_curves)}
 
 
-def _feasibility(params: dict) -> str | None:
-    """The kinetostatic pre-pass: why the geometry cannot move over its travel, or None."""
-    from .. import kinetostatics
+def _feasibility(params: dict, run_id: str, store: Store) -> str | None:
+    """The kinetostatic pre-pass: why the geometry cannot move over its travel, or None.
 
-    verdict = kinetostatics.check(params)
+    Judged on the curves' grid, so that a feasible run's curves are stored from
+    the same solve instead of a second one after the runs.
+    """
+    from .. import kinetostatics
+    from . import curves
+
+    verdict, sol = kinetostatics.check_with_curves(params, step_mm=curves.STEP_MM)
     if verdict.feasible:
+        curve = curves.curve_of(sol)
+        if curve is not None:
+            store.write_curves(run_id, curve)
         return None
     return verdict.reason + (f" at WT {verdict.wt_mm:.1f} mm" if verdict.wt_mm is not None else "")
 
