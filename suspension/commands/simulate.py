@@ -39,7 +39,7 @@ def run(args) -> int:
         raise UsageError(f"suspensions: each may be given once, got {' '.join(args.suspensions)}")
     per, scen_over, solver_over = apply_set(args.set, keys)
     scenario = load_scenario(args.scenario, scen_over)
-    templates = [load_suspension(n, per[k] or None) for n, k in zip(args.suspensions, keys)]
+    templates = [load_suspension(n, per[k] or None, override_prefix=f"{k}.") for n, k in zip(args.suspensions, keys)]
     specs = {t.name: resolve(t, scenario, solver_over) for t in templates}
 
     from ..multibody.integrate import SolverFailure

@@ -85,11 +85,13 @@ def _merged_params(path: Path, seen: tuple = ()) -> tuple[dict, dict, dict, dict
 
 
 def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, *,
-                    override_where: str = "--set", override_lines: dict | None = None) -> Template:
+                    override_where: str = "--set", override_lines: dict | None = None,
+                    override_prefix: str = "") -> Template:
     """Load, inherit, override and validate a suspension template.
 
     ``overrides`` are flat dotted keys (a study's ``set``, a factor, ``--set``);
-    their problems are reported at ``override_where`` (a file or '--set').
+    their problems are reported at ``override_where`` (a file or '--set'), their
+    keys with ``override_prefix`` in front (``eccentric.`` for ``--set eccentric.X``).
     """
     path = find(name_or_path, "suspensions")
     flat, sources, lines, files = _merged_params(path, (path.resolve(),))
@@ -108,7 +110,8 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
     problems += [p for p in found if p.message == "missing key"]
     raise_if(problems)
     if overrides:
-        values, problems = _apply_overrides(values, overrides, schema, override_where, override_lines or {})
+        values, problems = _apply_overrides(values, overrides, schema, override_where, override_lines or {},
+                                            override_prefix)
         raise_if(problems)
     raise_if([Problem(msg, override_where if overrides and key in overrides else str(path),
                       (override_lines or {}).get(key) if overrides and key in overrides else lines.get(key), key)
@@ -116,16 +119,17 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
     return Template(name=path.stem, kind=kind, params=values, sources=sources, file=str(path), lines=lines)
 
 
-def _apply_overrides(values, overrides, schema, where, lines):
+def _apply_overrides(values, overrides, schema, where, lines, prefix=""):
     out = dict(values)
     problems = []
     for key, value in overrides.items():
         if key not in schema:
-            problems.append(Problem(f"unknown parameter{suggest(key, list(schema))}", where, lines.get(key), key))
+            problems.append(Problem(f"unknown parameter{suggest(key, list(schema))}", where, lines.get(key),
+                                    prefix + key))
             continue
         text = schema[key].check(value)
         if text:
-            problems.append(Problem(text, where, lines.get(key), key))
+            problems.append(Problem(text, where, lines.get(key), prefix + key))
         out[key] = value
     return out, problems
 
