@@ -10,6 +10,7 @@ curve evaluates in numpy and in a compiled Exudyn user function.
 from __future__ import annotations
 
 import csv
+import functools
 import math
 from pathlib import Path
 
@@ -22,13 +23,23 @@ COLUMNS = ("velocity_m_per_s", "force_N")
 
 
 def load_damper_curve(name_or_path: str, *, near: str | None = None) -> dict:
-    """{"velocity_m_per_s": [...], "force_N": [...], "file": path}; ConfigError on any problem."""
+    """{"velocity_m_per_s": [...], "force_N": [...], "file": path}; ConfigError on any problem.
+
+    Parsed curves are kept by path and content: a study resolves the same
+    curve for every run it plans, and an edited file is parsed again.
+    """
     path = find(name_or_path, "curves", near=near, suffix=".csv")
     file = str(path)
     try:
         text = Path(path).read_text(encoding="utf-8")
     except OSError as err:
         raise ConfigError([Problem(f"cannot read file: {err.strerror}", file)]) from None
+    curve = _parsed(file, text)
+    return {"velocity_m_per_s": list(curve["velocity_m_per_s"]), "force_N": list(curve["force_N"]), "file": file}
+
+
+@functools.lru_cache(maxsize=64)
+def _parsed(file: str, text: str) -> dict:
     rows = [(n, line) for n, line in enumerate(text.splitlines(), 1) if line.strip() and not line.lstrip().startswith("#")]
     if not rows:
         raise ConfigError([Problem("no data", file)])

@@ -24,7 +24,7 @@ _SCAN_POINTS = 721
 _MAX_JUMP_RAD = np.deg2rad(20.0)
 
 
-def _points(p: dict, wo_mm, psi):
+def points(p: dict, wo_mm, psi):
     """All mechanism points for wheel ordinate(s) and eccentric angle(s)."""
     f = np.array([p["frame.F_x_mm"], p["frame.F_y_mm"]])
     omega = np.deg2rad(p["geometry.omega_deg"])
@@ -38,19 +38,19 @@ def _points(p: dict, wo_mm, psi):
     return {"C": c, "D": d, "E": e, "F": np.broadcast_to(f, np.shape(c)), "G": g, "H": h}
 
 
-def _closure(p, wo_mm, psi):
+def closure(p, wo_mm, psi):
     """Rod-length residual |E - D| - DE in mm (zero when the loop is closed)."""
-    pts = _points(p, wo_mm, psi)
+    pts = points(p, wo_mm, psi)
     return norm(pts["E"] - pts["D"]) - p["geometry.DE_mm"]
 
 
 def _length(p, wo_mm, psi):
     """Shock length C-G, eye to eye."""
-    pts = _points(p, wo_mm, psi)
+    pts = points(p, wo_mm, psi)
     return norm(pts["G"] - pts["C"])
 
 
-def _sin_transmission(p, pts):
+def sin_transmission(p, pts):
     """sin of the angle between the crank FE and the rod ED, signed."""
     return cross(pts["E"] - pts["F"], pts["D"] - pts["E"]) / (p["geometry.EF_mm"] * p["geometry.DE_mm"])
 
@@ -64,12 +64,12 @@ def _branch_roots(p, wt_c, psi_grid):
     finds the extended assembly the same way as every other position.
     """
     wo = p["travel.wo_extended_mm"] + wt_c
-    res = _closure(p, wo[:, None], psi_grid[None, :])
+    res = closure(p, wo[:, None], psi_grid[None, :])
     rows, k = np.nonzero(np.sign(res[:, :-1]) * np.sign(res[:, 1:]) < 0)
     r0, r1 = res[rows, k], res[rows, k + 1]
     cand = psi_grid[k] - r0 * (psi_grid[k + 1] - psi_grid[k]) / (r1 - r0)
     branch = p["geometry.branch"]
-    on_branch = np.sign(_sin_transmission(p, _points(p, wo[rows], cand))) == branch
+    on_branch = np.sign(sin_transmission(p, points(p, wo[rows], cand))) == branch
     psi = np.empty(wt_c.size)
     for i in range(wt_c.size):
         here = cand[(rows == i) & on_branch]
@@ -92,15 +92,15 @@ def _branch_roots(p, wt_c, psi_grid):
 def _newton(p, wo, psi, iterations=30):
     """Vectorised Newton on the closure; returns (psi, converged mask)."""
     for _ in range(iterations):
-        r = _closure(p, wo, psi)
-        dr = complex_step(lambda x: _closure(p, wo, x), psi)
+        r = closure(p, wo, psi)
+        dr = complex_step(lambda x: closure(p, wo, x), psi)
         with np.errstate(divide="ignore", invalid="ignore"):
             step = r / dr
         step = np.where(np.isfinite(step), np.clip(step, -0.2, 0.2), 0.0)
         psi = psi - step
         if np.all(np.abs(step) < _NEWTON_TOL_RAD):
             break
-    ok = np.abs(_closure(p, wo, psi)) < 1e-9
+    ok = np.abs(closure(p, wo, psi)) < 1e-9
     return psi, ok & np.isfinite(psi)
 
 
@@ -121,13 +121,13 @@ def solve(p: dict, wt_mm: np.ndarray) -> dict:
     psi, ok = _newton(p, wo, np.interp(wt, wt_c, psi_c))
     if not np.all(ok):
         raise InfeasibleError("the eccentric loop does not close", float(wt[~ok][0]))
-    pts = _points(p, wo, psi)
-    sin_mu = _sin_transmission(p, pts)
+    pts = points(p, wo, psi)
+    sin_mu = sin_transmission(p, pts)
     if np.any(np.sign(sin_mu) != p["geometry.branch"]):
         raise InfeasibleError("the loop passes a dead point (branch change)",
                               float(wt[np.sign(sin_mu) != p["geometry.branch"]][0]))
-    d_dwo = complex_step(lambda w: _closure(p, w, psi), wo)
-    d_dpsi = complex_step(lambda x: _closure(p, wo, x), psi)
+    d_dwo = complex_step(lambda w: closure(p, w, psi), wo)
+    d_dpsi = complex_step(lambda x: closure(p, wo, x), psi)
     l_dwo = complex_step(lambda w: _length(p, w, psi), wo)
     l_dpsi = complex_step(lambda x: _length(p, wo, x), psi)
     pts["B"] = axle_mm(p["swingarm.length_mm"], wo)

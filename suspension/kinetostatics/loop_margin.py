@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .eccentric import _closure, _points, _sin_transmission
+from .eccentric import closure, points, sin_transmission
 from .swingarm import complex_step
 
 GAP_DEG_PER_MM = 5.0  # weight of a rod-length gap against a transmission deficit
@@ -34,18 +34,18 @@ def transmission_margin_deg(p: dict, wt_mm) -> np.ndarray:
     wt = np.atleast_1d(np.asarray(wt_mm, dtype=float))
     wo = p["travel.wo_extended_mm"] + wt
     grid = np.linspace(-np.pi, np.pi, _SCAN_POINTS)
-    res = _closure(p, wo[:, None], grid[None, :])
+    res = closure(p, wo[:, None], grid[None, :])
     rows, k = np.nonzero(np.sign(res[:, :-1]) * np.sign(res[:, 1:]) < 0)
     r0, r1 = res[rows, k], res[rows, k + 1]
     psi = grid[k] - r0 * (grid[k + 1] - grid[k]) / (r1 - r0)
     # A few Newton steps make the root (and so the angle) smooth in the parameters:
     # a bare linear interpolation would kink whenever a root crosses a grid node.
     for _ in range(_NEWTON_STEPS):
-        dr = complex_step(lambda x: _closure(p, wo[rows], x), psi)
+        dr = complex_step(lambda x: closure(p, wo[rows], x), psi)
         with np.errstate(divide="ignore", invalid="ignore"):
-            step = _closure(p, wo[rows], psi) / dr
+            step = closure(p, wo[rows], psi) / dr
         psi = psi - np.where(np.isfinite(step), np.clip(step, -0.05, 0.05), 0.0)
-    sin_mu = p["geometry.branch"] * _sin_transmission(p, _points(p, wo[rows], psi))
+    sin_mu = p["geometry.branch"] * sin_transmission(p, points(p, wo[rows], psi))
     best = np.full(wt.size, -np.inf)
     np.maximum.at(best, rows, np.clip(sin_mu, -1.0, 1.0))
     out = np.degrees(np.arcsin(np.clip(best, -1.0, 1.0)))

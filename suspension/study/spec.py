@@ -10,12 +10,10 @@ get equal run_ids and are computed once.
 """
 from __future__ import annotations
 
-import copy
 import hashlib
 import json
 import math
 import re
-from contextlib import contextmanager
 from dataclasses import replace
 
 from ..config.studies import Study, parse_study, raise_problems
@@ -168,47 +166,7 @@ def _key(d: dict) -> tuple:
     return tuple(sorted((k, json.dumps(canonical(v))) for k, v in d.items()))
 
 
-@contextmanager
-def _memoised_template_files():
-    """Read each curve and tire file once per plan, not once per row.
-
-    ``runspec.resolve`` loads the damper curve and the tire from their files on
-    every call (~5 ms); a 1000-row study would spend seconds re-reading the
-    same two files before it can even see that every run is cached. For the
-    length of one :func:`plan` (milliseconds, files do not change under it)
-    the two loaders are wrapped with a cache keyed by their arguments; the
-    cached values are copied out so no two specs share a mutable dict.
-    """
-    from .. import runspec
-
-    saved = {name: getattr(runspec, name, None) for name in ("load_damper_curve", "load_tire")}
-    cache: dict = {}
-
-    def wrap(name, loader):
-        def cached(*args, **kwargs):
-            key = (name, json.dumps([args, kwargs], sort_keys=True, default=str))
-            if key not in cache:
-                cache[key] = loader(*args, **kwargs)
-            return copy.deepcopy(cache[key])
-        return cached
-
-    for name, loader in saved.items():
-        if loader is not None:
-            setattr(runspec, name, wrap(name, loader))
-    try:
-        yield
-    finally:
-        for name, loader in saved.items():
-            if loader is not None:
-                setattr(runspec, name, loader)
-
-
 def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[dict]:
-    with _memoised_template_files():
-        return _plan(study, points, simulate)
-
-
-def _plan(study: Study, points: list[dict], simulate: str | None = None) -> list[dict]:
     """One row per (point, [replicate,] suspension), in point-major order.
 
     Row keys: ``point, suspension, factors, run_id, spec`` (None when it could
