@@ -6,9 +6,10 @@
 3. dask LocalCluster against the process pool, 2 workers each (goal >= 0.9x);
 4. wall time of re-running a finished 1000-row study (goal < 2 s).
 
-1-3 run the real multibody model on ``speed_sweep``-like studies; the pool
-figures include starting the workers (spawn + importing Exudyn), which is
-part of what a user waits for, and are printed beside the ratios. 4 measures
+1-3 run the real multibody model on ``speed_sweep``-like studies. The pool
+figures include forking the workers but not the one-time start of the fork
+server that imports the model (~1 s per driver process, warmed first); the
+Dask figure includes starting its LocalCluster. 4 measures
 the planning, cache look-up and table rebuild only, so the study is finished
 beforehand with a cheap stand-in for simulate (this module's ``_instant``,
 which never leaves the benchmark).
@@ -87,6 +88,10 @@ def main(argv: list[str] | None = None) -> None:
         serial = study_s("serial", executor="serial")
         print(f"  {len(specs)} runs: bare simulate {bare:.2f} s, serial study {serial:.2f} s, "
               f"overhead {100 * (serial / bare - 1):+.1f} %  (goal <= 5 %)")
+        # The pool forks its workers from a server that imports the model once per
+        # driver process (~1 s); warm it so that neither figure below carries it.
+        warm = _study(tmp, SWEEP.format(num=1), "warm")
+        runner.run(warm, results_dir=tmp / "warm", executor="process", workers=1, stream=io.StringIO())
         one = study_s("p1", executor="process", workers=1)
         two = study_s("p2", executor="process", workers=2)
         print(f"  process pool: 1 worker {one:.2f} s, 2 workers {two:.2f} s, speed-up {one / two:.2f}x  "

@@ -70,6 +70,20 @@ def curves_records(run_id: str, point: int, suspension: str, sol: dict) -> list[
     return rows
 
 
+def curve_columns(run_id: str, point: int, suspension: str, curve: dict) -> dict[str, np.ndarray]:
+    """The rows of :func:`curves_records` as columns (same order), for building big tables fast."""
+    wt = np.asarray(curve["wt_mm"], dtype=float)
+    n, q = wt.size, len(QUANTITIES)
+    return {
+        "run_id": np.full(n * q, str(run_id), dtype=object),
+        "point": np.full(n * q, int(point), dtype=np.int64),
+        "suspension": np.full(n * q, str(suspension), dtype=object),
+        "wt_mm": np.tile(wt, q),
+        "quantity": np.repeat(np.array(QUANTITIES, dtype=object), n),
+        "value": np.concatenate([np.asarray(curve[k], dtype=float) for k in QUANTITIES]),
+    }
+
+
 def solve_curves(params: dict) -> dict | None:
     """``wt_mm`` and :data:`QUANTITIES` as float lists on the :data:`STEP_MM` grid, or None.
 

@@ -87,9 +87,13 @@ class _Slot:
 class ProcessPool:
     """Executor: ``run(tasks)`` yields one record per task as each finishes."""
 
-    def __init__(self, workers: int, start_method: str = "spawn"):
+    def __init__(self, workers: int, start_method: str = "forkserver"):
         self.workers = max(1, int(workers))
         self._ctx = mp.get_context(start_method)
+        if start_method == "forkserver":
+            # The server imports the model once; each worker is then a fork of a
+            # clean, single-threaded process (not of the driver), in milliseconds.
+            self._ctx.set_forkserver_preload([worker.DEFAULT_SIMULATE.partition(":")[0]])
         self._slots: list[_Slot] = []
 
     def start(self, simulate: str | None = None) -> None:

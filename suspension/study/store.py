@@ -198,12 +198,13 @@ class Store:
 
     def _compact_curves(self, rows: list[dict], records: dict) -> None:
         """``curves.parquet``: one block per table row (a shared run repeats under each point)."""
+        import numpy as np
         import pandas as pd
 
-        from .curves import COLUMNS, curves_records
+        from .curves import COLUMNS, curve_columns
 
         cache: dict = {}
-        out = []
+        blocks = []
         for row in rows:
             rec = records.get(row["run_id"])
             if rec is None or rec["status"] == "infeasible":
@@ -212,8 +213,10 @@ class Store:
                 cache[row["run_id"]] = self.read_curves(row["run_id"])
             curve = cache[row["run_id"]]
             if curve is not None:
-                out += curves_records(row["run_id"], row["point"], row["suspension"], curve)
-        frame = pd.DataFrame(out, columns=list(COLUMNS))
+                blocks.append(curve_columns(row["run_id"], row["point"], row["suspension"], curve))
+        # Columns, not a million small dicts: a 1000-run table is 260 000 rows.
+        frame = pd.DataFrame({c: np.concatenate([b[c] for b in blocks]) if blocks else [] for c in COLUMNS},
+                             columns=list(COLUMNS))
         frame = frame.astype({"run_id": str, "point": "int64", "suspension": str, "wt_mm": float,
                               "quantity": str, "value": float})
         tmp = self.root / ".curves.parquet.tmp"

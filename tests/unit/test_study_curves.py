@@ -122,3 +122,15 @@ def test_fill_missing_solves_each_geometry_once(tmp_path, monkeypatch):
     assert store.curves_ids() == {"a", "b"}, "not the infeasible one, not the unfinished one"
     assert len(calls) == 1
     assert curves.fill_missing(store, rows) == 0
+
+
+def test_curve_columns_match_curves_records():
+    import pandas as pd
+
+    from suspension.study.curves import COLUMNS, curve_columns, curves_records
+
+    curve = {"wt_mm": [0.0, 2.0, 4.0], "lever_ratio": [2.0, 2.1, 2.2], "wheel_load_N": [700.0, 760.0, 830.0],
+             "wheel_rate_N_per_mm": [30.0, 31.0, 33.0]}
+    rows = pd.DataFrame(curves_records("r1", 3, "eccentric", curve), columns=list(COLUMNS))
+    cols = pd.DataFrame(curve_columns("r1", 3, "eccentric", curve), columns=list(COLUMNS))
+    pd.testing.assert_frame_equal(rows, cols, check_dtype=False)
