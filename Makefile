@@ -24,7 +24,6 @@ bench: $(STAMP)
 
 study: $(STAMP)
 	@test -n "$(NAME)" || { echo "usage: make study NAME=<study under studies/>" >&2; exit 2; }
-	@$(VENV)/bin/suspension run --help >/dev/null 2>&1 || { echo "make study: the study runner is not built yet (see the open issue on declarative studies)" >&2; exit 2; }
 	$(VENV)/bin/suspension run studies/$(NAME).yaml
 
 report: $(STAMP)
