@@ -7,7 +7,6 @@ of small increments). The lever ratio is the paper's dWO/dl.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq
 
 G_M_PER_S2 = 9.81
 
@@ -46,17 +45,3 @@ def wheel_load_N(force_N, dl_dwo):
 def lever_ratio(dl_dwo):
     """dWO/dl as the paper defines it (magnitude)."""
     return 1.0 / np.abs(dl_dwo)
-
-
-def sag_mm(wheel_load_at, target_N: float, travel_mm: float) -> float:
-    """WT where the wheel load equals ``target_N``; NaN if outside the travel.
-
-    ``wheel_load_at(wt_mm)`` evaluates the curve at one WT (a full re-solve, so
-    the answer does not depend on the grid of a table).
-    """
-    lo, hi = wheel_load_at(0.0) - target_N, wheel_load_at(travel_mm) - target_N
-    if lo > 0:
-        return 0.0  # preload alone carries the load: the suspension does not move
-    if hi < 0:
-        return float("nan")
-    return float(brentq(lambda w: wheel_load_at(w) - target_N, 0.0, travel_mm, xtol=1e-9))
