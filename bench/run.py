@@ -16,6 +16,7 @@ SECTIONS = ["kinetostatics", "fit", "multibody", "study"]
 
 def main() -> int:
     selected = sys.argv[1:] or SECTIONS
+    del sys.argv[1:]  # the section names are ours; each section reads its own defaults
     for name in selected:
         try:
             module = importlib.import_module(name)
