@@ -9,7 +9,7 @@
 1-3 run the real multibody model on ``speed_sweep``-like studies. The pool
 figures include forking the workers but not the one-time start of the fork
 server that imports the model (~1 s per driver process, warmed first); the
-Dask figure includes starting its LocalCluster. 4 measures
+Dask figure likewise excludes starting its LocalCluster (once per process). 4 measures
 the planning, cache look-up and table rebuild only, so the study is finished
 beforehand with a cheap stand-in for simulate (this module's ``_instant``,
 which never leaves the benchmark).
@@ -96,6 +96,8 @@ def main(argv: list[str] | None = None) -> None:
         two = study_s("p2", executor="process", workers=2)
         print(f"  process pool: 1 worker {one:.2f} s, 2 workers {two:.2f} s, speed-up {one / two:.2f}x  "
               f"(goal >= 1.85x)")
+        # Likewise the LocalCluster, which lives for the process once started.
+        runner.run(warm, results_dir=tmp / "warm-dask", executor="dask", workers=2, stream=io.StringIO())
         dask = study_s("dask", executor="dask", workers=2)
         print(f"  dask LocalCluster, 2 workers {dask:.2f} s vs process pool {two:.2f} s: {two / dask:.2f}x  "
               f"(goal >= 0.9x)")

@@ -7,6 +7,7 @@ completion order, and ``close()``. Tasks and records are plain data (see
 """
 from __future__ import annotations
 
+import atexit
 import logging
 import os
 import uuid
@@ -56,6 +57,11 @@ class Dask:
     A timed-out run's worker is restarted, because its thread cannot be stopped.
     """
 
+    #: LocalClusters by worker count, kept for the life of the process: starting one
+    #: (processes, nannies, Exudyn imports) costs seconds, and a nightly sweep runs
+    #: several studies in one process.
+    _local: dict = {}
+
     def __init__(self, workers: int, scheduler: str | None = None):
         self.workers = max(1, int(workers))
         self.scheduler = scheduler
@@ -72,10 +78,15 @@ class Dask:
             except (OSError, TimeoutError) as err:
                 raise UsageError(f"--scheduler {self.scheduler}: cannot connect ({err})") from None
             return
-        with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-            self._cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                         dashboard_address=None, silence_logs=logging.ERROR)
-            self._client = self._cluster.get_client()
+        cluster = Dask._local.get(self.workers)
+        if cluster is None or cluster.status.name != "running":
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+                cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                       dashboard_address=None, silence_logs=logging.ERROR)
+            Dask._local[self.workers] = cluster
+            atexit.register(cluster.close)
+        self._cluster = cluster
+        self._client = cluster.get_client()
 
     def start(self, simulate: str | None = None) -> None:
         if self._client is None:
@@ -124,9 +135,11 @@ class Dask:
                     pass
             self._client.close()
             self._client = None
-        if self._cluster is not None:
+        if self._cluster is not None and not graceful:
+            # After an interrupted or failed study the cluster may hold stray tasks: start afresh next time.
+            Dask._local.pop(self.workers, None)
             self._cluster.close()
-            self._cluster = None
+        self._cluster = None
 
 
 def make(name: str, workers: int | None, scheduler: str | None = None):

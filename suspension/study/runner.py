@@ -8,6 +8,7 @@ after Ctrl-C, so an interrupted study keeps everything that finished.
 from __future__ import annotations
 
 import datetime as dt
+import json
 import os
 import platform
 import socket
@@ -84,13 +85,13 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
         if todo:
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
             pool.start(simulate)
-        tasks = []
+        tasks, judged = [], {}
         for row in todo:
             stub = {"run_id": row["run_id"]}
             if row["status"]:
                 keep(base_record(stub, row["status"], row["error"]), row["spec"])
                 continue
-            verdict = _feasibility(row["params"], row["run_id"], store)
+            verdict = _feasibility(row["params"], row["run_id"], store, judged)
             if verdict is not None:
                 keep(base_record(stub, "infeasible", verdict), row["spec"])
                 continue
@@ -107,7 +108,7 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
     except KeyboardInterrupt:
         interrupted = True
     finally:
-        pool.close()  # workers started for runs that all turned out infeasible or cached
+        pool.close(graceful=not interrupted)  # workers started for runs that all turned out infeasible or cached
         progress.close()
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
     factors = factor_names(study, points)
@@ -149,22 +150,28 @@ def _derived(study, by_id: dict, store: Store) -> dict:
     return {kin_error.COLUMN: kin_error.errors(by_id, kin_error.reference_curve(study), store.read_curves)}
 
 
-def _feasibility(params: dict, run_id: str, store: Store) -> str | None:
+def _feasibility(params: dict, run_id: str, store: Store, judged: dict) -> str | None:
     """The kinetostatic pre-pass: why the geometry cannot move over its travel, or None.
 
     Judged on the curves' grid, so that a feasible run's curves are stored from
-    the same solve instead of a second one after the runs.
+    the same solve instead of a second one after the runs; ``judged`` keeps
+    each suspension's verdict for this invocation, because a sweep over speed
+    or road asks the same question of one geometry many times.
     """
     from .. import kinetostatics
     from . import curves
 
-    verdict, sol = kinetostatics.check_with_curves(params, step_mm=curves.STEP_MM)
-    if verdict.feasible:
-        curve = curves.curve_of(sol)
-        if curve is not None:
-            store.write_curves(run_id, curve)
-        return None
-    return verdict.reason + (f" at WT {verdict.wt_mm:.1f} mm" if verdict.wt_mm is not None else "")
+    key = json.dumps(params, sort_keys=True, default=str)
+    if key not in judged:
+        verdict, sol = kinetostatics.check_with_curves(params, step_mm=curves.STEP_MM)
+        curve = curves.curve_of(sol) if verdict.feasible else None
+        reason = None if verdict.feasible else \
+            verdict.reason + (f" at WT {verdict.wt_mm:.1f} mm" if verdict.wt_mm is not None else "")
+        judged[key] = (reason, curve)
+    reason, curve = judged[key]
+    if reason is None and curve is not None:
+        store.write_curves(run_id, curve)
+    return reason
 
 
 def summary_line(s: dict) -> str:
