@@ -2,9 +2,37 @@
 from __future__ import annotations
 
 import html
+import math
 from pathlib import Path
 
 from .night import StudyNight
+
+
+def _relative_move(f) -> float:
+    """Size of a change relative to the baseline; a status, a ranking or a new NaN is the largest."""
+    try:
+        move = abs(float(f.new) - float(f.old)) / max(abs(float(f.old)), 1e-300)
+    except ValueError:
+        return math.inf
+    return math.inf if math.isnan(move) else move
+
+
+def digest(findings) -> list[str]:
+    """One line per metric (or kind) that moved: how many points, and the largest move.
+
+    A template change moves a metric at every point; the digest is what a reader
+    takes in first, the full table below it is for looking a point up.
+    """
+    by_what: dict[str, list] = {}
+    for f in findings:
+        if f.regression:
+            by_what.setdefault(f.what if f.kind == "metric" else f.kind, []).append(f)
+    lines = []
+    for what, group in by_what.items():
+        worst = max(group, key=_relative_move)
+        lines.append(f"- {what}: {len(group)} point{'s' if len(group) > 1 else ''} beyond tolerance; "
+                     f"largest {worst.old} -> {worst.new} at {worst.where}")
+    return lines
 
 
 def markdown(results: list[StudyNight], date: str, commits: str) -> str:
@@ -24,6 +52,7 @@ def markdown(results: list[StudyNight], date: str, commits: str) -> str:
         if not r.findings:
             lines += ["Every metric and ranking within tolerance of the baseline.", ""]
             continue
+        lines += digest(r.findings) + [""]
         lines += ["| kind | where | what | baseline | tonight | tolerance | regression |",
                   "|---|---|---|---|---|---|---|"]
         for f in r.findings:
@@ -46,6 +75,7 @@ def page(results: list[StudyNight], date: str, commits: str) -> str:
         elif not r.findings:
             parts.append("<p>Every metric and ranking within tolerance of the baseline.</p>")
         else:
+            parts.append("<ul>" + "".join(f"<li>{html.escape(d[2:])}</li>" for d in digest(r.findings)) + "</ul>")
             rows = "".join(
                 "<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in
                                  (f.kind, f.where, f.what, f.old, f.new, f.tolerance,

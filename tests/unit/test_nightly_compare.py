@@ -80,3 +80,16 @@ def test_ranking_swap_counts_only_beyond_tolerance():
     assert compare_rankings(old, {"wheel_acc_max_ms2": {"a": 5.0, "b": 10.0}}, tol)[0].regression
     # a swap between near-equal effects is noise
     assert compare_rankings(old, {"wheel_acc_max_ms2": {"a": 7.0, "b": 7.03}}, tol) == []
+
+
+def test_summary_digest_names_each_metric_once_with_its_largest_move():
+    from suspension.nightly.compare import Finding
+    from suspension.nightly.summary import digest
+
+    found = [Finding("metric", "p1", "sag_mm", "10", "11", True, "0.5"),
+             Finding("metric", "p2", "sag_mm", "10", "14", True, "0.5"),
+             Finding("metric", "p2", "liftoff_s", "0.08", "0.09", True, "0.5%"),
+             Finding("point", "p3", "design point", "absent", "present", False)]
+    lines = digest(found)
+    assert lines == ["- sag_mm: 2 points beyond tolerance; largest 10 -> 14 at p2",
+                     "- liftoff_s: 1 point beyond tolerance; largest 0.08 -> 0.09 at p2"]
