@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..analysis.factors import factor_columns
 from ..metrics import METRIC_NAMES
 
 BASELINES_DIR = Path(os.environ.get("SUSPENSION_BASELINES", Path(__file__).resolve().parents[2] / "baselines"))
@@ -23,11 +24,6 @@ BASELINES_DIR = Path(os.environ.get("SUSPENSION_BASELINES", Path(__file__).resol
 
 def metric_columns(df: pd.DataFrame) -> list[str]:
     return [m for m in METRIC_NAMES if m in df.columns]
-
-
-def factor_columns(df: pd.DataFrame) -> list[str]:
-    """Factors are the study-named columns: they contain a dot (``scenario.speed_kmh``)."""
-    return [c for c in df.columns if "." in c]
 
 
 def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
@@ -39,7 +35,8 @@ def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
     from ..analysis import main_effects
     from ..analysis.table import AnalysisError
 
-    factors = factor_columns(df) + (["suspension"] if df["suspension"].nunique() > 1 else [])
+    # suspension ranks like any factor, but only when the study has more than one
+    factors = [f for f in factor_columns(df) if f != "suspension" or df["suspension"].nunique() > 1]
     out: dict[str, dict[str, float]] = {}
     if len(factors) < 2:
         return out
@@ -59,7 +56,7 @@ def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = N
     """Record the current table and its effects as the baseline of study ``name``."""
     folder = Path(root or BASELINES_DIR) / name
     folder.mkdir(parents=True, exist_ok=True)
-    cols = ["suspension", *factor_columns(table), "status", *metric_columns(table)]
+    cols = [*factor_columns(table), "status", *metric_columns(table)]
     table[cols].to_csv(folder / "runs.csv.tmp", index=False, float_format="%.17g")
     (folder / "effects.json.tmp").write_text(json.dumps(effect_sizes(table), indent=1, sort_keys=True))
     (folder / "manifest.json.tmp").write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str))
@@ -74,7 +71,7 @@ def load(name: str, root: Path | None = None) -> tuple[pd.DataFrame, dict, dict]
     if not (folder / "runs.csv").is_file():
         return None
     table = pd.read_csv(folder / "runs.csv")
-    for col in factor_columns(table):  # categorical factor values come back as text
+    for col in factor_columns(table)[1:]:  # categorical factor values come back as text
         if table[col].dtype == object:
             table[col] = table[col].where(table[col].notna(), np.nan)
     effects = json.loads((folder / "effects.json").read_text()) if (folder / "effects.json").is_file() else {}

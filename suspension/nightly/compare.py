@@ -35,7 +35,7 @@ def _key_value(value) -> str:
 
 
 def point_keys(df: pd.DataFrame, factors: list[str]) -> pd.Series:
-    cols = ["suspension", *factors]
+    cols = list(dict.fromkeys(["suspension", *factors]))
     return df[cols].apply(lambda row: ", ".join(f"{c}={_key_value(row[c])}" for c in cols), axis=1)
 
 

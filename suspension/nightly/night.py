@@ -85,7 +85,7 @@ def night(paths: list[Path], *, results_dir=None, executor=None, workers=None, s
                 tolerances, problems = gate(study.nightly, baseline.metric_columns(table))
                 if problems:
                     raise UsageError("; ".join(f"{k}: {m}" for k, m in problems))
-                factors = baseline.factor_columns(table)
+                factors = baseline.factor_columns(table)  # suspension first, then the study's factors
                 s.findings = compare_tables(old, table, factors, tolerances)
                 s.findings += compare_rankings(old_effects, baseline.effect_sizes(table), tolerances)
         except KeyboardInterrupt:

@@ -108,6 +108,11 @@ def curve_of(sol: dict) -> dict | None:
     return {k: v.tolist() for k, v in out.items()}
 
 
+def geometry_key(params: dict) -> str:
+    """One text per distinct suspension: runs sharing it share their kinetostatics."""
+    return json.dumps(params, sort_keys=True, default=str)
+
+
 def params_of(row: dict) -> dict:
     """The resolved suspension params of a planned row (the spec's, else the plan's)."""
     spec = row.get("spec")
@@ -127,7 +132,7 @@ def fill_missing(store, rows_by_id: dict) -> int:
         if run_id not in stored or run_id in have or store.read(run_id)["status"] == "infeasible":
             continue
         params = params_of(row)
-        key = json.dumps(params, sort_keys=True, default=str)
+        key = geometry_key(params)
         if key not in solved:
             solved[key] = solve_curves(params)
         if solved[key] is not None:

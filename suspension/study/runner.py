@@ -8,7 +8,6 @@ after Ctrl-C, so an interrupted study keeps everything that finished.
 from __future__ import annotations
 
 import datetime as dt
-import json
 import os
 import platform
 import socket
@@ -161,7 +160,7 @@ def _feasibility(params: dict, run_id: str, store: Store, judged: dict) -> str |
     from .. import kinetostatics
     from . import curves
 
-    key = json.dumps(params, sort_keys=True, default=str)
+    key = curves.geometry_key(params)
     if key not in judged:
         verdict, sol = kinetostatics.check_with_curves(params, step_mm=curves.STEP_MM)
         curve = curves.curve_of(sol) if verdict.feasible else None
