@@ -13,7 +13,7 @@ import yaml
 from .config.curves import load_damper_curve
 from .config.scenarios import load_tire
 from .config.schema import Field, suggest, validate, raise_if
-from .errors import ConfigError, Problem, UsageError
+from .errors import Problem, UsageError
 from .kinetostatics import statics
 
 SOLVER_SCHEMA = {
@@ -105,7 +105,7 @@ def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dic
             raise UsageError(f"--set: expected KEY=VALUE, got '{item}'")
         head, dot, rest = key.partition(".")
         if not dot or not rest:
-            problems.append(Problem(f"must be <suspension>.<key>, scenario.<key> or solver.<key>", "--set", None, key))
+            problems.append(Problem("must be <suspension>.<key>, scenario.<key> or solver.<key>", "--set", None, key))
             continue
         value = parse_value(text)
         if head == "scenario":

@@ -13,8 +13,8 @@ from typing import Any
 
 from ..errors import ConfigError, Problem
 from ..multibody.road import bump_windows_m, course_length_m
-from .schema import Field, raise_if, suggest, validate
-from .templates import find
+from .schema import Field, raise_if, validate
+from .templates import apply_overrides, find
 from .yamlio import flatten, load_yaml
 
 KINDS = ("leyni", "quarter_vehicle", "static_sweep")
@@ -89,16 +89,8 @@ def load_scenario(name_or_path: str, overrides: dict | None = None, override_whe
     values, problems = validate(flat, SCENARIO_SCHEMA, file=file, lines=lines, ignore=("road.",))
     raise_if(problems)
     overrides = dict(overrides or {})
-    problems = []
-    for key, value in overrides.items():
-        if key in SCENARIO_SCHEMA:
-            text = SCENARIO_SCHEMA[key].check(value)
-            if text:
-                problems.append(Problem(text, override_where, None, f"scenario.{key}"))
-        elif not key.startswith("road."):
-            known = list(SCENARIO_SCHEMA) + [k for k in values if k.startswith("road.")]
-            problems.append(Problem(f"unknown parameter{suggest(key, known)}", override_where, None, f"scenario.{key}"))
-        values[key] = value
+    values, problems = apply_overrides(values, overrides, SCENARIO_SCHEMA, override_where, prefix="scenario.",
+                                       passthrough=("road.",))
     raise_if(problems)
 
     def where(key):  # file/line of a key: the override if it came from one

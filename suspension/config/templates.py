@@ -110,7 +110,7 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
     problems += [p for p in found if p.message == "missing key"]
     raise_if(problems)
     if overrides:
-        values, problems = _apply_overrides(values, overrides, schema, override_where, override_lines or {},
+        values, problems = apply_overrides(values, overrides, schema, override_where, override_lines or {},
                                             override_prefix)
         raise_if(problems)
     raise_if([Problem(msg, override_where if overrides and key in overrides else str(path),
@@ -119,12 +119,21 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
     return Template(name=path.stem, kind=kind, params=values, sources=sources, file=str(path), lines=lines)
 
 
-def _apply_overrides(values, overrides, schema, where, lines, prefix=""):
-    out = dict(values)
+def apply_overrides(values, overrides, schema, where, lines=None, prefix="", passthrough: tuple = ()):
+    """(values with overrides, problems): each override checked against ``schema``.
+
+    Keys starting with one of ``passthrough`` are taken unchecked (a scenario's
+    road section, which the road builder checks as a whole).
+    """
+    out, lines = dict(values), lines or {}
     problems = []
+    known = list(schema) + [k for k in values if k.startswith(passthrough)] if passthrough else list(schema)
     for key, value in overrides.items():
+        if passthrough and key.startswith(passthrough):
+            out[key] = value
+            continue
         if key not in schema:
-            problems.append(Problem(f"unknown parameter{suggest(key, list(schema))}", where, lines.get(key),
+            problems.append(Problem(f"unknown parameter{suggest(key, known)}", where, lines.get(key),
                                     prefix + key))
             continue
         text = schema[key].check(value)

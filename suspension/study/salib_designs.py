@@ -27,7 +27,7 @@ import warnings
 
 import numpy as np
 
-from .design import SALIB_METHODS, _bounds, _is_int, _plain, factor_levels
+from .design import _bounds, _is_int, _plain, factor_levels
 
 
 
