@@ -23,7 +23,7 @@ from suspension.config.templates import load_suspension  # noqa: E402
 from suspension.multibody.accuracy import finer, peak_errors  # noqa: E402
 from suspension.multibody.integrate import event_windows_s  # noqa: E402
 from suspension.multibody.simulate import simulate  # noqa: E402
-from suspension.runspec import resolve  # noqa: E402
+from suspension.config.runspec import resolve  # noqa: E402
 
 GOAL_S, GOAL_REL, GOAL_MM = 0.25, 0.01, 0.2
 #: Peaks are compared over each bump and everything up to the next one.

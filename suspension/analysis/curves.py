@@ -6,6 +6,6 @@ this name so that ``suspension.analysis.curves_records`` stays where it was.
 """
 from __future__ import annotations
 
-from ..study.curves import COLUMNS, QUANTITIES, curves_records
+from ..study.curve_records import COLUMNS, QUANTITIES, curves_records
 
 __all__ = ["COLUMNS", "QUANTITIES", "curves_records"]

@@ -22,7 +22,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..curves_table import curve_frame, summary
+    from ..kinetostatic_table import curve_frame, summary
 
     if not args.step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")

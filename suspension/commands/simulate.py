@@ -30,7 +30,7 @@ def _key(name: str) -> str:
 def run(args) -> int:
     from ..config.scenarios import load_scenario
     from ..config.templates import load_suspension
-    from ..runspec import apply_set, resolve
+    from ..config.runspec import apply_set, resolve
 
     if args.plot and not args.out:
         raise UsageError("--plot: needs --out DIR (the figures are written there)")

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import ConfigError, Problem
-from ..multibody.road import bump_windows_m, course_length_m
+from ..road import bump_windows_m, course_length_m
 from .schema import Field, raise_if, validate
 from .templates import apply_overrides, find
 from .yamlio import flatten, load_yaml

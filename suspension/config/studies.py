@@ -134,7 +134,7 @@ def find_study(name_or_path: str) -> Path:
 
 def solver_schema() -> dict[str, Field]:
     """Solver keys without their ``solver.`` prefix (from runspec.SOLVER_SCHEMA)."""
-    from ..runspec import SOLVER_SCHEMA
+    from .runspec import SOLVER_SCHEMA
 
     return {_solver_key(k): f for k, f in SOLVER_SCHEMA.items()}
 
@@ -322,7 +322,7 @@ def _nightly(study: Study, value) -> None:
         study.problem("must be a mapping with tolerances and default", "nightly")
         return
     from ..metrics import METRIC_NAMES
-    from ..nightly.tolerances import gate
+    from .tolerances import gate
 
     for key in value:
         if key not in ("tolerances", "default"):

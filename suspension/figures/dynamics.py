@@ -12,7 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from ..multibody.road import bump_windows_m  # noqa: E402
+from ..road import bump_windows_m  # noqa: E402
 
 
 def _bumps_s(scenario: dict):

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import exudyn as exu
 
-from .road import bump_windows_m
+from ..road import bump_windows_m
 
 
 class SolverFailure(RuntimeError):

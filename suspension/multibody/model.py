@@ -23,7 +23,7 @@ from .. import kinetostatics
 from ..errors import ConfigError
 from .bodies import Planar
 from .linkages import BUILDERS
-from .road import build_road
+from ..road import build_road
 from .shock import add_shock, shock_coefficients
 from .tire import TireForce
 

@@ -14,7 +14,7 @@ from exudyn.advancedUtilities import CreateSymbolicUserFunction
 import exudyn.itemInterface as eii
 esym = exu.symbolic
 
-from ..config.curves import hinge_coefficients
+from ..config.damper_curve import hinge_coefficients
 from ..kinetostatics import shock_law
 
 

@@ -1,6 +1,6 @@
 """One run: build the model, static preload, dynamic run, signals and metrics.
 
-``simulate(spec)`` takes a run spec (``suspension.runspec.resolve``) and
+``simulate(spec)`` takes a run spec (``suspension.config.runspec.resolve``) and
 returns plain data. The Exudyn system lives and dies inside this call, so the
 function can run in any worker process.
 """

@@ -13,7 +13,7 @@ from pathlib import Path
 from ..errors import SuspensionError, UsageError
 from . import baseline
 from .compare import Finding, compare_rankings, compare_tables
-from .tolerances import gate
+from ..config.tolerances import gate
 
 
 @dataclass

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from . import curves as run_curves
+from . import curve_records as run_curves
 
 COLUMN = "kin_max_error_pct"  # one of config.responses.RESULT_COLUMNS
 REFERENCE_KIND = "reference"

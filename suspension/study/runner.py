@@ -143,9 +143,9 @@ def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None
 
 def _derived(study, by_id: dict, store: Store) -> dict:
     """Curves of every stored run (computed here, ~8 ms each, once) and the responses made from them."""
-    from . import curves, kin_error
+    from . import curve_records, kin_error
 
-    curves.fill_missing(store, by_id)
+    curve_records.fill_missing(store, by_id)
     return {kin_error.COLUMN: kin_error.errors(by_id, kin_error.reference_curve(study), store.read_curves)}
 
 
@@ -158,12 +158,12 @@ def _feasibility(params: dict, run_id: str, store: Store, judged: dict) -> str |
     or road asks the same question of one geometry many times.
     """
     from .. import kinetostatics
-    from . import curves
+    from . import curve_records
 
-    key = curves.geometry_key(params)
+    key = curve_records.geometry_key(params)
     if key not in judged:
-        verdict, sol = kinetostatics.check_with_curves(params, step_mm=curves.STEP_MM)
-        curve = curves.curve_of(sol) if verdict.feasible else None
+        verdict, sol = kinetostatics.check_with_curves(params, step_mm=curve_records.STEP_MM)
+        curve = curve_records.curve_of(sol) if verdict.feasible else None
         reason = None if verdict.feasible else \
             verdict.reason + (f" at WT {verdict.wt_mm:.1f} mm" if verdict.wt_mm is not None else "")
         judged[key] = (reason, curve)

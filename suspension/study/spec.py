@@ -177,7 +177,7 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
     in a replicated design (see :func:`.replicates.planned`).
     """
     from ..config.studies import load_scenario_with
-    from ..runspec import resolve
+    from ..config.runspec import resolve
 
     scenarios: dict = {}
     resolved: dict = {}

@@ -201,7 +201,7 @@ class Store:
         import numpy as np
         import pandas as pd
 
-        from .curves import COLUMNS, curve_columns
+        from .curve_records import COLUMNS, curve_columns
 
         cache: dict = {}
         blocks = []

@@ -10,7 +10,7 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.study import runner
-from suspension.study.curves import QUANTITIES
+from suspension.study.curve_records import QUANTITIES
 
 GEOMETRY = """\
 suspensions: [reference, eccentric]

@@ -15,7 +15,7 @@ from suspension import kinetostatics  # noqa: E402
 from suspension.config.scenarios import load_scenario  # noqa: E402
 from suspension.config.templates import load_suspension  # noqa: E402
 from suspension.multibody.simulate import simulate  # noqa: E402
-from suspension.runspec import resolve  # noqa: E402
+from suspension.config.runspec import resolve  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 BOTH = ["reference", "eccentric"]

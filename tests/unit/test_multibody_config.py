@@ -2,11 +2,11 @@
 import numpy as np
 import pytest
 
-from suspension.config.curves import hinge_coefficients, hinge_eval, load_damper_curve
+from suspension.config.damper_curve import hinge_coefficients, hinge_eval, load_damper_curve
 from suspension.config.scenarios import load_scenario
 from suspension.config.templates import load_suspension
 from suspension.errors import ConfigError, UsageError
-from suspension.runspec import SOLVER_SCHEMA, apply_set, resolve
+from suspension.config.runspec import SOLVER_SCHEMA, apply_set, resolve
 
 
 def test_shipped_scenarios_load():

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from suspension.config.scenarios import load_tire
-from suspension.multibody.road import build_road
+from suspension.road import build_road
 from suspension.multibody.tire import TireForce, cam_envelope, cam_height_exact
 
 BUMPS = {"kind": "bumps", "height_mm": 30.0, "ramp_up_mm": 50.0, "top_mm": 100.0, "ramp_down_mm": 50.0,

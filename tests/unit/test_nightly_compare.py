@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from suspension.nightly.compare import compare_rankings, compare_tables
-from suspension.nightly.tolerances import Tolerance, gate, parse
+from suspension.config.tolerances import Tolerance, gate, parse
 
 
 @pytest.mark.parametrize("text, rel, abs_", [("1%", 0.01, None), ("0.5mm", None, 0.5), (0.02, 0.02, None),

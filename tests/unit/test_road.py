@@ -5,7 +5,7 @@ from hypothesis import given, settings, strategies as st
 from scipy import signal
 
 from suspension.errors import ConfigError
-from suspension.multibody.road import (
+from suspension.road import (
     Road, build_road, bump_windows_m, course_length_m, iso8608_gd_m3,
 )
 

@@ -10,7 +10,7 @@ import pytest
 from suspension import kinetostatics
 from suspension.config.templates import load_suspension
 from suspension.kinetostatics.compare import wheel_load_error
-from suspension.study import curves, kin_error
+from suspension.study import curve_records as curves, kin_error
 from suspension.study.store import Store
 
 ECC = load_suspension("eccentric").params
@@ -127,7 +127,7 @@ def test_fill_missing_solves_each_geometry_once(tmp_path, monkeypatch):
 def test_curve_columns_match_curves_records():
     import pandas as pd
 
-    from suspension.study.curves import COLUMNS, curve_columns, curves_records
+    from suspension.study.curve_records import COLUMNS, curve_columns, curves_records
 
     curve = {"wt_mm": [0.0, 2.0, 4.0], "lever_ratio": [2.0, 2.1, 2.2], "wheel_load_N": [700.0, 760.0, 830.0],
              "wheel_rate_N_per_mm": [30.0, 31.0, 33.0]}

@@ -73,7 +73,7 @@ def test_a_test_double_never_shares_ids_with_the_model():
 
 def test_model_version_hashes_model_sources_only():
     files = [p.relative_to(code_version.PACKAGE_DIR).as_posix() for p in code_version._files()]
-    assert "metrics.py" in files and "runspec.py" in files
+    assert "metrics.py" in files and "config/runspec.py" in files and "road.py" in files
     assert any(f.startswith("kinetostatics/") for f in files)
     assert not any(f.startswith(("commands/", "analysis/")) or f == "cli.py" for f in files)
 

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import yaml
 
-from .config.curves import load_damper_curve
-from .config.scenarios import load_tire
-from .config.schema import Field, suggest, validate, raise_if
-from .errors import Problem, UsageError
-from .kinetostatics import statics
+from .damper_curve import load_damper_curve
+from .scenarios import load_tire
+from .schema import Field, suggest, validate, raise_if
+from ..errors import Problem, UsageError
+from ..kinetostatics import statics
 
 SOLVER_SCHEMA = {
     "step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=4e-3,
