@@ -27,7 +27,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from suspension.study import runner, spec  # noqa: E402
+from suspension.study import design_check, plan, runner  # noqa: E402
 from suspension.study.worker import DEFAULT_SIMULATE, load_callable  # noqa: E402
 
 SWEEP = """\
@@ -75,8 +75,8 @@ def main(argv: list[str] | None = None) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         path = _study(tmp, SWEEP.format(num=max(1, args.runs // 2)), "sweep")
-        study, points = spec.load(path)
-        specs = [r["spec"] for r in spec.plan(study, points)]
+        study, points = design_check.load(path)
+        specs = [r["spec"] for r in plan.plan(study, points)]
         simulate = load_callable(DEFAULT_SIMULATE)
         simulate(specs[0])  # warm-up: imports, compiled user functions
         bare, _ = _timed(lambda: [simulate(s) for s in specs])

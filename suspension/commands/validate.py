@@ -11,11 +11,11 @@ def add_arguments(p) -> None:
 
 def run(args) -> int:
     from ..results import results_root
-    from ..study import spec
+    from ..study import design_check, plan
     from ..study.store import Store
 
-    study, points = spec.load(args.study)
-    rows = spec.plan(study, points)
+    study, points = design_check.load(args.study)
+    rows = plan.plan(study, points)
     ids = {r["run_id"] for r in rows}
     known = len({r["run_id"] for r in rows if r["status"]})
     stored = len(ids & Store(results_root(args.results) / study.name).stored_ids())

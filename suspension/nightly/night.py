@@ -55,10 +55,10 @@ def run_study(path: Path, *, results_dir, executor, workers, scheduler, simulate
     ``simulate`` is the runner's test hook (see ``runner.run``); None = the model.
     """
     from ..results import load_results, results_root
-    from ..study import runner, spec
+    from ..study import design_check, runner
     from ..study.store import Store
 
-    study, points = spec.load(str(path))
+    study, points = design_check.load(str(path))
     quiet = io.StringIO()  # per-run progress would drown the night's summary
     summary = runner.run((study, points), executor=executor, workers=workers, scheduler=scheduler,
                          results_dir=results_dir, stream=quiet, simulate=simulate)

@@ -32,150 +32,19 @@ Point numbering is positional: callers number points ``0 .. n-1``.
 from __future__ import annotations
 
 import itertools
-import math
-import numbers
 import warnings
 
 import numpy as np
 from scipy.stats import qmc
+
+from .factors import bounds, factor_levels, is_int, is_number, is_scalar, plain
+from .salib_designs import salib_points
 
 GRID_METHODS = ("full_factorial", "zip")
 SAMPLING_METHODS = ("latin_hypercube", "sobol", "random")
 #: Sensitivity designs, built by SALib in :mod:`suspension.study.salib_designs`.
 SALIB_METHODS = ("saltelli", "morris")
 METHODS = GRID_METHODS + ("list",) + SAMPLING_METHODS + SALIB_METHODS
-
-_STEP_TOL = 1e-9
-
-
-# --- scalar helpers --------------------------------------------------------
-def _is_int(x) -> bool:
-    """True for integers, excluding ``bool`` (YAML ``true`` is not a level 1)."""
-    return isinstance(x, numbers.Integral) and not isinstance(x, (bool, np.bool_))
-
-
-def _is_number(x) -> bool:
-    """True for real numbers, excluding ``bool``."""
-    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
-
-
-def _is_scalar(x) -> bool:
-    """True for values allowed as a level: numbers, strings and booleans."""
-    return isinstance(x, (numbers.Real, str, bool, np.bool_))
-
-
-def _plain(x):
-    """Convert a numpy scalar to the matching Python scalar.
-
-    Downstream code serialises points (YAML/CSV/JSON), which chokes on
-    numpy types.
-    """
-    return x.item() if isinstance(x, np.generic) else x
-
-
-def _finite(name: str, key: str, x) -> float:
-    """Return ``x`` as a float, or raise if it is not a finite number."""
-    if not _is_number(x) or not math.isfinite(float(x)):
-        raise ValueError(f"factor {name!r}: {key} must be a finite number, got {x!r}")
-    return float(x)
-
-
-def _normalise_levels(name: str, values) -> list:
-    """Apply the type rules of the module docstring to a list of levels."""
-    values = [_plain(v) for v in values]
-    for v in values:
-        if not _is_scalar(v):
-            raise ValueError(f"factor {name!r}: level {v!r} is not a scalar")
-    if all(_is_int(v) for v in values):
-        return [int(v) for v in values]
-    if all(_is_number(v) for v in values):
-        return [_finite(name, "level", v) for v in values]
-    return values
-
-
-# --- factor levels ---------------------------------------------------------
-def _step_levels(name: str, spec: dict) -> list:
-    """Levels of a ``{start, stop, step}`` spec, ``stop`` included."""
-    start = _finite(name, "start", spec["start"])
-    stop = _finite(name, "stop", spec["stop"])
-    step = _finite(name, "step", spec["step"])
-    if step == 0.0:
-        raise ValueError(f"factor {name!r}: step must be non-zero")
-    ratio = (stop - start) / step
-    if ratio < -_STEP_TOL:
-        raise ValueError(f"factor {name!r}: step points away from stop")
-    count = int(math.floor(ratio + _STEP_TOL)) + 1
-    if all(_is_int(spec[k]) for k in ("start", "stop", "step")):
-        return [int(spec["start"]) + i * int(spec["step"]) for i in range(count)]
-    levels = [start + i * step for i in range(count)]
-    # Snap the last level onto stop so 0..1 step 0.1 ends at 1.0, not 0.9999...
-    if abs(levels[-1] - stop) <= _STEP_TOL * abs(step):
-        levels[-1] = stop
-    return levels
-
-
-def _linspace_levels(name: str, spec: dict) -> list:
-    """Levels of a ``{start, stop, num}`` spec (both ends included)."""
-    start = _finite(name, "start", spec["start"])
-    stop = _finite(name, "stop", spec["stop"])
-    num = _plain(spec["num"])
-    if not _is_int(num) or num < 1:
-        raise ValueError(f"factor {name!r}: num must be an integer >= 1, got {num!r}")
-    return [float(v) for v in np.linspace(start, stop, int(num))]
-
-
-def factor_levels(spec, name: str = "?") -> list:
-    """Levels of one grid factor.
-
-    Parameters
-    ----------
-    spec : list, dict or scalar
-        ``[v, ...]``, ``{start, stop, num}``, ``{start, stop, step}`` or a
-        scalar constant (one level).
-    name : str, optional
-        Factor name, used only in error messages.
-
-    Returns
-    -------
-    list
-        The levels, in order, as Python scalars.
-
-    Raises
-    ------
-    ValueError
-        Empty list, ``num < 1``, zero or wrong-signed step, bounds given
-        (those belong to sampling methods), or an unrecognised spec.
-    """
-    spec = _plain(spec)
-    if isinstance(spec, (list, tuple)):
-        if not spec:
-            raise ValueError(f"factor {name!r}: empty list of levels")
-        return _normalise_levels(name, spec)
-    if isinstance(spec, dict):
-        if set(spec) == {"start", "stop", "num"}:
-            return _linspace_levels(name, spec)
-        if set(spec) == {"start", "stop", "step"}:
-            return _step_levels(name, spec)
-        if set(spec) == {"low", "high"}:
-            raise ValueError(
-                f"factor {name!r}: low/high bounds need a sampling method "
-                f"({', '.join(SAMPLING_METHODS)})")
-        raise ValueError(
-            f"factor {name!r}: expected start/stop/num, start/stop/step or "
-            f"low/high, got keys {sorted(spec)}")
-    if _is_scalar(spec):
-        return _normalise_levels(name, [spec])
-    raise ValueError(f"factor {name!r}: unsupported specification {spec!r}")
-
-
-def _bounds(name: str, spec: dict) -> tuple[float, float]:
-    """Validated ``(low, high)`` of a continuous factor."""
-    low = _finite(name, "low", spec["low"])
-    high = _finite(name, "high", spec["high"])
-    if not low < high:
-        raise ValueError(f"factor {name!r}: low ({low:g}) must be < high ({high:g})")
-    return low, high
-
 
 # --- grid designs ----------------------------------------------------------
 def _full_factorial(factors: dict) -> list[dict]:
@@ -193,7 +62,7 @@ def _zip(factors: dict) -> list[dict]:
     """Element-wise pairing; scalar constants are broadcast to every point."""
     names = list(factors)
     levels = {n: factor_levels(factors[n], n) for n in names}
-    varying = {n: lv for n, lv in levels.items() if not _is_scalar(_plain(factors[n]))}
+    varying = {n: lv for n, lv in levels.items() if not is_scalar(plain(factors[n]))}
     if not varying:
         return [{n: lv[0] for n, lv in levels.items()}]
     lengths = {n: len(lv) for n, lv in varying.items()}
@@ -217,10 +86,10 @@ def _rows(rows) -> list[dict]:
             raise ValueError(f"list design: row {i} is not a mapping")
         point = {}
         for name, value in row.items():
-            value = _plain(value)
-            if not isinstance(name, str) or not _is_scalar(value):
+            value = plain(value)
+            if not isinstance(name, str) or not is_scalar(value):
                 raise ValueError(f"list design: row {i}, factor {name!r}: bad entry")
-            point[name] = float(value) if _is_number(value) and not _is_int(value) else value
+            point[name] = float(value) if is_number(value) and not is_int(value) else value
         points.append(point)
     return points
 
@@ -280,9 +149,9 @@ def _classify(factors: dict) -> tuple[dict, list]:
     """
     constants, columns = {}, []
     for name, spec in factors.items():
-        spec = _plain(spec)
+        spec = plain(spec)
         if isinstance(spec, dict) and set(spec) == {"low", "high"}:
-            columns.append((name, "continuous", _bounds(name, spec)))
+            columns.append((name, "continuous", bounds(name, spec)))
         elif isinstance(spec, (list, tuple, dict)):
             columns.append((name, "categorical", factor_levels(spec, name)))
         else:
@@ -292,11 +161,11 @@ def _classify(factors: dict) -> tuple[dict, list]:
 
 def _sampled(method: str, design: dict, factors: dict) -> list[dict]:
     """Points of a latin_hypercube / sobol / random design."""
-    n = _plain(design.get("samples"))
-    if not _is_int(n) or n < 1:
+    n = plain(design.get("samples"))
+    if not is_int(n) or n < 1:
         raise ValueError(f"{method} design: samples must be an integer >= 1, got {n!r}")
-    seed = _plain(design.get("seed"))
-    if not _is_int(seed) or seed < 0:
+    seed = plain(design.get("seed"))
+    if not is_int(seed) or seed < 0:
         raise ValueError(f"{method} design: seed must be an integer >= 0, got {seed!r}")
     constants, columns = _classify(factors)
     if not columns:
@@ -364,7 +233,5 @@ def expand(design: dict | None) -> list[dict]:
     if method == "zip":
         return _zip(factors)
     if method in SALIB_METHODS:
-        # Imported here: salib_designs builds on this module's helpers.
-        from .salib_designs import salib_points
         return salib_points(method, design, factors)
     return _sampled(method, design, factors)

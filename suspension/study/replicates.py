@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .design import _is_int, _plain
+from .factors import is_int, plain
 
 
 def road_seed(base_seed: int, replicate_k: int) -> int:
@@ -37,10 +37,10 @@ def replicate(points: list[dict], replicates: int, base_seed: int) -> list[tuple
         gets the same :func:`road_seed` at every point, so points differ only
         by their factors, never by the road they drive.
     """
-    replicates, base_seed = _plain(replicates), _plain(base_seed)
-    if not _is_int(replicates) or replicates < 1:
+    replicates, base_seed = plain(replicates), plain(base_seed)
+    if not is_int(replicates) or replicates < 1:
         raise ValueError(f"replicates must be an integer >= 1, got {replicates!r}")
-    if not _is_int(base_seed) or base_seed < 0:
+    if not is_int(base_seed) or base_seed < 0:
         raise ValueError(f"base seed must be an integer >= 0, got {base_seed!r}")
     seeds = [road_seed(int(base_seed), k) for k in range(replicates)]
     return [(dict(p), k, seeds[k]) for p in points for k in range(replicates)]
@@ -90,7 +90,7 @@ def check(study) -> None:
 
 
 def planned(study, points: list[dict]) -> list[tuple[int, dict, dict, dict]]:
-    """What :func:`suspension.study.spec.plan` makes rows of, point-major.
+    """What :func:`suspension.study.plan.plan` makes rows of, point-major.
 
     Returns ``(point index, point, scenario overrides, row keys)``: without
     replicates one entry per point and no extras; with N replicates N entries

@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 from ..errors import UsageError
-from . import code_version, executors, spec as specs
+from . import code_version, design_check, executors, plan
 from .progress import Progress
 from .store import Store
 from .worker import base_record
@@ -41,7 +41,7 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     """
     stream = stream if stream is not None else sys.stderr
     code_version.model_version.cache_clear()  # this invocation's code, even in a long-lived process
-    study, points = specs.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
+    study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
     exec_name = executor or ("dask" if scheduler else study.execution.get("executor", "process"))
     workers = workers or study.execution.get("workers")
     pool = executors.make(exec_name, workers, scheduler)
@@ -64,7 +64,7 @@ def _todo(rows_by_id: dict, store: Store, force: bool, timeseries: bool) -> list
 
 def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec_name) -> dict:
     started, t0 = _now(), time.monotonic()
-    rows = specs.plan(study, points, simulate)
+    rows = plan.plan(study, points, simulate)
     by_id: dict[str, dict] = {}
     for row in rows:  # equal simulations share a run_id: run the first, fill every row with it
         by_id.setdefault(row["run_id"], row)
@@ -133,9 +133,9 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
 
 def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None = None) -> dict:
     """Delete the stored runs of a study that its current design does not have."""
-    study, points = specs.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
+    study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
     store = Store(Path(results_dir or DEFAULT_RESULTS) / study.name)
-    keep = {r["run_id"] for r in specs.plan(study, points, simulate)}
+    keep = {r["run_id"] for r in plan.plan(study, points, simulate)}
     with store.lock():
         deleted, freed = store.gc(keep)
     return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": len(keep & store.stored_ids())}

@@ -27,14 +27,14 @@ import warnings
 
 import numpy as np
 
-from .design import _bounds, _is_int, _plain, factor_levels
+from .factors import bounds, factor_levels, is_int, plain
 
 
 
 def _int_option(method: str, design: dict, key: str, minimum: int, default=None) -> int:
     """An integer option of the design block, validated."""
-    value = _plain(design.get(key, default))
-    if not _is_int(value) or value < minimum:
+    value = plain(design.get(key, default))
+    if not is_int(value) or value < minimum:
         raise ValueError(f"{method} design: {key} must be an integer >= {minimum}, got {value!r}")
     return int(value)
 
@@ -51,10 +51,10 @@ def salib_problem(method: str, factors: dict) -> tuple[dict, dict]:
     """
     names, bounds, constants = [], [], {}
     for name, spec in factors.items():
-        spec = _plain(spec)
+        spec = plain(spec)
         if isinstance(spec, dict) and set(spec) == {"low", "high"}:
             names.append(name)
-            bounds.append(list(_bounds(name, spec)))
+            bounds.append(list(bounds(name, spec)))
         elif isinstance(spec, (list, tuple, dict)):
             raise ValueError(
                 f"{method} design: factor {name!r} must be continuous {{low, high}} bounds; "
@@ -77,7 +77,7 @@ def unit_block(method: str, design: dict) -> int:
 
 def second_order(design: dict) -> bool:
     """The ``calc_second_order`` option of a saltelli block (default True)."""
-    value = _plain(design.get("calc_second_order", True))
+    value = plain(design.get("calc_second_order", True))
     if not isinstance(value, (bool, np.bool_)):
         raise ValueError(f"saltelli design: calc_second_order must be true or false, got {value!r}")
     return bool(value)

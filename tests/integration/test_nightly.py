@@ -102,10 +102,10 @@ def test_a_study_that_fails_to_run_is_a_regression_and_others_still_run(house):
 
 def test_bad_tolerance_in_a_study_is_reported_with_file_and_line(house):
     from suspension.errors import ConfigError
-    from suspension.study import spec
+    from suspension.study import design_check
 
     bad = house["studies"] / "tiny.yaml"
     bad.write_text(STUDY.format(template=house["template"], nightly="nightly: {tolerances: {sag_mm: 0.5N}}"))
     with pytest.raises(ConfigError) as err:
-        spec.load(str(bad))
+        design_check.load(str(bad))
     assert f"{bad}:9: nightly.tolerances.sag_mm: unit 'N' does not match the metric's unit 'mm'" in str(err.value)

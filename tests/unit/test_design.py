@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from suspension.study.design import (
-    expand, factor_levels, unit_sample)
+from suspension.study.design import expand, unit_sample
+from suspension.study.factors import factor_levels
 from suspension.study.replicates import replicate, road_seed  # noqa: E402
 from suspension.commands.validate import design_table  # noqa: E402
 

@@ -4,13 +4,13 @@ from __future__ import annotations
 import numpy as np
 
 from suspension import kinetostatics
-from suspension.study import spec
+from suspension.study import design_check, plan
 
 
 def test_eccentric_sobol_mostly_assembles():
-    study, points = spec.load("eccentric_sobol")
+    study, points = design_check.load("eccentric_sobol")
     assert study.design["method"] == "saltelli" and study.responses == ["wheel_acc_max_ms2", "kin_max_error_pct"]
-    rows = spec.plan(study, points)
+    rows = plan.plan(study, points)
     ok = np.array([not r["status"] and kinetostatics.check(r["params"]).feasible for r in rows])
     assert ok.sum() == 253 and ok.size == 256, "update the study's comment with the new fraction"
     blocks = ok.reshape(16, -1).all(axis=1)

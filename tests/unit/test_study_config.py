@@ -8,7 +8,7 @@ import pytest
 from suspension.cli import main
 from suspension.config.studies import STUDIES_DIR
 from suspension.errors import ConfigError
-from suspension.study import spec
+from suspension.study import design_check
 
 BAD = Path(__file__).parents[1] / "data" / "bad_studies"
 
@@ -97,18 +97,18 @@ def test_validate_reports_the_same(capsys):
 @pytest.mark.parametrize("name", ["leyni", "spring_rate_speed", "eccentric_geometry_lhs", "speed_sweep",
                                   "eccentric_sobol"])
 def test_shipped_studies_are_valid(name):
-    study, points = spec.load(name)
+    study, points = design_check.load(name)
     assert study.file == str(STUDIES_DIR / f"{name}.yaml") or Path(study.file).resolve() == \
         (STUDIES_DIR / f"{name}.yaml").resolve()
     assert points
 
 
 def test_shipped_study_sizes():
-    assert len(spec.load("leyni")[1]) == 1
-    assert len(spec.load("spring_rate_speed")[1]) == 27
-    assert len(spec.load("eccentric_geometry_lhs")[1]) >= 64
-    assert len(spec.load("speed_sweep")[1]) == 6
-    assert len(spec.load("eccentric_sobol")[1]) == 16 * (2 * 7 + 2)
+    assert len(design_check.load("leyni")[1]) == 1
+    assert len(design_check.load("spring_rate_speed")[1]) == 27
+    assert len(design_check.load("eccentric_geometry_lhs")[1]) >= 64
+    assert len(design_check.load("speed_sweep")[1]) == 6
+    assert len(design_check.load("eccentric_sobol")[1]) == 16 * (2 * 7 + 2)
 
 
 def test_a_study_anywhere_uses_shipped_templates(tmp_path, monkeypatch):
@@ -116,7 +116,7 @@ def test_a_study_anywhere_uses_shipped_templates(tmp_path, monkeypatch):
     path = tmp_path / "elsewhere" / "mine.yaml"
     path.parent.mkdir()
     path.write_text("suspensions: [eccentric]\nscenario: leyni\n")
-    study, points = spec.load(str(path))
+    study, points = design_check.load(str(path))
     assert study.name == "mine" and points == [{}]
     assert Path(study.members["eccentric"].template.file).name == "eccentric.yaml"
 
@@ -137,5 +137,5 @@ def test_validate_prints_count_and_table(capsys):
 
 def test_problems_are_a_config_error():
     with pytest.raises(ConfigError) as err:
-        spec.load(str(BAD / "many_problems.yaml"))
+        design_check.load(str(BAD / "many_problems.yaml"))
     assert len(err.value.problems) == 5

@@ -5,7 +5,7 @@ import pytest
 
 from suspension.cli import main
 from suspension.errors import ConfigError
-from suspension.study import spec
+from suspension.study import design_check, identity, plan
 from suspension.study.replicates import road_seed
 
 ROAD = """\
@@ -34,7 +34,7 @@ def files(tmp_path, study=STUDY):
 
 
 def test_common_random_numbers_across_points(tmp_path):
-    rows = spec.plan(*spec.load(files(tmp_path)))
+    rows = plan.plan(*design_check.load(files(tmp_path)))
     assert len(rows) == 3 * 3 * 2
     assert [(r["point"], r["replicate"], r["suspension"]) for r in rows[:4]] == \
         [(0, 0, "reference"), (0, 0, "eccentric"), (0, 1, "reference"), (0, 1, "eccentric")]
@@ -49,19 +49,19 @@ def test_common_random_numbers_across_points(tmp_path):
 
 
 def test_the_seed_is_part_of_the_run_id(tmp_path):
-    rows = spec.plan(*spec.load(files(tmp_path)))
+    rows = plan.plan(*design_check.load(files(tmp_path)))
     ecc = [r for r in rows if r["suspension"] == "eccentric" and r["point"] == 0]
     assert len({r["run_id"] for r in ecc}) == 3, "same point, three roads: three runs"
     for r in ecc:
-        assert r["run_id"] == spec.run_id(r["spec"])
+        assert r["run_id"] == identity.run_id(r["spec"])
         other = {**r["spec"], "scenario": {**r["spec"]["scenario"], "road.seed": r["road_seed"] + 1}}
-        assert spec.run_id(other) != r["run_id"]
+        assert identity.run_id(other) != r["run_id"]
     ref = [r for r in rows if r["suspension"] == "reference" and r["replicate"] == 1]
     assert len({r["run_id"] for r in ref}) == 1, "the unvaried reference on the same road is one run"
 
 
 def test_no_replicates_no_extra_keys(tmp_path):
-    rows = spec.plan(*spec.load(files(tmp_path, STUDY.replace("  replicates: 3\n", ""))))
+    rows = plan.plan(*design_check.load(files(tmp_path, STUDY.replace("  replicates: 3\n", ""))))
     assert len(rows) == 6 and not any("replicate" in r or "road_seed" in r for r in rows)
     assert {r["spec"]["scenario"]["road.seed"] for r in rows} == {7}
 
@@ -73,7 +73,7 @@ def test_no_replicates_no_extra_keys(tmp_path):
 ])
 def test_bad_replicates_name_their_line(tmp_path, edit, key, message):
     with pytest.raises(ConfigError) as err:
-        spec.load(files(tmp_path, STUDY.replace(*edit)))
+        design_check.load(files(tmp_path, STUDY.replace(*edit)))
     [problem] = err.value.problems
     assert problem.key == key and message in problem.message and problem.line is not None
 

@@ -5,7 +5,7 @@ import json
 
 from hypothesis import given, settings, strategies as st
 
-from suspension.study import code_version, spec
+from suspension.study import code_version, design_check, identity, plan
 
 
 def write(tmp_path, text: str, name: str = "s.yaml"):
@@ -25,8 +25,8 @@ design:
 
 
 def test_rows_are_point_major_and_share_equal_runs(tmp_path):
-    study, points = spec.load(write(tmp_path, FACTORIAL))
-    rows = spec.plan(study, points)
+    study, points = design_check.load(write(tmp_path, FACTORIAL))
+    rows = plan.plan(study, points)
     assert [(r["point"], r["suspension"]) for r in rows] == [(i, s) for i in range(6) for s in ("reference", "eccentric")]
     ref = {r["run_id"] for r in rows if r["suspension"] == "reference"}
     ecc = {r["run_id"] for r in rows if r["suspension"] == "eccentric"}
@@ -35,20 +35,20 @@ def test_rows_are_point_major_and_share_equal_runs(tmp_path):
 
 
 def test_run_ids_are_deterministic_and_independent_of_the_file(tmp_path):
-    a = spec.plan(*spec.load(write(tmp_path, FACTORIAL, "a.yaml")))
-    b = spec.plan(*spec.load(write(tmp_path, "# a comment\n" + FACTORIAL, "b.yaml")))
+    a = plan.plan(*design_check.load(write(tmp_path, FACTORIAL, "a.yaml")))
+    b = plan.plan(*design_check.load(write(tmp_path, "# a comment\n" + FACTORIAL, "b.yaml")))
     assert [r["run_id"] for r in a] == [r["run_id"] for r in b]
 
 
 def test_int_and_float_levels_are_the_same_run(tmp_path):
-    a = spec.plan(*spec.load(write(tmp_path, FACTORIAL, "a.yaml")))
-    b = spec.plan(*spec.load(write(tmp_path, FACTORIAL.replace("[30, 45]", "[30.0, 45.0]"), "b.yaml")))
+    a = plan.plan(*design_check.load(write(tmp_path, FACTORIAL, "a.yaml")))
+    b = plan.plan(*design_check.load(write(tmp_path, FACTORIAL.replace("[30, 45]", "[30.0, 45.0]"), "b.yaml")))
     assert [r["run_id"] for r in a] == [r["run_id"] for r in b]
 
 
 def test_spec_carries_everything_by_value(tmp_path):
-    study, points = spec.load(write(tmp_path, FACTORIAL))
-    row = spec.plan(study, points)[5]  # point 2 (rate 90.4, 30 km/h), eccentric
+    study, points = design_check.load(write(tmp_path, FACTORIAL))
+    row = plan.plan(study, points)[5]  # point 2 (rate 90.4, 30 km/h), eccentric
     s = row["spec"]
     assert s["params"]["spring.rate_N_per_mm"] == 90.4 and s["scenario"]["speed_kmh"] == 30
     assert s["damper_curve"]["force_N"] and s["tire"]
@@ -57,18 +57,18 @@ def test_spec_carries_everything_by_value(tmp_path):
 
 def test_model_version_and_exudyn_change_the_id(monkeypatch):
     s = {"params": {"a": 1.0}}
-    before = spec.run_id(s)
+    before = identity.run_id(s)
     monkeypatch.setattr(code_version, "model_version", lambda: "other")
-    assert spec.run_id(s) != before
+    assert identity.run_id(s) != before
     monkeypatch.undo()
     monkeypatch.setattr(code_version, "exudyn_version", lambda: "0.0")
-    assert spec.run_id(s) != before
+    assert identity.run_id(s) != before
 
 
 def test_a_test_double_never_shares_ids_with_the_model():
     s = {"params": {"a": 1.0}}
-    assert spec.run_id(s, "tests:fake") != spec.run_id(s)
-    assert spec.run_id(s, None) == spec.run_id(s, "suspension.multibody.simulate:simulate")
+    assert identity.run_id(s, "tests:fake") != identity.run_id(s)
+    assert identity.run_id(s, None) == identity.run_id(s, "suspension.multibody.simulate:simulate")
 
 
 def test_model_version_hashes_model_sources_only():
@@ -86,7 +86,7 @@ design:
   factors:
     eccentric.geometry.DH_mm: [36.2, 60.0]
 """
-    rows = spec.plan(*spec.load(write(tmp_path, text)))
+    rows = plan.plan(*design_check.load(write(tmp_path, text)))
     assert rows[0]["status"] is None
     assert rows[1]["status"] == "infeasible" and "geometry.DH_mm must be < geometry.CH_mm" in rows[1]["error"]
 
@@ -107,18 +107,18 @@ design:
     scenario.speed_kmh: [30, 45, 60]
 """
     folder = tmp_path_factory.mktemp("lhs")
-    first = spec.load(write(folder, text))
-    again = spec.load(write(folder, text, "copy.yaml"))
+    first = design_check.load(write(folder, text))
+    again = design_check.load(write(folder, text, "copy.yaml"))
     assert first[1] == again[1] and len(first[1]) == samples
     for p in first[1]:
         assert low <= p["eccentric.geometry.FG_mm"] <= low + width
         assert p["scenario.speed_kmh"] in (30, 45, 60)
-    ids = [r["run_id"] for r in spec.plan(*first)]
-    assert ids == [r["run_id"] for r in spec.plan(*again)]
+    ids = [r["run_id"] for r in plan.plan(*first)]
+    assert ids == [r["run_id"] for r in plan.plan(*again)]
 
 
 def test_canonical_refuses_objects():
     import pytest
 
     with pytest.raises(TypeError):
-        spec.canonical({"x": object()})
+        identity.canonical({"x": object()})

@@ -1,0 +1,105 @@
+"""A study file checked as a whole: its own problems and its design's, at once.
+
+:func:`load` adds the design's problems (levels out of a key's range, bad
+bounds, unequal zip lengths) to the file's own, so a user sees them all at
+once; :mod:`.plan` then turns the points into runs.
+"""
+from __future__ import annotations
+
+import re
+
+from ..config.studies import Study, parse_study, raise_problems
+from . import design, factors, replicates
+
+_FACTOR_IN_MESSAGE = re.compile(r"factor '([^']+)'")
+_FACTOR_PREFIX = re.compile(r"^factor '[^']+':\s*")
+_OPTION_IN_MESSAGE = re.compile(r"^\w+ design: (\w+) must")
+#: Methods whose points come from a seeded sample, and those that need ``samples``.
+SEEDED = design.SAMPLING_METHODS + getattr(design, "SALIB_METHODS", ())
+WITH_SAMPLES = design.SAMPLING_METHODS + ("saltelli",)
+
+
+def load(name_or_path: str) -> tuple[Study, list[dict]]:
+    """Parse, check and expand a study: (study, design points). ConfigError lists all problems."""
+    study = parse_study(name_or_path)
+    points = _check_design(study)
+    replicates.check(study)
+    raise_problems(study)
+    return study, points
+
+
+def _check_design(study: Study) -> list[dict]:
+    spec = study.design
+    if spec is None:
+        return [{}]
+    before = len(study.problems)
+    method = spec.get("method", "full_factorial")
+    text = _check(method, str, choices=design.METHODS)
+    if text:
+        study.problem(text, "design.method")
+        return []
+    for key, low, methods in (("seed", 0, SEEDED), ("samples", 1, WITH_SAMPLES)):
+        if key in spec:
+            text = _check(spec[key], int, low=low)
+            if text:
+                study.problem(text, f"design.{key}")
+            elif method not in methods:
+                study.problem(f"only used by {' | '.join(methods)}", f"design.{key}")
+        elif method in methods:
+            study.problem(f"missing key (required by {method})", f"design.{key}")
+    if method == "list":
+        if "factors" in spec:
+            study.problem("not used by the list method: give the points as rows", "design.factors")
+        if not isinstance(spec.get("rows"), list) or not spec["rows"]:
+            study.problem("must be a non-empty list of points (required by the list method)", "design.rows")
+        else:
+            for i, row in enumerate(spec["rows"]):
+                for name, value in (row.items() if isinstance(row, dict) else ()):
+                    _check_level(study, name, value, f"design.rows[{i}].{name}")
+    elif "rows" in spec:
+        study.problem("only used by the list method", "design.rows")
+    for name, fspec in (spec.get("factors") or {}).items() if isinstance(spec.get("factors"), dict) else ():
+        key = f"design.factors.{name}"
+        try:
+            levels = _levels(fspec, name)
+        except ValueError as err:
+            study.problem(_FACTOR_PREFIX.sub("", str(err)), key)
+            continue
+        for value in levels:
+            if _check_level(study, name, value, key):
+                break  # one bad level per factor is enough to point at the line
+    if len(study.problems) > before:
+        return []
+    try:
+        return design.expand(spec)
+    except ValueError as err:
+        text = str(err)
+        factor, option = _FACTOR_IN_MESSAGE.search(text), _OPTION_IN_MESSAGE.match(text)
+        key = (f"design.factors.{factor.group(1)}" if factor else
+               f"design.{option.group(1)}" if option else "design")
+        study.problem(_FACTOR_PREFIX.sub("", text), key)
+        return []
+
+
+def _check(value, typ, **kw) -> str | None:
+    from ..config.schema import Field
+
+    return Field(typ, **kw).check(value)
+
+
+def _levels(fspec, name: str) -> list:
+    """Values to range-check: every grid level, or the two bounds of a sampled factor."""
+    if isinstance(fspec, dict) and set(fspec) == {"low", "high"}:
+        factors.bounds(name, fspec)  # raises ValueError for non-numbers and low >= high
+        return [fspec["low"], fspec["high"]]
+    return factors.factor_levels(fspec, name)
+
+
+def _check_level(study: Study, name: str, value, key: str) -> bool:
+    head = name.partition(".")[0]
+    if head not in study.members and head not in ("scenario", "solver"):
+        return False  # the address itself is wrong, already reported
+    text = study.check_value(name, value)
+    if text:
+        study.problem(text, key)
+    return bool(text)

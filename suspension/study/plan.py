@@ -1,0 +1,100 @@
+"""From a checked study to its runs: one row per (point, [replicate,] suspension).
+
+Each row carries the resolved run spec (everything by value, see
+``config.runspec.resolve``) and its run_id (:mod:`.identity`); a row whose
+outcome is known without simulating (infeasible geometry, unresolvable
+scenario) carries its status instead of a spec.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+from ..config.studies import Study
+from ..config.suspension_schema import cross_checks
+from ..errors import ConfigError, InfeasibleError
+from . import replicates
+from .identity import canonical, run_id
+
+
+def _split(study: Study, point: dict) -> tuple[dict, dict, dict]:
+    """A point's overrides per suspension, for the scenario and for the solver."""
+    members: dict[str, dict] = {n: {} for n in study.members}
+    scenario, solver = {}, {}
+    for name, value in point.items():
+        head, _, rest = name.partition(".")
+        fld = study.field_of(name)
+        if fld is not None and fld.type is float and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if head == "scenario":
+            scenario[rest] = value
+        elif head == "solver":
+            solver[rest] = value
+        else:
+            members[head][rest] = value
+    return members, scenario, solver
+
+
+def _key(d: dict) -> tuple:
+    return tuple(sorted((k, json.dumps(canonical(v))) for k, v in d.items()))
+
+
+def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[dict]:
+    """One row per (point, [replicate,] suspension), in point-major order.
+
+    Row keys: ``point, suspension, factors, run_id, spec`` (None when it could
+    not be resolved), ``params`` (for the feasibility pre-pass), and
+    ``status``/``error`` when the row's outcome is known without simulating
+    (``infeasible`` for a combination the geometry checks reject, ``failed``
+    for a scenario or spec that cannot be resolved); ``replicate, road_seed``
+    in a replicated design (see :func:`.replicates.planned`).
+    """
+    from ..config.studies import load_scenario_with
+    from ..config.runspec import resolve
+
+    scenarios: dict = {}
+    resolved: dict = {}
+    rows = []
+    for index, point, road_over, extra in replicates.planned(study, points):
+        members, scen_over, solver_over = _split(study, point)
+        scen_over.update(road_over)
+        scen_key = _key(scen_over)
+        if scen_key not in scenarios:
+            try:
+                scenarios[scen_key] = (load_scenario_with(study.scenario_name,
+                                                          {**study.scenario_overrides, **scen_over},
+                                                          study.file) if scen_over else study.scenario, "")
+            except ConfigError as err:
+                scenarios[scen_key] = (None, str(err).replace("\n", "; "))
+        scenario, scen_error = scenarios[scen_key]
+        solver = {**study.solver, **solver_over}
+        for name, member in study.members.items():
+            key = (name, _key(members[name]), scen_key, _key(solver))
+            if key not in resolved:
+                resolved[key] = _resolve(member, members[name], scenario, scen_error, solver, resolve, simulate)
+            row = dict(resolved[key])
+            row.update(point=index, suspension=name, factors=point, **extra)
+            rows.append(row)
+    return rows
+
+
+def _resolve(member, overrides, scenario, scen_error, solver, resolve, simulate) -> dict:
+    params = {**member.template.params, **overrides}
+    status, error, spec = None, "", None
+    clash = cross_checks(params)
+    if scen_error:
+        status, error = "failed", scen_error
+    else:
+        try:
+            spec = resolve(replace(member.template, params=params), scenario, solver or None)
+        except InfeasibleError as err:
+            status, error = "infeasible", err.reason
+        except ConfigError as err:
+            status, error = "failed", str(err).replace("\n", "; ")
+    if clash and status is None:
+        status, error = "infeasible", "; ".join(f"{k} {m}" for k, m in clash)
+    # Unresolvable rows still get a stable id, from what would have defined them.
+    identity = spec if spec is not None else {"template": member.template.name, "params": params,
+                                              "scenario": getattr(scenario, "params", None), "solver": solver}
+    return {"run_id": run_id(identity, simulate), "spec": spec, "params": params,
+            "status": status, "error": error}
