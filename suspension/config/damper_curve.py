@@ -1,11 +1,11 @@
-"""Damper force-velocity curves: CSV loading, validation, and the hinge-sum form.
+"""Damper force-velocity curves: CSV loading and validation.
 
 A curve file has two columns ``velocity_m_per_s,force_N`` (lines starting with
 '#' are comments): velocity > 0 is compression (bump), force > 0 pushes the
 eyes apart, so bump and rebound are the two branches of one table through the
 origin. Between points the force is linear; beyond the table the last slope
-continues. As a hinge sum F(v) = a + b v + sum c_i max(v - v_i, 0) the same
-curve evaluates in numpy and in a compiled Exudyn user function.
+continues. Its hinge-sum form, evaluated alike in numpy and in the compiled
+Exudyn shock, is ``kinetostatics.shock_force.hinge_coefficients``.
 """
 from __future__ import annotations
 
@@ -96,22 +96,3 @@ def _check(v, f, file, lines, key=None):
             problems.append(Problem(f"force {fi:g} N opposes velocity {vi:g} m/s (a damper must dissipate)",
                                     file, lines[i], key))
     return problems
-
-
-def hinge_coefficients(v, f) -> tuple[float, float, tuple, tuple]:
-    """(a, b, knots, slope changes) of the piecewise-linear curve through (v, f)."""
-    v, f = np.asarray(v, float), np.asarray(f, float)
-    slopes = np.diff(f) / np.diff(v)
-    b = float(slopes[0])
-    a = float(f[0] - b * v[0])
-    return a, b, tuple(float(x) for x in v[1:-1]), tuple(float(x) for x in np.diff(slopes))
-
-
-def hinge_eval(coeffs, x):
-    """Evaluate a hinge sum (numpy) -- the reference for the compiled version."""
-    a, b, knots, changes = coeffs
-    x = np.asarray(x, float)
-    out = a + b * x
-    for k, c in zip(knots, changes):
-        out = out + c * np.maximum(x - k, 0.0)
-    return out

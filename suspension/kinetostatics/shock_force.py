@@ -79,3 +79,26 @@ def shock_law(params: dict) -> HingeLaw:
         return _law(f0, [k1, k2], [s_b], stroke, topout, bump)
     k = params["spring.rate_N_per_mm"]
     return _law(k * params["spring.preload_mm"] + gas, [k], [], stroke, topout, bump)
+
+
+def hinge_coefficients(v, f) -> tuple[float, float, tuple, tuple]:
+    """(a, b, knots, slope changes) of the piecewise-linear curve through (v, f).
+
+    The damper curve's hinge sum (v in m/s, f in N), beside the spring's so that
+    the compiled shock and the numpy reference share one law.
+    """
+    v, f = np.asarray(v, float), np.asarray(f, float)
+    slopes = np.diff(f) / np.diff(v)
+    b = float(slopes[0])
+    a = float(f[0] - b * v[0])
+    return a, b, tuple(float(x) for x in v[1:-1]), tuple(float(x) for x in np.diff(slopes))
+
+
+def hinge_eval(coeffs, x):
+    """Evaluate a hinge sum (numpy) -- the reference for the compiled version."""
+    a, b, knots, changes = coeffs
+    x = np.asarray(x, float)
+    out = a + b * x
+    for k, c in zip(knots, changes):
+        out = out + c * np.maximum(x - k, 0.0)
+    return out

@@ -14,7 +14,7 @@ from exudyn.advancedUtilities import CreateSymbolicUserFunction
 import exudyn.itemInterface as eii
 esym = exu.symbolic
 
-from ..config.damper_curve import hinge_coefficients
+from ..kinetostatics.shock_force import hinge_coefficients
 from ..kinetostatics import shock_law
 
 
