@@ -37,7 +37,7 @@ import warnings
 import numpy as np
 from scipy.stats import qmc
 
-from .factors import bounds, factor_levels, is_int, is_number, is_scalar, plain
+from .factors import factor_bounds, factor_levels, is_int, is_number, is_scalar, plain
 from .salib_designs import salib_points
 
 GRID_METHODS = ("full_factorial", "zip")
@@ -151,7 +151,7 @@ def _classify(factors: dict) -> tuple[dict, list]:
     for name, spec in factors.items():
         spec = plain(spec)
         if isinstance(spec, dict) and set(spec) == {"low", "high"}:
-            columns.append((name, "continuous", bounds(name, spec)))
+            columns.append((name, "continuous", factor_bounds(name, spec)))
         elif isinstance(spec, (list, tuple, dict)):
             columns.append((name, "categorical", factor_levels(spec, name)))
         else:

@@ -90,7 +90,7 @@ def _check(value, typ, **kw) -> str | None:
 def _levels(fspec, name: str) -> list:
     """Values to range-check: every grid level, or the two bounds of a sampled factor."""
     if isinstance(fspec, dict) and set(fspec) == {"low", "high"}:
-        factors.bounds(name, fspec)  # raises ValueError for non-numbers and low >= high
+        factors.factor_bounds(name, fspec)  # raises ValueError for non-numbers and low >= high
         return [fspec["low"], fspec["high"]]
     return factors.factor_levels(fspec, name)
 

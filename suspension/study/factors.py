@@ -133,7 +133,7 @@ def factor_levels(spec, name: str = "?") -> list:
     raise ValueError(f"factor {name!r}: unsupported specification {spec!r}")
 
 
-def bounds(name: str, spec: dict) -> tuple[float, float]:
+def factor_bounds(name: str, spec: dict) -> tuple[float, float]:
     """Validated ``(low, high)`` of a continuous factor."""
     low = finite(name, "low", spec["low"])
     high = finite(name, "high", spec["high"])

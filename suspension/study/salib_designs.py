@@ -27,7 +27,7 @@ import warnings
 
 import numpy as np
 
-from .factors import bounds, factor_levels, is_int, plain
+from .factors import factor_bounds, factor_levels, is_int, plain
 
 
 
@@ -54,7 +54,7 @@ def salib_problem(method: str, factors: dict) -> tuple[dict, dict]:
         spec = plain(spec)
         if isinstance(spec, dict) and set(spec) == {"low", "high"}:
             names.append(name)
-            bounds.append(list(bounds(name, spec)))
+            bounds.append(list(factor_bounds(name, spec)))
         elif isinstance(spec, (list, tuple, dict)):
             raise ValueError(
                 f"{method} design: factor {name!r} must be continuous {{low, high}} bounds; "
@@ -64,15 +64,6 @@ def salib_problem(method: str, factors: dict) -> tuple[dict, dict]:
     if not names:
         raise ValueError(f"{method} design: needs at least one {{low, high}} factor")
     return {"num_vars": len(names), "names": names, "bounds": bounds}, constants
-
-
-def unit_block(method: str, design: dict) -> int:
-    """Rows per base sample (saltelli) or per trajectory (morris)."""
-    problem, _ = salib_problem(method, design.get("factors") or {})
-    d = problem["num_vars"]
-    if method == "morris":
-        return d + 1
-    return 2 * d + 2 if second_order(design) else d + 2
 
 
 def second_order(design: dict) -> bool:
