@@ -66,15 +66,6 @@ def _parsed(file: str, text: str) -> dict:
     return {"velocity_m_per_s": v, "force_N": f, "file": file}
 
 
-def validate_curve(curve: dict, where: str = "damper_curve") -> None:
-    """Check a curve given by value (e.g. in a run spec)."""
-    v, f = list(curve.get("velocity_m_per_s", [])), list(curve.get("force_N", []))
-    problems = [] if len(v) == len(f) else [Problem("velocity_m_per_s and force_N differ in length", key=where)]
-    problems += _check(v, f, None, [None] * len(v), where)
-    if problems:
-        raise ConfigError(problems)
-
-
 def _check(v, f, file, lines, key=None):
     problems = []
     if len(v) < 2:

@@ -141,8 +141,3 @@ def apply_overrides(values, overrides, schema, where, lines=None, prefix="", pas
             problems.append(Problem(text, where, lines.get(key), prefix + key))
         out[key] = value
     return out, problems
-
-
-def template_path_for_error(template: Template, key: str) -> str:
-    line = template.lines.get(key)
-    return f"{template.file}:{line}" if line else template.file

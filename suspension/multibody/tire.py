@@ -200,7 +200,3 @@ class TireForce:
             return [-fx, -fy, 0.0, 0.0, 0.0, -mz]
 
         return uf
-
-    def energy_J(self, rho: float) -> float:
-        """Elastic energy of the radial spring at deflection ``rho``."""
-        return 0.5 * self.k * rho * rho if rho > 0.0 else 0.0
