@@ -10,7 +10,6 @@ report in :mod:`.report`, imported on demand so that the analyses need no matplo
 """
 from __future__ import annotations
 
-from .curves import curves_records
 from .effects import curve_effects, failure_rates, interactions, main_effects
 from .factors import factor_columns, response_columns
 from .pareto import pareto
@@ -18,6 +17,6 @@ from .sensitivity import sensitivity
 from .surface import Surface, fit_surface
 from .table import AnalysisError
 
-__all__ = ["AnalysisError", "Surface", "curve_effects", "curves_records", "factor_columns",
+__all__ = ["AnalysisError", "Surface", "curve_effects", "factor_columns",
            "failure_rates", "fit_surface", "interactions", "main_effects", "pareto",
            "response_columns", "sensitivity"]

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from suspension.analysis.curves import QUANTITIES, curves_records
+from suspension.study.curve_records import QUANTITIES, curves_records
 from suspension.analysis.effects import curve_effects, failure_rates, interactions, main_effects
 from suspension.analysis.factors import factor_columns, response_columns
 from suspension.analysis.table import AnalysisError

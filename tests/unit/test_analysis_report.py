@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from suspension.analysis.curves import curves_records
+from suspension.study.curve_records import curves_records
 from suspension.analysis.report import write_report
 from suspension.commands import report as report_command
 from suspension.errors import UsageError

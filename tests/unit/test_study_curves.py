@@ -18,14 +18,6 @@ REF = load_suspension("reference").params
 INFEASIBLE = {**ECC, "geometry.DE_mm": 240.0}  # the loop does not close (see test_runner)
 
 
-def test_analysis_reexports_the_record_builder():
-    import suspension.analysis as analysis
-    from suspension.analysis import curves as analysis_curves
-
-    assert analysis.curves_records is curves.curves_records
-    assert analysis_curves.QUANTITIES == curves.QUANTITIES
-
-
 def test_solve_curves_on_the_coarse_grid():
     c = curves.solve_curves(ECC)
     assert set(c) == {"wt_mm", *curves.QUANTITIES}
