@@ -18,8 +18,7 @@ The grid is coarse on purpose: :data:`STEP_MM` = 2 mm (86 points over 170 mm).
 The curves are smooth (lever ratio and wheel load vary on a scale of tens of
 mm), so a 2 mm grid draws them and locates their extremes to within 1 mm.
 
-This module is the study layer's (the analysis reads the tables only);
-``suspension.analysis.curves_records`` re-exports :func:`curves_records`.
+This module is the study layer's (the analysis reads the tables only).
 """
 from __future__ import annotations
 
