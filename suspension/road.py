@@ -336,6 +336,22 @@ _BUILDERS = {
 }
 
 
+def road_section(params: dict) -> dict:
+    """A scenario's ``road.*`` keys without their prefix: the spec the functions here take.
+
+    Parameters
+    ----------
+    params : dict
+        Flat scenario keys (``speed_kmh``, ``road.kind``, ``road.height_mm``, ...).
+
+    Returns
+    -------
+    dict
+        ``{kind: ..., height_mm: ..., ...}``; empty when the scenario has no road.
+    """
+    return {k[len("road."):]: v for k, v in params.items() if k.startswith("road.")}
+
+
 def build_road(spec: dict, *, where: str = "road") -> Road:
     """Build the road a scenario's ``road`` section describes.
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import ConfigError, Problem
-from ..road import bump_windows_m, course_length_m
+from ..road import bump_windows_m, course_length_m, road_section
 from .schema import Field, raise_if, validate
 from .templates import apply_overrides, find
 from .yamlio import flatten, load_yaml
@@ -74,7 +74,7 @@ class Scenario:
 
     @property
     def road(self) -> dict:
-        return {k[5:]: v for k, v in self.params.items() if k.startswith("road.")}
+        return road_section(self.params)
 
     @property
     def tire_overrides(self) -> dict:
@@ -105,7 +105,7 @@ def load_scenario(name_or_path: str, overrides: dict | None = None, override_whe
 
 def _cross_checks(v: dict, where) -> list[Problem]:
     kind = v["kind"]
-    road = {k[5:]: x for k, x in v.items() if k.startswith("road.")}
+    road = road_section(v)
     if kind == "static_sweep":
         loads = v.get("loads_N")
         if loads is None:

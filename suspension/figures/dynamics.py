@@ -12,11 +12,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from ..road import bump_windows_m  # noqa: E402
+from ..road import bump_windows_m, road_section  # noqa: E402
 
 
 def _bumps_s(scenario: dict):
-    road = {k[5:]: v for k, v in scenario.items() if k.startswith("road.")}
+    road = road_section(scenario)
     speed = scenario["speed_kmh"] / 3.6
     if not road or speed <= 0.0:
         return road, []

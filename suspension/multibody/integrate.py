@@ -14,7 +14,7 @@ import math
 import numpy as np
 import exudyn as exu
 
-from ..road import bump_windows_m
+from ..road import bump_windows_m, road_section
 
 
 class SolverFailure(RuntimeError):
@@ -59,7 +59,7 @@ def event_windows_s(scenario: dict, tire: dict, solver: dict, end_s: float) -> l
         return [(0.0, end_s)]  # released from rest: the whole run is one event
     if speed <= 0.0:
         return []
-    road = {k[5:]: v for k, v in scenario.items() if k.startswith("road.")}
+    road = road_section(scenario)
     windows = bump_windows_m(road, where="scenario.road")
     if road["kind"] == "iso8608":
         windows = [(road["run_in_m"], road["run_in_m"] + road["length_m"])]

@@ -23,7 +23,7 @@ from .. import kinetostatics
 from ..errors import ConfigError
 from .bodies import Planar
 from .linkages import BUILDERS
-from ..road import build_road
+from ..road import build_road, road_section
 from .shock import add_shock, shock_coefficients
 from .tire import TireForce
 
@@ -107,7 +107,7 @@ def build(spec: dict, *, wt0_mm: float, frame_y_m: float, mode: str = "bench") -
 
 def _add_tire(model: Model, wheel_marker: int) -> None:
     spec, sc, mbs = model.spec, model.spec["scenario"], model.mbs
-    road = build_road({k[5:]: v for k, v in sc.items() if k.startswith("road.")}, where="scenario.road")
+    road = build_road(road_section(sc), where="scenario.road")
     model.tire = TireForce(spec["tire"], road, speed_m_per_s=sc["speed_kmh"] / 3.6, x_ref_m=model.points_m["B"][0],
                            damping_on=sc.get("model.tire_damping_enabled", True),
                            slip_on=sc.get("model.slip_enabled", True))
