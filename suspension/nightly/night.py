@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import datetime as dt
 import io
-import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -14,6 +13,7 @@ from ..errors import SuspensionError, UsageError
 from . import baseline
 from .compare import Finding, compare_rankings, compare_tables
 from ..config.tolerances import gate
+from ..study import code_version
 
 
 @dataclass
@@ -111,19 +111,10 @@ def accept(paths: list[Path], *, results_dir=None, executor=None, workers=None, 
 
 def commit_range(results: list[StudyNight]) -> str:
     """``<baseline commit>..<HEAD>`` for the summary, as far as git can tell."""
-    head = _git("rev-parse", "--short", "HEAD")
+    head = (code_version.git_commit() or "")[:12]
     bases = {r.baseline_commit[:12] for r in results if r.baseline_commit}
     base = ", ".join(sorted(bases)) if bases else "no baseline"
     return f"{base}..{head or 'unknown'}"
-
-
-def _git(*args) -> str | None:
-    try:
-        out = subprocess.run(["git", *args], capture_output=True, text=True, timeout=10,
-                             cwd=Path(__file__).resolve().parents[2])
-    except (OSError, subprocess.TimeoutExpired):
-        return None
-    return out.stdout.strip() if out.returncode == 0 else None
 
 
 def today() -> str:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import subprocess
 from importlib import metadata
 from pathlib import Path
 
@@ -59,6 +60,22 @@ def exudyn_version() -> str:
         return metadata.version("exudyn")
     except metadata.PackageNotFoundError:
         return "not installed"
+
+
+@functools.lru_cache(maxsize=1)
+def git_commit() -> str | None:
+    """The commit of the checkout the package runs from, or None (an installed copy, no git).
+
+    Asked of git itself (``git rev-parse HEAD`` in the package's folder): it
+    knows worktrees, packed refs and detached heads, which reading ``.git``
+    by hand got wrong for a worktree, whose ``.git`` is a file.
+    """
+    try:
+        out = subprocess.run(["git", "-C", str(PACKAGE_DIR), "rev-parse", "HEAD"], capture_output=True,
+                             text=True, timeout=10)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    return out.stdout.strip() if out.returncode == 0 and out.stdout.strip() else None
 
 
 def package_version() -> str:

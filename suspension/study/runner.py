@@ -188,27 +188,6 @@ def _now() -> str:
     return dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
 
 
-def _git_commit() -> str | None:
-    """The checkout's commit, read from .git directly (no git process, none needed)."""
-    for folder in [code_version.PACKAGE_DIR, *code_version.PACKAGE_DIR.parents]:
-        git = folder / ".git"
-        if git.is_dir():
-            try:
-                head = (git / "HEAD").read_text().strip()
-                if not head.startswith("ref: "):
-                    return head
-                ref = head[5:]
-                if (git / ref).is_file():
-                    return (git / ref).read_text().strip()
-                for line in (git / "packed-refs").read_text().splitlines():
-                    if line.endswith(" " + ref):
-                        return line.split()[0]
-            except OSError:
-                return None
-            return None
-    return None
-
-
 def _manifest(study, summary: dict, started: str, exec_name: str) -> dict:
     import numpy
     import scipy
@@ -223,7 +202,7 @@ def _manifest(study, summary: dict, started: str, exec_name: str) -> dict:
                            "solver": study.solver, "outputs": study.outputs, "execution": study.execution},
         "versions": {**code_version.versions(), "python": platform.python_version(),
                      "numpy": numpy.__version__, "scipy": scipy.__version__},
-        "git_commit": _git_commit(), "host": socket.gethostname(), "executor": exec_name,
+        "git_commit": code_version.git_commit(), "host": socket.gethostname(), "executor": exec_name,
         "start": started, "end": _now(),
         **{k: summary[k] for k in ("rows", "runs_total", "runs_executed", "runs_cached", "runs_failed",
                                    "status_counts", "interrupted")},
