@@ -29,7 +29,7 @@ def run(args) -> int:
     import pandas as pd
 
     from ..results import results_root
-    from ..study.store import Store, _long_form
+    from ..study.store import Store, long_form
     from ..study.worker import DEFAULT_SIMULATE, load_callable
 
     store = Store(results_root(args.results) / Path(args.name).stem)
@@ -54,7 +54,7 @@ def run(args) -> int:
     pd.DataFrame([{"run_id": run_id, **metrics}]).to_csv(out / "metrics.csv", index=False)
     signals = result.get("signals", {})
     if signals:
-        (out / "timeseries.parquet").write_bytes(_long_form(run_id, signals))
+        (out / "timeseries.parquet").write_bytes(long_form(run_id, signals))
     width = max((len(k) for k in metrics), default=0)
     for key, value in metrics.items():
         before = record["metrics"].get(key, math.nan)

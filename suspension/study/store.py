@@ -130,7 +130,7 @@ class Store:
         record = dict(record)
         signals = record.pop("signals", None)
         if signals and "t_s" in signals:
-            atomic_write(self.ts_dir / f"{record['run_id']}.parquet", _long_form(record["run_id"], signals))
+            atomic_write(self.ts_dir / f"{record['run_id']}.parquet", long_form(record["run_id"], signals))
         record["spec"] = spec
         atomic_write(self.runs_dir / f"{record['run_id']}.json",
                      json.dumps(record, default=_json_default).encode())
@@ -261,7 +261,7 @@ class Store:
         return count, freed
 
 
-def _long_form(run_id: str, signals: dict) -> bytes:
+def long_form(run_id: str, signals: dict) -> bytes:
     """Parquet bytes of one run's signals as rows (run_id, t_s, signal, value)."""
     import numpy as np
     import pyarrow as pa
