@@ -12,43 +12,10 @@ import yaml
 
 from .damper_curve import load_damper_curve
 from .scenarios import load_tire
-from .schema import Field, suggest, validate, raise_if
+from .schema import raise_if, suggest
+from .solver import solver_settings
 from ..errors import Problem, UsageError
 from ..kinetostatics import statics
-
-SOLVER_SCHEMA = {
-    "step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=4e-3,
-                    doc="largest time step anywhere (caps every other step setting)"),
-    "bump_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=1e-3,
-                         doc="time step while the tire passes an obstacle and its response rings down"),
-    "event_tail_s": Field(float, "s", low=0.0, high=2.0, required=False, default=0.06,
-                          doc="how long the fine step continues after the tire leaves an obstacle"),
-    "sample_hz": Field(float, "Hz", low=1000.0, high=100000.0, required=False, default=1000.0,
-                       doc="sampling rate of the output signals"),
-    "newton_rtol": Field(float, "", low=1e-12, high=1e-3, required=False, default=1e-4,
-                         doc="Newton relative tolerance (1e-4 moves the Leyni peaks < 1 um, 0.01 % from 1e-6)"),
-    "spectral_radius": Field(float, "", low=0.0, high=1.0, required=False, default=0.8,
-                             doc="generalized-alpha spectral radius at infinity"),
-    "record_energy": Field(bool, required=False, default=False, doc="add the total mechanical energy signal"),
-}
-
-
-def solver_settings(solver: dict | None, where: str = "--set") -> dict:
-    """Solver settings with defaults; ConfigError naming any unknown or bad key."""
-    solver = dict(solver or {})
-    problems = []
-    for key, value in solver.items():
-        if key not in SOLVER_SCHEMA:
-            problems.append(Problem(f"unknown parameter{suggest(key, list(SOLVER_SCHEMA))}", where, None,
-                                    f"solver.{key}"))
-        else:
-            text = SOLVER_SCHEMA[key].check(value)
-            if text:
-                problems.append(Problem(text, where, None, f"solver.{key}"))
-    raise_if(problems)
-    values, _ = validate(solver, SOLVER_SCHEMA)
-    return values
-
 
 def resolve(template, scenario, solver: dict | None = None) -> dict:
     """The run spec of one suspension template in one scenario (see module doc)."""

@@ -133,8 +133,8 @@ def find_study(name_or_path: str) -> Path:
 
 
 def solver_schema() -> dict[str, Field]:
-    """Solver keys without their ``solver.`` prefix (from runspec.SOLVER_SCHEMA)."""
-    from .runspec import SOLVER_SCHEMA
+    """Solver keys without their ``solver.`` prefix (from :data:`.solver.SOLVER_SCHEMA`)."""
+    from .solver import SOLVER_SCHEMA
 
     return {_solver_key(k): f for k, f in SOLVER_SCHEMA.items()}
 
@@ -299,7 +299,7 @@ def _flat_block(study: Study, doc: dict, section: str, schema: dict | None) -> d
         study.problem("must be a mapping of keys to values", section)
         return validate({}, schema or {})[0]
     flat = flatten(value)
-    if schema is None:  # solver: keys and ranges belong to runspec
+    if schema is None:  # solver: keys and ranges belong to config.solver
         schema = solver_schema()
     lines = {k: line_of(f"{section}.{k}", study.lines) for k in flat}
     out, problems = validate(flat, schema, file=study.file, lines=lines, prefix=f"{section}.")

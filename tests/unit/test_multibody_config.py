@@ -7,7 +7,8 @@ from suspension.kinetostatics.shock_force import hinge_coefficients, hinge_eval
 from suspension.config.scenarios import load_scenario
 from suspension.config.templates import load_suspension
 from suspension.errors import ConfigError, UsageError
-from suspension.config.runspec import SOLVER_SCHEMA, apply_set, resolve
+from suspension.config.runspec import apply_set, resolve
+from suspension.config.solver import SOLVER_SCHEMA
 
 
 def test_shipped_scenarios_load():
