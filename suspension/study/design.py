@@ -37,11 +37,10 @@ import warnings
 import numpy as np
 from scipy.stats import qmc
 
-from .factors import factor_bounds, factor_levels, is_int, is_number, is_scalar, plain
+from .factors import SAMPLING_METHODS, factor_bounds, factor_levels, is_int, is_number, is_scalar, plain
 from .salib_designs import salib_points
 
 GRID_METHODS = ("full_factorial", "zip")
-SAMPLING_METHODS = ("latin_hypercube", "sobol", "random")
 #: Sensitivity designs, built by SALib in :mod:`suspension.study.salib_designs`.
 SALIB_METHODS = ("saltelli", "morris")
 METHODS = GRID_METHODS + ("list",) + SAMPLING_METHODS + SALIB_METHODS

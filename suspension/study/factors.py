@@ -11,6 +11,9 @@ import numbers
 
 import numpy as np
 
+#: Methods that sample {low, high} bounds (the designs' own list starts from this one).
+SAMPLING_METHODS = ("latin_hypercube", "sobol", "random")
+
 _STEP_TOL = 1e-9
 
 
