@@ -25,6 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from ..results import read_results, results_folder
 from . import html as h
 from . import plots
 from .effects import curve_effects, failure_rates, interactions, level_label, main_effects
@@ -36,18 +37,6 @@ from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_for
 
 BY = "suspension"
 _SAMPLED = ("latin_hypercube", "sobol", "random")
-
-
-def read_results(results_dir) -> tuple[pd.DataFrame, dict, pd.DataFrame | None, pd.DataFrame | None]:
-    """``runs, manifest, curves or None, timeseries or None`` of a results folder."""
-    d = Path(results_dir)
-    runs_path = d / "runs.parquet"
-    if not runs_path.exists():
-        raise AnalysisError(f"{runs_path}: no result table (run the study first)")
-    manifest = json.loads((d / "manifest.json").read_text()) if (d / "manifest.json").exists() else {}
-    optional = [pd.read_parquet(d / n) if (d / n).exists() else None
-                for n in ("curves.parquet", "timeseries.parquet")]
-    return pd.read_parquet(runs_path), manifest, optional[0], optional[1]
 
 
 class _Writer:
@@ -257,6 +246,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         ``run_id -> label`` for Fig. 10/11; default the lowest point with stored series.
     """
     runs, manifest, curves, ts = read_results(results_dir)
+    results_dir = results_folder(results_dir)
     declared = (manifest.get("resolved_study") or {}).get("responses") or []
     responses = list(responses) if responses else (list(declared) or default_responses(runs))
     unknown = [r for r in responses if r not in runs.columns]

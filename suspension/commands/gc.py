@@ -6,14 +6,14 @@ HELP = "delete the stored runs of a study that are not in its current design (ol
 
 def add_arguments(p) -> None:
     p.add_argument("name", metavar="NAME", help="study name (or path); its results are under results/NAME/")
-    p.add_argument("--results", metavar="DIR", help="results folder (default results/)")
+    p.add_argument("--results", metavar="DIR", help="results folder (default: $SUSPENSION_RESULTS, else ./results)")
 
 
 def run(args) -> int:
-    from ..results import results_root
+    from ..folders import user_folder
     from ..study.runner import gc
 
-    out = gc(args.name, results_dir=results_root(args.results))
+    out = gc(args.name, results_dir=user_folder("results", args.results))
     print(f"{out['study']}: deleted {out['deleted']} stored runs not in the current design "
           f"({out['bytes'] / 1024:.0f} kB); {out['kept']} kept")
     return 0

@@ -7,7 +7,7 @@ HELP = "list the studies (./studies and the shipped ones) and the state of their
 
 
 def add_arguments(p) -> None:
-    p.add_argument("--results", metavar="DIR", help="results folder (default results/)")
+    p.add_argument("--results", metavar="DIR", help="results folder (default: $SUSPENSION_RESULTS, else ./results)")
 
 
 def _state(root: Path, file: Path) -> str:
@@ -28,14 +28,11 @@ def _state(root: Path, file: Path) -> str:
 
 
 def run(args) -> int:
-    from ..config.studies import STUDIES_DIR
-    from ..results import results_root
+    from ..config.studies import study_files
+    from ..folders import user_folder
 
-    files: dict[str, Path] = {}
-    for folder in (STUDIES_DIR, Path("studies")):  # local studies shadow shipped ones, as in `run`
-        if folder.is_dir():
-            files.update({p.stem: p for p in sorted(folder.glob("*.yaml"))})
-    root = results_root(args.results)
+    files = study_files()  # local studies shadow shipped ones, as in `run`
+    root = user_folder("results", args.results)
     width = max((len(n) for n in files), default=4)
     for name, file in sorted(files.items()):
         print(f"{name.ljust(width)}  {_state(root / name, file)}")

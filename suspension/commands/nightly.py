@@ -8,7 +8,7 @@ HELP = "run every tagged study incrementally and compare it with its accepted ba
 
 def add_arguments(p) -> None:
     p.add_argument("--tag", default="nightly", help="run the studies carrying this tag (default: nightly)")
-    p.add_argument("--results", metavar="DIR", help="results folder (default: results/)")
+    p.add_argument("--results", metavar="DIR", help="results folder (default: $SUSPENSION_RESULTS, else ./results)")
     p.add_argument("--accept", nargs="*", metavar="STUDY",
                    help="record the current results as baseline (every tagged study when none is named)")
     p.add_argument("--baselines", metavar="DIR", help="baselines folder (default: baselines/, tracked in git)")
@@ -21,7 +21,7 @@ def run(args) -> int:
     from ..errors import UsageError
     from ..nightly import night as nights
     from ..nightly import summary
-    from ..results import results_root
+    from ..folders import user_folder
 
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers: must be >= 1, got {args.workers}")
@@ -36,7 +36,7 @@ def run(args) -> int:
         raise UsageError(f"no study under studies/ carries the tag '{args.tag}'")
     results = nights.night(paths, **opts)
     date = nights.today()
-    path = summary.write(results, results_root(args.results) / "nightly" / date, date, nights.commit_range(results))
+    path = summary.write(results, user_folder("results", args.results) / "nightly" / date, date, nights.commit_range(results))
     for r in results:
         state = "REGRESSED" if r.regressed else ("no baseline" if not r.has_baseline and not r.error else "ok")
         print(f"{r.name}: {state}; {r.executed} runs executed, {r.reused} reused"

@@ -22,17 +22,17 @@ def add_arguments(p) -> None:
     p.add_argument("run_id", metavar="RUN_ID", help="the run_id of the row (a unique prefix is enough)")
     p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME/rerun/RUN_ID/)")
     p.add_argument("--plot", action="store_true", help="also draw every signal against time (signals.png)")
-    p.add_argument("--results", metavar="DIR", help="results folder (default results/)")
+    p.add_argument("--results", metavar="DIR", help="results folder (default: $SUSPENSION_RESULTS, else ./results)")
 
 
 def run(args) -> int:
     import pandas as pd
 
-    from ..results import results_root
+    from ..folders import user_folder
     from ..study.store import Store, long_form
     from ..study.worker import DEFAULT_SIMULATE, load_callable
 
-    store = Store(results_root(args.results) / Path(args.name).stem)
+    store = Store(user_folder("results", args.results) / Path(args.name).stem)
     if not store.runs_dir.is_dir():
         raise UsageError(f"{store.root}: no stored runs; run the study first")
     run_id = store.find(args.run_id)

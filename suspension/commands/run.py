@@ -24,15 +24,15 @@ def add_arguments(p) -> None:
     p.add_argument("--executor", choices=("serial", "process", "dask"),
                    help="where runs execute (default: execution.executor, else process)")
     p.add_argument("--scheduler", metavar="ADDR", help="an existing Dask scheduler, tcp://HOST:PORT (implies dask)")
-    p.add_argument("--results", metavar="DIR", help="put NAME/ under DIR instead of results/")
+    p.add_argument("--results", metavar="DIR", help="put NAME/ under DIR (default: $SUSPENSION_RESULTS, else ./results)")
     p.add_argument("--force", action="store_true", help="run every run again, stored or not")
 
 
 def run(args) -> int:
-    from ..results import results_root
+    from ..folders import user_folder
     from ..study.runner import run as run_study
 
     summary = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
-                        results_dir=results_root(args.results), force=args.force)
+                        results_dir=user_folder("results", args.results), force=args.force)
     print(summary["line"], file=sys.stderr)
     return 0

@@ -10,7 +10,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..results import results_root
+    from ..folders import user_folder
     from ..study import design_check, plan
     from ..study.store import Store
 
@@ -18,7 +18,7 @@ def run(args) -> int:
     rows = plan.plan(study, points)
     ids = {r["run_id"] for r in rows}
     known = len({r["run_id"] for r in rows if r["status"]})
-    stored = len(ids & Store(results_root(args.results) / study.name).stored_ids())
+    stored = len(ids & Store(user_folder("results", args.results) / study.name).stored_ids())
     method = (study.design or {}).get("method", "full_factorial") if study.design else "single point"
     reps = (study.design or {}).get("replicates")
     print(f"{study.file}: valid; {method}, {len(points)} points x "

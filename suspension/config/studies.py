@@ -17,20 +17,18 @@ to :attr:`Study.problems` so the user still sees them all at once.
 from __future__ import annotations
 
 import hashlib
-import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from .. import folders
 from ..errors import ConfigError, Problem, UsageError
 from .responses import check_responses
 from .schema import Field, suggest, validate
 from .suspension_schema import SCHEMAS
 from .templates import Template, load_suspension
 from .yamlio import flatten, load_yaml
-
-STUDIES_DIR = Path(os.environ.get("SUSPENSION_STUDIES", Path(__file__).resolve().parents[2] / "studies"))
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
             "nightly", "responses")
@@ -118,16 +116,32 @@ def line_of(key: str, lines: dict[str, int]) -> int | None:
     return None
 
 
+def study_files() -> dict[str, Path]:
+    """Every study there is by name: ``./studies`` shadows a shipped study of the same name.
+
+    Returns
+    -------
+    dict
+        ``{name: file}``, sorted by name.
+    """
+    files: dict[str, Path] = {}
+    for folder in reversed(folders.study_folders()):  # the first folder is applied last and wins
+        if folder.is_dir():
+            files.update({p.stem: p for p in sorted(folder.glob("*.yaml"))})
+    return dict(sorted(files.items()))
+
+
 def find_study(name_or_path: str) -> Path:
-    """A study file by path, or by name under ./studies/ or the shipped studies/."""
+    """A study file by path, or by name: ``./studies`` first, then the shipped studies."""
     given = Path(name_or_path)
     if given.is_file():
         return given
-    for folder in (Path("studies"), STUDIES_DIR):
+    search = folders.study_folders()
+    for folder in search:
         path = folder / f"{name_or_path}.yaml"
         if path.is_file():
             return path
-    names = sorted({p.stem for d in (Path("studies"), STUDIES_DIR) if d.is_dir() for p in d.glob("*.yaml")})
+    names = sorted({p.stem for d in search if d.is_dir() for p in d.glob("*.yaml")})
     hint = suggest(name_or_path, names)
     raise UsageError(f"{name_or_path}: no such study file or study name{hint} (studies: {', '.join(names)})")
 

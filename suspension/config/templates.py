@@ -1,24 +1,21 @@
 """Finding, loading and validating templates (suspensions, scenarios, tires, curves).
 
-A template is referred to by name (its file stem under ``templates/<kind>/``)
-or by path. A template copied anywhere still works: the names it uses
+A template is referred to by name (its file stem among the shipped
+``templates/<kind>/``, package data: see :mod:`suspension.folders`) or by path. A template copied anywhere still works: the names it uses
 (``extends``, curves, tires) always resolve to the shipped files first, then
 beside the file itself.
 """
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from .. import folders
 from ..errors import ConfigError, Problem
 from .schema import raise_if, suggest, validate
 from .suspension_schema import SCHEMAS, cross_checks
 from .yamlio import flatten, load_yaml
-
-TEMPLATES_DIR = Path(os.environ.get("SUSPENSION_TEMPLATES", Path(__file__).resolve().parents[2] / "templates"))
-
 
 @dataclass
 class Template:
@@ -34,7 +31,7 @@ class Template:
 
 def shipped(category: str) -> list[str]:
     """Names of the shipped templates of a category (e.g. 'suspensions')."""
-    folder = TEMPLATES_DIR / category
+    folder = folders.shipped("templates", category)
     return sorted(p.stem for p in folder.glob("*.yaml")) + sorted(p.stem for p in folder.glob("*.csv"))
 
 
@@ -43,7 +40,7 @@ def find(name_or_path: str, category: str, *, near: str | Path | None = None, su
     given = Path(name_or_path)
     if given.suffix and given.is_file():
         return given
-    candidates = [TEMPLATES_DIR / category / f"{name_or_path}{suffix}"]
+    candidates = [folders.shipped("templates", category, f"{name_or_path}{suffix}")]
     if near is not None:
         candidates.append(Path(near).parent / f"{name_or_path}{suffix}")
     for path in candidates:

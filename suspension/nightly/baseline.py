@@ -17,10 +17,8 @@ import numpy as np
 import pandas as pd
 
 from ..analysis.factors import factor_columns
+from ..folders import user_folder
 from ..metrics import METRIC_NAMES
-
-BASELINES_DIR = Path(os.environ.get("SUSPENSION_BASELINES", Path(__file__).resolve().parents[2] / "baselines"))
-
 
 def metric_columns(df: pd.DataFrame) -> list[str]:
     return [m for m in METRIC_NAMES if m in df.columns]
@@ -54,7 +52,7 @@ def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
 
 def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = None) -> Path:
     """Record the current table and its effects as the baseline of study ``name``."""
-    folder = Path(root or BASELINES_DIR) / name
+    folder = user_folder("baselines", root) / name
     folder.mkdir(parents=True, exist_ok=True)
     cols = [*factor_columns(table), "status", *metric_columns(table)]
     table[cols].to_csv(folder / "runs.csv.tmp", index=False, float_format="%.17g")
@@ -67,7 +65,7 @@ def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = N
 
 def load(name: str, root: Path | None = None) -> tuple[pd.DataFrame, dict, dict] | None:
     """(table, effects, manifest) of the accepted baseline, or None when there is none."""
-    folder = Path(root or BASELINES_DIR) / name
+    folder = user_folder("baselines", root) / name
     if not (folder / "runs.csv").is_file():
         return None
     table = pd.read_csv(folder / "runs.csv")

@@ -34,13 +34,13 @@ class StudyNight:
 
 
 def tagged_studies(tag: str, only: list[str] | None = None) -> list[Path]:
-    """Study files under studies/ carrying ``tag`` (or exactly ``only``, when given)."""
-    from ..config.studies import STUDIES_DIR, find_study, parse_study
+    """Study files carrying ``tag`` (or exactly ``only``, when given), from ``./studies`` and the shipped ones."""
+    from ..config.studies import find_study, parse_study, study_files
 
     if only:
         return [find_study(name) for name in only]
     found = []
-    for path in sorted(STUDIES_DIR.glob("*.yaml")):
+    for path in study_files().values():
         try:
             if tag in parse_study(str(path)).tags:
                 found.append(path)
@@ -54,16 +54,14 @@ def run_study(path: Path, *, results_dir, executor, workers, scheduler, simulate
 
     ``simulate`` is the runner's test hook (see ``runner.run``); None = the model.
     """
-    from ..results import load_results, results_root
+    from ..results import read_results
     from ..study import design_check, runner
-    from ..study.store import Store
 
     study, points = design_check.load(str(path))
     quiet = io.StringIO()  # per-run progress would drown the night's summary
     summary = runner.run((study, points), executor=executor, workers=workers, scheduler=scheduler,
                          results_dir=results_dir, stream=quiet, simulate=simulate)
-    table = load_results(study.name, results_dir)
-    manifest = Store(results_root(results_dir) / study.name).manifest() or {}
+    table, manifest, _, _ = read_results(study.name, results_dir)
     return summary, table, manifest, study
 
 

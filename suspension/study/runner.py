@@ -16,12 +16,12 @@ import time
 from pathlib import Path
 
 from ..errors import UsageError
+from ..folders import user_folder
 from . import code_version, design_check, executors, plan
 from .progress import Progress
 from .store import Store
 from .worker import base_record
 
-DEFAULT_RESULTS = Path("results")
 
 
 def factor_names(study, points: list[dict]) -> list[str]:
@@ -45,7 +45,7 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     exec_name = executor or ("dask" if scheduler else study.execution.get("executor", "process"))
     workers = workers or study.execution.get("workers")
     pool = executors.make(exec_name, workers, scheduler)
-    store = Store(Path(results_dir or DEFAULT_RESULTS) / study.name)
+    store = Store(user_folder("results", results_dir) / study.name)
     with store.lock():
         return _run_locked(study, points, pool, store, force, simulate, stream, exec_name)
 
@@ -134,7 +134,7 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
 def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None = None) -> dict:
     """Delete the stored runs of a study that its current design does not have."""
     study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
-    store = Store(Path(results_dir or DEFAULT_RESULTS) / study.name)
+    store = Store(user_folder("results", results_dir) / study.name)
     keep = {r["run_id"] for r in plan.plan(study, points, simulate)}
     with store.lock():
         deleted, freed = store.gc(keep)

@@ -6,8 +6,7 @@ import shutil
 import pytest
 import test_runner_support as fake
 
-from suspension.config import studies as study_config
-from suspension.config.templates import TEMPLATES_DIR
+from suspension import folders
 from suspension.nightly import night as nights
 from suspension.nightly import summary
 
@@ -31,10 +30,10 @@ def house(tmp_path, monkeypatch):
     studies = tmp_path / "studies"
     studies.mkdir()
     template = tmp_path / "mine.yaml"
-    shutil.copy(TEMPLATES_DIR / "suspensions" / "eccentric.yaml", template)
+    shutil.copy(folders.shipped("templates", "suspensions", "eccentric.yaml"), template)
     (studies / "tiny.yaml").write_text(STUDY.format(template=template, nightly="nightly: {tolerances: {sag_mm: 0.5mm}}"))
     (studies / "other.yaml").write_text("suspensions: [reference]\nscenario: leyni\ntags: [weekly]\n")
-    monkeypatch.setattr(study_config, "STUDIES_DIR", studies)
+    monkeypatch.setattr(folders, "study_folders", lambda: [studies])  # not the shipped ones
     return {"template": template, "results": tmp_path / "results", "baselines": tmp_path / "baselines",
             "studies": studies}
 

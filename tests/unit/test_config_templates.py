@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 
 from suspension.cli import main
-from suspension.config.templates import TEMPLATES_DIR, load_suspension
+from suspension import folders
+from suspension.config.templates import load_suspension
 from suspension.config.yamlio import parse_yaml
 from suspension.errors import ConfigError
 
@@ -64,7 +65,7 @@ def test_python_tag_is_never_constructed(tmp_path):
 
 def test_template_copied_elsewhere_still_resolves(tmp_path):
     copy = tmp_path / "mine.yaml"
-    shutil.copy(TEMPLATES_DIR / "suspensions" / "eccentric.yaml", copy)
+    shutil.copy(folders.shipped("templates", "suspensions", "eccentric.yaml"), copy)
     t = load_suspension(str(copy))
     assert t.name == "mine" and t.params["geometry.FG_mm"] == 8.8
     child = tmp_path / "child.yaml"

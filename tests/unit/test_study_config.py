@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from suspension.cli import main
-from suspension.config.studies import STUDIES_DIR
+from suspension import folders
 from suspension.errors import ConfigError
 from suspension.study import design_check
 
@@ -98,8 +98,7 @@ def test_validate_reports_the_same(capsys):
                                   "eccentric_sobol"])
 def test_shipped_studies_are_valid(name):
     study, points = design_check.load(name)
-    assert study.file == str(STUDIES_DIR / f"{name}.yaml") or Path(study.file).resolve() == \
-        (STUDIES_DIR / f"{name}.yaml").resolve()
+    assert Path(study.file).resolve() == (folders.shipped("studies") / f"{name}.yaml").resolve()
     assert points
 
 
