@@ -33,7 +33,7 @@ def run(args) -> int:
         return 0
     paths = nights.tagged_studies(args.tag)
     if not paths:
-        raise UsageError(f"no study under studies/ carries the tag '{args.tag}'")
+        raise UsageError(f"no study in ./studies or the shipped studies carries the tag '{args.tag}'")
     results = nights.night(paths, **opts)
     date = nights.today()
     path = summary.write(results, user_folder("results", args.results) / "nightly" / date, date, nights.commit_range(results))

@@ -1,9 +1,9 @@
 """Finding, loading and validating templates (suspensions, scenarios, tires, curves).
 
 A template is referred to by name (its file stem among the shipped
-``templates/<kind>/``, package data: see :mod:`suspension.folders`) or by path. A template copied anywhere still works: the names it uses
-(``extends``, curves, tires) always resolve to the shipped files first, then
-beside the file itself.
+``templates/<kind>/``, package data: see :mod:`suspension.folders`) or by
+path. A template copied anywhere still works: the names it uses (``extends``,
+curves, tires) always resolve to the shipped files first, then beside the file.
 """
 from __future__ import annotations
 
