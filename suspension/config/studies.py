@@ -117,13 +117,7 @@ def line_of(key: str, lines: dict[str, int]) -> int | None:
 
 
 def study_files() -> dict[str, Path]:
-    """Every study there is by name: ``./studies`` shadows a shipped study of the same name.
-
-    Returns
-    -------
-    dict
-        ``{name: file}``, sorted by name.
-    """
+    """``{name: file}`` of every study, sorted; ``./studies`` shadows a shipped study of the same name."""
     files: dict[str, Path] = {}
     for folder in reversed(folders.study_folders()):  # the first folder is applied last and wins
         if folder.is_dir():
