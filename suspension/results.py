@@ -4,10 +4,12 @@
 ``run_id, point, suspension``, ``replicate, road_seed`` (replicated designs
 only), one per factor (named as in the study), the metrics (units in their
 names), ``kin_max_error_pct`` (wheel-load error against the reference, see
-``study.kin_error``), ``status`` (ok | failed | infeasible | timeout),
-``error`` and ``wall_s``. Rows of equal simulations share a run_id. Beside it
-are ``manifest.json``, ``curves.parquet`` (kinetostatic curves of every
-feasible run) and, when asked for, ``timeseries.parquet``.
+``study.kin_error``), the wheel-referenced numbers at sag and the resolved
+``damper_match_k`` (``study.wheel_columns``), ``status`` (ok | failed |
+infeasible | timeout), ``error`` and ``wall_s``. Rows of equal simulations
+share a run_id. Beside it are ``manifest.json``, ``curves.parquet``
+(kinetostatic curves of every feasible run) and, when asked for,
+``timeseries.parquet``.
 """
 from __future__ import annotations
 

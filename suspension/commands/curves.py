@@ -11,7 +11,8 @@ from ..config.templates import load_suspension
 from ..errors import UsageError
 from ..kinetostatics.compare import wheel_load_error
 
-HELP = "kinetostatic curves (positions, lever ratio, wheel load, wheel rate) of suspension templates"
+HELP = ("kinetostatic curves (positions, lever ratio, wheel load, wheel rate) of suspension templates, "
+        "and their wheel-referenced rate, damping, frequencies and unsprung mass at sag")
 
 
 def add_arguments(p) -> None:
@@ -22,7 +23,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..kinetostatic_table import curve_frame, summary
+    from ..kinetostatic_table import curve_frame, summary, wheel_line, wheel_numbers
 
     if not args.step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
@@ -43,6 +44,10 @@ def run(args) -> int:
         lines.append(f"{t.name}: static rear load {s['rear_static_load_N']:.0f} N, suspension share "
                      f"{s['suspension_static_load_N']:.0f} N, sag {s['sag_mm']:.1f} mm ({s['sag_pct']:.0f} % of "
                      f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}")
+    from ..config.runspec import match_reference_of
+
+    reference = match_reference_of(templates)
+    lines += [wheel_line(t, wheel_numbers(t, reference)) for t in templates]
     for t, sol in zip(templates[1:], sols[1:]):
         common = _common_grid(templates[0], t, args.step_mm)
         if common is None:

@@ -22,4 +22,21 @@ def run(args) -> int:
     print(f"{t.name} ({t.kind}) from {t.file}")
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r[:4], widths)) + "  " + r[4])
+    _wheel(t)
     return 0
+
+
+def _wheel(t) -> None:
+    """The wheel-referenced numbers at the kinetostatic sag (damper.match against the shipped reference)."""
+    from ..kinetostatic_table import WHEEL_UNITS, wheel_numbers
+    from ..errors import InfeasibleError
+
+    print("\nat the kinetostatic sag (damper.match against the shipped reference):")
+    try:
+        q = wheel_numbers(t)
+    except InfeasibleError as err:
+        print(f"  none: {err.reason}")
+        return
+    width = max(len(k) for k in q)
+    for key, value in q.items():
+        print(f"  {key.ljust(width)}  {value:.6g} {WHEEL_UNITS.get(key, '')}".rstrip())

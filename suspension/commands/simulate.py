@@ -30,7 +30,7 @@ def _key(name: str) -> str:
 def run(args) -> int:
     from ..config.scenarios import load_scenario
     from ..config.templates import load_suspension
-    from ..config.runspec import apply_set, resolve
+    from ..config.runspec import apply_set, match_reference_of, resolve
 
     if args.plot and not args.out:
         raise UsageError("--plot: needs --out DIR (the figures are written there)")
@@ -40,7 +40,8 @@ def run(args) -> int:
     per, scen_over, solver_over = apply_set(args.set, keys)
     scenario = load_scenario(args.scenario, scen_over)
     templates = [load_suspension(n, per[k] or None, override_prefix=f"{k}.") for n, k in zip(args.suspensions, keys)]
-    specs = {t.name: resolve(t, scenario, solver_over) for t in templates}
+    reference = match_reference_of(templates)  # damper.match: wheel copies this one (else the shipped reference)
+    specs = {t.name: resolve(t, scenario, solver_over, match_reference=reference) for t in templates}
 
     from ..multibody.integrate import SolverFailure
     from ..multibody.simulate import simulate
@@ -81,8 +82,13 @@ def _table(results: dict, specs: dict, kind: str) -> pd.DataFrame:
                 rows.append({"suspension": name, **row, "kinetostatic_load_N": ks,
                              "load_error_pct": 100.0 * (ks - row["wheel_load_N"]) / row["wheel_load_N"]})
         return pd.DataFrame(rows)
-    rows = [{"suspension": name, **{k: (v if v is not None else math.nan) for k, v in res["metrics"].items()}}
-            for name, res in results.items()]
+    from ..study.wheel_columns import COLUMNS, of_spec
+
+    rows = []
+    for name, res in results.items():
+        wheel = of_spec(specs[name])  # the rate, damping and modes at sag, as in a study's runs.parquet
+        rows.append({"suspension": name, **{k: (v if v is not None else math.nan) for k, v in res["metrics"].items()},
+                     **{c: wheel.get(c, math.nan) for c in COLUMNS}})
     return pd.DataFrame(rows)
 
 

@@ -9,9 +9,11 @@ from __future__ import annotations
 
 from .schema import suggest
 
-#: Responses the study driver computes beside the metrics (suspension.study.kin_error);
-#: ``runs.parquet`` has them after the metric columns.
-RESULT_COLUMNS = ("kin_max_error_pct",)
+from ..kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
+
+#: Responses the study driver computes beside the metrics (suspension.study.kin_error,
+#: suspension.study.wheel_columns); ``runs.parquet`` has them after the metric columns.
+RESULT_COLUMNS = ("kin_max_error_pct", *WHEEL_COLUMNS)
 
 
 def known_responses() -> list[str]:

@@ -8,6 +8,8 @@ Pure: no Exudyn here.
 """
 from __future__ import annotations
 
+import json
+
 import yaml
 
 from .damper_curve import load_damper_curve
@@ -17,9 +19,18 @@ from .solver import solver_settings
 from ..errors import Problem, UsageError
 from ..kinetostatics import statics
 
-def resolve(template, scenario, solver: dict | None = None) -> dict:
-    """The run spec of one suspension template in one scenario (see module doc)."""
+def resolve(template, scenario, solver: dict | None = None, *, match_reference: dict | None = None) -> dict:
+    """The run spec of one suspension template in one scenario (see module doc).
+
+    ``match_reference`` is the flat params of the suspension whose wheel
+    damping ``damper.match: wheel`` copies (a study's reference at the same
+    point); None means the shipped ``reference`` template. The resolved
+    factor is the spec's ``damper_match_k`` (1 for ``match: none``), a number
+    the shock reads and the run_id hashes. InfeasibleError when either
+    suspension has no sag.
+    """
     p = dict(template.params)
+    match_k = damper_match_k(p, match_reference)
     curve = load_damper_curve(p["damper.curve"], near=template.file)
     tire_name, tire = load_tire(p["tire"], scenario.tire_overrides, near=template.file)
     scen = dict(scenario.params)
@@ -30,12 +41,45 @@ def resolve(template, scenario, solver: dict | None = None) -> dict:
         "kind": template.kind,
         "params": p,
         "damper_curve": {"velocity_m_per_s": list(curve["velocity_m_per_s"]), "force_N": list(curve["force_N"])},
+        "damper_match_k": match_k,
         "tire_name": tire_name,
         "tire": tire,
         "scenario_name": scenario.name,
         "scenario": scen,
         "solver": solver_settings(solver),
     }
+
+
+#: Resolved k by (params, reference params): a study plans one suspension at many
+#: speeds or road seeds, and each k costs two sag solves (~0.1 s for an eccentric).
+_MATCH_K: dict[str, float] = {}
+_MATCH_K_MAX = 1024
+
+
+def damper_match_k(params: dict, match_reference: dict | None = None) -> float:
+    """k of ``damper.match`` (kinetostatics.damper.match_k), the shipped reference standing in for None."""
+    from ..kinetostatics.damper import match_k
+
+    if params.get("damper.match", "none") != "wheel":
+        return match_k(params, None)
+    if match_reference is None:
+        from .templates import load_suspension
+
+        match_reference = load_suspension("reference").params
+    key = json.dumps([params, match_reference], sort_keys=True, default=str)
+    if key not in _MATCH_K:
+        if len(_MATCH_K) >= _MATCH_K_MAX:
+            _MATCH_K.clear()
+        _MATCH_K[key] = match_k(params, match_reference)
+    return _MATCH_K[key]
+
+
+def match_reference_of(templates) -> dict | None:
+    """The params ``damper.match: wheel`` copies among ``templates``: the first reference-kind one, else None."""
+    for t in templates:
+        if t.kind == "reference":
+            return dict(t.params)
+    return None
 
 
 def parse_value(text: str):

@@ -29,6 +29,10 @@ LINK_POINTS = {
                   "eccentric": ("F", "E", "G"), "rod": ("D", "E")},
     "reference": {"swingarm": ("O", "B", "C"), "shock": ("A", "C")},
 }
+#: Share of the reference shock's mass on its lower (swing-arm) body when the
+#: dynamics split it in two (a prismatic pair): the body with the spring seat
+#: and oil; the same split as the eccentric's damper bodies (1.2 of 2.1 kg).
+SHOCK_LOWER_SHARE = 1.2 / 2.1
 # The bars a link is made of, as pairs of its points.
 _BARS = {"damper_lower": (("C", "H"),), "damper_upper": (("G", "H"),), "eccentric": (("F", "E"), ("F", "G")),
          "rod": (("D", "E"),), "shock": (("A", "C"),)}

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kinetostatics.masses import link_properties
+from ..kinetostatics.masses import SHOCK_LOWER_SHARE, link_properties
 from .bodies import Planar
 
 
@@ -89,8 +89,8 @@ def eccentric(pl: Planar, p: dict, pts: dict, weight: bool) -> dict:
             "loop": [loop_d, loop_e]}
 
 
-#: Share of the reference shock's mass on its lower (swing-arm) body: the body
-#: with the spring seat and oil; the same split as the eccentric's damper bodies.
-LOWER_SHARE = 1.2 / 2.1
+#: Share of the reference shock's mass on its lower body (one number for the
+#: dynamics and the kinetostatic unsprung mass).
+LOWER_SHARE = SHOCK_LOWER_SHARE
 
 BUILDERS = {"reference": reference, "eccentric": eccentric}

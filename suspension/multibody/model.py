@@ -79,7 +79,8 @@ def build(spec: dict, *, wt0_mm: float, frame_y_m: float, mode: str = "bench") -
     # Sweep: the arm's angle is prescribed and its reaction read (see simulate.static_sweep).
     holds["arm"] = pl.hold("swingarm", 2, active=not bench)
     l_ext = kinetostatics.positions(p, [0.0])["shock_length_mm"][0] / 1000.0
-    spring, damper = shock_coefficients(p, spec["damper_curve"], sc.get("model.damper_enabled", True) if bench else False)
+    spring, damper = shock_coefficients(p, spec["damper_curve"], sc.get("model.damper_enabled", True) if bench else False,
+                                        spec.get("damper_match_k", 1.0))
     o_shock, handle = add_shock(mbs, *mech["shock_markers"], l_ext, spring, damper)
     model = Model(SC, mbs, pl, spec, frame_y_m, pts, l_ext, spring, damper, holds=holds, keep=[handle],
                   loop_markers=mech["loop"])

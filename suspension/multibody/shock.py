@@ -1,7 +1,8 @@
 """The shock absorber as one Exudyn spring-damper with a compiled force law.
 
 Spring + gas + stops come from ``kinetostatics.shock_law`` (a hinge sum in the
-compression s, mm) and the damper from the curve's hinge sum in the
+compression s, mm) and the damper from the hinge sum of the curve it runs
+(the template's, scaled and matched: ``kinetostatics.damper``) in the
 compression velocity (m/s). Evaluating the very same coefficients here keeps
 kinetostatics and multibody in agreement by construction. The law is compiled
 with ``exudyn.symbolic`` (20-40 % faster than a Python callback, identical
@@ -16,6 +17,7 @@ esym = exu.symbolic
 
 from ..kinetostatics.shock_force import hinge_coefficients
 from ..kinetostatics import shock_law
+from ..kinetostatics.damper import effective_curve
 
 
 def _hinge(a, b, knots, changes, x, hinge_max):
@@ -25,12 +27,18 @@ def _hinge(a, b, knots, changes, x, hinge_max):
     return out
 
 
-def shock_coefficients(params: dict, curve: dict, damper_on: bool = True):
-    """(spring hinge in mm -> N, damper hinge in m/s -> N) coefficient tuples."""
+def shock_coefficients(params: dict, curve: dict, damper_on: bool = True, match_k: float = 1.0):
+    """(spring hinge in mm -> N, damper hinge in m/s -> N) coefficient tuples.
+
+    The damper is the template curve with ``damper.scale`` and the resolved
+    ``damper.match`` factor ``match_k`` applied (``kinetostatics.damper``).
+    """
     law = shock_law(params)
     spring = (law.a_N, law.b_N_per_mm, law.knots_mm, law.slope_changes_N_per_mm)
-    damper = hinge_coefficients(curve["velocity_m_per_s"], curve["force_N"]) if damper_on else (0.0, 0.0, (), ())
-    return spring, damper
+    if not damper_on:
+        return spring, (0.0, 0.0, (), ())
+    run = effective_curve(curve["velocity_m_per_s"], curve["force_N"], params.get("damper.scale", 1.0), match_k)
+    return spring, hinge_coefficients(run["velocity_m_per_s"], run["force_N"])
 
 
 def shock_force_N(spring, damper, s_mm, v_m_per_s, hinge_max=max):

@@ -55,6 +55,8 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
     scenarios: dict = {}
     resolved: dict = {}
     rows = []
+    # damper.match: wheel copies the wheel damping of the study's reference at the same point.
+    ref_name = next((n for n, m in study.members.items() if m.template.kind == "reference"), None)
     for index, point, road_over, extra in replicates.planned(study, points):
         members, scen_over, solver_over = _split(study, point)
         scen_over.update(road_over)
@@ -68,17 +70,21 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
                 scenarios[scen_key] = (None, str(err).replace("\n", "; "))
         scenario, scen_error = scenarios[scen_key]
         solver = {**study.solver, **solver_over}
+        ref_params = None if ref_name is None else {**study.members[ref_name].template.params, **members[ref_name]}
         for name, member in study.members.items():
             key = (name, _key(members[name]), scen_key, _key(solver))
+            if {**member.template.params, **members[name]}.get("damper.match") == "wheel" and ref_name:
+                key += (_key(members[ref_name]),)
             if key not in resolved:
-                resolved[key] = _resolve(member, members[name], scenario, scen_error, solver, resolve, simulate)
+                resolved[key] = _resolve(member, members[name], scenario, scen_error, solver, resolve, simulate,
+                                         ref_params)
             row = dict(resolved[key])
             row.update(point=index, suspension=name, factors=point, **extra)
             rows.append(row)
     return rows
 
 
-def _resolve(member, overrides, scenario, scen_error, solver, resolve, simulate) -> dict:
+def _resolve(member, overrides, scenario, scen_error, solver, resolve, simulate, match_reference) -> dict:
     params = {**member.template.params, **overrides}
     status, error, spec = None, "", None
     clash = cross_checks(params)
@@ -86,7 +92,8 @@ def _resolve(member, overrides, scenario, scen_error, solver, resolve, simulate)
         status, error = "failed", scen_error
     else:
         try:
-            spec = resolve(replace(member.template, params=params), scenario, solver or None)
+            spec = resolve(replace(member.template, params=params), scenario, solver or None,
+                           match_reference=match_reference)
         except InfeasibleError as err:
             status, error = "infeasible", err.reason
         except ConfigError as err:

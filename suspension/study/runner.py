@@ -17,7 +17,7 @@ from pathlib import Path
 
 from ..errors import UsageError
 from ..folders import user_folder
-from . import code_version, design_check, executors, plan
+from . import code_version, design_check, executors, plan, wheel_columns
 from .progress import Progress
 from .store import Store
 from .worker import base_record
@@ -73,7 +73,11 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
     progress = Progress(len(todo), study.name, stream)
     counts = {"ok": 0, "failed": 0, "infeasible": 0, "timeout": 0}
 
+    wheel = wheel_columns.Cache()
+
     def keep(record, spec):
+        if record["status"] != "infeasible":  # the numbers at sag, kept with the run (.wheel_columns)
+            record = {**record, "wheel": wheel.of(spec)}
         store.write(record, spec)
         counts[record["status"]] = counts.get(record["status"], 0) + 1
         progress.update(record["status"])

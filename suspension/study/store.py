@@ -16,7 +16,8 @@ Columns of ``runs.parquet``, in this order::
     replicate, road_seed          only when the design has ``replicates``
     <factors>                     named as in the study, file order
     <metrics>                     metrics.METRIC_NAMES, then any others the model returned
-    kin_max_error_pct             RESULT_COLUMNS: responses computed by the driver (.kin_error)
+    kin_max_error_pct, <wheel>    RESULT_COLUMNS: responses computed by the driver (.kin_error,
+                                  .wheel_columns: rate, damping, modes, unsprung mass at sag, damper_match_k)
     status, error, wall_s
 
 A fragment is written to a temporary name and renamed into place, so a killed
@@ -154,8 +155,9 @@ class Store:
         ``rows`` carry ``run_id, point, suspension`` (and ``replicate,
         road_seed`` in a replicated design) and the factor values; a row whose
         run has no fragment yet (an interrupted study) is left out.
-        ``results`` maps each of :data:`RESULT_COLUMNS` to ``{run_id: value}``
-        (missing: NaN). Returns the DataFrame written.
+        ``results`` maps some of :data:`RESULT_COLUMNS` to ``{run_id: value}``
+        (missing: NaN); the others come from the record's ``"wheel"`` entry
+        (``.wheel_columns``). Returns the DataFrame written.
         """
         import pandas as pd
 
@@ -177,7 +179,9 @@ class Store:
             line.update({c: row[c] for c in replicated})
             line.update({f: row["factors"].get(f) for f in factors})
             line.update({m: rec["metrics"].get(m, float("nan")) for m in metric_cols})
-            line.update({c: results.get(c, {}).get(row["run_id"], float("nan")) for c in RESULT_COLUMNS})
+            kept = rec.get("wheel") or {}  # the numbers at sag the driver stored with the run
+            line.update({c: results[c].get(row["run_id"], float("nan")) if c in results else
+                         kept.get(c, float("nan")) for c in RESULT_COLUMNS})
             line.update(status=rec["status"], error=rec["error"] or "", wall_s=rec["wall_s"])
             out.append(line)
         columns = ["run_id", "point", "suspension", *replicated, *factors, *metric_cols, *RESULT_COLUMNS,

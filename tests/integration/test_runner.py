@@ -176,3 +176,32 @@ design:
     assert main(["rerun", "bad_geometry", "zzz", "--results", "out"]) == 2
     assert "no stored run with run_id 'zzz'" in capsys.readouterr().err
     assert main(["run", path, "--workers", "0"]) == 2
+
+
+MATCH = """\
+suspensions:
+  reference: {template: reference}
+  eccentric: {template: eccentric}
+scenario: leyni
+design:
+  factors:
+    eccentric.damper.match: [none, wheel]
+    eccentric.damper.scale: [1.0, 1.5]
+"""
+
+
+def test_wheel_columns_and_the_resolved_k_are_in_the_table(tmp_path):
+    run(study(tmp_path, MATCH), tmp_path / "res")
+    frame = load_results("s", tmp_path / "res")
+    ref = frame[frame["suspension"] == "reference"].iloc[0]
+    ecc = frame[frame["suspension"] == "eccentric"].set_index(["eccentric.damper.match", "eccentric.damper.scale"])
+    assert ref["damper_match_k"] == 1.0 and ref["lever_ratio_sag"] == pytest.approx(2.135, abs=5e-4)
+    k = ecc.loc[("wheel", 1.0), "damper_match_k"]
+    assert k == pytest.approx(ecc.loc[("none", 1.0), "lever_ratio_sag"] / ref["lever_ratio_sag"], rel=1e-12)
+    for side in ("bump", "rebound"):
+        col = f"damping_wheel_{side}_Ns_per_m"
+        assert ecc.loc[("wheel", 1.0), col] == pytest.approx(ref[col], rel=1e-12), "same wheel damping"
+        assert ecc.loc[("wheel", 1.5), col] == pytest.approx(1.5 * ref[col], rel=1e-12)
+        assert ecc.loc[("none", 1.0), col] < ref[col]
+    for col in ("wheel_rate_sag_N_per_mm", "body_freq_hz", "wheel_hop_freq_hz", "unsprung_mass_eff_kg"):
+        assert frame[col].notna().all() and (frame[col] > 0).all()

@@ -9,6 +9,7 @@ import pandas as pd
 import test_runner_support as fake
 
 from suspension import load_results
+from suspension.config.responses import RESULT_COLUMNS
 from suspension.study import runner
 from suspension.study.curve_records import QUANTITIES
 
@@ -34,7 +35,8 @@ def test_curves_and_kin_error_of_every_feasible_run(tmp_path):
     table = load_results("g", tmp_path / "res")
     curves = pd.read_parquet(tmp_path / "res" / "g" / "curves.parquet")
     cols = list(table.columns)
-    assert cols.index("kin_max_error_pct") == cols.index("status") - 1, "a result column beside the metrics"
+    assert cols[cols.index("kin_max_error_pct"):cols.index("status")] == list(RESULT_COLUMNS), \
+        "the result columns beside the metrics"
     infeasible = table[table["status"] == "infeasible"]
     assert len(infeasible) == 2 and not set(infeasible["run_id"]) & set(curves["run_id"])
     feasible = table[table["status"] != "infeasible"]

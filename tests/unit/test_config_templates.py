@@ -37,6 +37,10 @@ EXPECTED = {
                           "(shipped: eccentric, reference)"],
     "not_a_mapping.yaml": [":1: top level must be a mapping of keys to values"],
     "empty.yaml": [": file is empty"],
+    "damper_scale_zero.yaml": [":4: damper.scale: must be > 0, got 0"],
+    "damper_scale_too_big.yaml": [":4: damper.scale: must be <= 10, got 25"],
+    "damper_scale_text.yaml": [":4: damper.scale: must be a number, got 'double'"],
+    "damper_match_unknown.yaml": [":4: damper.match: must be one of none, wheel; got 'shaft'"],
 }
 
 

@@ -26,6 +26,8 @@ EXPECTED = {
     "unknown_scenario.yaml": [":2: scenario: unknown scenario template 'leyny'; did you mean 'leyni'? "
                               "(shipped: leyni, quarter_vehicle, static_sweep)"],
     "negative_length_level.yaml": [":6: design.factors.eccentric.geometry.FG_mm: must be > 0, got -2"],
+    "damper_levels.yaml": [":5: design.factors.eccentric.damper.match: must be one of none, wheel; got 'shaft'",
+                           ":6: design.factors.eccentric.damper.scale: must be > 0, got 0"],
     "negative_speed.yaml": [":5: design.factors.scenario.speed_kmh: must be >= 0, got -10"],
     "speed_range_too_fast.yaml": [":5: design.factors.scenario.speed_kmh: must be <= 72, got 80"],
     "duplicate_factor.yaml": [":6: design.factors.eccentric.geometry.FG_mm: duplicate key (first on line 5)"],

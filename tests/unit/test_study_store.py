@@ -6,6 +6,7 @@ import math
 import pytest
 
 from suspension import load_results
+from suspension.config.responses import RESULT_COLUMNS
 from suspension.errors import UsageError
 from suspension.metrics import METRIC_NAMES
 from suspension.study.store import Store
@@ -29,7 +30,7 @@ def test_compact_holds_exactly_the_given_rows(tmp_path):
     frame = store.compact(rows((0, "reference", "a"), (0, "eccentric", "b"), (1, "reference", "a"),
                                (1, "eccentric", "missing")), ["scenario.speed_kmh"], timeseries=False)
     assert list(frame.columns) == ["run_id", "point", "suspension", "scenario.speed_kmh", *METRIC_NAMES,
-                                   "kin_max_error_pct", "status", "error", "wall_s"]
+                                   *RESULT_COLUMNS, "status", "error", "wall_s"]
     assert list(frame["run_id"]) == ["a", "b", "a"], "unfinished rows are left out, old runs too"
     assert frame.loc[0, "sag_mm"] == 1.0 and math.isnan(frame.loc[1, "sag_mm"])
     assert list(frame["status"]) == ["ok", "failed", "ok"]
@@ -95,3 +96,14 @@ def test_import_suspension_stays_light():
 
     code = "import sys, suspension; assert 'pandas' not in sys.modules and 'exudyn' not in sys.modules"
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_wheel_numbers_come_from_the_record(tmp_path):
+    store = Store(tmp_path / "x")
+    store.write({**record("a", sag_mm=1.0), "wheel": {"body_freq_hz": 1.3, "damper_match_k": 1.08}}, None)
+    store.write(record("b", "failed"), None)
+    frame = store.compact(rows((0, "reference", "a"), (0, "eccentric", "b")), ["scenario.speed_kmh"],
+                          timeseries=False, results={"kin_max_error_pct": {"a": 2.0}})
+    assert frame.loc[0, "body_freq_hz"] == 1.3 and frame.loc[0, "damper_match_k"] == 1.08
+    assert frame.loc[0, "kin_max_error_pct"] == 2.0
+    assert math.isnan(frame.loc[1, "body_freq_hz"]) and math.isnan(frame.loc[0, "wheel_hop_freq_hz"])

@@ -31,6 +31,8 @@ spring:
 damper:
   curve: damper
   stroke_mm: 78.0
+  scale: 1.0
+  match: none
 stops:
   topout_rate_N_per_mm: 5000.0
   bumpstop_rate_N_per_mm: 2000.0
@@ -82,6 +84,8 @@ sources:
   spring.gas_force_N: paper Table 1
   damper.curve: estimate (templates/curves/damper.csv), same curve in both models as in the paper
   damper.stroke_mm: estimate (72.7 mm used over the travel)
+  damper.scale: this project (1, the curve as given)
+  damper.match: paper section 3 (none, the same damper in both models)
   stops.topout_rate_N_per_mm: estimate (stiff, keeps the force law continuous)
   stops.bumpstop_rate_N_per_mm: estimate
   masses.wheel_kg: DOMAIN (BikeSim-style big sports set, 14.7 kg)

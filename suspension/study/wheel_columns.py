@@ -1,0 +1,41 @@
+"""Wheel-referenced result columns of every row: rate, damping, modes and unsprung mass at sag.
+
+``kinetostatics.wheel_referenced.wheel_quantities`` of a run spec (its params,
+the damper curve, the resolved ``damper_match_k`` and the tire's vertical
+stiffness). The driver computes them when it stores a run (while the workers
+simulate the next ones), once per distinct suspension in one invocation, and
+keeps them in the run's record under ``"wheel"``: a re-run reads them back
+with the record and computes nothing. They exist for every row whose spec
+resolved and that is not infeasible (also failed or timed-out runs); a row
+without a static sag gets NaN.
+"""
+from __future__ import annotations
+
+import json
+
+from ..kinetostatics.wheel_referenced import COLUMNS, wheel_quantities
+
+
+def of_spec(spec: dict) -> dict:
+    """:data:`COLUMNS` of one run spec; {} when it has no sag or its loop does not close."""
+    try:
+        return wheel_quantities(spec["params"], spec["damper_curve"], spec["tire"]["vertical.stiffness_N_per_m"],
+                                spec.get("damper_match_k", 1.0))
+    except Exception:  # noqa: BLE001 -- an extra output: a row without a sag or a closing loop has NaN
+        return {}
+
+
+class Cache:
+    """:func:`of_spec` once per distinct (params, damper curve, k, tire rate) within one invocation."""
+
+    def __init__(self):
+        self._done: dict[str, dict] = {}
+
+    def of(self, spec: dict | None) -> dict:
+        if spec is None:
+            return {}
+        key = json.dumps([spec["params"], spec["damper_curve"], spec.get("damper_match_k", 1.0),
+                          spec["tire"].get("vertical.stiffness_N_per_m")], sort_keys=True, default=str)
+        if key not in self._done:
+            self._done[key] = of_spec(spec)
+        return self._done[key]

@@ -1,0 +1,4 @@
+# damper.match knows none and wheel
+extends: eccentric
+damper:
+  match: shaft

@@ -1,0 +1,4 @@
+# damper.scale is a number
+extends: reference
+damper:
+  scale: double

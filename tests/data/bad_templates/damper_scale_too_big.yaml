@@ -1,0 +1,4 @@
+# damper.scale has an upper bound
+extends: eccentric
+damper:
+  scale: 25
