@@ -29,6 +29,7 @@ METRIC_UNITS: dict[str, str] = {
     "wheel_acc_rms_ms2": "m/s^2",
     "shock_travel_max_mm": "mm",
     "tire_load_min_N": "N",
+    "tire_load_min_ratio": "1",
     "tire_load_max_N": "N",
     "tire_load_dlc": "1",
     "liftoff_s": "s",
@@ -234,7 +235,8 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
         is the axle's peak height above the flat road, ``wheel_height_above_r0_max_mm`` that
         peak less R0, ``wheel_rise_max_mm`` less the static height, ``wheel_height_p2p_mm``
         its peak-to-peak. ``liftoff_s`` is the total time without tire load over the run,
-        ``liftoff_max_s`` the longest single interval.
+        ``liftoff_max_s`` the longest single interval. ``tire_load_min_ratio`` is
+        ``tire_load_min_N`` over the static tire load.
     """
     quarter = scenario_kind == QUARTER_VEHICLE
     names = _SIGNALS_ALWAYS + (("frame_ay_ms2",) if quarter else ())
@@ -265,6 +267,8 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
         "shock_travel_max_mm": float(static["shock_length_extended_mm"]
                                      - np.min(sig["shock_length_mm"])),
         "tire_load_min_N": float(ex["tire_fz_min_N"]),
+        # the contact criterion of the Leyni bench (>= 0.15, README) in the static load's units
+        "tire_load_min_ratio": float(ex["tire_fz_min_N"] / static["tire_fz_static_N"]),
         "tire_load_max_N": float(ex["tire_fz_max_N"]),
         "tire_load_dlc": float(np.std(fz_N) / static["tire_fz_static_N"]),
         "liftoff_s": float(sum(lifts)),

@@ -13,6 +13,7 @@ Sensitivity               Sobol (saltelli design) or Morris (morris design)
 Pareto front              two or more responses
 Kinetostatic curves       WL/WT per factor level, when curves.parquet exists
 Time series (Fig. 10/11)  chosen runs, when timeseries.parquet exists
+Tire contact              contact maps (ramp x speed), see analysis.contact_map
 
 A section that cannot be computed (an :class:`AnalysisError`: too few runs,
 lost Sobol blocks, ...) shows the reason instead of numbers. Images are PNGs
@@ -26,7 +27,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..results import read_results, results_folder
-from . import html as h
+from . import contact_map, html as h
 from . import plots
 from .effects import curve_effects, failure_rates, interactions, level_label, main_effects
 from .factors import default_responses, factor_columns, is_numeric, varying
@@ -70,7 +71,8 @@ class _Writer:
     def study_section(self) -> None:
         s = self.page.section("Study")
         s.append(h.para(self.study.get("description") or "(no description in manifest.json)"))
-        opts = {k: v for k, v in self.design.items() if k != "factors"}
+        # a list design's rows are the table below, not a paragraph
+        opts = {k: (f"{len(v)} given" if k == "rows" else v) for k, v in self.design.items() if k != "factors"}
         options = {"method": self.method, **opts}
         s.append(h.para("Design: " + ", ".join(f"{k} = {v}" for k, v in options.items())))
         specs = self.design.get("factors") or {f: "(from table)" for f in self.factors}
@@ -267,6 +269,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     w.pareto_section(objectives)
     w.curves_section(curves)
     w.timeseries_section(ts, timeseries_runs)
+    contact_map.add_section(w.page, out, runs)
     path = out / "index.html"
     path.write_text(w.page.render(), encoding="utf-8")
     return str(path)

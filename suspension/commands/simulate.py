@@ -10,7 +10,7 @@ import pandas as pd
 
 from ..errors import UsageError
 
-HELP = "run suspension templates in a scenario (leyni, quarter_vehicle, static_sweep) and print the metrics"
+HELP = "run suspension templates in a scenario (leyni, leyni_sharp, quarter_vehicle, static_sweep) and print the metrics"
 
 
 def add_arguments(p) -> None:

@@ -55,6 +55,9 @@ def test_leyni_run(leyni, name):
     assert 15.0 < st["tire_deflection_static_mm"] < 19.0
     assert abs(st["sag_mm"] - kinetostatics.sag_mm(load_suspension(name).params)) < 3.0
     assert 20.0 < m["wheel_rise_max_mm"] < 60.0 and m["wheel_acc_max_ms2"] > 50.0
+    # issue 10, item 4: the default bench keeps contact with the contact map's margin
+    # (>= 15 % of the static load; 0.241 / 0.248 at 400 mm ramps, README "contact map")
+    assert m["liftoff_s"] == 0.0 and m["tire_load_min_ratio"] >= 0.15
     assert math.isnan(m["frame_vdv_ms175"])  # frame driven on the bench: n/a, not 0
     assert np.all(np.diff(sig["t_s"]) == pytest.approx(1e-3))
     # four bumps: four separate peaks of the wheel height
@@ -149,15 +152,15 @@ def test_default_step_converged(name):
 
 @pytest.mark.parametrize("name", BOTH)
 def test_peaks_and_liftoff_do_not_depend_on_the_output_rate(name):
-    """Issue 10, item 2: the default run's peak metrics within 0.3 % and each lift-off
+    """Issue 10, item 2: the sharp bench's peak metrics within 0.3 % and each lift-off
     edge within 0.2 ms of a run with a 1e-4 s obstacle step sampled at 10 kHz (read at
     1 kHz samples the peak load was 1.2-1.4 % low and lift-off 3 % off)."""
     from suspension.multibody.accuracy import metric_errors, reference_solver
 
-    spec = resolve(load_suspension(name), load_scenario("leyni"))
+    spec = resolve(load_suspension(name), load_scenario("leyni_sharp"))
     res, ref = simulate(spec), simulate({**spec, "solver": reference_solver(spec["solver"])})
     err = metric_errors(res, ref)
-    assert err["liftoff_count"] == 4  # the shipped 50 mm ramps throw the wheel at every bump
+    assert err["liftoff_count"] == 4  # leyni_sharp's 50 mm ramps throw the wheel at every bump
     assert err["worst_peak_rel"] <= 0.003, err
     assert err["liftoff_edge_s"] <= 2e-4, err
     assert res["metrics"]["liftoff_max_s"] == pytest.approx(max(b - a for a, b in res["extremes"]["liftoff_intervals_s"]))

@@ -93,6 +93,7 @@ def test_compute_metrics_values():
     assert m["wheel_acc_rms_ms2"] == pytest.approx(40 / math.sqrt(2), rel=0.01)
     assert m["shock_travel_max_mm"] == 80.0
     assert m["tire_load_min_N"] == 0.0 and m["tire_load_max_N"] == 6100.0
+    assert m["tire_load_min_ratio"] == 0.0
     assert m["tire_load_dlc"] == pytest.approx(np.std(sig["tire_fz_N"]) / 2700.0)
     # airborne from 2.0 to 2.5 s: each edge where Fz crosses 0 between the samples
     assert m["liftoff_s"] == pytest.approx(0.5, rel=1e-9) and m["liftoff_max_s"] == m["liftoff_s"]
@@ -129,6 +130,14 @@ def test_no_liftoff_is_zero_not_nan():
     sig["tire_fz_N"] = np.full(sig["t_s"].size, 2700.0)
     m = compute_metrics(sig, static=STATIC, scenario_kind="leyni")
     assert m["liftoff_s"] == 0.0 and m["tire_load_dlc"] == 0.0
+
+
+def test_tire_load_min_ratio_is_over_the_static_load():
+    sig = synthetic_signals()
+    sig["tire_fz_N"] = np.full(sig["t_s"].size, 2700.0)
+    sig["tire_fz_N"][10] = 405.0  # 15 % of the 2700 N static load
+    m = compute_metrics(sig, static=STATIC, scenario_kind="leyni")
+    assert m["tire_load_min_N"] == 405.0 and m["tire_load_min_ratio"] == pytest.approx(0.15, rel=1e-12)
 
 
 def test_quarter_vehicle_frame_metrics():
@@ -174,4 +183,4 @@ def test_unequal_lengths_and_missing_static_rejected():
 def test_units_cover_names():
     assert tuple(METRIC_UNITS) == METRIC_NAMES
     assert METRIC_UNITS["frame_vdv_ms175"] == "m/s^1.75"
-    assert len(set(METRIC_NAMES)) == 16
+    assert len(set(METRIC_NAMES)) == 17

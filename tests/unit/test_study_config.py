@@ -24,7 +24,7 @@ EXPECTED = {
     "unknown_template.yaml": [":3: suspensions.novel.template: unknown suspension template 'eccentirc'; "
                               "did you mean 'eccentric'? (shipped: eccentric, reference)"],
     "unknown_scenario.yaml": [":2: scenario: unknown scenario template 'leyny'; did you mean 'leyni'? "
-                              "(shipped: leyni, quarter_vehicle, static_sweep)"],
+                              "(shipped: leyni, leyni_sharp, quarter_vehicle, static_sweep)"],
     "negative_length_level.yaml": [":6: design.factors.eccentric.geometry.FG_mm: must be > 0, got -2"],
     "damper_levels.yaml": [":5: design.factors.eccentric.damper.match: must be one of none, wheel; got 'shaft'",
                            ":6: design.factors.eccentric.damper.scale: must be > 0, got 0"],
@@ -97,7 +97,7 @@ def test_validate_reports_the_same(capsys):
 
 
 @pytest.mark.parametrize("name", ["leyni", "spring_rate_speed", "eccentric_geometry_lhs", "speed_sweep",
-                                  "eccentric_sobol"])
+                                  "eccentric_sobol", "contact_map"])
 def test_shipped_studies_are_valid(name):
     study, points = design_check.load(name)
     assert Path(study.file).resolve() == (folders.shipped("studies") / f"{name}.yaml").resolve()
@@ -110,6 +110,7 @@ def test_shipped_study_sizes():
     assert len(design_check.load("eccentric_geometry_lhs")[1]) >= 64
     assert len(design_check.load("speed_sweep")[1]) == 6
     assert len(design_check.load("eccentric_sobol")[1]) == 16 * (2 * 7 + 2)
+    assert len(design_check.load("contact_map")[1]) == 9 * 3 + 9 * 2  # ramps x speeds, ramps x +-10 % spring
 
 
 def test_a_study_anywhere_uses_shipped_templates(tmp_path, monkeypatch):
