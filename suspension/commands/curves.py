@@ -19,7 +19,8 @@ def add_arguments(p) -> None:
     p.add_argument("suspensions", nargs="+", metavar="NAME_OR_PATH")
     p.add_argument("--out", help="write the table to FILE.csv or FILE.parquet instead of printing it")
     p.add_argument("--step-mm", type=float, default=1.0, help="WT step (default 1 mm)")
-    p.add_argument("--plot", help="write the WL/WT comparison and the mechanism at several WT to FILE.png")
+    p.add_argument("--plot", help="write the WL/WT comparison and the mechanism at several WT to FILE.png, "
+                   "and each linkage at full extension, sag and full bump to FILE_mechanism.png")
 
 
 def run(args) -> int:
@@ -71,8 +72,21 @@ def run(args) -> int:
         from ..figures.kinetostatics import curves_figure
 
         curves_figure(templates, sols, args.plot)
+        _mechanism_figure(templates, args.plot)
     print("\n".join(lines), file=sys.stderr)
     return 0
+
+
+def _mechanism_figure(templates, plot_path: str) -> None:
+    """FILE_mechanism.png beside FILE.png: each linkage at full extension, sag and full bump."""
+    from ..config.scenarios import load_tire
+    from ..figures.mechanism import mechanism_figure
+
+    path = Path(plot_path)
+    out = path.with_name(f"{path.stem}_mechanism.png")
+    radius = {t.name: 1000.0 * load_tire(t.params["tire"], near=t.file)[1]["radius_m"] for t in templates}
+    mechanism_figure(templates, str(out), radius_mm=radius)
+    print(f"wrote {out}", file=sys.stderr)
 
 
 def _common_grid(a, b, step_mm):

@@ -7,11 +7,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-# Links drawn for each mechanism, as pairs of point names.
-_LINKS = {
-    "reference": [("O", "B"), ("O", "C"), ("C", "A")],
-    "eccentric": [("O", "B"), ("O", "C"), ("C", "H"), ("H", "G"), ("D", "E"), ("E", "F"), ("F", "G")],
-}
+from .mechanism import LINKS  # noqa: E402
 
 
 def curves_figure(templates, sols, path: str, n_positions: int = 5) -> None:
@@ -39,7 +35,7 @@ def _mechanism(ax, template, sol, n_positions):
     for i, c in zip(idx, colors):
         pts = {k: v[i] for k, v in sol["points"].items()}
         pts["O"] = np.zeros(2)
-        for a, b in _LINKS[template.kind]:
+        for a, b in LINKS[template.kind]:
             ax.plot([pts[a][0], pts[b][0]], [pts[a][1], pts[b][1]], "-o", color=c, ms=3, lw=1.5)
         ax.plot([], [], color=c, label=f"WT {sol['wt_mm'][i]:.0f} mm")
     last = {k: v[idx[-1]] for k, v in sol["points"].items()}
