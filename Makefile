@@ -4,6 +4,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 NAME   ?=
+ARGS   ?=
 
 .PHONY: install test test-slow bench study report nightly
 install: $(STAMP)
@@ -23,12 +24,12 @@ bench: $(STAMP)
 	$(PY) bench/run.py
 
 study: $(STAMP)
-	@test -n "$(NAME)" || { echo "usage: make study NAME=<study under studies/>" >&2; exit 2; }
-	$(VENV)/bin/suspension run studies/$(NAME).yaml
+	@test -n "$(NAME)" || { echo "usage: make study NAME=<study under studies/> [ARGS='--workers 4 --force']" >&2; exit 2; }
+	$(VENV)/bin/suspension run studies/$(NAME).yaml $(ARGS)
 
 report: $(STAMP)
 	@test -n "$(NAME)" || { echo "usage: make report NAME=<study>" >&2; exit 2; }
-	$(VENV)/bin/suspension report $(NAME)
+	$(VENV)/bin/suspension report $(NAME) $(ARGS)
 
 nightly: $(STAMP)
-	$(VENV)/bin/suspension nightly $(if $(TAG),--tag $(TAG))
+	$(VENV)/bin/suspension nightly $(if $(TAG),--tag $(TAG)) $(ARGS)

@@ -1,4 +1,4 @@
-"""The ``suspension`` command: one parser, one error policy.
+"""The ``suspension`` command line: every subcommand parsed and its errors reported one way.
 
 Bad input of any kind is a :class:`~suspension.errors.SuspensionError`: we
 print its lines (one per problem) and exit 2. A traceback is shown only with
@@ -20,11 +20,45 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{self.prog}: {message}")
 
 
+DESCRIPTION = """\
+Parametric studies of motorcycle rear suspensions: the reference (dual-rate spring,
+shock on the swing arm) and the eccentric-link suspension, from kinetostatics to
+Exudyn multibody runs on the Leyni bench, with tidy result tables.
+"""
+
+EPILOG = """\
+examples:
+  suspension curves reference eccentric --plot c.png    wheel load, lever ratio, mechanism
+  suspension simulate reference eccentric --scenario leyni --out out --plot
+  suspension animate eccentric --scenario leyni --out e.gif
+  suspension run studies/leyni.yaml                     a study; results in results/leyni/
+  suspension report leyni                               results/leyni/report/index.html
+
+Bad input is reported one line per problem (file, line, key) with exit code 2;
+SUSPENSION_DEBUG=1 shows the traceback. 'suspension COMMAND --help' for a command's options.
+"""
+
+
+def _version() -> str:
+    from importlib import metadata
+
+    from . import __version__
+
+    try:  # the installed Exudyn, without importing it (that takes a second)
+        exudyn = metadata.version("exudyn")
+    except metadata.PackageNotFoundError:
+        exudyn = "not installed"
+    return f"suspension {__version__} (exudyn {exudyn}, python {sys.version.split()[0]})"
+
+
 def _build_parser() -> argparse.ArgumentParser:
     from .commands import COMMANDS
 
-    parser = _Parser(prog="suspension", description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    parser = _Parser(prog="suspension", description=DESCRIPTION, epilog=EPILOG,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=_version())
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND",
+                               title="commands")
     for name, module in COMMANDS.items():
         module.add_arguments(sub.add_parser(name, help=module.HELP, description=module.HELP))
     return parser

@@ -9,7 +9,8 @@ import pandas as pd
 from ..config.templates import load_suspension
 from ..errors import UsageError
 
-HELP = "joint forces, link stresses and safety factors over the travel, with link masses and inertias"
+HELP = ("joint forces, link stresses and safety factors over the travel, with link masses and inertias "
+        "(exit 1 when a safety factor is below the template's structure.safety_factor_min)")
 
 
 def add_arguments(p) -> None:
@@ -54,7 +55,7 @@ def run(args) -> int:
     if args.out:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)
         link_table.to_csv(args.out, index=False, float_format="%.9g")
-    return 0
+    return 0 if verdict == "meets" else 1
 
 
 def _formats():

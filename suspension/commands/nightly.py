@@ -35,8 +35,8 @@ def run(args) -> int:
     if not paths:
         raise UsageError(f"no study in ./studies or the shipped studies carries the tag '{args.tag}'")
     results = nights.night(paths, **opts)
-    date = nights.today()
-    path = summary.write(results, user_folder("results", args.results) / "nightly" / date, date, nights.commit_range(results))
+    path = summary.write_night(results, user_folder("results", args.results) / "nightly", nights.now(),
+                               nights.commit_range(results))
     for r in results:
         state = "REGRESSED" if r.regressed else ("no baseline" if not r.has_baseline and not r.error else "ok")
         print(f"{r.name}: {state}; {r.executed} runs executed, {r.reused} reused"

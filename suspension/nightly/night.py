@@ -115,5 +115,6 @@ def commit_range(results: list[StudyNight]) -> str:
     return f"{base}..{head or 'unknown'}"
 
 
-def today() -> str:
-    return dt.date.today().isoformat()
+def now() -> dt.datetime:
+    """The night's local time stamp (its summary folder is ``DATE/HHMMSS``)."""
+    return dt.datetime.now()

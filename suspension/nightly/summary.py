@@ -1,8 +1,11 @@
 """The morning answer: summary.md and summary.html of one night."""
 from __future__ import annotations
 
+import datetime as dt
 import html
 import math
+import os
+import tempfile
 from pathlib import Path
 
 from .night import StudyNight
@@ -89,7 +92,40 @@ def page(results: list[StudyNight], date: str, commits: str) -> str:
 
 
 def write(results: list[StudyNight], folder: Path, date: str, commits: str) -> Path:
+    """summary.md and summary.html into ``folder``; returns the path of summary.md."""
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "summary.md").write_text(markdown(results, date, commits))
-    (folder / "summary.html").write_text(page(results, date, commits))
+    texts = {"summary.md": markdown(results, date, commits), "summary.html": page(results, date, commits)}
+    for name, text in texts.items():
+        _publish(folder / name, text)
     return folder / "summary.md"
+
+
+def write_night(results: list[StudyNight], nightly_root: Path, now: dt.datetime, commits: str) -> Path:
+    """One night's summary in ``DATE/HHMMSS/``, and the same files in ``latest/``.
+
+    Every run of a day keeps its own folder (a second nightly must not
+    overwrite the first one's verdict); ``latest/`` is what a CI artifact or a
+    bookmark points at. Returns the dated summary.md.
+    """
+    date = now.date().isoformat()
+    stamp = now.strftime("%H%M%S")
+    folder, n = nightly_root / date / stamp, 1
+    while folder.exists():  # two nights in one second: keep both
+        n += 1
+        folder = nightly_root / date / f"{stamp}-{n}"
+    path = write(results, folder, date, commits)
+    latest = write(results, nightly_root / "latest", date, commits)
+    _publish(latest.with_name("run.txt"), f"{folder.relative_to(nightly_root)}\n")
+    return path
+
+
+def _publish(path: Path, text: str) -> None:
+    """Write ``text`` to a unique temp file beside ``path``, then rename it into place."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -42,7 +42,7 @@ def test_curves_parquet_and_plot(tmp_path):
     (["curves", "eccentric", "--out", "x.txt"], "--out: must end in .csv or .parquet, got x.txt"),
     (["curves", "eccentric", "--step-mm", "abc"], "suspension curves: argument --step-mm: invalid float value: 'abc'"),
     (["curves"], "suspension curves: the following arguments are required: NAME_OR_PATH"),
-    (["nope"], "suspension: argument command: invalid choice: 'nope'"),
+    (["nope"], "suspension: argument COMMAND: invalid choice: 'nope'"),
 ])
 def test_bad_arguments_one_line_exit_2(argv, message, capsys):
     assert main(argv) == 2
