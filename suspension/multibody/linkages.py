@@ -58,12 +58,14 @@ def reference(pl: Planar, p: dict, pts: dict, weight: bool) -> dict:
     shock = links["shock"]
     # One shock link in the structure check, two bodies here (the prismatic pair):
     # each takes the share of the mass on its side of the shock's centre.
-    m = shock["mass_kg"]
+    m, (pc, pa) = shock["mass_kg"], (np.asarray(shock["points_mm"][k], float) for k in "CA")
+    # Each body's centre of mass is carried with its own hinge (the lower body's with C,
+    # the upper body's with A: _carried_cg_m uses the first point listed), so over the
+    # travel each keeps its full-extension distance from its hinge.
     lower = {**shock, "mass_kg": m * LOWER_SHARE, "inertia_kg_m2": shock["inertia_kg_m2"] * LOWER_SHARE / 4,
-             "points_mm": {"C": shock["points_mm"]["C"], "A": shock["points_mm"]["A"]},
-             "cg_mm": tuple(0.75 * np.asarray(shock["points_mm"]["C"]) + 0.25 * np.asarray(shock["points_mm"]["A"]))}
-    upper = {**lower, "mass_kg": m * (1 - LOWER_SHARE), "inertia_kg_m2": shock["inertia_kg_m2"] * (1 - LOWER_SHARE) / 4,
-             "cg_mm": tuple(0.25 * np.asarray(shock["points_mm"]["C"]) + 0.75 * np.asarray(shock["points_mm"]["A"]))}
+             "points_mm": {"C": tuple(pc), "A": tuple(pa)}, "cg_mm": tuple(0.75 * pc + 0.25 * pa)}
+    upper = {**shock, "mass_kg": m * (1 - LOWER_SHARE), "inertia_kg_m2": shock["inertia_kg_m2"] * (1 - LOWER_SHARE) / 4,
+             "points_mm": {"A": tuple(pa), "C": tuple(pc)}, "cg_mm": tuple(0.25 * pc + 0.75 * pa)}
     _link_body(pl, "damper_lower", lower, pts, weight)
     _link_body(pl, "damper_upper", upper, pts, weight)
     pl.revolute("swingarm", "damper_lower", c)

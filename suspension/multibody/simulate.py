@@ -147,7 +147,7 @@ def _set_rolling_spin(model) -> None:
     if tire.speed == 0.0:
         return
     y = mbs.GetNodeOutput(model.node("wheel"), OVT.Position, configuration=INITIAL)[1]
-    w, s, _ = tire.road_at(tire.x_start)
+    w, s = tire.road_at(tire.x_start)[:2]
     rho = max(tire.r0 - (y - w) / math.sqrt(1.0 + s * s), 0.0)
     v = mbs.systemData.GetODE2Coordinates_t(configuration=INITIAL)
     v[mbs.GetNodeODE2Index(model.node("wheel")) + 2] = tire.rolling_spin(rho, tire.speed)

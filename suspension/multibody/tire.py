@@ -8,9 +8,11 @@ elliptical cams (|x|/a)^c + (|z|/b)^c = 1, spaced ``ls``, slide over the road;
 each rests on the highest point of the road under it. Their mean height is the
 effective road height w, their height difference over ``ls`` the effective slope.
 The cams depend only on the road and on where along it the wheel is, not on the
-wheel's height, so w(X), slope(X) and dw/dX are tabulated once per road
+wheel's height, so w(X) and slope(X) are tabulated once per road
 (vectorised numpy) and the per-step evaluation is two table look-ups in plain
-Python: the contact is called several times per time step.
+Python: the contact is called several times per time step. The road's rates
+dw/dX and ds/dX are the tables' cell slopes, so the deflection rate
+(including the tilt of the effective plane) is the deflection's time derivative.
 
 The radial force acts along the normal of the effective plane through the
 wheel centre: on a rising bump edge it also pushes the wheel backwards. No
@@ -24,6 +26,13 @@ import math
 from functools import lru_cache
 
 import numpy as np
+
+#: The slip stiffness Kx(Fz) = Fz (pkx1 + pkx2 dfz) exp(pkx3 dfz) is a fit over the
+#: loads its tire was measured at; with the shipped 180/55 set (pkx2 < 0) it turns
+#: negative above 7.1 Fz0 (11.4 kN), a sharp bump's peak load. Kx takes its load
+#: clamped to this multiple of Fz0 (the fit's range); the peak force D = pdx1 Fz
+#: still scales with the whole load.
+KX_LOAD_MAX_FZ0 = 3.0
 
 #: Road length beyond the course ends that the tables cover [m] (cams look ahead and back).
 _TABLE_MARGIN_M = 1.0
@@ -96,18 +105,22 @@ def cam_envelope(x_m: np.ndarray, y_m: np.ndarray, xc: np.ndarray, a: float, b: 
 
 @lru_cache(maxsize=32)
 def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float, ls: float, dx: float):
-    """Effective height, slope and dw/dX on a uniform grid in X (cached per road)."""
+    """Effective height and slope on a uniform grid in X (cached per road).
+
+    Their X-derivatives are not tabulated: the tire takes them as each cell's
+    difference quotient, the exact derivative of the linear interpolation it uses
+    for the values, so the deflection rate is the time derivative of the deflection.
+    """
     x_m, y_m = np.array(x_key), np.array(y_key)
     grid = np.arange(x_m[0] - _TABLE_MARGIN_M, x_m[-1] + _TABLE_MARGIN_M + dx, dx)
     if model == "single_point":
         w = np.interp(grid, x_m, y_m)
-        dw = np.interp(grid, 0.5 * (x_m[1:] + x_m[:-1]), np.diff(y_m) / np.diff(x_m), left=0.0, right=0.0)
         s = np.zeros_like(grid)  # a point follower pushes vertically only
     else:
-        wf, dwf = cam_envelope(x_m, y_m, grid + 0.5 * ls, a, b, c)
-        wr, dwr = cam_envelope(x_m, y_m, grid - 0.5 * ls, a, b, c)
-        w, s, dw = 0.5 * (wf + wr), (wf - wr) / ls, 0.5 * (dwf + dwr)
-    return float(grid[0]), list(w), list(s), list(dw)
+        wf, _ = cam_envelope(x_m, y_m, grid + 0.5 * ls, a, b, c)
+        wr, _ = cam_envelope(x_m, y_m, grid - 0.5 * ls, a, b, c)
+        w, s = 0.5 * (wf + wr), (wf - wr) / ls
+    return float(grid[0]), list(w), list(s)
 
 
 # ------------------------------------------------------------ force law
@@ -126,11 +139,12 @@ class TireForce:
         self.k = p["vertical.stiffness_N_per_m"]
         self.c = p["vertical.damping_N_s_per_m"] if damping_on else 0.0
         dx = p["contact.table_step_mm"] / 1000.0
-        self.x_lo, self.w, self.s, self.dw = _tables(
+        self.x_lo, self.w, self.s = _tables(
             tuple(road.x_m.tolist()), tuple(road.y_m.tolist()), p["contact.model"], p["contact.cam_a_m"],
             p["contact.cam_b_m"], p["contact.cam_exponent"], p["contact.cam_spacing_m"], dx)
         self.inv_dx, self.n = 1.0 / dx, len(self.w)
         self.fz0 = p["magic_formula.Fz0_N"]
+        self.kx_load_max = KX_LOAD_MAX_FZ0 * self.fz0
         self.pcx1, self.pdx1 = p["magic_formula.pcx1"], p["magic_formula.pdx1"]
         self.pkx1, self.pkx2, self.pkx3 = p["magic_formula.pkx1"], p["magic_formula.pkx2"], p["magic_formula.pkx3"]
         self.pex1 = p["magic_formula.pex1"]
@@ -142,16 +156,22 @@ class TireForce:
         self.slip_on = False
 
     def road_at(self, X: float):
-        """Effective height [m], slope [-] and dw/dX [-] at road position X (linear in the table)."""
+        """Effective height w [m], slope s [-], dw/dX [-] and ds/dX [1/m] at road position X.
+
+        Linear between the table's grid points, the derivatives each cell's difference
+        quotient (a kink is smeared over one table step); beyond the tables the road is
+        flat and still.
+        """
         f = (X - self.x_lo) * self.inv_dx
         i = int(f)
         if i < 0:
-            return self.w[0], self.s[0], 0.0
+            return self.w[0], self.s[0], 0.0, 0.0
         if i >= self.n - 1:
-            return self.w[-1], self.s[-1], 0.0
+            return self.w[-1], self.s[-1], 0.0, 0.0
         f -= i
-        w, s, dw = self.w, self.s, self.dw
-        return (w[i] + f * (w[i + 1] - w[i]), s[i] + f * (s[i + 1] - s[i]), dw[i] + f * (dw[i + 1] - dw[i]))
+        w0, s0 = self.w[i], self.s[i]
+        dw, ds = self.w[i + 1] - w0, self.s[i + 1] - s0
+        return w0 + f * dw, s0 + f * ds, dw * self.inv_dx, ds * self.inv_dx
 
     def force(self, t, x, y, vx, vy, wz):
         """(Fx, Fy, Mz, Fn, rho): road force on the wheel (world), torque, normal load, deflection."""
@@ -159,12 +179,15 @@ class TireForce:
             X, Xdot = self.x_start + self.speed * t + (x - self.x_ref), self.speed + vx
         else:
             X, Xdot = self.x_start + (x - self.x_ref), vx
-        w, s, dw = self.road_at(X)
+        w, s, dw, ds = self.road_at(X)
         cos_b = 1.0 / math.sqrt(1.0 + s * s)
-        rho = self.r0 - (y - w) * cos_b
+        h = y - w
+        rho = self.r0 - h * cos_b
         if rho <= 0.0:
             return 0.0, 0.0, 0.0, 0.0, rho
-        rho_dot = -(vy - dw * Xdot) * cos_b
+        # d/dt of r0 - (y - w) cos(beta): the height term and the tilt of the effective
+        # plane, d(cos beta)/dt = -s cos^3(beta) ds/dX dX/dt.
+        rho_dot = (-(vy - dw * Xdot) + h * s * cos_b * cos_b * ds * Xdot) * cos_b
         fn = self.k * rho + self.c * rho_dot
         if fn <= 0.0:  # no adhesion: the damper may not pull the wheel down
             return 0.0, 0.0, 0.0, 0.0, rho
@@ -178,9 +201,10 @@ class TireForce:
         """Magic Formula longitudinal force from the slip ratio (pure slip)."""
         re = self.r0 - rho / 3.0  # effective rolling radius of a radial tire
         kappa = (-wz * re - v_x) / max(abs(v_x), self.v_min)
-        dfz = (fn - self.fz0) / self.fz0
         d = self.pdx1 * fn
-        kx = fn * (self.pkx1 + self.pkx2 * dfz) * math.exp(self.pkx3 * dfz)
+        fz_k = fn if fn < self.kx_load_max else self.kx_load_max  # see KX_LOAD_MAX_FZ0
+        dfz = (fz_k - self.fz0) / self.fz0
+        kx = fz_k * (self.pkx1 + self.pkx2 * dfz) * math.exp(self.pkx3 * dfz)
         bx = kx / (self.pcx1 * d)
         bk = bx * kappa
         return d * math.sin(self.pcx1 * math.atan(bk - self.pex1 * (bk - math.atan(bk))))
