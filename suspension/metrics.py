@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import integrate, signal
+from scipy import signal
 
 # ISO 2631-1 Wk (vertical) parameters: corner frequencies [Hz] and quality factors.
 _WK = {"f1": 0.4, "f2": 100.0, "f3": 12.5, "f4": 12.5, "q4": 0.63,
@@ -22,7 +22,9 @@ _WK = {"f1": 0.4, "f2": 100.0, "f3": 12.5, "f4": 12.5, "q4": 0.63,
 METRIC_UNITS: dict[str, str] = {
     "sag_mm": "mm",
     "wheel_height_max_mm": "mm",
+    "wheel_height_above_r0_max_mm": "mm",
     "wheel_rise_max_mm": "mm",
+    "wheel_height_p2p_mm": "mm",
     "wheel_acc_max_ms2": "m/s^2",
     "wheel_acc_rms_ms2": "m/s^2",
     "shock_travel_max_mm": "mm",
@@ -30,6 +32,7 @@ METRIC_UNITS: dict[str, str] = {
     "tire_load_max_N": "N",
     "tire_load_dlc": "1",
     "liftoff_s": "s",
+    "liftoff_max_s": "s",
     "frame_acc_wk_rms_ms2": "m/s^2",
     "frame_vdv_ms175": "m/s^1.75",
     "frame_mtvv_ms2": "m/s^2",
@@ -179,7 +182,28 @@ def _take_signals(signals: dict, names) -> dict[str, np.ndarray]:
     return out
 
 
-def compute_metrics(signals: dict, *, static: dict, scenario_kind: str) -> dict[str, float]:
+def liftoff_intervals_s(t_s, fz_N) -> list[tuple[float, float]]:
+    """Intervals with no tire load, from samples: each crossing of Fz = 0 placed linearly.
+
+    A fallback for signals without a solver history (see ``compute_metrics``'s
+    ``extremes``); an interval still open at either end of the record ends there.
+    """
+    t, fz = np.asarray(t_s, float), np.asarray(fz_N, float)
+    off = fz <= 0.0
+    edges = []
+    for k in np.flatnonzero(off[1:] != off[:-1]):
+        f0, f1 = fz[k], fz[k + 1]
+        frac = f0 / (f0 - f1) if f0 != f1 else 0.0
+        edges.append(float(t[k] + frac * (t[k + 1] - t[k])))
+    if off[0]:
+        edges.insert(0, float(t[0]))
+    if len(edges) % 2:
+        edges.append(float(t[-1]))
+    return list(zip(edges[::2], edges[1::2]))
+
+
+def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
+                    extremes: dict | None = None) -> dict[str, float]:
     """All metrics of one run, keyed and ordered as :data:`METRIC_NAMES`.
 
     Parameters
@@ -190,16 +214,27 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str) -> dict[
         and, for a quarter vehicle, ``frame_ay_ms2``. t = 0 is static equilibrium.
         Other keys (``tire_fx_N``, ...) are allowed and ignored.
     static : dict
-        ``sag_mm``, ``shock_length_extended_mm`` (eye to eye, fully extended) and
-        ``tire_fz_static_N``.
+        ``sag_mm``, ``shock_length_extended_mm`` (eye to eye, fully extended),
+        ``tire_fz_static_N`` and, optionally, ``tire_radius_mm`` (the unloaded radius R0:
+        the paper's Fig. 10 road reference line; without it that metric is NaN).
     scenario_kind : str
         Frame-comfort metrics apply only to ``"quarter_vehicle"``; elsewhere
         (the Leyni bench drives the frame) they are NaN.
+    extremes : dict, optional
+        Peaks read from the solution between output samples (see
+        ``suspension.multibody.extremes.refine``): ``wheel_y_max_mm``, ``wheel_y_min_mm``,
+        ``wheel_ay_absmax_ms2``, ``tire_fz_max_N``, ``tire_fz_min_N`` and
+        ``liftoff_intervals_s``. Without it peaks are read at the samples and lift-off
+        edges placed linearly between them.
 
     Returns
     -------
     dict of str to float
-        Every metric name, NaN where a metric does not apply.
+        Every metric name, NaN where a metric does not apply. Heights: ``wheel_height_max_mm``
+        is the axle's peak height above the flat road, ``wheel_height_above_r0_max_mm`` that
+        peak less R0, ``wheel_rise_max_mm`` less the static height, ``wheel_height_p2p_mm``
+        its peak-to-peak. ``liftoff_s`` is the total time without tire load over the run,
+        ``liftoff_max_s`` the longest single interval.
     """
     quarter = scenario_kind == QUARTER_VEHICLE
     names = _SIGNALS_ALWAYS + (("frame_ay_ms2",) if quarter else ())
@@ -211,19 +246,29 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str) -> dict[
     fz_N = sig["tire_fz_N"]
     wheel_y_mm = sig["wheel_y_mm"]
 
+    ex = extremes or {
+        "wheel_y_max_mm": float(np.max(wheel_y_mm)), "wheel_y_min_mm": float(np.min(wheel_y_mm)),
+        "wheel_ay_absmax_ms2": float(np.max(np.abs(sig["wheel_ay_ms2"]))),
+        "tire_fz_max_N": float(np.max(fz_N)), "tire_fz_min_N": float(np.min(fz_N)),
+        "liftoff_intervals_s": liftoff_intervals_s(sig["t_s"], fz_N)}
+    lifts = [b - a for a, b in ex["liftoff_intervals_s"]]
+
     out = dict.fromkeys(METRIC_NAMES, math.nan)
     out.update({
         "sag_mm": float(static["sag_mm"]),
-        "wheel_height_max_mm": float(np.max(wheel_y_mm)),
-        "wheel_rise_max_mm": float(np.max(wheel_y_mm) - wheel_y_mm[0]),
-        "wheel_acc_max_ms2": float(np.max(np.abs(sig["wheel_ay_ms2"]))),
+        "wheel_height_max_mm": float(ex["wheel_y_max_mm"]),
+        "wheel_height_above_r0_max_mm": float(ex["wheel_y_max_mm"] - static.get("tire_radius_mm", math.nan)),
+        "wheel_rise_max_mm": float(ex["wheel_y_max_mm"] - wheel_y_mm[0]),
+        "wheel_height_p2p_mm": float(ex["wheel_y_max_mm"] - ex["wheel_y_min_mm"]),
+        "wheel_acc_max_ms2": float(ex["wheel_ay_absmax_ms2"]),
         "wheel_acc_rms_ms2": rms(sig["wheel_ay_ms2"]),
         "shock_travel_max_mm": float(static["shock_length_extended_mm"]
                                      - np.min(sig["shock_length_mm"])),
-        "tire_load_min_N": float(np.min(fz_N)),
-        "tire_load_max_N": float(np.max(fz_N)),
+        "tire_load_min_N": float(ex["tire_fz_min_N"]),
+        "tire_load_max_N": float(ex["tire_fz_max_N"]),
         "tire_load_dlc": float(np.std(fz_N) / static["tire_fz_static_N"]),
-        "liftoff_s": float(integrate.trapezoid((fz_N <= 0.0).astype(float), sig["t_s"])),
+        "liftoff_s": float(sum(lifts)),
+        "liftoff_max_s": float(max(lifts, default=0.0)),
     })
     if quarter:
         a_w = wk_filter(sig["frame_ay_ms2"], 1.0 / dt_s)

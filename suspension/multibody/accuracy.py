@@ -1,9 +1,13 @@
-"""Step convergence: peak values per obstacle of a run against a finer-step run.
+"""Step convergence: a run's peaks against a finer-step run.
 
-The issue's accuracy target is on peaks: forces and accelerations within 1 %
-and displacements within 0.2 mm of a 10x finer step. Peaks are compared per
-obstacle passage (each bump's window plus its ring-down), so an error at one
-bump is not hidden by a larger peak at another. Pure numpy.
+Two checks. ``peak_errors`` compares the sampled signals per obstacle passage
+(each bump's window plus its ring-down, so an error at one bump is not hidden by a
+larger peak at another) on one shared output grid: forces and accelerations within
+1 %, displacements within 0.2 mm of a 10x finer step. ``metric_errors`` compares
+what a result table holds -- peak metrics and each lift-off interval -- against a
+run with the fine step at ``REFERENCE_BUMP_STEP_S`` sampled at ``REFERENCE_SAMPLE_HZ``,
+so a peak missed between output samples shows (issue 10: within 0.3 % and 0.2 ms).
+Pure numpy.
 """
 from __future__ import annotations
 
@@ -20,6 +24,40 @@ def finer(solver: dict, factor: float = 10.0) -> dict:
     out = dict(solver)
     out["step_s"] = solver["step_s"] / factor
     out["bump_step_s"] = solver["bump_step_s"] / factor
+    return out
+
+
+#: The reference run of ``metric_errors``: obstacle step and output rate.
+REFERENCE_BUMP_STEP_S, REFERENCE_SAMPLE_HZ = 1e-4, 10000.0
+#: Peak metrics compared relatively by ``metric_errors``.
+PEAK_METRICS = ("tire_load_max_N", "wheel_acc_max_ms2", "wheel_height_max_mm", "wheel_rise_max_mm")
+
+
+def reference_solver(solver: dict) -> dict:
+    """Solver settings of the accuracy reference: obstacle step 1e-4 s, output at 10 kHz."""
+    return {**solver, "bump_step_s": min(REFERENCE_BUMP_STEP_S, solver["bump_step_s"]),
+            "sample_hz": REFERENCE_SAMPLE_HZ}
+
+
+def metric_errors(run: dict, ref: dict) -> dict:
+    """Relative errors of the peak metrics and the worst lift-off edge error of ``run`` against ``ref``.
+
+    Returns {"<metric>_rel" for each of PEAK_METRICS, "liftoff_edge_s": the largest
+    difference between matching lift-off starts or ends [s] (inf when the runs lift off
+    a different number of times), "liftoff_count", "worst_peak_rel"}.
+    """
+    out = {}
+    for name in PEAK_METRICS:
+        a, b = run["metrics"][name], ref["metrics"][name]
+        out[f"{name}_rel"] = abs(a - b) / max(abs(b), 1e-12)
+    la, lb = run["extremes"]["liftoff_intervals_s"], ref["extremes"]["liftoff_intervals_s"]
+    out["liftoff_count"] = len(lb)
+    if len(la) != len(lb):
+        out["liftoff_edge_s"] = float("inf")
+    else:
+        out["liftoff_edge_s"] = max((max(abs(a0 - b0), abs(a1 - b1)) for (a0, a1), (b0, b1) in zip(la, lb)),
+                                    default=0.0)
+    out["worst_peak_rel"] = max(out[f"{n}_rel"] for n in PEAK_METRICS)
     return out
 
 

@@ -16,6 +16,7 @@ from .. import kinetostatics
 from ..errors import InfeasibleError
 from ..kinetostatics import shock_law
 from ..metrics import compute_metrics
+from .extremes import Dense, refine
 from .integrate import SolverFailure, event_windows_s, quiet, run_segments, segments, settings, unique_history
 from .model import G_M_PER_S2, OVT, build, world_points
 
@@ -126,11 +127,12 @@ def _bench(spec: dict) -> dict:
     plan = segments(event_windows_s(sc, tire_p, solver, end_s), end_s, solver["step_s"], solver["bump_step_s"],
                     1.0 / solver["sample_hz"])
     stats = run_segments(mbs, ss, plan)
-    signals, static, checks = _signals(model, end_s, solver["sample_hz"])
+    signals, static, checks, extremes = _signals(model, end_s, solver["sample_hz"])
     checks.update(stats, steps=int(sum(round((t1 - t0) / h) for (t0, _), (t1, h) in zip([(0.0, 0)] + plan, plan))),
                   kinetostatic_sag_mm=float(sag_ks))
-    metrics = compute_metrics(signals, static=static, scenario_kind=sc["kind"])
-    return {"metrics": metrics, "signals": signals, "static": static, "checks": checks}
+    metrics = compute_metrics(signals, static=static, scenario_kind=sc["kind"], extremes=extremes)
+    return {"metrics": metrics, "signals": signals, "static": static, "checks": checks,
+            "extremes": extremes}
 
 
 def _released(spec: dict, wt_mm: float, frame_y_m: float):
@@ -172,14 +174,15 @@ def _signals(model, end_s: float, sample_hz: float):
     def at(data, col):
         return np.interp(t, data[:, 0], data[:, col])
 
-    x, y, vx, vy, wz = at(pos, 1), at(pos, 2), at(vel, 1), at(vel, 2), at(omega, 3)
-    # The tire law evaluated at the samples (on obstacles every sample is a solver step).
-    force = tire.force
-    forces = np.array([force(*row) for row in zip(t, x, y, vx, vy, wz)])
+    # The wheel between solver steps from its own step history (Hermite), so samples and
+    # peaks do not depend on where the output grid falls.
+    dense = Dense(ts, pos[:, 1:3], vel[:, 1:3], acc[:, 1:3], np.interp(ts, omega[:, 0], omega[:, 3]))
+    x, y, vx, vy, _, ay, wz = dense.state(t)
+    forces = np.column_stack(tire.force_array(t, x, y, vx, vy, wz))
     signals = {
         "t_s": t,
         "wheel_y_mm": 1000.0 * y,
-        "wheel_ay_ms2": at(acc, 2),
+        "wheel_ay_ms2": ay,
         "tire_fz_N": forces[:, 1],
         "tire_fx_N": forces[:, 0],
         "shock_length_mm": 1000.0 * at(shock, 1),
@@ -192,6 +195,7 @@ def _signals(model, end_s: float, sample_hz: float):
         "tire_fz_static_N": float(forces[0, 1]),
         "wheel_y_static_mm": float(1000.0 * y[0]),
         "tire_deflection_static_mm": float(1000.0 * forces[0, 4]),
+        "tire_radius_mm": 1000.0 * tire.r0,
         "frame_mass_kg": float(model.frame_mass_kg),
         "parts_mass_kg": float(model.parts_mass_kg),
     }
@@ -203,7 +207,8 @@ def _signals(model, end_s: float, sample_hz: float):
     if "energy" in model.sensors:
         e_t, e = _energy(model, ts)
         signals["energy_J"] = np.interp(t, e_t, e)
-    return signals, static, checks
+    extremes = refine(dense, lambda *state: tire.force_array(*state)[1], signals)
+    return signals, static, checks, extremes
 
 
 def _energy(model, ts):

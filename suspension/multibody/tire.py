@@ -143,6 +143,7 @@ class TireForce:
             tuple(road.x_m.tolist()), tuple(road.y_m.tolist()), p["contact.model"], p["contact.cam_a_m"],
             p["contact.cam_b_m"], p["contact.cam_exponent"], p["contact.cam_spacing_m"], dx)
         self.inv_dx, self.n = 1.0 / dx, len(self.w)
+        self._tables_np = (np.array(self.w), np.array(self.s))
         self.fz0 = p["magic_formula.Fz0_N"]
         self.kx_load_max = KX_LOAD_MAX_FZ0 * self.fz0
         self.pcx1, self.pdx1 = p["magic_formula.pcx1"], p["magic_formula.pdx1"]
@@ -208,6 +209,47 @@ class TireForce:
         bx = kx / (self.pcx1 * d)
         bk = bx * kappa
         return d * math.sin(self.pcx1 * math.atan(bk - self.pex1 * (bk - math.atan(bk))))
+
+    def force_array(self, t, x, y, vx, vy, wz):
+        """:meth:`force` for arrays of states (post-processing: signals, peaks, lift-off).
+
+        The same law, vectorised; the solver calls the scalar one (tests keep both equal).
+        """
+        t, x, y, vx, vy, wz = np.broadcast_arrays(*(np.asarray(v, float) for v in (t, x, y, vx, vy, wz)))
+        if self.moving:
+            X, Xdot = self.x_start + self.speed * t + (x - self.x_ref), self.speed + vx
+        else:
+            X, Xdot = self.x_start + (x - self.x_ref), vx
+        f = (X - self.x_lo) * self.inv_dx
+        i = np.trunc(f).astype(int)  # as int() in road_at
+        still = (i < 0) | (i >= self.n - 1)
+        j = np.clip(i, 0, self.n - 2)
+        f = np.where(i < 0, 0.0, np.where(still, 1.0, f - j))
+        (w0, w1), (s0, s1) = ((v[j], v[j + 1]) for v in self._tables_np)
+        w, s = w0 + f * (w1 - w0), s0 + f * (s1 - s0)
+        dw = np.where(still, 0.0, (w1 - w0) * self.inv_dx)
+        ds = np.where(still, 0.0, (s1 - s0) * self.inv_dx)
+        cos_b = 1.0 / np.sqrt(1.0 + s * s)
+        h = y - w
+        rho = self.r0 - h * cos_b
+        rho_dot = (-(vy - dw * Xdot) + h * s * cos_b * cos_b * ds * Xdot) * cos_b
+        fn = self.k * rho + self.c * rho_dot
+        touch = (rho > 0.0) & (fn > 0.0)
+        fn = np.where(touch, fn, 0.0)
+        fx = np.zeros_like(fn)
+        if self.slip_on and np.any(touch):
+            fn_t = fn[touch]
+            re = self.r0 - rho[touch] / 3.0
+            v_x = Xdot[touch]
+            kappa = (-wz[touch] * re - v_x) / np.maximum(np.abs(v_x), self.v_min)
+            d = self.pdx1 * fn_t
+            fz_k = np.minimum(fn_t, self.kx_load_max)
+            dfz = (fz_k - self.fz0) / self.fz0
+            bk = fz_k * (self.pkx1 + self.pkx2 * dfz) * np.exp(self.pkx3 * dfz) / (self.pcx1 * d) * kappa
+            fx[touch] = d * np.sin(self.pcx1 * np.arctan(bk - self.pex1 * (bk - np.arctan(bk))))
+        force_x = (-s * fn + fx) * cos_b
+        force_y = (fn + s * fx) * cos_b
+        return force_x, force_y, fx * (self.r0 - rho), fn, rho
 
     def rolling_spin(self, rho: float, v_x: float) -> float:
         """Spin rate wz [rad/s] (negative = rolling forward) for zero slip."""

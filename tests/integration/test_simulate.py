@@ -145,3 +145,19 @@ def test_default_step_converged(name):
                               spec["scenario"]["duration_s"])
     err = peak_errors(res, ref, windows)
     assert err["worst_force_acc_rel"] <= 0.01 and err["worst_disp_mm"] <= 0.2
+
+
+@pytest.mark.parametrize("name", BOTH)
+def test_peaks_and_liftoff_do_not_depend_on_the_output_rate(name):
+    """Issue 10, item 2: the default run's peak metrics within 0.3 % and each lift-off
+    edge within 0.2 ms of a run with a 1e-4 s obstacle step sampled at 10 kHz (read at
+    1 kHz samples the peak load was 1.2-1.4 % low and lift-off 3 % off)."""
+    from suspension.multibody.accuracy import metric_errors, reference_solver
+
+    spec = resolve(load_suspension(name), load_scenario("leyni"))
+    res, ref = simulate(spec), simulate({**spec, "solver": reference_solver(spec["solver"])})
+    err = metric_errors(res, ref)
+    assert err["liftoff_count"] == 4  # the shipped 50 mm ramps throw the wheel at every bump
+    assert err["worst_peak_rel"] <= 0.003, err
+    assert err["liftoff_edge_s"] <= 2e-4, err
+    assert res["metrics"]["liftoff_max_s"] == pytest.approx(max(b - a for a, b in res["extremes"]["liftoff_intervals_s"]))

@@ -10,7 +10,7 @@ from suspension.metrics import (
 
 # |Wk| from ISO 2631-1 (DOMAIN.md, "Ride and road-holding metrics")
 WK_GAINS = {1.0: 0.482, 6.3: 1.05, 31.5: 0.405}
-STATIC = {"sag_mm": 31.0, "shock_length_extended_mm": 330.0, "tire_fz_static_N": 2700.0}
+STATIC = {"sag_mm": 31.0, "shock_length_extended_mm": 330.0, "tire_fz_static_N": 2700.0, "tire_radius_mm": 320.0}
 
 
 def steady_gain(f_hz, fs_hz, duration_s=12.0):
@@ -94,10 +94,34 @@ def test_compute_metrics_values():
     assert m["shock_travel_max_mm"] == 80.0
     assert m["tire_load_min_N"] == 0.0 and m["tire_load_max_N"] == 6100.0
     assert m["tire_load_dlc"] == pytest.approx(np.std(sig["tire_fz_N"]) / 2700.0)
-    # 501 samples at zero span 0.5 s; the trapezoid adds half a step at each edge
-    assert m["liftoff_s"] == pytest.approx(0.5 + 1e-3, rel=1e-9)
+    # airborne from 2.0 to 2.5 s: each edge where Fz crosses 0 between the samples
+    assert m["liftoff_s"] == pytest.approx(0.5, rel=1e-9) and m["liftoff_max_s"] == m["liftoff_s"]
+    assert m["wheel_height_above_r0_max_mm"] == pytest.approx(13.0)  # 333 mm peak, R0 320 mm
+    assert m["wheel_height_p2p_mm"] == pytest.approx(25.0, rel=1e-9)
     for name in ("frame_acc_wk_rms_ms2", "frame_vdv_ms175", "frame_mtvv_ms2"):
         assert math.isnan(m[name])
+
+
+def test_liftoff_total_and_longest_interval():
+    sig = synthetic_signals()
+    fz = sig["tire_fz_N"]
+    fz[2000:2501] = 2700.0
+    fz[1000:1101], fz[3000:3041] = -1.0, -1.0  # two lift-offs, 0.1 s and 0.04 s (plus the crossings)
+    fz[999], fz[1101], fz[2999], fz[3041] = 1.0, 1.0, 1.0, 1.0  # crossings half-way to the next sample
+    m = compute_metrics(sig, static=STATIC, scenario_kind="leyni")
+    assert m["liftoff_s"] == pytest.approx(0.101 + 0.041, rel=1e-9)
+    assert m["liftoff_max_s"] == pytest.approx(0.101, rel=1e-9)
+
+
+def test_extremes_from_the_solver_win_over_the_samples():
+    sig = synthetic_signals()
+    ex = {"wheel_y_max_mm": 334.0, "wheel_y_min_mm": 300.0, "wheel_ay_absmax_ms2": 99.0, "tire_fz_max_N": 6200.0,
+          "tire_fz_min_N": 0.0, "liftoff_intervals_s": [(1.0, 1.25), (2.0, 2.5)]}
+    m = compute_metrics(sig, static=STATIC, scenario_kind="leyni", extremes=ex)
+    assert (m["wheel_height_max_mm"], m["wheel_acc_max_ms2"], m["tire_load_max_N"]) == (334.0, 99.0, 6200.0)
+    assert m["wheel_rise_max_mm"] == pytest.approx(334.0 - sig["wheel_y_mm"][0])
+    assert m["wheel_height_p2p_mm"] == 34.0 and m["wheel_height_above_r0_max_mm"] == 14.0
+    assert m["liftoff_s"] == 0.75 and m["liftoff_max_s"] == 0.5
 
 
 def test_no_liftoff_is_zero_not_nan():
@@ -150,4 +174,4 @@ def test_unequal_lengths_and_missing_static_rejected():
 def test_units_cover_names():
     assert tuple(METRIC_UNITS) == METRIC_NAMES
     assert METRIC_UNITS["frame_vdv_ms175"] == "m/s^1.75"
-    assert len(set(METRIC_NAMES)) == 13
+    assert len(set(METRIC_NAMES)) == 16

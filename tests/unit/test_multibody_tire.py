@@ -157,3 +157,21 @@ def test_slip_stiffness_stays_positive_above_the_fits_load_range(tire_p):
         kx_at_3fz0 = 3 * fz0 * (tire_p["magic_formula.pkx1"] + 2 * tire_p["magic_formula.pkx2"])
         assert fx > 0.0
         assert fx / small == pytest.approx(kx_at_3fz0, rel=1e-3), fn
+
+
+@pytest.mark.parametrize("model", ["tandem", "single_point"])
+def test_vectorised_force_is_the_solvers_force(tire_p, model):
+    """The post-processing law (arrays) and the solver's (scalars) agree to round-off."""
+    _, road, _ = _leyni_road()
+    tire = TireForce(dict(tire_p, **{"contact.model": model}), road, speed_m_per_s=12.5, x_ref_m=0.0)
+    tire.moving = tire.slip_on = True
+    rng = np.random.default_rng(3)
+    n = 4000
+    t = rng.uniform(-0.1, 3.0, n)  # includes the ends beyond the tables
+    x, vx = rng.normal(0.0, 0.01, n), rng.normal(0.0, 0.5, n)
+    y, vy = rng.uniform(0.26, 0.36, n), rng.normal(0.0, 1.0, n)
+    wz = -12.5 / 0.31 * rng.uniform(0.9, 1.1, n)
+    vec = np.column_stack(tire.force_array(t, x, y, vx, vy, wz))
+    one = np.array([tire.force(*row) for row in zip(t, x, y, vx, vy, wz)])
+    assert (vec[:, 3] > 0).sum() > n / 3 and (vec[:, 3] == 0).sum() > n / 10  # both regimes seen
+    assert np.allclose(vec, one, rtol=1e-12, atol=1e-9)
