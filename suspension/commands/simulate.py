@@ -56,6 +56,10 @@ def run(args) -> int:
     table = _table(results, specs, scenario.kind)
     with pd.option_context("display.max_columns", None, "display.width", 250, "display.float_format", "{:.4g}".format):
         print(table.to_string(index=False))
+        diff = _differences(table, scenario.kind)
+        if diff is not None:
+            print(f"\ndifference from {diff.attrs['reference']} [%] (100 (x - x_ref) / x_ref)")
+            print(diff.to_string(index=False))
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
@@ -90,6 +94,21 @@ def _table(results: dict, specs: dict, kind: str) -> pd.DataFrame:
         rows.append({"suspension": name, **{k: (v if v is not None else math.nan) for k, v in res["metrics"].items()},
                      **{c: wheel.get(c, math.nan) for c in COLUMNS}})
     return pd.DataFrame(rows)
+
+
+def _differences(table: pd.DataFrame, kind: str):
+    """Δ % of every metric against the suspension named 'reference' (else the first one given)."""
+    if kind == "static_sweep" or len(table) < 2:
+        return None
+    from ..delta import REFERENCE, delta_table
+
+    names = list(table["suspension"])
+    ref = REFERENCE if REFERENCE in names else names[0]
+    metrics = [c for c in table.columns if c != "suspension" and table[c].notna().any()]
+    diff = delta_table(table, metrics, reference=ref)
+    diff = diff[diff["suspension"] != ref]
+    diff.attrs["reference"] = ref
+    return diff
 
 
 def _timeseries(results: dict) -> pd.DataFrame:
