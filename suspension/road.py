@@ -10,8 +10,8 @@ metrics can ask where the obstacles are, without building a model.
 A spec is the plain dict of a scenario's ``road`` section, keys carrying units::
 
     {kind: flat, length_m}
-    {kind: bumps, height_mm, ramp_up_mm, top_mm, ramp_down_mm, spacing_m, count,
-     run_in_m, run_out_m}
+    {kind: bumps, height_mm, ramp_mm | (ramp_up_mm, ramp_down_mm), top_mm, spacing_m,
+     count, run_in_m, run_out_m}     (ramp_mm: both ramps; ramp_up_mm / ramp_down_mm win)
     {kind: step, height_mm, run_in_m, run_out_m}
     {kind: sine, amplitude_mm, wavelength_m, cycles, run_in_m, run_out_m}
     {kind: iso8608, road_class, seed, length_m, run_in_m,
@@ -47,13 +47,14 @@ ISO8608_BAND_CYCLES_PER_M = (0.011, 2.83)
 # For each kind: required keys, then optional keys with defaults.
 _REQUIRED = {
     "flat": ("length_m",),
-    "bumps": ("height_mm", "ramp_up_mm", "top_mm", "ramp_down_mm", "spacing_m",
-              "count", "run_in_m", "run_out_m"),
+    "bumps": ("height_mm", "top_mm", "spacing_m", "count", "run_in_m", "run_out_m"),
     "step": ("height_mm", "run_in_m", "run_out_m"),
     "sine": ("amplitude_mm", "wavelength_m", "cycles", "run_in_m", "run_out_m"),
     "iso8608": ("road_class", "seed", "length_m", "run_in_m"),
 }
 _OPTIONAL = {
+    # Filled from ramp_mm when not given (see _fill_ramps); None means "not given".
+    "bumps": {"ramp_mm": None, "ramp_up_mm": None, "ramp_down_mm": None},
     "iso8608": {"dx_m": 0.01, "n0_cycles_per_m": 0.1, "waviness": 2.0, "fade_m": 2.0},
 }
 # Keys that may be zero (a bump with no flat top is a triangle); all others must be > 0.
@@ -167,6 +168,8 @@ def _check_spec(spec, where: str) -> dict:
         else:
             out[key] = value.upper() if key == "road_class" else (
                 int(value) if key in ("seed", "count") else float(value))
+    if kind == "bumps":
+        problems.extend(_fill_ramps(out, spec, where))
     if not problems:
         problems.extend(_check_consistency(out, where))
     if problems:
@@ -195,6 +198,24 @@ def _check_value(key: str, value) -> str | None:
         # leave a jump into the run-out.
         return f"must be a multiple of 0.5, got {value!r}"
     return None
+
+
+def _fill_ramps(s: dict, spec: dict, where: str) -> list[Problem]:
+    """Each ramp from its own key or from ramp_mm (one factor for a symmetric bump)."""
+    problems = []
+    for key in ("ramp_up_mm", "ramp_down_mm"):
+        if key in spec:
+            continue  # its own value (or its own problem)
+        if "ramp_mm" not in spec:
+            problems.append(Problem("missing (or give ramp_mm for both ramps)", key=f"{where}.{key}"))
+        else:
+            s[key] = s["ramp_mm"]  # None when ramp_mm itself is bad: reported already
+    if "ramp_mm" in spec and "ramp_up_mm" in spec and "ramp_down_mm" in spec:
+        problems.append(Problem("has no effect: ramp_up_mm and ramp_down_mm are both given; drop one of the three",
+                                key=f"{where}.ramp_mm"))
+    if "ramp_mm" not in spec:
+        del s["ramp_mm"]
+    return problems
 
 
 def _check_consistency(s: dict, where: str) -> list[Problem]:

@@ -220,3 +220,38 @@ def test_where_prefix():
     with pytest.raises(ConfigError) as err:
         build_road({"kind": "flat", "length_m": -1}, where="scenario.road")
     assert str(err.value) == "scenario.road.length_m: must be > 0, got -1"
+
+
+# ------------------------------------------------------- one key for both ramps
+
+SYMMETRIC = {k: v for k, v in LEYNI.items() if k not in ("ramp_up_mm", "ramp_down_mm")}
+
+
+def test_ramp_mm_sets_both_ramps_and_an_own_ramp_key_wins():
+    both = build_road(dict(SYMMETRIC, ramp_mm=400))
+    assert both.x_m[1:5].tolist() == pytest.approx([5.0, 5.4, 5.6, 6.0])
+    up_own = build_road(dict(SYMMETRIC, ramp_mm=400, ramp_up_mm=100))
+    assert up_own.x_m[1:5].tolist() == pytest.approx([5.0, 5.1, 5.3, 5.7])
+    # the same bump as the spelled-out spec
+    same = build_road(dict(SYMMETRIC, ramp_mm=100, ramp_down_mm=150))
+    assert np.array_equal(same.x_m, build_road(LEYNI).x_m)
+
+
+def test_leyni_ramp_is_one_scenario_key():
+    from suspension.config.scenarios import load_scenario
+    shipped, longer = load_scenario("leyni").road, load_scenario("leyni", {"road.ramp_mm": 400.0}).road
+    r0, r1 = build_road(shipped), build_road(longer)
+    assert np.diff(r0.x_m)[1:4].tolist() == pytest.approx([0.05, 0.1, 0.05])
+    assert np.diff(r1.x_m)[1:4].tolist() == pytest.approx([0.4, 0.1, 0.4])
+
+
+@pytest.mark.parametrize("spec, keys, text", [
+    (SYMMETRIC, ["road.ramp_down_mm", "road.ramp_up_mm"], "missing (or give ramp_mm for both ramps)"),
+    (dict(LEYNI, ramp_mm=50), ["road.ramp_mm"], "has no effect: ramp_up_mm and ramp_down_mm are both given"),
+    (dict(SYMMETRIC, ramp_mm=-5), ["road.ramp_mm"], "must be > 0, got -5"),
+])
+def test_ramp_key_problems(spec, keys, text):
+    with pytest.raises(ConfigError) as err:
+        build_road(spec)
+    assert sorted(p.key for p in err.value.problems) == keys
+    assert text in str(err.value)

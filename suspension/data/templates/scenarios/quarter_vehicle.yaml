@@ -9,9 +9,8 @@ speed_kmh: 45.0
 road:
   kind: bumps
   height_mm: 30.0
-  ramp_up_mm: 50.0
+  ramp_mm: 50.0         # ramp up = ramp down (ramp_up_mm / ramp_down_mm set one alone)
   top_mm: 100.0
-  ramp_down_mm: 50.0
   spacing_m: 6.0
   count: 4
   run_in_m: 10.0
