@@ -1,51 +1,91 @@
-"""Benchmark of the multibody bench (issue 4, item 9).
+"""Benchmark of the multibody bench (issue 4 item 9, issue 10 item 2).
 
 For each suspension: median wall time (and CPU time) of one ``leyni`` run at the
-default solver settings over several repetitions, and its worst per-bump peak
-errors against the same run with every time step 10x finer, side by side with
-the goals (<= 0.25 s, <= 1 % on force/acceleration peaks, <= 0.2 mm on
-displacements).
+default solver settings, its metric errors against the accuracy reference (obstacle
+step 1e-4 s, output at 10 kHz: peak load, acceleration, height and rise, each
+lift-off edge), and, with ``--against DIR`` (a source tree of another commit, e.g.
+``git archive PARENT | tar -x -C DIR``), the time ratio to that tree measured in the
+same invocation: child processes alternate between the two trees so both see the
+same machine load.
 
-    python bench/multibody.py [--repeat N] [SUSPENSION ...]
+    python bench/multibody.py [--repeat N] [--against DIR] [SUSPENSION ...]
+    SUSPENSION_BENCH_AGAINST=DIR python bench/run.py multibody
 """
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import statistics
+import subprocess
 import sys
-import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 
-from suspension.config.scenarios import load_scenario  # noqa: E402
-from suspension.config.templates import load_suspension  # noqa: E402
-from suspension.multibody.accuracy import finer, peak_errors  # noqa: E402
-from suspension.multibody.integrate import event_windows_s  # noqa: E402
-from suspension.multibody.simulate import simulate  # noqa: E402
-from suspension.config.runspec import resolve  # noqa: E402
+GOAL_S, GOAL_PEAK, GOAL_LIFTOFF_S, GOAL_RATIO = 0.1, 0.003, 2e-4, 1.15
+ROUNDS = 3
 
-GOAL_S, GOAL_REL, GOAL_MM = 0.25, 0.01, 0.2
-#: Peaks are compared over each bump and everything up to the next one.
-COMPARE_TAIL_S = 0.3
-
-
-def measure(name: str, repeat: int = 7) -> dict:
-    scenario = load_scenario("leyni")
-    spec = resolve(load_suspension(name), scenario)
+# Child: time `repeat` default leyni runs of each suspension with the code of one tree.
+_CHILD = r"""
+import json, sys, time
+tree, names, repeat = sys.argv[1], sys.argv[2].split(","), int(sys.argv[3])
+sys.meta_path[:] = [f for f in sys.meta_path if "editable" not in repr(f).lower()]  # not the installed tree
+sys.path.insert(0, tree)
+from suspension.config.scenarios import load_scenario
+from suspension.config.templates import load_suspension
+from suspension.multibody.simulate import simulate
+try:
+    from suspension.config.runspec import resolve
+except ImportError:  # a tree from before the move of runspec into config
+    from suspension.runspec import resolve
+import suspension
+assert suspension.__file__.startswith(tree), suspension.__file__
+out = {}
+for name in names:
+    spec = resolve(load_suspension(name), load_scenario("leyni"))
     simulate(spec)  # warm-up: imports, road table cache
     walls, cpus = [], []
     for _ in range(repeat):
         w0, c0 = time.perf_counter(), time.process_time()
-        result = simulate(spec)
+        simulate(spec)
         walls.append(time.perf_counter() - w0)
         cpus.append(time.process_time() - c0)
-    ref = simulate({**spec, "solver": finer(spec["solver"])})
-    windows = event_windows_s(spec["scenario"], spec["tire"], {**spec["solver"], "event_tail_s": COMPARE_TAIL_S},
-                              spec["scenario"]["duration_s"])
-    err = peak_errors(result, ref, windows)
-    return {"suspension": name, "wall_s": statistics.median(walls), "cpu_s": statistics.median(cpus),
-            "steps": result["checks"]["steps"], **err,
+    out[name] = {"wall": walls, "cpu": cpus}
+print(json.dumps(out))
+"""
+
+
+def _time_tree(tree: Path, names, repeat: int) -> dict:
+    r = subprocess.run([sys.executable, "-c", _CHILD, str(tree.resolve()), ",".join(names), str(repeat)],
+                       capture_output=True, text=True, check=True)
+    return json.loads(r.stdout.strip().splitlines()[-1])
+
+
+def timings(names, repeat: int, against: Path | None) -> dict:
+    """{tree: {name: {"wall": [...], "cpu": [...]}}} over ROUNDS alternating rounds."""
+    trees = {"this": ROOT, **({"against": against} if against else {})}
+    acc = {k: {n: {"wall": [], "cpu": []} for n in names} for k in trees}
+    for _ in range(ROUNDS):
+        for key, tree in trees.items():
+            for n, t in _time_tree(tree, names, repeat).items():
+                acc[key][n]["wall"] += t["wall"]
+                acc[key][n]["cpu"] += t["cpu"]
+    return acc
+
+
+def accuracy(name: str) -> dict:
+    from suspension.config.scenarios import load_scenario
+    from suspension.config.templates import load_suspension
+    from suspension.multibody.accuracy import metric_errors, reference_solver
+    from suspension.multibody.simulate import simulate
+    from suspension.config.runspec import resolve
+
+    spec = resolve(load_suspension(name), load_scenario("leyni"))
+    result = simulate(spec)
+    ref = simulate({**spec, "solver": reference_solver(spec["solver"])})
+    return {**metric_errors(result, ref), "steps": result["checks"]["steps"],
             "wheel_rise_max_mm": result["metrics"]["wheel_rise_max_mm"],
             "wheel_acc_max_ms2": result["metrics"]["wheel_acc_max_ms2"]}
 
@@ -53,21 +93,31 @@ def measure(name: str, repeat: int = 7) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("suspensions", nargs="*", default=["reference", "eccentric"])
-    ap.add_argument("--repeat", type=int, default=7)
+    ap.add_argument("--repeat", type=int, default=5, help="runs per round (3 rounds)")
+    ap.add_argument("--against", type=Path, default=os.environ.get("SUSPENSION_BENCH_AGAINST") or None,
+                    help="source tree of another commit to compare the time with "
+                         "(default $SUSPENSION_BENCH_AGAINST, which `bench/run.py multibody` passes through)")
     args = ap.parse_args(argv)
-    rows = [measure(n, args.repeat) for n in args.suspensions]
-    print(f"leyni run, default solver, median of {args.repeat}; errors: worst per-bump peak vs 10x finer step")
-    print(f"{'suspension':<12}{'wall s':>8}{'cpu s':>8}{'steps':>7}{'Fz %':>8}{'acc %':>8}{'Fx %':>8}"
-          f"{'y mm':>8}{'shock mm':>9}  {'rise mm':>8}{'acc max':>9}  goal")
+    t = timings(args.suspensions, args.repeat, args.against)
+    print(f"leyni run, default solver, median of {ROUNDS} x {args.repeat}; errors: metrics vs obstacle step 1e-4 s "
+          f"at 10 kHz")
+    print(f"{'suspension':<12}{'wall s':>8}{'cpu s':>8}{'ratio':>7}{'steps':>7}{'Fz %':>7}{'acc %':>7}"
+          f"{'y %':>7}{'rise %':>7}{'liftoff ms':>11}  {'rise mm':>8}{'acc max':>9}  goal")
     ok = True
-    for r in rows:
-        good = (r["wall_s"] <= GOAL_S and r["worst_force_acc_rel"] <= GOAL_REL and r["worst_disp_mm"] <= GOAL_MM)
+    for name in args.suspensions:
+        wall = statistics.median(t["this"][name]["wall"])
+        cpu = statistics.median(t["this"][name]["cpu"])
+        ratio = wall / statistics.median(t["against"][name]["wall"]) if args.against else float("nan")
+        e = accuracy(name)
+        good = (wall <= GOAL_S and e["worst_peak_rel"] <= GOAL_PEAK and e["liftoff_edge_s"] <= GOAL_LIFTOFF_S
+                and not ratio > GOAL_RATIO)
         ok &= good
-        print(f"{r['suspension']:<12}{r['wall_s']:>8.3f}{r['cpu_s']:>8.3f}{r['steps']:>7d}"
-              f"{100 * r['tire_fz_N_rel']:>8.3f}{100 * r['wheel_ay_ms2_rel']:>8.3f}{100 * r['tire_fx_N_rel']:>8.3f}"
-              f"{r['wheel_y_mm_mm']:>8.3f}{r['shock_length_mm_mm']:>9.3f}  {r['wheel_rise_max_mm']:>8.2f}"
-              f"{r['wheel_acc_max_ms2']:>9.1f}  {'met' if good else 'MISSED'}")
-    print(f"goal: <= {GOAL_S} s, <= {100 * GOAL_REL:g} % on Fz and acceleration peaks, <= {GOAL_MM} mm on displacements")
+        print(f"{name:<12}{wall:>8.3f}{cpu:>8.3f}{ratio:>7.2f}{e['steps']:>7d}{100 * e['tire_load_max_N_rel']:>7.3f}"
+              f"{100 * e['wheel_acc_max_ms2_rel']:>7.3f}{100 * e['wheel_height_max_mm_rel']:>7.3f}"
+              f"{100 * e['wheel_rise_max_mm_rel']:>7.3f}{1000 * e['liftoff_edge_s']:>11.4f}  "
+              f"{e['wheel_rise_max_mm']:>8.2f}{e['wheel_acc_max_ms2']:>9.1f}  {'met' if good else 'MISSED'}")
+    print(f"goal: <= {GOAL_S} s a run, <= {GOAL_RATIO} x the --against tree, peaks within {100 * GOAL_PEAK:g} %, "
+          f"lift-off edges within {1000 * GOAL_LIFTOFF_S:g} ms")
     return 0 if ok else 1
 
 
