@@ -84,12 +84,13 @@ def _refined_max(values_at, dense: Dense, t_candidates) -> float:
 
 
 def _candidates(t, values, fraction=CANDIDATE_FRACTION):
-    """Times of the sampled local maxima within ``fraction`` of the largest one (at least the largest)."""
-    top = np.max(values)
-    interior = np.flatnonzero((values[1:-1] >= values[:-2]) & (values[1:-1] >= values[2:])) + 1
-    ends = [i for i in (0, values.size - 1) if values[i] >= top]
-    idx = [i for i in list(interior) + ends if values[i] >= fraction * top if top > 0 or values[i] == top]
-    return t[idx] if idx else t[[int(np.argmax(values))]]
+    """Times of the sampled local maxima within ``fraction`` of the largest (only the largest if it is <= 0)."""
+    top = float(np.max(values))
+    if top <= 0.0:
+        return t[[int(np.argmax(values))]]
+    peaks = np.flatnonzero((values[1:-1] >= values[:-2]) & (values[1:-1] >= values[2:])) + 1
+    idx = np.concatenate([peaks, [i for i in (0, values.size - 1) if values[i] >= top]]).astype(int)
+    return t[idx[values[idx] >= fraction * top]]
 
 
 def _contact_changes(in_contact, t_lo, t_hi):
