@@ -3,7 +3,7 @@
 A scenario says what the bench does (``leyni``: frame lowered to the static
 load then held and moved over a road; ``quarter_vehicle``: the same with the
 frame free vertically; ``static_sweep``: equilibrium at a list of axle loads).
-The road section is checked by ``suspension.multibody.road`` (pure numpy),
+The road section is checked by ``suspension.road`` (pure numpy),
 whose problems are reported here with the scenario's file and line.
 """
 from __future__ import annotations

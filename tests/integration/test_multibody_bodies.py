@@ -7,7 +7,7 @@ pytest.importorskip("exudyn")
 from suspension.config.scenarios import load_scenario  # noqa: E402
 from suspension.config.templates import load_suspension  # noqa: E402
 from suspension.multibody.model import build  # noqa: E402
-from suspension.runspec import resolve  # noqa: E402
+from suspension.config.runspec import resolve  # noqa: E402
 
 
 def test_reference_shock_bodies_keep_their_distance_from_their_own_hinge():

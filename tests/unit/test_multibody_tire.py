@@ -74,7 +74,7 @@ def test_single_point_follows_the_road_vertically(tire_p):
 
 def _leyni_road():
     from suspension.config.scenarios import load_scenario
-    from suspension.multibody.road import bump_windows_m
+    from suspension.road import bump_windows_m
     road = load_scenario("leyni").road
     return road, build_road(road), bump_windows_m(road)
 
