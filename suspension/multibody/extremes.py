@@ -11,8 +11,7 @@ velocity's derivative, a quadratic whose integral over the step is the step's
 velocity change, so a peak the step skipped over still shows; where the tire lets
 go the acceleration has a kink, read from the flight side. Peaks are refined
 only in the steps next to the candidates (a handful of force evaluations), and
-lift-off instants by bisection on "in contact" between the two steps that
-bracket them, so the results do not depend on the output rate and cost a few
+lift-off instants by repeated subdivision of the two steps that bracket them, so the results do not depend on the output rate and cost a few
 milliseconds.
 
 Pure numpy; the tire force is passed in as a function of the wheel state.
@@ -24,8 +23,8 @@ import numpy as np
 #: Sub-points per step interval where a peak is refined. No parabola through the best
 #: three: peaks sit at kinks (a cam's contact point jumping, lift-off), where one overshoots.
 SUB_POINTS = 32
-#: Bisection halvings of a step interval for a lift-off instant (1 ms / 2^20 ~ 1 ns).
-BISECTIONS = 20
+#: A lift-off instant: ROUNDS rounds of SUBDIVISIONS points in its bracket (1 ms / 64^3 ~ 4 ns).
+SUBDIVISIONS, ROUNDS = 64, 3
 #: Local maxima of the samples within this fraction of the global maximum are refined.
 CANDIDATE_FRACTION = 0.97
 
@@ -72,15 +71,15 @@ class Dense:
 
 
 def _refined_max(values_at, dense: Dense, t_candidates) -> float:
-    """Largest value of ``values_at(times)`` over the step intervals around each candidate time."""
-    best = -np.inf
-    for tc in t_candidates:
-        i = int(dense.interval(tc))
-        lo, hi = max(i - 1, 0), min(i + 2, dense.t.size - 1)
-        tt = np.linspace(dense.t[lo], dense.t[hi], SUB_POINTS * (hi - lo) + 1)
-        val = values_at(tt)
-        best = max(best, float(np.max(val)))
-    return best
+    """Largest value of ``values_at(times)`` over the step intervals around each candidate time.
+
+    All candidates' sub-points go through ``values_at`` in one call.
+    """
+    i = np.atleast_1d(dense.interval(np.asarray(t_candidates, float)))
+    lo, hi = np.maximum(i - 1, 0), np.minimum(i + 2, dense.t.size - 1)
+    frac = np.linspace(0.0, 1.0, 3 * SUB_POINTS + 1)
+    tt = dense.t[lo][:, None] + (dense.t[hi] - dense.t[lo])[:, None] * frac[None, :]
+    return float(np.max(values_at(tt.ravel())))
 
 
 def _candidates(t, values, fraction=CANDIDATE_FRACTION):
@@ -94,13 +93,22 @@ def _candidates(t, values, fraction=CANDIDATE_FRACTION):
 
 
 def _contact_changes(in_contact, t_lo, t_hi):
-    """Instants in each (t_lo, t_hi) where ``in_contact`` changes, by bisection (all at once)."""
+    """Instants in each (t_lo, t_hi) where ``in_contact`` changes (all brackets at once).
+
+    Each round evaluates SUBDIVISIONS points in every bracket in one call and keeps
+    the sub-interval where the state first changes: a few vectorised calls instead of
+    one per bisection step.
+    """
     t_lo, t_hi = np.array(t_lo, float), np.array(t_hi, float)
     c_lo = in_contact(t_lo)
-    for _ in range(BISECTIONS):
-        mid = 0.5 * (t_lo + t_hi)
-        same = in_contact(mid) == c_lo
-        t_lo, t_hi = np.where(same, mid, t_lo), np.where(same, t_hi, mid)
+    frac = np.linspace(0.0, 1.0, SUBDIVISIONS + 1)[1:]
+    for _ in range(ROUNDS):
+        tt = t_lo[:, None] + (t_hi - t_lo)[:, None] * frac[None, :]
+        changed = in_contact(tt.ravel()).reshape(tt.shape) != c_lo[:, None]
+        first = np.argmax(changed, axis=1)  # the bracket's end has changed by construction
+        width = (t_hi - t_lo) / SUBDIVISIONS
+        t_hi = tt[np.arange(tt.shape[0]), first]
+        t_lo = t_hi - width
     return 0.5 * (t_lo + t_hi)
 
 
