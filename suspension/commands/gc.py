@@ -7,12 +7,20 @@ HELP = "delete the stored runs of a study that are not in its current design (ol
 def add_arguments(p) -> None:
     p.add_argument("name", metavar="NAME", help="study name (or path); its results are under results/NAME/")
     p.add_argument("--results", metavar="DIR", help="results folder (default: $SUSPENSION_RESULTS, else ./results)")
+    p.add_argument("--check", action="store_true",
+                   help="delete nothing: list unreadable records (the next `run` moves them aside and re-runs them)")
 
 
 def run(args) -> int:
     from ..folders import user_folder
-    from ..study.runner import gc
+    from ..study.runner import check, gc
 
+    if args.check:
+        problems = check(args.name, results_dir=user_folder("results", args.results))
+        for line in problems:
+            print(line)
+        print(f"{args.name}: {len(problems)} unreadable records" if problems else f"{args.name}: every record reads")
+        return 1 if problems else 0
     out = gc(args.name, results_dir=user_folder("results", args.results))
     print(f"{out['study']}: deleted {out['deleted']} stored runs not in the current design "
           f"({out['bytes'] / 1024:.0f} kB); {out['kept']} kept")

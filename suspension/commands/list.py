@@ -13,9 +13,13 @@ def add_arguments(p) -> None:
 def _state(root: Path, file: Path) -> str:
     import hashlib
 
+    from ..errors import UsageError
     from ..study.store import Store
 
-    store = Store(root)
+    try:
+        store = Store(root)
+    except UsageError as err:  # a file whose name cannot name a results folder
+        return f"cannot run: {err}"
     manifest = store.manifest()
     if manifest is None:
         return "no results"

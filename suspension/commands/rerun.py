@@ -33,7 +33,7 @@ def run(args) -> int:
     from ..study.worker import DEFAULT_SIMULATE, load_callable
 
     store = Store(user_folder("results", args.results) / Path(args.name).stem)
-    if not store.runs_dir.is_dir():
+    if not store.stored_ids():
         raise UsageError(f"{store.root}: no stored runs; run the study first")
     run_id = store.find(args.run_id)
     record = store.read(run_id)

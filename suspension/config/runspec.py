@@ -19,7 +19,8 @@ from .solver import solver_settings
 from ..errors import Problem, UsageError
 from ..kinetostatics import statics
 
-def resolve(template, scenario, solver: dict | None = None, *, match_reference: dict | None = None) -> dict:
+def resolve(template, scenario, solver: dict | None = None, *, match_reference: dict | None = None,
+            memo: dict | None = None) -> dict:
     """The run spec of one suspension template in one scenario (see module doc).
 
     ``match_reference`` is the flat params of the suspension whose wheel
@@ -27,12 +28,23 @@ def resolve(template, scenario, solver: dict | None = None, *, match_reference: 
     point); None means the shipped ``reference`` template. The resolved
     factor is the spec's ``damper_match_k`` (1 for ``match: none``), a number
     the shock reads and the run_id hashes. InfeasibleError when either
-    suspension has no sag.
+    suspension has no sag. ``memo`` (a dict the caller keeps for one plan)
+    remembers the damper curve and tire files by their arguments, so that a
+    plan of many points reads and checks each once; the spec is the same with
+    or without it.
     """
     p = dict(template.params)
     match_k = damper_match_k(p, match_reference)
-    curve = load_damper_curve(p["damper.curve"], near=template.file)
-    tire_name, tire = load_tire(p["tire"], scenario.tire_overrides, near=template.file)
+    memo = {} if memo is None else memo
+    ckey = ("curve", p["damper.curve"], template.file)
+    if ckey not in memo:
+        memo[ckey] = load_damper_curve(p["damper.curve"], near=template.file)
+    curve = memo[ckey]
+    tkey = ("tire", p["tire"], repr(sorted(scenario.tire_overrides.items())), template.file)
+    if tkey not in memo:
+        memo[tkey] = load_tire(p["tire"], scenario.tire_overrides, near=template.file)
+    tire_name, tire = memo[tkey]
+    tire = dict(tire)
     scen = dict(scenario.params)
     if "static_load_N" not in scen:
         scen["static_load_N"] = statics.rear_static_load_N(p)  # paper Eq. 2

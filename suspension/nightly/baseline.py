@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from pathlib import Path
 
 import numpy as np
@@ -51,16 +50,25 @@ def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
 
 
 def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = None) -> Path:
-    """Record the current table and its effects as the baseline of study ``name``."""
-    folder = user_folder("baselines", root) / name
-    folder.mkdir(parents=True, exist_ok=True)
+    """Record the current table and its effects as the baseline of study ``name``.
+
+    Written only inside ``<root>/<name>/`` (a valid study name, see
+    :func:`suspension.safe_io.check_name`), never through a symlink, each file
+    from an exclusive temporary; the three are published one after another
+    once all are written, so a failure while writing leaves the old baseline.
+    """
+    from ..safe_io import SafeDir, check_name
+
+    folder = SafeDir(user_folder("baselines", root) / check_name(name))
     cols = [*factor_columns(table), "status", *metric_columns(table)]
-    table[cols].to_csv(folder / "runs.csv.tmp", index=False, float_format="%.17g")
-    (folder / "effects.json.tmp").write_text(json.dumps(effect_sizes(table), indent=1, sort_keys=True))
-    (folder / "manifest.json.tmp").write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str))
-    for part in ("runs.csv", "effects.json", "manifest.json"):  # all three or none look updated
-        os.replace(folder / f"{part}.tmp", folder / part)
-    return folder
+    parts = {
+        "runs.csv": table[cols].to_csv(index=False, float_format="%.17g").encode(),
+        "effects.json": json.dumps(effect_sizes(table), indent=1, sort_keys=True).encode(),
+        "manifest.json": json.dumps(manifest, indent=1, sort_keys=True, default=str).encode(),
+    }
+    for part, data in parts.items():
+        folder.write_bytes(part, data)
+    return folder.base
 
 
 def load(name: str, root: Path | None = None) -> tuple[pd.DataFrame, dict, dict] | None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import datetime as dt
 import io
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -34,11 +35,28 @@ class StudyNight:
 
 
 def tagged_studies(tag: str, only: list[str] | None = None) -> list[Path]:
-    """Study files carrying ``tag`` (or exactly ``only``, when given), from ``./studies`` and the shipped ones."""
+    """Study files (``./studies``, then the shipped ones) carrying ``tag`` (or exactly ``only``, when given).
+
+    ``only`` names studies (not paths) looked up where ``run`` looks them up,
+    and each must carry ``tag``: a baseline is recorded only for a study the
+    nightly gate runs (UsageError otherwise).
+    """
+    from .. import folders
     from ..config.studies import find_study, parse_study, study_files
+    from ..safe_io import check_name
 
     if only:
-        return [find_study(name) for name in only]
+        found = []
+        for name in only:
+            if name.endswith(".yaml") or "/" in name or os.sep in name:
+                raise UsageError(f"--accept {name}: give a study name, not a path (studies are looked up "
+                                 f"in {', '.join(str(f) for f in folders.study_folders())})")
+            path = find_study(check_name(name))
+            if tag not in parse_study(str(path)).tags:
+                raise UsageError(f"--accept {name}: {path} is not tagged '{tag}'; only tagged studies have "
+                                 "baselines (add it to tags: or pass --tag)")
+            found.append(path)
+        return found
     found = []
     for path in study_files().values():
         try:

@@ -116,25 +116,3 @@ def params_of(row: dict) -> dict:
     """The resolved suspension params of a planned row (the spec's, else the plan's)."""
     spec = row.get("spec")
     return spec["params"] if spec is not None else row["params"]
-
-
-def fill_missing(store, rows_by_id: dict) -> int:
-    """Compute and store the curves of every stored, not infeasible run that lacks them.
-
-    Runs that share their suspension params (the same geometry at several
-    speeds or road seeds) are solved once. Returns the number of fragments written.
-    """
-    stored, have = store.stored_ids(), store.curves_ids()
-    solved: dict[str, dict | None] = {}
-    written = 0
-    for run_id, row in rows_by_id.items():
-        if run_id not in stored or run_id in have or store.read(run_id)["status"] == "infeasible":
-            continue
-        params = params_of(row)
-        key = geometry_key(params)
-        if key not in solved:
-            solved[key] = solve_curves(params)
-        if solved[key] is not None:
-            store.write_curves(run_id, solved[key])
-            written += 1
-    return written

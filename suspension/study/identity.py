@@ -15,15 +15,37 @@ from . import code_version
 from .worker import DEFAULT_SIMULATE
 
 
+#: Canonical texts of float lists already seen: every spec of a plan repeats the same damper curve.
+_FLOAT_LISTS: dict = {}
+_FLAT_DICTS: dict = {}
+
+
 def canonical(value):
     """JSON-able form in which equal values are equal text (30 and 30.0 alike)."""
     if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
         value = value.tolist()
     if isinstance(value, dict):
+        if all(isinstance(v, (str, int, float, bool)) or v is None for v in value.values()):
+            # Flat tables (tire, scenario, params) repeat from spec to spec: remember their form,
+            # keyed with each value's type so that 1, 1.0 and True stay apart.
+            key = tuple((str(k), type(v), v) for k, v in value.items())
+            hit = _FLAT_DICTS.get(key)
+            if hit is None:
+                if len(_FLAT_DICTS) > 4096:
+                    _FLAT_DICTS.clear()
+                hit = _FLAT_DICTS[key] = {str(k): canonical(v) for k, v in
+                                          sorted(value.items(), key=lambda kv: str(kv[0]))}
+            return dict(hit)
         return {str(k): canonical(v) for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))}
     if isinstance(value, (list, tuple)):
         if all(type(v) is float for v in value):  # curves and tables: the bulk of a spec
-            return [repr(v) if math.isfinite(v) else str(v) for v in value]
+            key = tuple(value)
+            hit = _FLOAT_LISTS.get(key)
+            if hit is None:
+                if len(_FLOAT_LISTS) > 1024:
+                    _FLOAT_LISTS.clear()
+                hit = _FLOAT_LISTS[key] = [repr(v) if math.isfinite(v) else str(v) for v in value]
+            return list(hit)
         return [canonical(v) for v in value]
     if isinstance(value, bool) or value is None or isinstance(value, str):
         return value
@@ -33,10 +55,63 @@ def canonical(value):
 
 
 def run_id(spec: dict, simulate: str | None = None) -> str:
-    """Content hash of a run: spec, model code, Exudyn (and a non-default simulate)."""
-    payload = {"spec": canonical(spec), "model": code_version.model_version(),
-               "exudyn": code_version.exudyn_version()}
+    """Content hash of a run: spec, model code, Exudyn (and a non-default simulate).
+
+    The hashed text is ``json.dumps({"exudyn", "model", ["simulate",] "spec":
+    canonical(spec)}, sort_keys=True, separators=(",", ":"))``, built from the
+    JSON of each top-level spec entry, remembered by value (:func:`_entry_text`):
+    the entries a plan repeats (damper curve, tire, params) are encoded once.
+    """
+    payload = {"exudyn": code_version.exudyn_version(), "model": code_version.model_version()}
     if simulate and simulate != DEFAULT_SIMULATE:
         payload["simulate"] = simulate  # a test double's numbers never pose as the model's
-    text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
+    head = ",".join(f"{json.dumps(k)}:{json.dumps(payload[k], sort_keys=True, separators=(',', ':'))}"
+                    for k in sorted(payload))
+    body = ",".join(f"{json.dumps(str(k))}:{_entry_text(v)}" for k, v in sorted(spec.items(), key=lambda kv: str(kv[0])))
+    text = "{" + head + ',"spec":{' + body + "}}"
     return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+_TEXTS: dict = {}
+
+
+_SCALAR_TYPES = frozenset({str, int, float, bool, type(None)})
+
+
+def _freeze(value):
+    """A hashable, type-tagged copy of plain data (1, 1.0 and True stay apart), or None if not plain."""
+    if isinstance(value, dict):
+        items = []
+        for k, v in value.items():
+            t = type(v)
+            if t in _SCALAR_TYPES:
+                items.append((k, t, v))
+            else:
+                f = _freeze(v)
+                if f is None:
+                    return None
+                items.append((k, f))
+        return ("d", tuple(items))
+    if isinstance(value, (list, tuple)):
+        types = {type(v) for v in value}
+        if types <= _SCALAR_TYPES:
+            return ("l", tuple(types), tuple((type(v), v) for v in value) if len(types) > 1 else tuple(value))
+        items = tuple(_freeze(v) for v in value)
+        return None if any(i is None for i in items) else ("n", items)
+    if type(value) in _SCALAR_TYPES:
+        return (type(value), value)
+    return None
+
+
+def _entry_text(value) -> str:
+    key = _freeze(value)
+    if key is not None:
+        hit = _TEXTS.get(key)
+        if hit is not None:
+            return hit
+    text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"))
+    if key is not None:
+        if len(_TEXTS) > 4096:
+            _TEXTS.clear()
+        _TEXTS[key] = text
+    return text

@@ -7,6 +7,7 @@ scenario) carries its status instead of a spec.
 """
 from __future__ import annotations
 
+import functools
 import json
 from dataclasses import replace
 
@@ -39,8 +40,23 @@ def _key(d: dict) -> tuple:
     return tuple(sorted((k, json.dumps(canonical(v))) for k, v in d.items()))
 
 
+#: Resolved scenarios and specs remembered while planning: enough for every
+#: suspension and scenario of one point and its neighbours, never the whole plan.
+PLAN_CACHE = 256
+
+
 def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[dict]:
-    """One row per (point, [replicate,] suspension), in point-major order.
+    """:func:`iter_plan` as a list (small designs and tests)."""
+    return list(iter_plan(study, points, simulate))
+
+
+def iter_plan(study: Study, points, simulate: str | None = None):
+    """One row per (point, [replicate,] suspension), in point-major order, one at a time.
+
+    A generator, so that a study of a million runs is planned without holding
+    a million specs: the caches of resolved scenarios and specs are bounded
+    (:data:`PLAN_CACHE`), and equal rows in a row (the reference at every
+    level of an eccentric-only factor) still share one resolution.
 
     Row keys: ``point, suspension, factors, run_id, spec`` (None when it could
     not be resolved), ``params`` (for the feasibility pre-pass), and
@@ -54,13 +70,17 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
 
     scenarios: dict = {}
     resolved: dict = {}
-    rows = []
+    memo: dict = {}
     # damper.match: wheel copies the wheel damping of the study's reference at the same point.
     ref_name = next((n for n, m in study.members.items() if m.template.kind == "reference"), None)
     for index, point, road_over, extra in replicates.planned(study, points):
         members, scen_over, solver_over = _split(study, point)
         scen_over.update(road_over)
         scen_key = _key(scen_over)
+        if len(scenarios) > PLAN_CACHE:
+            scenarios.clear()
+        if len(resolved) > PLAN_CACHE:
+            resolved.clear()
         if scen_key not in scenarios:
             try:
                 scenarios[scen_key] = (load_scenario_with(study.scenario_name,
@@ -76,12 +96,11 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
             if {**member.template.params, **members[name]}.get("damper.match") == "wheel" and ref_name:
                 key += (_key(members[ref_name]),)
             if key not in resolved:
-                resolved[key] = _resolve(member, members[name], scenario, scen_error, solver, resolve, simulate,
-                                         ref_params)
+                resolved[key] = _resolve(member, members[name], scenario, scen_error, solver,
+                                         functools.partial(resolve, memo=memo), simulate, ref_params)
             row = dict(resolved[key])
             row.update(point=index, suspension=name, factors=point, **extra)
-            rows.append(row)
-    return rows
+            yield row
 
 
 def _resolve(member, overrides, scenario, scen_error, solver, resolve, simulate, match_reference) -> dict:

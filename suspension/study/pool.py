@@ -84,6 +84,30 @@ class _Slot:
         self.conn.close()
 
 
+class _Lazy:
+    """The few deque operations the pool needs, over an iterator pulled on demand."""
+
+    def __init__(self, tasks):
+        self._it = iter(tasks)
+        self._head: deque = deque()
+
+    def __bool__(self) -> bool:
+        if not self._head:
+            nxt = next(self._it, None)
+            if nxt is not None:
+                self._head.append(nxt)
+        return bool(self._head)
+
+    def __getitem__(self, i: int):
+        assert i == 0 and self
+        return self._head[0]
+
+    def popleft(self):
+        if not self:
+            raise IndexError("no task left")
+        return self._head.popleft()
+
+
 class ProcessPool:
     """Executor: ``run(tasks)`` yields one record per task as each finishes."""
 
@@ -101,8 +125,9 @@ class ProcessPool:
         while len(self._slots) < self.workers:
             self._slots.append(_Slot(self._ctx, simulate))
 
-    def run(self, tasks: list[dict]):
-        pending = deque(tasks)
+    def run(self, tasks):
+        """``tasks`` is any iterable, pulled one task per free worker (a plan is never held whole)."""
+        pending = _Lazy(tasks)
         finished = False
         try:
             while pending or any(s.task for s in self._slots):
@@ -112,7 +137,7 @@ class ProcessPool:
         finally:
             self.close(graceful=finished)
 
-    def _assign(self, pending: deque) -> None:
+    def _assign(self, pending: "_Lazy") -> None:
         for slot in self._slots:
             if pending and slot.task is None:
                 slot.give(pending.popleft())

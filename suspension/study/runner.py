@@ -1,9 +1,12 @@
 """Run a study: plan, skip what is stored, pre-check geometry, execute, store.
 
-The driver (this module) never builds a model. It sends each run's spec to an
-executor as plain data, writes every record the moment it arrives (one
-fragment per run, see :mod:`.store`) and rebuilds the tables at the end, also
-after Ctrl-C, so an interrupted study keeps everything that finished.
+The driver (this module) never builds a model. It streams the plan once,
+keeping the table's columns and spooling the rows to run to an anonymous
+temporary file, which the pool then pulls from, one spec per free worker, so
+no spec per row is held in memory; it commits records to
+the run index in small batches before counting them (see :class:`_Batch` and
+:mod:`.index`) and rebuilds the tables at the end, also after Ctrl-C, so an
+interrupted or killed study keeps everything that was counted.
 """
 from __future__ import annotations
 
@@ -16,12 +19,20 @@ import time
 from pathlib import Path
 
 from ..errors import UsageError
+from ..safe_io import check_name
 from ..folders import user_folder
-from . import code_version, design_check, executors, plan, wheel_columns
+from . import code_version, design_check, executors, plan as plans, plan_cache, wheel_columns
 from .progress import Progress
 from .store import Store
+from .tables import PlanColumns
 from .worker import base_record
 
+#: Statuses ``--retry`` can ask for.
+RETRYABLE = frozenset({"failed", "timeout"})
+#: Commit the records in hand when the last commit is this old (s) or this many wait.
+BATCH_S, BATCH_RUNS = 0.2, 256
+#: Part of the tables' fingerprint: bump when the table layout changes.
+TABLES_FORMAT = 1
 
 
 def factor_names(study, points: list[dict]) -> list[str]:
@@ -30,127 +41,317 @@ def factor_names(study, points: list[dict]) -> list[str]:
 
 
 def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
-        results_dir: str | Path | None = None, force: bool = False, simulate: str | None = None,
+        results_dir: str | Path | None = None, force: bool = False, retry=(), simulate: str | None = None,
         stream=None) -> dict:
     """Run a study (a name, a path, or a ``(Study, points)`` pair); return the summary.
 
-    ``simulate`` is an importable ``"module:function"`` taking a run spec; it
-    defaults to the multibody model and exists so that tests can inject
-    failures, hangs and crashes. A non-default target changes every run_id,
-    so its results can never be mistaken for the model's.
+    ``retry`` names stored statuses to run again (``failed``, ``timeout``);
+    a ``timeout`` row also runs again by itself when the study's ``timeout_s``
+    is now larger than the one it timed out under. ``simulate`` is an
+    importable ``"module:function"`` taking a run spec; it defaults to the
+    multibody model and exists so that tests can inject failures, hangs and
+    crashes. A non-default target changes every run_id, so its results can
+    never be mistaken for the model's.
     """
     stream = stream if stream is not None else sys.stderr
     code_version.model_version.cache_clear()  # this invocation's code, even in a long-lived process
-    study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
+    inputs = None  # files the study was made from; unknown for a Study given ready-made (no plan cache then)
+    if isinstance(study_ref, (str, Path)):
+        with plan_cache.Recorder() as inputs:
+            study, points = design_check.load(study_ref)
+    else:
+        study, points = study_ref
+    retry = _retry_set(retry)
+    store = Store(user_folder("results", results_dir) / check_name(study.name))
     exec_name = executor or ("dask" if scheduler else study.execution.get("executor", "process"))
     workers = workers or study.execution.get("workers")
     pool = executors.make(exec_name, workers, scheduler)
-    store = Store(user_folder("results", results_dir) / study.name)
     with store.lock():
-        return _run_locked(study, points, pool, store, force, simulate, stream, exec_name)
+        return _run_locked(study, points, pool, store, force, retry, simulate, stream, exec_name, inputs)
 
 
-def _todo(rows_by_id: dict, store: Store, force: bool, timeseries: bool) -> list[dict]:
-    if force:
-        return list(rows_by_id.values())
-    stored = store.stored_ids()
-    todo = [r for i, r in rows_by_id.items() if i not in stored]
-    if timeseries:  # runs stored before timeseries were asked for must run again for their signals
-        have = store.timeseries_ids()
-        todo += [r for i, r in rows_by_id.items()
-                 if i in stored and i not in have and store.read(i)["status"] == "ok"]
-    return todo
+def _retry_set(retry) -> frozenset:
+    wanted = frozenset(s.strip() for s in (retry.split(",") if isinstance(retry, str) else retry) if s.strip())
+    bad = sorted(wanted - RETRYABLE)
+    if bad:
+        raise UsageError(f"--retry: {', '.join(bad)} cannot be retried; choose from {', '.join(sorted(RETRYABLE))}")
+    return wanted
 
 
-def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec_name) -> dict:
+def _needs_run(stored, force, retry, limit) -> bool:
+    """Whether a planned run executes: not stored, forced, retried, or timed out under a smaller limit."""
+    if force or stored is None:
+        return True
+    old, old_limit = stored
+    if old in retry:
+        return True
+    return old == "timeout" and (limit is None or (old_limit is not None and limit > old_limit))
+
+
+def _run_locked(study, points, pool, store: Store, force, retry, simulate, stream, exec_name, inputs) -> dict:
     started, t0 = _now(), time.monotonic()
-    rows = plan.plan(study, points, simulate)
-    by_id: dict[str, dict] = {}
-    for row in rows:  # equal simulations share a run_id: run the first, fill every row with it
-        by_id.setdefault(row["run_id"], row)
+    for line in store.heal():
+        print(line, file=stream)
     timeseries = bool(study.outputs.get("timeseries"))
-    todo = _todo(by_id, store, force, timeseries)
-    progress = Progress(len(todo), study.name, stream)
+    limit = study.execution.get("timeout_s")
+    factors = factor_names(study, points)
+    stored = store.statuses()
+    have_ts = store.timeseries_ids() if timeseries else set()
+    have_curves = store.curves_ids()
+
+    def needs(rid) -> bool:
+        old = stored.get(rid)
+        return _needs_run(old, force, retry, limit) or (timeseries and old[0] == "ok" and rid not in have_ts)
+
+    plan, plan_fp, todo = None, None, 0  # todo: how many runs execute
+    spool = _Spool()
+    if inputs is not None and not force and not retry:
+        plan, plan_fp = plan_cache.load(store, study, simulate)
+        if plan is not None and any(needs(r) or (r not in have_curves and stored[r][0] != "infeasible")
+                                    for r in set(plan.cols["run_id"])):
+            plan = None  # something to run or fill: plan afresh (pass 2 needs the specs anyway)
+    if plan is None:
+        plan, seen, solved = PlanColumns(factors), set(), {}
+        # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
+        with plan_cache.Recorder() as files:
+            for i, row in enumerate(plans.iter_plan(study, points, simulate)):
+                plan.add(row)
+                rid = row["run_id"]
+                if rid in seen:
+                    continue  # equal simulations share a run_id: run the first, fill every row with it
+                seen.add(rid)
+                if needs(rid):
+                    todo += 1
+                    spool.put({k: row[k] for k in ("run_id", "spec", "params", "status", "error")})
+                elif rid not in have_curves and stored[rid][0] != "infeasible":
+                    _fill_curve(store, rid, row, solved)
+        del seen, solved
+        if inputs is not None:
+            plan_fp = plan_cache.save(store, study, simulate, plan, inputs | files)
+    del stored
+    progress = Progress(todo, study.name, stream)
     counts = {"ok": 0, "failed": 0, "infeasible": 0, "timeout": 0}
-
-    wheel = wheel_columns.Cache()
-
-    def keep(record, spec):
-        if record["status"] != "infeasible":  # the numbers at sag, kept with the run (.wheel_columns)
-            record = {**record, "wheel": wheel.of(spec)}
-        store.write(record, spec)
-        counts[record["status"]] = counts.get(record["status"], 0) + 1
-        progress.update(record["status"])
-
+    batch = _Batch(store, progress, counts, limit, wheel_columns.Cache())
     interrupted, refused = False, None
-    expect = code_version.versions()
     try:
         if todo:
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
             pool.start(simulate)
-        tasks, judged = [], {}
-        for row in todo:
-            stub = {"run_id": row["run_id"]}
-            if row["status"]:
-                keep(base_record(stub, row["status"], row["error"]), row["spec"])
-                continue
-            verdict = _feasibility(row["params"], row["run_id"], store, judged)
-            if verdict is not None:
-                keep(base_record(stub, "infeasible", verdict), row["spec"])
-                continue
-            tasks.append({"run_id": row["run_id"], "spec": row["spec"], "expect": expect, "simulate": simulate,
-                          "timeseries": timeseries, "timeout_s": study.execution.get("timeout_s")})
-        if tasks:
-            results = pool.run(tasks)
-            for record in results:
-                if record["status"] == "refused":
-                    refused = record["error"]
-                    results.close()  # stops the executor; what finished is stored
-                    break
-                keep(record, by_id[record["run_id"]]["spec"])
+        inflight: dict = {}  # specs of the runs handed out and not yet back: a few per worker
+        tasks = _tasks(spool, simulate, store, batch, timeseries, limit, inflight)
+        results = pool.run(tasks) if todo else iter(())
+        for record in results:
+            if record["status"] == "refused":
+                refused = record["error"]
+                results.close()  # stops the executor; what finished is stored
+                break
+            batch.add(record, inflight.pop(record["run_id"], None))
     except KeyboardInterrupt:
         interrupted = True
     finally:
+        batch.flush()
+        spool.close()
         pool.close(graceful=not interrupted)  # workers started for runs that all turned out infeasible or cached
         progress.close()
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
-    factors = factor_names(study, points)
-    table = store.compact(rows, factors, timeseries, _derived(study, by_id, store))
+    table_status = _tables(study, store, plan, factors, timeseries, plan_fp)
     executed = sum(counts.values())
     summary = {
-        "study": study.name, "rows": len(rows), "runs_total": len(by_id), "runs_executed": executed,
-        "runs_cached": len(by_id) - len(todo), "runs_failed": counts["failed"] + counts["timeout"],
-        "status_counts": {s: int((table["status"] == s).sum()) for s in counts},
+        "study": study.name, "rows": len(plan), "runs_total": len(set(plan.cols["run_id"])),
+        "runs_executed": executed, "runs_cached": 0, "runs_failed": counts["failed"] + counts["timeout"],
+        "status_counts": {s: int((table_status == s).sum()) for s in counts},
         "interrupted": interrupted or bool(refused), "wall_s": time.monotonic() - t0,
-        "table": str(store.table_path),
+        "table": str(store.table_path), "quarantined": list(store.notes),
     }
+    summary["runs_cached"] = summary["runs_total"] - todo
     store.write_manifest(_manifest(study, summary, started, exec_name))
     summary["line"] = summary_line(summary)
     if refused:
         raise UsageError(refused)
     if interrupted:
-        print(f"{study.name}: interrupted; {executed} of {len(todo)} runs finished and stored, "
+        print(f"{study.name}: interrupted; {executed} of {todo} runs finished and stored, "
               f"run again to finish the rest", file=stream)
         raise KeyboardInterrupt
     return summary
 
 
+class _Batch:
+    """Records on their way to the store: committed together, then counted.
+
+    A commit per record costs ~0.1-0.6 ms; the batch is committed when the
+    last commit is :data:`BATCH_S` old (slow runs: each at once) or holds
+    :data:`BATCH_RUNS`. Progress counts a run only after its commit, so every
+    run shown as finished survives a kill -9 of the driver.
+    """
+
+    def __init__(self, store, progress, counts, limit, wheel):
+        self.store, self.progress, self.counts, self.limit, self.wheel = store, progress, counts, limit, wheel
+        self.items: list = []
+        self.last = time.monotonic()
+
+    def add(self, record: dict, spec) -> None:
+        record.setdefault("timeout_s", self.limit)
+        if record["status"] != "infeasible":  # the numbers at sag, kept with the run (.wheel_columns)
+            record["wheel"] = self.wheel.of(spec)
+        self.items.append((record, spec))
+        if len(self.items) >= BATCH_RUNS or time.monotonic() - self.last >= BATCH_S:
+            self.flush()
+
+    def flush(self) -> None:
+        items, self.items = self.items, []
+        self.store.write_many(items)
+        self.last = time.monotonic()
+        for record, _ in items:
+            self.counts[record["status"]] = self.counts.get(record["status"], 0) + 1
+            self.progress.update(record["status"])
+
+
+class _Spool:
+    """The rows to run, written once by the first pass and read back by the second.
+
+    An anonymous temporary file (no name, so nothing to follow or collide
+    with), each row pickled and compressed: the plan is resolved once, and
+    its specs live on disk (~1.5 kB a row), not in memory.
+    """
+
+    def __init__(self):
+        self._fh = None
+
+    def put(self, row: dict) -> None:
+        import pickle
+        import tempfile
+        import zlib
+
+        if self._fh is None:
+            self._fh = tempfile.TemporaryFile()
+        data = zlib.compress(pickle.dumps(row, protocol=pickle.HIGHEST_PROTOCOL), 1)
+        self._fh.write(len(data).to_bytes(4, "little") + data)
+
+    def __iter__(self):
+        import pickle
+        import zlib
+
+        if self._fh is None:
+            return
+        self._fh.flush()
+        self._fh.seek(0)
+        while True:
+            head = self._fh.read(4)
+            if len(head) < 4:
+                return
+            yield pickle.loads(zlib.decompress(self._fh.read(int.from_bytes(head, "little"))))
+
+    def close(self) -> None:
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+
+def _tasks(spool: _Spool, simulate, store, batch: _Batch, timeseries, limit, inflight: dict):
+    """The second pass, over the spooled rows: tasks for the pool, decided rows stored on the way."""
+    expect = code_version.versions()
+    judged: dict = {}
+    for row in spool:
+        stub = {"run_id": row["run_id"]}
+        if row["status"]:
+            batch.add(base_record(stub, row["status"], row["error"]), row["spec"])
+            continue
+        if len(judged) > plans.PLAN_CACHE:
+            judged.clear()
+        verdict = _feasibility(row["params"], row["run_id"], store, judged)
+        if verdict is not None:
+            batch.add(base_record(stub, "infeasible", verdict), row["spec"])
+            continue
+        inflight[row["run_id"]] = row["spec"]
+        yield {"run_id": row["run_id"], "spec": row["spec"], "expect": expect, "simulate": simulate,
+               "timeseries": timeseries, "timeout_s": limit}
+
+
+def _fill_curve(store, run_id: str, row: dict, solved: dict) -> None:
+    from . import curve_records
+
+    params = curve_records.params_of(row)
+    key = curve_records.geometry_key(params)
+    if key not in solved:
+        if len(solved) > plans.PLAN_CACHE:
+            solved.clear()
+        solved[key] = curve_records.solve_curves(params)
+    if solved[key] is not None:
+        store.write_curves(run_id, solved[key])
+
+
+def _tables(study, store: Store, plan, factors, timeseries, plan_fp: str | None):
+    """Rebuild the tables unless nothing they show changed since the last rebuild; their statuses.
+
+    The fingerprint covers the plan (its inputs' fingerprint, else its
+    columns), the index's change counter and the reference curve, so a cached
+    re-run of a large finished study costs neither planning nor a rebuild.
+    """
+    import hashlib
+
+    import pandas as pd
+
+    from . import kin_error
+
+    store.flush()
+    reference = kin_error.reference_curve(study)
+    h = hashlib.sha256()
+    if plan_fp is not None:
+        h.update(plan_fp.encode())
+    else:
+        for col in (*plan.cols.values(), *plan.replicated.values(), *(plan.values.get(f, ()) for f in factors)):
+            h.update("\x1f".join(map(repr, col)).encode())
+    h.update(repr((factors, timeseries, reference, store.index.generation(), TABLES_FORMAT)).encode())
+    fingerprint = h.hexdigest()
+    paths = [store.table_path, store.curves_path] + ([store.timeseries_path] if timeseries else [])
+    if store.index.get_meta("compacted") == fingerprint and all(p.is_file() for p in paths):
+        return pd.read_parquet(store.table_path, columns=["status"])["status"]
+    results = {kin_error.COLUMN: _kin_errors(study, store, plan, reference)}
+    table = store.compact(plan, factors, timeseries, results)
+    store.index.set_meta("compacted", fingerprint)
+    return table["status"]
+
+
+def _kin_errors(study, store: Store, plan, reference) -> dict:
+    """``{run_id: kin_max_error_pct}``: computed once per distinct stored curve."""
+    import math
+
+    from . import kin_error
+
+    kinds = {n: m.template.kind for n, m in study.members.items()}
+    digests = store.index.curve_digests()
+    per_digest: dict = {}
+    out = {}
+    for rid, suspension in zip(plan.cols["run_id"], plan.cols["suspension"]):
+        if rid in out:
+            continue
+        digest = digests.get(rid)
+        if kinds.get(suspension) == kin_error.REFERENCE_KIND or digest is None:
+            out[rid] = math.nan
+            continue
+        if digest not in per_digest:
+            per_digest[digest] = kin_error.max_error_pct(reference, store.index.curve_text(digest))
+        out[rid] = per_digest[digest]
+    return out
+
+
 def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None = None) -> dict:
     """Delete the stored runs of a study that its current design does not have."""
     study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
-    store = Store(user_folder("results", results_dir) / study.name)
-    keep = {r["run_id"] for r in plan.plan(study, points, simulate)}
+    store = Store(user_folder("results", results_dir) / check_name(study.name))
+    keep = {r["run_id"] for r in plans.iter_plan(study, points, simulate)}
     with store.lock():
         deleted, freed = store.gc(keep)
-    return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": len(keep & store.stored_ids())}
+        kept = len(keep & store.stored_ids())
+    return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": kept}
 
 
-def _derived(study, by_id: dict, store: Store) -> dict:
-    """Curves of every stored run (computed here, ~8 ms each, once) and the responses made from them."""
-    from . import curve_records, kin_error
-
-    curve_records.fill_missing(store, by_id)
-    return {kin_error.COLUMN: kin_error.errors(by_id, kin_error.reference_curve(study), store.read_curves)}
+def check(study_ref, *, results_dir: str | Path | None = None) -> list[str]:
+    """Unreadable records of a study's store, one line each (nothing is changed)."""
+    name = Path(study_ref).stem if str(study_ref).endswith(".yaml") else str(study_ref)
+    store = Store(user_folder("results", results_dir) / check_name(name))
+    with store.lock():
+        return store.check()
 
 
 def _feasibility(params: dict, run_id: str, store: Store, judged: dict) -> str | None:

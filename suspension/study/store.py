@@ -6,9 +6,9 @@ Layout::
     curves.parquet      long form (run_id, point, suspension, wt_mm, quantity, value), see .curves
     timeseries.parquet  long form (run_id, t_s, signal, value), when outputs.timeseries
     manifest.json       what was run, with which code, where and when
-    runs/RUN_ID.json    one fragment per finished run: the record and its spec
-    curves/RUN_ID.json  its kinetostatic curves (not for infeasible runs)
-    timeseries/RUN_ID.parquet
+    index.sqlite        the run index: every finished run's record and spec, the curves (see .index)
+    timeseries/RUN_ID.parquet   one run's signals
+    quarantine/         unreadable records and parts, moved aside (see :meth:`Store.heal`)
 
 Columns of ``runs.parquet``, in this order::
 
@@ -20,125 +20,131 @@ Columns of ``runs.parquet``, in this order::
                                   .wheel_columns: rate, damping, modes, unsprung mass at sag, damper_match_k)
     status, error, wall_s
 
-A fragment is written to a temporary name and renamed into place, so a killed
-study leaves whole fragments or none: it loses at most the runs in flight.
-The tables are rebuilt from the fragments of the current design only, so
-results of removed points or older code stay cached on disk (a design edited
-back finds them again) but never appear in the tables; :meth:`Store.gc`
-deletes them. JSON fragments (not Parquet) because re-reading a thousand of
-them must take milliseconds, not seconds.
+Every file is written through :class:`suspension.safe_io.SafeDir`: only below
+the study folder, never through a symlink, from an exclusively created
+temporary published with ``os.replace``. The tables are rebuilt from the
+index for the current design only (see .tables), so results of removed points
+or older code stay cached (a design edited back finds them again) but never
+appear in the tables; :meth:`Store.gc` deletes them.
 """
 from __future__ import annotations
 
+import fcntl
+import hashlib
 import json
 import os
-import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
-# RESULT_COLUMNS: responses the driver derives from the stored curves, after the metrics
-# (see .kin_error); one list for the study schema's `responses:` and the table.
-from ..config.responses import RESULT_COLUMNS
 from ..errors import UsageError
-from ..metrics import METRIC_NAMES
+from ..safe_io import SafeDir, check_name
+from . import index as run_index
 
-STATUSES = ("ok", "failed", "infeasible", "timeout")
+from .index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
+from .tables import REPLICATE_COLUMNS, TS_DIR  # noqa: F401
+
 TAIL_COLUMNS = ("status", "error", "wall_s")
-#: Bookkeeping of replicated designs, after ``suspension`` (see .replicates).
-REPLICATE_COLUMNS = ("replicate", "road_seed")
-
-
-def atomic_write(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` so that readers see the old file or the new one."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+QUARANTINE = "quarantine"
 
 
 class Store:
-    """Fragments, tables and manifest of one study, under ``root``."""
+    """Index, tables and manifest of one study, under ``root`` (its last component a valid name)."""
 
     def __init__(self, root: str | Path):
         self.root = Path(root)
-        self.runs_dir = self.root / "runs"
-        self.ts_dir = self.root / "timeseries"
-        self.curves_dir = self.root / "curves"
+        check_name(self.root.name)
+        self.dir = SafeDir(self.root)
+        self.ts_dir = self.root / TS_DIR
         self.curves_path = self.root / "curves.parquet"
         self.table_path = self.root / "runs.parquet"
         self.timeseries_path = self.root / "timeseries.parquet"
         self.manifest_path = self.root / "manifest.json"
+        self.index_path = self.root / run_index.FILE
+        self._index: run_index.RunIndex | None = None
+        self._curve_text: tuple[int, str, str] | None = None
+        self._curves: list[tuple[str, str, str]] = []
+        #: One line per record moved aside by :meth:`heal` (the runner prints them).
+        self.notes: list[str] = []
 
     # --- locking -----------------------------------------------------------
     @contextmanager
     def lock(self):
         """Hold the study's lock; a second run of the same study is refused at once.
 
-        ``filelock`` uses ``flock``: the kernel drops it when its holder dies,
-        so a study killed with -9 never leaves a stale lock behind.
+        ``flock``: the kernel drops it when its holder dies, so a study killed
+        with -9 never leaves a stale lock behind. The lock file is opened
+        without following a symlink.
         """
-        from filelock import FileLock, Timeout
-
-        self.root.mkdir(parents=True, exist_ok=True)
-        lock = FileLock(str(self.root / ".lock"), timeout=0)
+        fd = self.dir.open_lock(".lock")
         try:
-            lock.acquire()
-        except Timeout:
-            raise UsageError(f"{self.root}: another run of this study is in progress; "
-                             "wait for it to finish (the lock is released when it ends)") from None
-        try:
-            yield
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                raise UsageError(f"{self.root}: another run of this study is in progress; "
+                                 "wait for it to finish (the lock is released when it ends)") from None
+            try:
+                yield
+            finally:
+                self.flush()
+                self.close()
+                fcntl.flock(fd, fcntl.LOCK_UN)
         finally:
-            lock.release()
+            os.close(fd)
 
-    # --- fragments ---------------------------------------------------------
+    # --- the index -----------------------------------------------------------
+    @property
+    def index(self) -> run_index.RunIndex:
+        if self._index is None:
+            for name in (run_index.FILE, *run_index.SIDE_FILES):
+                self.dir.check_plain(name)  # sqlite would follow a planted symlink
+            try:
+                self._index = run_index.RunIndex(self.index_path)
+            except run_index.CorruptIndex as err:
+                raise UsageError(f"{self.index_path}: unreadable run index ({err}); "
+                                 f"`suspension run` moves it aside and runs the study again") from None
+        return self._index
+
+    def close(self) -> None:
+        if self._index is not None:
+            self._index.close()
+            self._index = None
+
     def stored_ids(self) -> set[str]:
-        if not self.runs_dir.is_dir():
+        if self._index is None and not self.index_path.is_file():
             return set()
-        return {name[:-5] for name in os.listdir(self.runs_dir) if name.endswith(".json")}
+        return self.index.ids()
 
-    def timeseries_ids(self) -> set[str]:
-        if not self.ts_dir.is_dir():
-            return set()
-        return {name[:-8] for name in os.listdir(self.ts_dir) if name.endswith(".parquet")}
+    def statuses(self) -> dict[str, tuple[str, float | None]]:
+        """``{run_id: (status, timeout_s)}`` of every stored run."""
+        if self._index is None and not self.index_path.is_file():
+            return {}
+        return self.index.statuses()
 
-    def curves_ids(self) -> set[str]:
-        if not self.curves_dir.is_dir():
-            return set()
-        return {name[:-5] for name in os.listdir(self.curves_dir) if name.endswith(".json")}
+    def write_many(self, items: list[tuple[dict, dict | None]]) -> None:
+        """Store finished runs in one transaction: each ``(record, spec)``.
 
-    def write_curves(self, run_id: str, curve: dict) -> None:
-        """Store one run's curves: ``wt_mm`` and each quantity as lists (see .curves)."""
-        atomic_write(self.curves_dir / f"{run_id}.json", json.dumps(curve).encode())
-
-    def read_curves(self, run_id: str) -> dict | None:
-        try:
-            with open(self.curves_dir / f"{run_id}.json", encoding="utf-8") as fh:
-                return json.load(fh)
-        except FileNotFoundError:
-            return None
+        Signals go first to their own part, so a stored record implies its series.
+        """
+        batch = []
+        for record, spec in items:
+            record = dict(record)
+            signals = record.pop("signals", None)
+            if signals and "t_s" in signals:
+                self.dir.write_bytes(f"{TS_DIR}/{record['run_id']}.parquet", long_form(record["run_id"], signals))
+            batch.append((record, spec))
+        if batch or self._curves:
+            self.index.put_many(batch, self._curves)
+            self._curves = []
 
     def write(self, record: dict, spec: dict | None) -> None:
-        """Store one finished run (its signals first, so a record implies its series)."""
-        record = dict(record)
-        signals = record.pop("signals", None)
-        if signals and "t_s" in signals:
-            atomic_write(self.ts_dir / f"{record['run_id']}.parquet", long_form(record["run_id"], signals))
-        record["spec"] = spec
-        atomic_write(self.runs_dir / f"{record['run_id']}.json",
-                     json.dumps(record, default=_json_default).encode())
+        """Store one finished run (see :meth:`write_many`)."""
+        self.write_many([(record, spec)])
 
     def read(self, run_id: str) -> dict:
-        with open(self.runs_dir / f"{run_id}.json", encoding="utf-8") as fh:
-            return json.load(fh)
+        rec = self.index.get(run_id) if (self._index is not None or self.index_path.is_file()) else None
+        if rec is None:
+            raise UsageError(f"{self.root}: no stored run with run_id {run_id!r}")
+        return rec
 
     def find(self, prefix: str) -> str:
         """The stored run_id starting with ``prefix`` (UsageError unless exactly one)."""
@@ -148,121 +154,136 @@ class Store:
             raise UsageError(f"{self.root}: {what} with run_id {prefix!r}")
         return hits[0]
 
-    # --- tables ------------------------------------------------------------
-    def compact(self, rows: list[dict], factors: list[str], timeseries: bool, results: dict | None = None):
-        """Rewrite the tables from the fragments of ``rows`` (the current design).
+    # --- curves (one text per distinct curve, shared by every run that has it) ----
+    def write_curves(self, run_id: str, curve: dict) -> None:
+        """Store one run's curves: ``wt_mm`` and each quantity as lists (see .curves).
 
-        ``rows`` carry ``run_id, point, suspension`` (and ``replicate,
-        road_seed`` in a replicated design) and the factor values; a row whose
-        run has no fragment yet (an interrupted study) is left out.
-        ``results`` maps some of :data:`RESULT_COLUMNS` to ``{run_id: value}``
-        (missing: NaN); the others come from the record's ``"wheel"`` entry
-        (``.wheel_columns``). Returns the DataFrame written.
+        Kept until the next :meth:`write_many` (or :meth:`flush`) and committed with
+        it: one transaction per batch, not two per run.
         """
-        import pandas as pd
+        if self._curve_text is None or self._curve_text[0] != id(curve):
+            text = json.dumps(curve)
+            self._curve_text = (id(curve), text, hashlib.sha1(text.encode()).hexdigest())
+        _, text, digest = self._curve_text
+        self._curves.append((run_id, digest, text))
 
-        records = {}
-        for run_id in dict.fromkeys(r["run_id"] for r in rows):
-            path = self.runs_dir / f"{run_id}.json"
-            if path.is_file():
-                records[run_id] = self.read(run_id)
-        extra = sorted({m for rec in records.values() for m in rec["metrics"]} - set(METRIC_NAMES))
-        metric_cols = list(METRIC_NAMES) + extra
-        results = results or {}
-        replicated = [c for c in REPLICATE_COLUMNS if any(c in row for row in rows)]
-        out = []
-        for row in rows:
-            rec = records.get(row["run_id"])
-            if rec is None:
-                continue
-            line = {"run_id": row["run_id"], "point": row["point"], "suspension": row["suspension"]}
-            line.update({c: row[c] for c in replicated})
-            line.update({f: row["factors"].get(f) for f in factors})
-            line.update({m: rec["metrics"].get(m, float("nan")) for m in metric_cols})
-            kept = rec.get("wheel") or {}  # the numbers at sag the driver stored with the run
-            line.update({c: results[c].get(row["run_id"], float("nan")) if c in results else
-                         kept.get(c, float("nan")) for c in RESULT_COLUMNS})
-            line.update(status=rec["status"], error=rec["error"] or "", wall_s=rec["wall_s"])
-            out.append(line)
-        columns = ["run_id", "point", "suspension", *replicated, *factors, *metric_cols, *RESULT_COLUMNS,
-                   *TAIL_COLUMNS]
-        frame = pd.DataFrame(out, columns=columns)
-        for m in (*metric_cols, *RESULT_COLUMNS):
-            frame[m] = frame[m].astype(float)
-        for c in ("point", *replicated):
-            frame[c] = frame[c].astype("int64")
-        self.root.mkdir(parents=True, exist_ok=True)
-        tmp = self.root / ".runs.parquet.tmp"
-        frame.to_parquet(tmp, index=False)
-        os.replace(tmp, self.table_path)
-        self._compact_curves(rows, records)
-        if timeseries:
-            self._compact_timeseries([i for i, rec in records.items() if rec["status"] == "ok"])
-        return frame
+    def flush(self) -> None:
+        """Commit curves written since the last :meth:`write_many`."""
+        if self._curves:
+            self.index.put_many([], self._curves)
+            self._curves = []
 
-    def _compact_curves(self, rows: list[dict], records: dict) -> None:
-        """``curves.parquet``: one block per table row (a shared run repeats under each point)."""
-        import numpy as np
-        import pandas as pd
+    def read_curves(self, run_id: str) -> dict | None:
+        self.flush()
+        if self._index is None and not self.index_path.is_file():
+            return None
+        return self.index.run_curve(run_id)
 
-        from .curve_records import COLUMNS, curve_columns
+    def curves_ids(self) -> set[str]:
+        self.flush()
+        if self._index is None and not self.index_path.is_file():
+            return set()
+        return self.index.curve_run_ids()
 
-        cache: dict = {}
-        blocks = []
-        for row in rows:
-            rec = records.get(row["run_id"])
-            if rec is None or rec["status"] == "infeasible":
-                continue  # an infeasible geometry has no curve, whatever an old fragment says
-            if row["run_id"] not in cache:
-                cache[row["run_id"]] = self.read_curves(row["run_id"])
-            curve = cache[row["run_id"]]
-            if curve is not None:
-                blocks.append(curve_columns(row["run_id"], row["point"], row["suspension"], curve))
-        # Columns, not a million small dicts: a 1000-run table is 260 000 rows.
-        frame = pd.DataFrame({c: np.concatenate([b[c] for b in blocks]) if blocks else [] for c in COLUMNS},
-                             columns=list(COLUMNS))
-        frame = frame.astype({"run_id": str, "point": "int64", "suspension": str, "wt_mm": float,
-                              "quantity": str, "value": float})
-        tmp = self.root / ".curves.parquet.tmp"
-        frame.to_parquet(tmp, index=False)
-        os.replace(tmp, self.curves_path)
+    def timeseries_ids(self) -> set[str]:
+        return {n[:-8] for n in self.dir.listdir(TS_DIR) if n.endswith(".parquet") and not n.startswith(".")}
 
-    def _compact_timeseries(self, run_ids: list[str]) -> None:
-        import pyarrow as pa
-        import pyarrow.parquet as pq
+    # --- tables ------------------------------------------------------------
+    def compact(self, rows, factors: list[str], timeseries: bool, results: dict | None = None):
+        """Rewrite the tables from the index for ``rows`` (the current design); see .tables."""
+        from .tables import PlanColumns, compact
 
-        parts = [pq.read_table(self.ts_dir / f"{i}.parquet") for i in run_ids
-                 if (self.ts_dir / f"{i}.parquet").is_file()]
-        table = pa.concat_tables(parts) if parts else pa.table(
-            {"run_id": pa.array([], pa.string()), "t_s": pa.array([], pa.float64()),
-             "signal": pa.array([], pa.string()), "value": pa.array([], pa.float64())})
-        tmp = self.root / ".timeseries.parquet.tmp"
-        pq.write_table(table, tmp)
-        os.replace(tmp, self.timeseries_path)
+        plan = rows if isinstance(rows, PlanColumns) else PlanColumns.of(rows)
+        return compact(self, plan, factors, timeseries, results or {})
 
     # --- manifest and clean-up --------------------------------------------
     def write_manifest(self, manifest: dict) -> None:
-        atomic_write(self.manifest_path, json.dumps(manifest, indent=2, default=_json_default).encode())
+        self.dir.write_bytes("manifest.json", json.dumps(manifest, indent=2, default=run_index._json_default).encode())
 
     def manifest(self) -> dict | None:
         try:
-            return json.loads(self.manifest_path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
+            data = self.dir.read_bytes("manifest.json")
+            return json.loads(data) if data is not None else None
+        except (OSError, ValueError, UsageError):
             return None
 
     def gc(self, keep: set[str]) -> tuple[int, int]:
-        """Delete fragments whose run_id is not in ``keep``: (runs deleted, bytes freed)."""
-        count = freed = 0
-        for run_id in self.stored_ids() | self.timeseries_ids() | self.curves_ids():
-            if run_id in keep:
-                continue
-            count += 1
-            for path in (self.runs_dir / f"{run_id}.json", self.ts_dir / f"{run_id}.parquet",
-                         self.curves_dir / f"{run_id}.json"):
-                if path.is_file():
-                    freed += path.stat().st_size
-                    path.unlink()
-        return count, freed
+        """Delete stored runs whose run_id is not in ``keep``: (runs deleted, bytes freed).
+
+        Deletes index rows and ``timeseries/`` parts only, through
+        :class:`SafeDir`: a symlinked ``timeseries`` folder is refused, and a
+        symlink inside it is removed itself, never its target.
+        """
+        gone = self.stored_ids() - keep
+        parts = {i for i in self.timeseries_ids() if i not in keep}
+        freed = sum(self.dir.unlink(f"{TS_DIR}/{i}.parquet") for i in parts)
+        if gone:
+            before = os.path.getsize(self.index_path)
+            self.index.delete(gone)
+            self.index.db.execute("VACUUM")
+            freed += max(0, before - os.path.getsize(self.index_path))
+        return len(gone | parts), freed
+
+    # --- corruption -----------------------------------------------------------
+    def check(self) -> list[str]:
+        """One line per unreadable record or part (nothing is changed)."""
+        return [line for line, _ in self._problems()]
+
+    def heal(self) -> list[str]:
+        """Move every unreadable record aside into ``quarantine/``; its run is then simply missing.
+
+        A whole index that SQLite cannot read is moved aside as one file (all
+        its runs run again); single bad rows and curves are exported to a
+        quarantine file and deleted; a bad time-series part is moved. Returns
+        (and keeps in :attr:`notes`) one line per record moved.
+        """
+        lines = []
+        for line, fix in self._problems():
+            fix()
+            lines.append(line + " -> moved to quarantine/, will run again")
+        self.notes += lines
+        return lines
+
+    def _problems(self):
+        import pyarrow.parquet as pq
+
+        out = []
+        if self.index_path.is_file() and self._index is None:
+            try:
+                for name in (run_index.FILE, *run_index.SIDE_FILES):
+                    self.dir.check_plain(name)
+                idx = run_index.RunIndex(self.index_path)
+                bad = idx.db.execute("PRAGMA quick_check").fetchone()[0]
+                idx.close()
+                if bad != "ok":
+                    raise run_index.CorruptIndex(bad)
+            except run_index.CorruptIndex as err:
+                def move_index():
+                    for name in (run_index.FILE, *run_index.SIDE_FILES):
+                        if (self.root / name).is_file():
+                            self.dir.move_aside(name, QUARANTINE)
+                out.append((f"{self.index_path}: unreadable run index ({str(err)[:80]})", move_index))
+                return out
+        if self.index_path.is_file():
+            for run_id in self.index.unparsable():
+                out.append((f"{self.index_path}: run {run_id}: unreadable record",
+                            lambda r=run_id: self._quarantine_row(r)))
+            for digest in self.index.bad_curves():
+                out.append((f"{self.index_path}: curves {digest[:12]}: unreadable",
+                            lambda d=digest: self.index.delete_curves([d])))
+        for run_id in sorted(self.timeseries_ids()):
+            rel = f"{TS_DIR}/{run_id}.parquet"
+            try:
+                pq.read_metadata(self.dir.path(rel))
+            except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
+                out.append((f"{self.root / rel}: unreadable time series ({type(err).__name__})",
+                            lambda r=rel: self.dir.move_aside(r, QUARANTINE)))
+        return out
+
+    def _quarantine_row(self, run_id: str) -> None:
+        raw = self.index.raw_row(run_id)
+        self.dir.write_bytes(f"{QUARANTINE}/run_{run_id}.json", json.dumps(raw, default=repr).encode())
+        self.index.delete([run_id])
 
 
 def long_form(run_id: str, signals: dict) -> bytes:
@@ -283,10 +304,3 @@ def long_form(run_id: str, signals: dict) -> bytes:
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink)
     return sink.getvalue().to_pybytes()
-
-
-def _json_default(value):
-    """numpy scalars and arrays inside specs and records, as plain JSON."""
-    if hasattr(value, "tolist"):
-        return value.tolist()
-    raise TypeError(f"not JSON-serialisable: {type(value).__name__}")

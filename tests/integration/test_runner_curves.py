@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import io
 import math
-import shutil
 
 import pandas as pd
 import test_runner_support as fake
@@ -12,6 +11,7 @@ from suspension import load_results
 from suspension.config.responses import RESULT_COLUMNS
 from suspension.study import runner
 from suspension.study.curve_records import QUANTITIES
+from suspension.study.store import Store
 
 GEOMETRY = """\
 suspensions: [reference, eccentric]
@@ -54,7 +54,9 @@ def test_curves_of_stored_runs_are_filled_without_simulating(tmp_path):
     path.write_text(GEOMETRY)
     run(str(path), tmp_path / "res")
     before = pd.read_parquet(tmp_path / "res" / "g" / "curves.parquet")
-    shutil.rmtree(tmp_path / "res" / "g" / "curves")  # a store written before curves existed
+    store = Store(tmp_path / "res" / "g")
+    store.index.delete_curves(list(set(store.index.curve_digests().values())))  # a store from before curves
+    store.close()
     summary = run(str(path), tmp_path / "res")
     assert summary["runs_executed"] == 0
     pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "res" / "g" / "curves.parquet"), before)

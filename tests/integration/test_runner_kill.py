@@ -59,7 +59,7 @@ def test_kill_9_then_rerun_gives_the_complete_table(tmp_path):
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait(10)
     proc.stderr.close()
-    kept = {i: (store.runs_dir / f"{i}.json").stat().st_mtime_ns for i in store.stored_ids()}
+    kept = {i: store.read(i) for i in store.stored_ids()}  # pid and wall_s change if a run ran again
     assert 3 <= len(kept) < 16
     os.environ[fake.DELAY_ENV] = "0.01"
     try:
@@ -71,7 +71,7 @@ def test_kill_9_then_rerun_gives_the_complete_table(tmp_path):
     frame = load_results("k", tmp_path / "res")
     assert len(frame) == 16 and not frame.duplicated(["point", "suspension"]).any()
     assert (frame["status"] == "ok").all()
-    assert {i: (store.runs_dir / f"{i}.json").stat().st_mtime_ns for i in kept} == kept, "finished runs kept"
+    assert {i: store.read(i) for i in kept} == kept, "finished runs kept"
 
 
 def test_ctrl_c_stops_promptly_and_keeps_finished_runs(tmp_path):

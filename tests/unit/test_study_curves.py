@@ -102,20 +102,6 @@ def test_store_compacts_curves_per_row_and_never_for_infeasible_runs(tmp_path):
     assert store.gc({"a"})[0] == 2 and store.curves_ids() == {"a"}
 
 
-def test_fill_missing_solves_each_geometry_once(tmp_path, monkeypatch):
-    store = Store(tmp_path / "x")
-    rows = {rid: {"params": p, "spec": None} for rid, p in (("a", ECC), ("b", ECC), ("c", INFEASIBLE), ("d", ECC))}
-    for rid, status in (("a", "ok"), ("b", "timeout"), ("c", "infeasible")):
-        store.write(_record(rid, status), None)
-    calls = []
-    real = curves.solve_curves
-    monkeypatch.setattr(curves, "solve_curves", lambda p: calls.append(1) or real(p))
-    assert curves.fill_missing(store, rows) == 2
-    assert store.curves_ids() == {"a", "b"}, "not the infeasible one, not the unfinished one"
-    assert len(calls) == 1
-    assert curves.fill_missing(store, rows) == 0
-
-
 def test_curve_columns_match_curves_records():
     import pandas as pd
 

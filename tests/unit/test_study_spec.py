@@ -122,3 +122,27 @@ def test_canonical_refuses_objects():
 
     with pytest.raises(TypeError):
         identity.canonical({"x": object()})
+
+
+def test_run_id_is_the_hash_of_the_documented_payload():
+    """The fast run_id (JSON per entry, remembered) hashes exactly the text of the plain definition."""
+    import hashlib
+    import json
+
+    from suspension.study import code_version, identity as specs
+
+    def plain(run_spec, simulate=None):
+        payload = {"spec": specs.canonical(run_spec), "model": code_version.model_version(),
+                   "exudyn": code_version.exudyn_version()}
+        if simulate:
+            payload["simulate"] = simulate
+        text = json.dumps(payload, sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+    cases = [{"params": {"a": 1, "b": 1.0, "c": True, "d": [1.0, 2.5]}, "z": None, "curve": [0.1, 0.2]},
+             {"params": {"a": 1.0, "b": 1.0, "c": True, "d": [1.0, 2.5]}, "z": None, "curve": [0.1, 0.2]},
+             {"nested": {"x": {"y": [1, "two", float("nan")]}}, "é": "ü"}]
+    for case in cases * 2:  # the second time from the remembered texts
+        assert specs.run_id(case) == plain(case)
+        assert specs.run_id(case, "m:f") == plain(case, "m:f")
+    assert specs.run_id(cases[0]) == specs.run_id(cases[1]), "1 and 1.0 are the same value in a spec"

@@ -37,12 +37,17 @@ def test_compact_holds_exactly_the_given_rows(tmp_path):
     assert load_results(tmp_path / "x").equals(frame)
 
 
-def test_fragments_are_whole_files(tmp_path):
+def test_records_round_trip_and_leave_no_temporary(tmp_path):
     store = Store(tmp_path / "x")
-    store.write(record("a", sag_mm=1.0), {"k": [1, 2]})
+    store.write(record("a", sag_mm=1.0, wheel_acc_max_ms2=float("nan"), tire_load_max_N=float("inf")), {"k": [1, 2]})
+    store.compact(rows((0, "eccentric", "a")), [], timeseries=False)
     assert store.stored_ids() == {"a"}
-    assert not [p for p in store.runs_dir.iterdir() if p.name.startswith(".")], "no temporary left behind"
-    assert store.read("a")["spec"] == {"k": [1, 2]}
+    assert not [p for p in store.root.rglob(".*.tmp")], "no temporary left behind"
+    back = store.read("a")
+    assert back["spec"] == {"k": [1, 2]} and back["metrics"]["sag_mm"] == 1.0
+    assert math.isnan(back["metrics"]["wheel_acc_max_ms2"]) and back["metrics"]["tire_load_max_N"] == math.inf
+    frame = load_results(tmp_path / "x")
+    assert frame.loc[0, "tire_load_max_N"] == math.inf and math.isnan(frame.loc[0, "wheel_acc_max_ms2"])
 
 
 def test_timeseries_long_form(tmp_path):

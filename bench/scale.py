@@ -1,0 +1,138 @@
+"""`make bench` section ``scale``: a 100 000-run study through the whole framework (issue 11, item 7).
+
+One geometry (the shipped eccentric), speed x bump height (two scenario
+factors, so every run has its own scenario and spec), the process executor
+with 2 workers, and a stand-in for simulate that costs nothing
+(:func:`instant`, through the runner's ``simulate="module:function"`` test
+hook), so that what is timed is the framework: planning, the pre-pass,
+shipping specs to the workers, storing records, building the tables.
+
+Each step runs the driver in a fresh process, which reports its own peak RSS:
+
+1. the kinetostatic pre-pass of the one geometry, timed alone;
+2. the study from scratch: wall, framework cost per run (wall / runs), driver peak RSS
+   (goals: <= 1 ms per run, <= 1 GB);
+3. a cached re-run of the finished study (goal <= 10 s);
+4. the study killed with -9 mid-way, then run again: every run progress had counted
+   before the kill is stored, and the final table is complete, without duplicates.
+
+    python bench/scale.py [--runs N]      (default 100 000; N is rounded to speeds x 100 heights)
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+STUDY = """\
+suspensions: [eccentric]
+scenario: leyni
+design:
+  factors:
+    scenario.speed_kmh: {{start: 20, stop: 70, num: {speeds}}}
+    scenario.road.height_mm: {{start: 10, stop: 40, num: {heights}}}
+execution: {{workers: 2}}
+"""
+DRIVER = """\
+import resource, sys, time
+from suspension.study.runner import run
+t0 = time.perf_counter()
+s = run(sys.argv[1], results_dir=sys.argv[2], executor="process", workers=2, simulate="scale:instant")
+print("RESULT", time.perf_counter() - t0, s["runs_executed"], s["rows"],
+      resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, flush=True)
+"""
+_COUNTED = re.compile(r": (\d+)/(\d+) runs")
+
+
+def instant(run_spec: dict) -> dict:
+    """Stand-in for simulate: a metric from the spec, no model (only the framework is timed)."""
+    return {"metrics": {"wheel_rise_max_mm": run_spec["scenario"]["road.height_mm"]}, "signals": {}, "static": {}}
+
+
+def _env() -> dict:
+    return {**os.environ, "PYTHONPATH": os.pathsep.join([str(HERE), str(REPO), os.environ.get("PYTHONPATH", "")])}
+
+
+def _drive(study: Path, results: Path) -> tuple[float, int, int, float]:
+    out = subprocess.run([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(),
+                         capture_output=True, text=True, check=False)
+    line = [ln for ln in out.stdout.splitlines() if ln.startswith("RESULT")]
+    if out.returncode != 0 or not line:
+        raise SystemExit(f"scale: driver failed ({out.returncode}): {out.stderr[-2000:]}")
+    wall, executed, rows, rss_mb = line[0].split()[1:]
+    return float(wall), int(executed), int(rows), float(rss_mb)
+
+
+def _prepass_s() -> float:
+    from suspension import kinetostatics
+    from suspension.config.templates import load_suspension
+    from suspension.study import curve_records
+
+    params = load_suspension("eccentric").params
+    t0 = time.perf_counter()
+    kinetostatics.check_with_curves(params, step_mm=curve_records.STEP_MM)
+    return time.perf_counter() - t0
+
+
+def _kill_and_resume(study: Path, results: Path, runs: int) -> str:
+    import pandas as pd
+
+    proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(),
+                            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, start_new_session=True)
+    counted = 0
+    for line in proc.stderr:  # plain progress lines: every 10 % or 10 s
+        m = _COUNTED.search(line)
+        if m:
+            counted = int(m.group(1))
+            if counted >= runs // 2:
+                os.killpg(proc.pid, signal.SIGKILL)
+                break
+    proc.wait()
+    proc.stderr.close()
+    sys.path.insert(0, str(REPO))
+    from suspension.study.store import Store
+
+    store = Store(results / study.stem)
+    stored = len(store.stored_ids())
+    store.close()
+    wall, executed, rows, _ = _drive(study, results)
+    table = pd.read_parquet(results / study.stem / "runs.parquet", columns=["run_id", "point", "suspension"])
+    complete = len(table) == runs and not table.duplicated(["point", "suspension"]).any()
+    verdict = "ok" if complete and stored >= counted and executed == runs - stored else "FAILED"
+    return (f"killed after {counted} runs counted, {stored} stored (nothing counted lost: {stored >= counted}); "
+            f"resumed {executed} runs in {wall:.1f} s; table {len(table)} rows, complete without duplicates: "
+            f"{complete}  [{verdict}]")
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--runs", type=int, default=100_000)
+    args = parser.parse_args(argv or [])
+    heights = 100
+    speeds = max(1, args.runs // heights)
+    runs = speeds * heights
+    print(f"  pre-pass of the one geometry (kinetostatic check and curves, once per study): "
+          f"{1000 * _prepass_s():.0f} ms")
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        study = tmp / "scale.yaml"
+        study.write_text(STUDY.format(speeds=speeds, heights=heights))
+        wall, executed, rows, rss = _drive(study, tmp / "res")
+        print(f"  {rows} runs from scratch, process pool, 2 workers: {wall:.1f} s, "
+              f"{1000 * wall / max(1, executed):.2f} ms per run (goal <= 1 ms), driver peak RSS {rss:.0f} MB "
+              f"(goal <= 1024 MB)")
+        again, executed, _, rss2 = _drive(study, tmp / "res")
+        print(f"  cached re-run: {again:.1f} s, {executed} executed, driver peak RSS {rss2:.0f} MB (goal <= 10 s)")
+        print("  kill -9 mid-way, then run: " + _kill_and_resume(study, tmp / "kill", runs))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

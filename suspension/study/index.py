@@ -1,0 +1,244 @@
+"""The run index of one study: ``results/NAME/index.sqlite`` (SQLite, WAL mode).
+
+One row per finished run (its record and its spec); kinetostatic curves once
+per distinct curve, referenced by each run that has it (a speed sweep of one
+geometry stores one curve, not one per run). Why SQLite rather than a JSON fragment per run
+(the store before issue 11), measured on this 2-core machine under load
+(``bench/scale.py``, 20 000 records): writing a fragment (mkstemp, write,
+rename) cost ~1.1 ms per run and re-reading all of them 10.6 s; an SQLite
+insert ~0.6 ms (autocommit; far less batched) and reading all back 2.9 s,
+one file instead of 10^6 in one folder, and ~350 bytes per record.
+
+Durability: WAL with ``synchronous=NORMAL`` makes a committed transaction
+survive the death of the process (kill -9), though not a power loss. The
+runner commits a batch before it counts the batch's runs in its progress, so
+every counted run is in the store after a kill.
+
+The spec of each run is kept (zlib-compressed JSON) for ``rerun``; tables are
+never built from it.
+"""
+from __future__ import annotations
+
+import json
+import math
+import sqlite3
+import zlib
+
+FILE = "index.sqlite"
+STATUSES = ("ok", "failed", "infeasible", "timeout")
+#: SQLite's own side files in WAL mode; checked like the index itself (no symlinks).
+SIDE_FILES = (FILE + "-wal", FILE + "-shm", FILE + "-journal")
+
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS runs (
+    run_id TEXT PRIMARY KEY, status TEXT NOT NULL, error TEXT NOT NULL, wall_s REAL,
+    timeout_s REAL, metrics TEXT NOT NULL, static TEXT NOT NULL, host TEXT, pid INTEGER, spec BLOB,
+    wheel TEXT NOT NULL DEFAULT '{}'
+);
+CREATE TABLE IF NOT EXISTS curve_texts (digest TEXT PRIMARY KEY, curve TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS run_curves (run_id TEXT PRIMARY KEY, digest TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS metric_names (name TEXT PRIMARY KEY);
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+"""
+
+
+class CorruptIndex(Exception):
+    """The index file cannot be read as an SQLite database."""
+
+
+def _dumps(value) -> str:
+    return json.dumps(value, default=_json_default, allow_nan=True)
+
+
+def _finite(metrics: dict) -> dict:
+    """Metrics as JSON that SQLite parses: non-finite floats as their text ("nan", "inf")."""
+    out = {}
+    for k, v in metrics.items():
+        try:
+            x = float(v)
+        except (TypeError, ValueError):
+            x = math.nan
+        out[str(k)] = x if math.isfinite(x) else str(x)
+    return out
+
+
+def _json_default(value):
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    raise TypeError(f"not JSON-serialisable: {type(value).__name__}")
+
+
+class RunIndex:
+    """Open (creating) the index at ``path``; the caller has checked it is a plain file."""
+
+    def __init__(self, path):
+        self.path = path
+        try:
+            self.db = sqlite3.connect(str(path), isolation_level=None, timeout=30)
+            self.db.execute("PRAGMA journal_mode=WAL")
+            self.db.execute("PRAGMA synchronous=NORMAL")
+            self.db.executescript(_SCHEMA)
+            self.db.execute("SELECT count(*) FROM runs").fetchone()
+        except sqlite3.DatabaseError as err:
+            try:
+                self.db.close()
+            except Exception:  # noqa: BLE001 -- closing a broken handle
+                pass
+            raise CorruptIndex(str(err)) from None
+
+    def close(self) -> None:
+        self.db.close()
+
+    # --- runs --------------------------------------------------------------
+    def put_many(self, items: list[tuple[dict, dict | None]], curves: list[tuple[str, str, str]] = ()) -> None:
+        """Store ``(record, spec)`` pairs and ``(run_id, digest, text)`` curves in one transaction."""
+        rows, names = [], set()
+        for record, spec in items:
+            metrics = record.get("metrics") or {}
+            names.update(metrics)
+            blob = zlib.compress(_dumps(spec).encode(), 1) if spec is not None else None
+            rows.append((record["run_id"], record["status"], record.get("error") or "",
+                         float(record.get("wall_s") or 0.0), record.get("timeout_s"), _dumps(_finite(metrics)),
+                         _dumps(record.get("static") or {}), record.get("host"), record.get("pid"), blob,
+                         _dumps(_finite(record.get("wheel") or {}))))
+        with self.db:
+            self.db.execute("BEGIN")
+            self.db.executemany("INSERT OR REPLACE INTO runs VALUES (?,?,?,?,?,?,?,?,?,?,?)", rows)
+            self.db.executemany("INSERT OR IGNORE INTO metric_names VALUES (?)", [(n,) for n in names])
+            self.db.executemany("INSERT OR IGNORE INTO curve_texts VALUES (?, ?)", {(d, t) for _, d, t in curves})
+            self.db.executemany("INSERT OR REPLACE INTO run_curves VALUES (?, ?)", [(r, d) for r, d, _ in curves])
+            self._bump()
+
+    def ids(self) -> set[str]:
+        return {r for (r,) in self.db.execute("SELECT run_id FROM runs")}
+
+    def statuses(self) -> dict[str, tuple[str, float | None]]:
+        """``{run_id: (status, timeout_s)}`` of every stored run."""
+        return {r: (s, t) for r, s, t in self.db.execute("SELECT run_id, status, timeout_s FROM runs")}
+
+    def get(self, run_id: str) -> dict | None:
+        row = self.raw_row(run_id)
+        if row is None:
+            return None
+        rec = dict(row)
+        rec["metrics"] = {k: float(v) for k, v in json.loads(rec["metrics"]).items()}
+        rec["static"] = json.loads(rec["static"])
+        rec["wheel"] = {k: float(v) for k, v in json.loads(rec["wheel"]).items()}
+        rec["spec"] = json.loads(zlib.decompress(rec["spec"])) if rec["spec"] is not None else None
+        return rec
+
+    def raw_row(self, run_id: str) -> dict | None:
+        """The stored columns of one run, as they are (spec still compressed)."""
+        cur = self.db.execute("SELECT * FROM runs WHERE run_id = ?", (run_id,))
+        row = cur.fetchone()
+        return dict(zip([d[0] for d in cur.description], row)) if row is not None else None
+
+    def delete(self, run_ids) -> None:
+        """Forget runs (and which curves they had); a curve no run refers to any more goes too."""
+        ids = [(i,) for i in run_ids]
+        with self.db:
+            self.db.execute("BEGIN")
+            self.db.executemany("DELETE FROM runs WHERE run_id = ?", ids)
+            self.db.executemany("DELETE FROM run_curves WHERE run_id = ?", ids)
+            self.db.execute("DELETE FROM curve_texts WHERE digest NOT IN (SELECT digest FROM run_curves)")
+            self._bump()
+
+    def metric_names(self) -> list[str]:
+        return sorted(n for (n,) in self.db.execute("SELECT name FROM metric_names"))
+
+    def records_frame(self, metrics: list[str], wheel: list[str] = ()):
+        """Every stored run as a DataFrame: run_id, status, error, wall_s, ``metrics`` and ``wheel``.
+
+        ``wheel`` columns come from the record's ``wheel`` entry (.wheel_columns).
+
+        The metric values are taken out of the JSON by SQLite itself
+        (``json_extract``, in C), so a million records load in seconds.
+        Non-finite values are stored as the strings ``"nan"``, ``"inf"``,
+        ``"-inf"`` (JSON has no such numbers) and read back as floats.
+        """
+        import pandas as pd
+
+        cols = ", ".join([f"json_extract(CASE WHEN json_valid(metrics) THEN metrics END, ?)" for _ in metrics]
+                         + [f"json_extract(CASE WHEN json_valid(wheel) THEN wheel END, ?)" for _ in wheel])
+        sql = f"SELECT run_id, status, error, wall_s{', ' + cols if cols else ''} FROM runs"
+        paths = [f'$."{m}"' for m in (*metrics, *wheel)]
+        cur = self.db.execute(sql, paths)
+        frame = pd.DataFrame.from_records(cur, columns=["run_id", "status", "error", "wall_s", *metrics, *wheel])
+        for m in (*metrics, *wheel):
+            frame[m] = pd.to_numeric(frame[m], errors="coerce").astype(float)
+        return frame
+
+    def unparsable(self) -> list[str]:
+        """run_ids whose stored record is not whole (metrics or static not a JSON object, bad status)."""
+        bad = []
+        for run_id, status, metrics, static, spec, wheel in self.db.execute(
+                "SELECT run_id, status, metrics, static, spec, wheel FROM runs"):
+            try:
+                ok = status in STATUSES and isinstance(json.loads(metrics), dict) \
+                    and isinstance(json.loads(static), dict) and isinstance(json.loads(wheel), dict)
+                if ok and spec is not None:
+                    json.loads(zlib.decompress(spec))
+            except (ValueError, TypeError, zlib.error):
+                ok = False
+            if not ok:
+                bad.append(run_id)
+        return bad
+
+    # --- curves -------------------------------------------------------------
+    def run_curve(self, run_id: str) -> dict | None:
+        row = self.db.execute("SELECT c.curve FROM run_curves r JOIN curve_texts c ON c.digest = r.digest "
+                              "WHERE r.run_id = ?", (run_id,)).fetchone()
+        return json.loads(row[0]) if row else None
+
+    def curve_run_ids(self) -> set[str]:
+        return {r for (r,) in self.db.execute("SELECT run_id FROM run_curves")}
+
+    def curve_digests(self) -> dict[str, str]:
+        """``{run_id: digest}`` of every run with curves."""
+        return dict(self.db.execute("SELECT run_id, digest FROM run_curves"))
+
+    def curve_text(self, digest: str) -> dict | None:
+        row = self.db.execute("SELECT curve FROM curve_texts WHERE digest = ?", (digest,)).fetchone()
+        return json.loads(row[0]) if row else None
+
+    def bad_curves(self) -> list[str]:
+        """Digests of stored curves that are not whole (lists of finite numbers with ``wt_mm``)."""
+        bad = []
+        for digest, text in self.db.execute("SELECT digest, curve FROM curve_texts"):
+            try:
+                curve = json.loads(text)
+                ok = isinstance(curve, dict) and "wt_mm" in curve and all(
+                    isinstance(v, list) and all(isinstance(x, (int, float)) and math.isfinite(x) for x in v)
+                    for v in curve.values())
+            except ValueError:
+                ok = False
+            if not ok:
+                bad.append(digest)
+        return bad
+
+    def delete_curves(self, digests) -> None:
+        """Forget curves; the runs that had them get them computed again (the runner's first pass)."""
+        ds = [(d,) for d in digests]
+        with self.db:
+            self.db.execute("BEGIN")
+            self.db.executemany("DELETE FROM curve_texts WHERE digest = ?", ds)
+            self.db.executemany("DELETE FROM run_curves WHERE digest = ?", ds)
+            self._bump()
+
+    # --- bookkeeping ---------------------------------------------------------
+    def _bump(self) -> None:
+        """Count a change (inside the caller's transaction): the tables are stale from now on."""
+        self.db.execute("INSERT INTO meta VALUES ('generation', '1') ON CONFLICT(key) DO UPDATE "
+                        "SET value = CAST(value AS INTEGER) + 1")
+
+    def generation(self) -> int:
+        row = self.db.execute("SELECT value FROM meta WHERE key = 'generation'").fetchone()
+        return int(row[0]) if row else 0
+
+    def get_meta(self, key: str) -> str | None:
+        row = self.db.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
+        return row[0] if row else None
+
+    def set_meta(self, key: str, value: str) -> None:
+        with self.db:
+            self.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (key, value))

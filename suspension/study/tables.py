@@ -1,0 +1,167 @@
+"""Building ``runs.parquet``, ``curves.parquet`` and ``timeseries.parquet`` from the run index.
+
+The plan arrives as columns (:class:`PlanColumns`: one list per column, no
+spec, no dict per row), the records as one SQL query; the two are joined by
+pandas. ``curves.parquet`` repeats each row's curve (258 values) and so is
+written in row groups of :data:`CHUNK_ROWS` table rows, never whole in
+memory: at 100 000 rows it has 25.8 million.
+"""
+from __future__ import annotations
+
+from ..config.responses import RESULT_COLUMNS
+from ..metrics import METRIC_NAMES
+
+#: Table rows per row group of curves.parquet (~0.5 M long rows, ~25 MB in memory).
+CHUNK_ROWS = 2000
+_KEYS = ("run_id", "point", "suspension")
+#: Bookkeeping of replicated designs, after ``suspension`` (see .replicates).
+REPLICATE_COLUMNS = ("replicate", "road_seed")
+#: Folder of the per-run time-series parts.
+TS_DIR = "timeseries"
+
+
+class PlanColumns:
+    """The table's key and factor columns of a plan, appended row by row.
+
+    Parameters
+    ----------
+    factors : list of str
+        Factor column names, in table order.
+    """
+
+    def __init__(self, factors: list[str] | None = None):
+        self.factors = list(factors or [])
+        self.cols: dict[str, list] = {k: [] for k in _KEYS}
+        self.replicated: dict[str, list] = {}
+        self.values: dict[str, list] = {f: [] for f in self.factors}
+
+    def __len__(self) -> int:
+        return len(self.cols["run_id"])
+
+    def add(self, row: dict) -> None:
+        """Append one planned row (``run_id, point, suspension, factors`` [, ``replicate, road_seed``])."""
+        for k in _KEYS:
+            self.cols[k].append(row[k])
+        for c in REPLICATE_COLUMNS:
+            if c in row:
+                self.replicated.setdefault(c, []).append(row[c])
+        factors = row.get("factors") or {}
+        for f in factors:
+            if f not in self.values:
+                self.factors.append(f)
+                self.values[f] = [None] * (len(self) - 1)
+        for f in self.factors:
+            self.values[f].append(factors.get(f))
+
+    @classmethod
+    def of(cls, rows) -> "PlanColumns":
+        out = cls()
+        for row in rows:
+            out.add(row)
+        return out
+
+    def frame(self, factors: list[str]):
+        import pandas as pd
+
+        data = {**self.cols, **self.replicated}
+        data.update({f: self.values.get(f, [None] * len(self)) for f in factors})
+        return pd.DataFrame(data)
+
+
+def compact(store, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict):
+    """Rewrite the study's tables for the rows of ``plan`` that have a stored run; return runs.
+
+    ``results`` maps some of :data:`RESULT_COLUMNS` to ``{run_id: value}`` or a
+    Series indexed by run_id (missing: NaN); the others come from each
+    record's ``wheel`` entry (.wheel_columns).
+    """
+    import numpy as np
+    import pandas as pd
+
+    store.flush()
+    has_index = store.index_path.is_file()
+    names = store.index.metric_names() if has_index else []
+    metric_cols = list(METRIC_NAMES) + sorted(set(names) - set(METRIC_NAMES))
+    kept = [c for c in RESULT_COLUMNS if c not in results]  # the driver stored these with each run
+    records = store.index.records_frame(metric_cols, kept) if has_index else \
+        pd.DataFrame(columns=["run_id", "status", "error", "wall_s", *metric_cols, *kept])
+    replicated = list(plan.replicated)
+    base = plan.frame(factors)
+    frame = base.merge(records, on="run_id", how="inner", sort=False)  # inner keeps the plan's order
+    for c in results:
+        frame[c] = frame["run_id"].map(results[c]).astype(float) if len(frame) else np.nan
+    frame["error"] = frame["error"].fillna("").astype(str)
+    columns = ["run_id", "point", "suspension", *replicated, *factors, *metric_cols, *RESULT_COLUMNS,
+               "status", "error", "wall_s"]
+    frame = frame[columns]
+    for m in (*metric_cols, *RESULT_COLUMNS, "wall_s"):
+        frame[m] = frame[m].astype(float)
+    for c in ("point", *replicated):
+        frame[c] = frame[c].astype("int64")
+    frame["status"] = frame["status"].astype(str)
+    frame = frame.reset_index(drop=True)
+    with store.dir.open_write("runs.parquet") as fh:
+        frame.to_parquet(fh, index=False)
+    _curves(store, frame, has_index)
+    if timeseries:
+        _timeseries(store, frame.loc[frame["status"] == "ok", "run_id"].unique())
+    return frame
+
+
+def _curves(store, frame, has_index: bool) -> None:
+    """``curves.parquet``: one block per table row (a shared run repeats under each point)."""
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from .curve_records import COLUMNS, QUANTITIES
+
+    schema = pa.schema([("run_id", pa.string()), ("point", pa.int64()), ("suspension", pa.string()),
+                        ("wt_mm", pa.float64()), ("quantity", pa.string()), ("value", pa.float64())])
+    digests = store.index.curve_digests() if has_index else {}
+    blocks: dict[str, tuple] = {}
+    with store.dir.open_write("curves.parquet") as fh, pq.ParquetWriter(fh, schema) as writer:
+        feasible = frame.loc[frame["status"] != "infeasible", list(_KEYS)]
+        wrote = False
+        for start in range(0, len(feasible), CHUNK_ROWS):
+            cols: dict[str, list] = {c: [] for c in COLUMNS}
+            for run_id, point, suspension in feasible.iloc[start:start + CHUNK_ROWS].itertuples(index=False):
+                digest = digests.get(run_id)
+                if digest is None:
+                    continue
+                if digest not in blocks:
+                    if len(blocks) > 4096:  # bounded: a design of distinct geometries never holds them all
+                        blocks.clear()
+                    curve = store.index.curve_text(digest)
+                    wt = np.asarray(curve["wt_mm"], dtype=float)
+                    blocks[digest] = (np.tile(wt, len(QUANTITIES)),
+                                      np.repeat(np.array(QUANTITIES, dtype=object), wt.size),
+                                      np.concatenate([np.asarray(curve[q], dtype=float) for q in QUANTITIES]))
+                wt, quantity, value = blocks[digest]
+                n = wt.size
+                cols["run_id"].append(np.full(n, run_id, dtype=object))
+                cols["point"].append(np.full(n, point, dtype=np.int64))
+                cols["suspension"].append(np.full(n, suspension, dtype=object))
+                cols["wt_mm"].append(wt)
+                cols["quantity"].append(quantity)
+                cols["value"].append(value)
+            if cols["run_id"]:
+                writer.write_table(pa.table({c: np.concatenate(cols[c]) for c in COLUMNS}, schema=schema))
+                wrote = True
+        if not wrote:
+            writer.write_table(schema.empty_table())
+
+
+def _timeseries(store, run_ids) -> None:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    schema = pa.schema([("run_id", pa.string()), ("t_s", pa.float64()), ("signal", pa.string()),
+                        ("value", pa.float64())])
+    have = store.timeseries_ids()
+    with store.dir.open_write("timeseries.parquet") as fh, pq.ParquetWriter(fh, schema) as writer:
+        for run_id in run_ids:
+            if run_id in have:
+                data = store.dir.read_bytes(f"{TS_DIR}/{run_id}.parquet")  # never through a symlink
+                writer.write_table(pq.read_table(pa.BufferReader(data)).cast(schema))
+        writer.write_table(schema.empty_table())
