@@ -23,6 +23,7 @@ from ..safe_io import check_name
 from ..folders import user_folder
 from . import code_version, design_check, executors, plan as plans, plan_cache, wheel_columns
 from .progress import Progress
+from .spool import Spool
 from .store import Store
 from .tables import PlanColumns
 from .worker import base_record
@@ -104,7 +105,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         return _needs_run(old, force, retry, limit) or (timeseries and old[0] == "ok" and rid not in have_ts)
 
     plan, plan_fp, todo = None, None, 0  # todo: how many runs execute
-    spool = _Spool()
+    spool = Spool()
     if inputs is not None and not force and not retry:
         plan, plan_fp = plan_cache.load(store, study, simulate)
         if plan is not None and any(needs(r) or (r not in have_curves and stored[r][0] != "infeasible")
@@ -206,48 +207,7 @@ class _Batch:
             self.progress.update(record["status"])
 
 
-class _Spool:
-    """The rows to run, written once by the first pass and read back by the second.
-
-    An anonymous temporary file (no name, so nothing to follow or collide
-    with), each row pickled and compressed: the plan is resolved once, and
-    its specs live on disk (~1.5 kB a row), not in memory.
-    """
-
-    def __init__(self):
-        self._fh = None
-
-    def put(self, row: dict) -> None:
-        import pickle
-        import tempfile
-        import zlib
-
-        if self._fh is None:
-            self._fh = tempfile.TemporaryFile()
-        data = zlib.compress(pickle.dumps(row, protocol=pickle.HIGHEST_PROTOCOL), 1)
-        self._fh.write(len(data).to_bytes(4, "little") + data)
-
-    def __iter__(self):
-        import pickle
-        import zlib
-
-        if self._fh is None:
-            return
-        self._fh.flush()
-        self._fh.seek(0)
-        while True:
-            head = self._fh.read(4)
-            if len(head) < 4:
-                return
-            yield pickle.loads(zlib.decompress(self._fh.read(int.from_bytes(head, "little"))))
-
-    def close(self) -> None:
-        if self._fh is not None:
-            self._fh.close()
-            self._fh = None
-
-
-def _tasks(spool: _Spool, simulate, store, batch: _Batch, timeseries, limit, inflight: dict):
+def _tasks(spool: Spool, simulate, store, batch: _Batch, timeseries, limit, inflight: dict):
     """The second pass, over the spooled rows: tasks for the pool, decided rows stored on the way."""
     expect = code_version.versions()
     judged: dict = {}
