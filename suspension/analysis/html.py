@@ -1,4 +1,4 @@
-"""Minimal self-contained HTML for reports: inline CSS, no scripts, no network.
+"""One-file HTML for reports: inline CSS, images as data URIs, no scripts, no network.
 
 Every piece of text from the data (descriptions, error messages, factor
 names) goes through :func:`html.escape` or pandas' escaping, so a run's error
@@ -6,9 +6,11 @@ message cannot break the page.
 """
 from __future__ import annotations
 
+import base64
 import html
 import re
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import pandas as pd
 
@@ -23,6 +25,7 @@ td:first-child,th:first-child{text-align:left}
 img{max-width:100%;border:1px solid #e3e6ea;margin:.4em 0}
 .note{color:#555;font-size:.9em}.warn{background:#fff4e0;border-left:4px solid #f0a020;padding:.4em .8em}
 code{background:#f3f5f8;padding:0 .25em}
+@media print{nav{display:none}body{max-width:none}img,table{break-inside:avoid}h2,h3{break-after:avoid}}
 """
 
 
@@ -47,9 +50,15 @@ def para(text: str, cls: str | None = None) -> str:
     return f'<p{f" class={chr(34)}{cls}{chr(34)}" if cls else ""}>{esc(text)}</p>'
 
 
-def image(src: str, alt: str) -> str:
-    """An image beside the page (relative path)."""
-    return f'<img src="{esc(src)}" alt="{esc(alt)}">'
+def image(path, alt: str) -> str:
+    """A PNG embedded as a data URI, so the page is one file that works offline."""
+    data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
+    return f'<img src="data:image/png;base64,{data}" alt="{esc(alt)}">'
+
+
+def heading(text: str, level: int = 3) -> str:
+    """An escaped sub-heading (one per response, so every table says what it is)."""
+    return f"<h{level}>{esc(text)}</h{level}>"
 
 
 @dataclass

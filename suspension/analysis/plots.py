@@ -17,11 +17,12 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from .. import names
 from .effects import level_label
 from .table import describe_excluded
 
-_SIGNAL_LABELS = {"wheel_y_mm": "wheel centre height [mm]", "wheel_ay_ms2": "wheel centre acc. [m/s^2]",
-                  "tire_fz_N": "tire normal load [N]", "shock_length_mm": "shock length [mm]"}
+#: A legend longer than this covers the plot: levels of a numeric factor get a colour bar instead.
+MAX_LEGEND = 10
 
 
 def _grid(n: int, width: float = 4.2, height: float = 3.4, max_cols: int = 3):
@@ -65,9 +66,28 @@ def _groups(frame: pd.DataFrame, by: str | None):
 
 
 def _colours(frame: pd.DataFrame, by: str | None) -> dict:
-    """One fixed colour per group (suspension) across all panels of a figure."""
+    """The fixed colour of each group (suspension), the same in every figure of every report."""
     keys = [None] if by is None or by not in frame.columns else sorted(frame[by].astype(str).unique())
-    return {k: f"C{i % 10}" for i, k in enumerate(keys)}
+    return {k: "C0" if k is None else names.colour(k) for k in keys}
+
+
+def _level_colours(fig: Figure, ax, levels, factor: str):
+    """Colour per level: a colour bar for numeric levels, else a legend (see :data:`MAX_LEGEND`).
+
+    Returns (level -> colour, whether the caller should draw a legend).
+    """
+    levels = list(levels)
+    numeric = all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool)
+                  for v in levels)
+    if numeric and len(levels) > 1:
+        import matplotlib as mpl
+
+        lo, hi = float(min(levels)), float(max(levels))
+        norm = mpl.colors.Normalize(lo, hi if hi > lo else lo + 1.0)
+        cmap = mpl.colormaps["viridis"]
+        fig.colorbar(mpl.cm.ScalarMappable(norm=norm, cmap=cmap), ax=ax, label=names.label(factor))
+        return {v: cmap(norm(float(v))) for v in levels}, False
+    return {v: f"C{i % 10}" for i, v in enumerate(levels)}, len(levels) <= MAX_LEGEND
 
 
 def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension") -> str:
@@ -86,11 +106,13 @@ def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension"
                     label=None if key is None else str(key))
         if cats:
             ax.set_xticks(range(len(cats)), cats)
-        ax.set(xlabel=f + (" (binned)" if f in effects.attrs.get("binned", []) else ""), ylabel=response)
+        ax.set(xlabel=names.label(f), ylabel=names.label(response))
+        if f in effects.attrs.get("binned", []):
+            ax.set_title("binned into ranges", fontsize=8)
         ax.grid(True, alpha=0.3)
-        if by in sub.columns:
+        if by in sub.columns and sub[by].nunique() <= MAX_LEGEND:
             ax.legend(fontsize=8)
-    _title(fig, f"Main effects on {response} (mean per level)")
+    _title(fig, f"Main effects on {names.name(response).lower()} (mean per level)")
     return _save(fig, path, describe_excluded(effects.attrs))
 
 
@@ -101,15 +123,18 @@ def interaction_plot(inter: pd.DataFrame, path, by: str | None = "suspension") -
               for key, g in _groups(pair, by)]
     fig, axes = _grid(max(len(panels), 1))
     for ax, (a, b, key, g) in zip(axes, panels):
+        colour, legend = _level_colours(fig, ax, sorted(g["level_b"].unique()), b)
         for lb, line in g.groupby("level_b", sort=True):
             x, cats = _positions(line["level_a"])
-            ax.plot(x, line["mean"], marker="o", label=f"{b} = {level_label(lb)}")
+            ax.plot(x, line["mean"], marker="o", color=colour[lb],
+                    label=f"{names.name(b)} = {level_label(lb)}")
             if cats:
                 ax.set_xticks(range(len(cats)), cats)
-        ax.set(xlabel=a, ylabel=response, title=None if key is None else str(key))
+        ax.set(xlabel=names.label(a), ylabel=names.label(response), title=None if key is None else str(key))
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
-    _title(fig, f"Interactions on {response} (parallel lines: no interaction)")
+        if legend:
+            ax.legend(fontsize=7)
+    _title(fig, f"Interactions on {names.name(response).lower()} (parallel lines: no interaction)")
     return _save(fig, path, describe_excluded(inter.attrs))
 
 
@@ -136,13 +161,13 @@ def surface_contour(surface, x: str, y: str, path, data: pd.DataFrame | None = N
     ax = fig.add_subplot(1, 1, 1)
     cs = ax.contourf(mx, my, z, levels=14, cmap="viridis")
     ax.contour(mx, my, z, levels=14, colors="k", linewidths=0.4, alpha=0.5)
-    fig.colorbar(cs, ax=ax, label=surface.response)
+    fig.colorbar(cs, ax=ax, label=names.label(surface.response))
     if data is not None and {x, y} <= set(data.columns):
         ax.scatter(data[x], data[y], s=24, c="w", edgecolors="k", linewidths=0.8, label="runs",
                    clip_on=False, zorder=3)
         ax.legend(fontsize=8, loc="upper right")
-    ax.set(xlabel=x, ylabel=y, title=f"{surface.response}, order {surface.order}: "
-           f"R² {surface.r2:.3f}, Q² {surface.q2:.3f}")
+    ax.set(xlabel=names.label(x), ylabel=names.label(y), title=f"{names.name(surface.response)}, order "
+           f"{surface.order}: R² {surface.r2:.3f}, Q² {surface.q2:.3f}")
     footer = describe_excluded(surface.attrs) + ("; held: " + ", ".join(held) if held else "")
     return _save(fig, path, footer)
 
@@ -159,13 +184,15 @@ def sensitivity_plot(sens: pd.DataFrame, path, by: str | None = "suspension") ->
         for k, (col, conf) in enumerate(pairs):
             ax.bar(pos + (k - 0.5) * 0.38, g[col], width=0.38, label=col,
                    yerr=None if conf is None else g[conf], capsize=3)
-        ax.set_xticks(pos, [f.split(".", 1)[-1] for f in g["factor"]], rotation=20, ha="right")
-        ax.set(title=None if key is None else str(key), ylabel="index" if sobol else "elementary effect")
+        ax.set_xticks(pos, [names.name(f) for f in g["factor"]], rotation=20, ha="right")
+        ax.set(title=None if key is None else str(key), xlabel=names.label("factor"),
+               ylabel=names.label("sobol_index" if sobol else "morris_effect"))
         ax.grid(True, axis="y", alpha=0.3)
         ax.legend(fontsize=8)
     name = "Sobol indices" if sobol else "Morris screening"
     note = "" if sens.attrs.get("complete", True) else " (INCOMPLETE design: lost blocks dropped)"
-    _title(fig, f"{name} of {sens.attrs.get('response', '')}{note}")
+    response = names.name(sens.attrs.get("response", "")).lower()
+    _title(fig, f"{name} of {response}{note}" + (" (bars: 95 % confidence intervals)" if sobol else ""))
     return _save(fig, path, describe_excluded(sens.attrs))
 
 
@@ -182,7 +209,10 @@ def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = 
     ax.plot(line[a], line[b], "k-", lw=1, alpha=0.7)
     ax.scatter(front[a], front[b], s=60, facecolors="none", edgecolors="r", linewidths=1.5,
                label=f"Pareto front ({len(front)})")
-    ax.set(xlabel=f"{a} ({sa})", ylabel=f"{b} ({sb})", title="Pareto front")
+    word = {"min": "lower", "max": "higher"}
+    ax.set(xlabel=names.label(a), ylabel=names.label(b),
+           title=f"Pareto front: {word.get(sa, sa)} {names.name(a).lower()}, "
+                 f"{word.get(sb, sb)} {names.name(b).lower()}")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return _save(fig, path, describe_excluded(front.attrs))
@@ -190,16 +220,24 @@ def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = 
 
 def curves_plot(ceff: pd.DataFrame, path, by: str | None = "suspension") -> str:
     """Mean curve per factor level against WT, one panel per ``by`` group (WL/WT per level)."""
-    groups = _groups(ceff, by)
+    factor, quantity = ceff.attrs.get("factor", ""), ceff.attrs.get("quantity", "")
+    # Curves by suspension: one panel, each suspension in its own colour.
+    groups = [(None, ceff)] if factor == by else _groups(ceff, by)
     fig, axes = _grid(len(groups), width=5.0, max_cols=2)
     for ax, (key, g) in zip(axes, groups):
+        levels = sorted(g["level"].unique(), key=lambda v: (str(type(v)), v))
+        if factor == by:
+            colour, legend = {v: names.colour(v) for v in levels}, len(levels) <= MAX_LEGEND
+        else:
+            colour, legend = _level_colours(fig, ax, levels, factor)
         for level, line in g.groupby("level", sort=True):
-            ax.plot(line["wt_mm"], line["mean"], label=level_label(level))
-        ax.set(xlabel="wheel travel WT [mm]", ylabel=ceff.attrs.get("quantity", ""),
+            ax.plot(line["wt_mm"], line["mean"], color=colour[level], label=level_label(level))
+        ax.set(xlabel=names.label("wt_mm"), ylabel=names.label(quantity),
                title=None if key is None else str(key))
         ax.grid(True, alpha=0.3)
-        ax.legend(title=ceff.attrs.get("factor"), fontsize=7, title_fontsize=7)
-    _title(fig, f"{ceff.attrs.get('quantity')} per level of {ceff.attrs.get('factor')}")
+        if legend:
+            ax.legend(title=names.name(factor), fontsize=7, title_fontsize=7)
+    _title(fig, f"{names.name(quantity)} by {names.name(factor).lower()}")
     attrs = dict(ceff.attrs)
     return _save(fig, path, describe_excluded(attrs))
 
@@ -214,9 +252,10 @@ def timeseries_plot(ts: pd.DataFrame, runs: dict, path,
     for ax, sig in zip(axes, signals):
         for run_id, label in runs.items():
             line = ts[(ts["run_id"] == run_id) & (ts["signal"] == sig)].sort_values("t_s")
-            ax.plot(line["t_s"], line["value"], label=label)
-        ax.set(xlabel="time [s]", ylabel=_SIGNAL_LABELS.get(sig, sig))
+            ax.plot(line["t_s"], line["value"], label=label, color=names.colour(str(label).split(" ")[0]))
+        ax.set(xlabel=names.label("t_s"), ylabel=names.label(sig))
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    _title(fig, "Fig. 10/11: " + " and ".join(signals))
+        if len(runs) <= MAX_LEGEND:
+            ax.legend(fontsize=8)
+    _title(fig, "Fig. 10/11: " + " and ".join(names.name(s_).lower() for s_ in signals))
     return _save(fig, path)

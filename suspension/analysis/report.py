@@ -2,6 +2,8 @@
 
 Sections, in order, each present only when it applies:
 
+Suspensions compared      two or more suspensions: per point, every metric with Δ %
+                          against the reference, and Fig. 10/11 overlaid (report_compare)
 Study (always)            description, design method and options, factors, responses
 Runs by status (always)   counts per suspension and status; when any run is not ok,
                           the distinct error messages and the failure rates per factor level
@@ -15,16 +17,21 @@ Kinetostatic curves       WL/WT per factor level, when curves.parquet exists
 Time series (Fig. 10/11)  chosen runs, when timeseries.parquet exists
 
 A section that cannot be computed (an :class:`AnalysisError`: too few runs,
-lost Sobol blocks, ...) shows the reason instead of numbers. Images are PNGs
-beside ``index.html``, so the folder is self-contained.
+lost Sobol blocks, ...) shows the reason instead of numbers. A response that
+is constant (or NaN) in every ok run is listed as "constant (value)" and not
+analysed. Images are embedded as data URIs, so ``index.html`` alone is the
+report (the PNGs are also left beside it). Labels come from :mod:`suspension.names`.
 """
 from __future__ import annotations
 
 import json
+import os
+import uuid
 from pathlib import Path
 
 import pandas as pd
 
+from .. import names
 from ..results import read_results, results_folder
 from . import html as h
 from . import plots
@@ -52,12 +59,14 @@ class _Writer:
         self.runs = runs = mask_foreign_factors(runs)
         self.factors = varying(runs, [f for f in factor_columns(runs) if f != BY])
         self.page = h.Page(f"Study report: {out.parent.name}")
+        self.constant = constant_responses(runs, responses)
+        self.responses = [r for r in responses if r not in self.constant]
 
     def figure(self, parts: list, name: str, draw, *args, **kwargs) -> None:
-        """Draw a PNG beside the page and reference it."""
+        """Draw a PNG beside the page and embed it."""
         path = self.out / f"{h.slug(name)}.png"
         draw(*args, path, **kwargs)
-        parts.append(h.image(path.name, name))
+        parts.append(h.image(path, name))
 
     def guarded(self, parts: list, what: str, fn) -> None:
         """Run one analysis; an AnalysisError becomes a visible note, not a crash."""
@@ -70,14 +79,22 @@ class _Writer:
     def study_section(self) -> None:
         s = self.page.section("Study")
         s.append(h.para(self.study.get("description") or "(no description in manifest.json)"))
-        opts = {k: v for k, v in self.design.items() if k != "factors"}
-        options = {"method": self.method, **opts}
-        s.append(h.para("Design: " + ", ".join(f"{k} = {v}" for k, v in options.items())))
         specs = self.design.get("factors") or {f: "(from table)" for f in self.factors}
-        s.append(h.table(pd.DataFrame({"factor": list(specs),
-                                       "specification": [json.dumps(v) for v in specs.values()]})))
+        if specs:
+            opts = {k: v for k, v in self.design.items() if k != "factors"}
+            options = {"method": self.method, **opts}
+            s.append(h.para("Design: " + ", ".join(f"{k} = {v}" for k, v in options.items())))
+            s.append(h.table(pd.DataFrame({"factor": [names.label(f) for f in specs],
+                                           "column": list(specs),
+                                           "specification": [json.dumps(v) for v in specs.values()]})))
+        else:
+            s.append(h.para("Design: no factors; one run per suspension."))
+        shown = ", ".join(names.label(r) for r in self.responses) or "none"
         s.append(h.para(f"{len(self.runs)} rows, {self.runs['point'].nunique()} design points; "
-                        f"responses shown: {', '.join(self.responses)}", "note"))
+                        f"responses analysed: {shown}", "note"))
+        if self.constant:
+            s.append(h.para("Not analysed, the same in every ok run: " + "; ".join(
+                f"{names.label(r)}: constant ({v})" for r, v in self.constant.items()), "note"))
 
     def status_section(self) -> None:
         s = self.page.section("Runs by status")
@@ -104,8 +121,12 @@ class _Writer:
         return h.para("Failure rates per factor level:") + h.table(fr[cols])
 
     def main_effects_section(self) -> None:
+        if not self.factors:
+            return  # one point per suspension: the comparison section says it all
         s = self.page.section("Main effects")
         for r in self.responses:
+            s.append(h.heading(names.label(r)))
+
             def one(r=r):
                 me = main_effects(self.runs, r, self.factors or None, by=BY)
                 self.figure(s, f"main_effects_{r}", plots.main_effects_plot, me)
@@ -115,7 +136,8 @@ class _Writer:
                     # Lost runs unbalance a grid: a level mean then mixes other factors unevenly.
                     s.append(h.para("Unbalanced: some levels have fewer runs than others (see count); "
                                     "their means are not adjusted for the missing combinations.", "warn"))
-                s.append(h.table(me.assign(level=me["level"].map(level_label))))
+                s.append(h.table(me.assign(level=me["level"].map(level_label),
+                                           factor=me["factor"].map(names.label))))
             self.guarded(s, f"main effects of {r}", one)
 
     def interactions_section(self) -> None:
@@ -123,6 +145,8 @@ class _Writer:
             return
         s = self.page.section("Interactions")
         for r in self.responses:
+            s.append(h.heading(names.label(r)))
+
             def one(r=r):
                 it = interactions(self.runs, r, self.factors, by=BY)
                 self.figure(s, f"interactions_{r}", plots.interaction_plot, it)
@@ -143,12 +167,12 @@ class _Writer:
             surf = fit_surface(g, r, order=2)
         except AnalysisError:
             surf = fit_surface(g, r, order=1)
-        s.append(f"<h3>{h.esc(r)} — {h.esc(key)}</h3>")
+        s.append(h.heading(f"{names.label(r)} — {key}"))
         s.append(h.para(f"order {surf.order}: R² = {surf.r2:.4f}, LOO Q² = {surf.q2:.4f}; "
                         + describe_excluded(surf.attrs), "note"))
         s.append(h.table(surf.coefficients, index=True))
         s.append(h.para("Ranking by |standardised coefficient|: "
-                        + ", ".join(surf.ranking["term"].head(6))))
+                        + ", ".join(surf.ranking["term"].head(6)), "note"))
         numeric = [f for f in surf.ranking["term"] if f in surf.coding and surf.coding[f][0] == "numeric"]
         if len(numeric) >= 2:
             used, _ = split_usable(g, [r, *surf.factors])
@@ -164,17 +188,18 @@ class _Writer:
             self.guarded(s, f"{method} of {r}", lambda r=r: self._sensitivity(s, r, method))
 
     def _sensitivity(self, s: list, r: str, method: str) -> None:
-        s.append(f"<h3>{h.esc(r)}</h3>")
-        try:
-            res = sensitivity(self.runs, r, method, design=self.design or None)
-        except AnalysisError as err:
-            if "missing='drop'" not in str(err):
-                raise
-            res = sensitivity(self.runs, r, method, design=self.design or None, missing="drop")
-            s.append(h.para(f"{err} — shown below with the complete blocks only: "
+        s.append(h.heading(names.label(r)))
+        res = sensitivity(self.runs, r, method, design=self.design or None, missing="drop")
+        if not res.attrs["complete"]:
+            s.append(h.para("Some runs were lost, so only the complete "
+                            + ("trajectories" if method == "morris" else "base samples")
+                            + " are analysed (wider intervals): "
                             + ", ".join(f"{k}: {v['blocks_used']} of {v['blocks_total']}"
-                                        for k, v in res.attrs["groups"].items()), "warn"))
+                                        for k, v in res.attrs["groups"].items())
+                            + "; `suspension run` the study again to retry the lost runs.", "warn"))
         self.figure(s, f"{method}_{r}", plots.sensitivity_plot, res)
+        if method == "sobol":
+            s.append(h.para(sobol_note(res), "note"))
         skipped = ", ".join(map(str, res.attrs["skipped"]))
         s.append(h.para(describe_excluded(res.attrs)
                         + (f"; not analysed (the design's factors are not theirs): {skipped}"
@@ -184,15 +209,15 @@ class _Writer:
 
     def pareto_section(self, objectives: dict | None) -> None:
         objectives = objectives or {r: default_sense(r) for r in self.responses[:2]}
-        if len(objectives) < 2:
-            return
+        if len(objectives) < 2 or not self.factors:
+            return  # without a factor the "front" is one run per suspension
         s = self.page.section("Pareto front")
 
         def one():
             front = pareto(self.runs, objectives)
             used, _ = split_usable(self.runs, list(objectives))
             self.figure(s, "pareto", plots.pareto_plot, used, front)
-            s.append(h.para(", ".join(f"{k}: {v}" for k, v in objectives.items()) + "; "
+            s.append(h.para(", ".join(f"{names.name(k)}: {v}" for k, v in objectives.items()) + "; "
                             + describe_excluded(front.attrs), "note"))
             cols = ["run_id", "point", BY, *self.factors, *objectives]
             s.append(h.table(front[[c for c in dict.fromkeys(cols) if c in front.columns]]))
@@ -204,12 +229,13 @@ class _Writer:
         s = self.page.section("Kinetostatic curves")
         # Scenario factors (speed, road) cannot change a kinetostatic curve.
         geometric = [f for f in self.factors if not f.startswith("scenario.")]
-        for f in (geometric or [BY])[:4]:
+        for f in geometric or [BY]:
             def one(f=f):
                 ce = curve_effects(curves, f, "wheel_load_N", runs=self.runs)
                 self.figure(s, f"curves_wheel_load_{f}", plots.curves_plot, ce)
                 s.append(h.para(describe_excluded(ce.attrs), "note"))
-            self.guarded(s, f"WL/WT per level of {f}", one)
+            s.append(h.heading(f"Wheel load against wheel travel, by {names.name(f)}"))
+            self.guarded(s, f"WL/WT by {names.name(f)}", one)
 
     def timeseries_section(self, ts: pd.DataFrame | None, chosen: dict | None) -> None:
         if ts is None or ts.empty:
@@ -227,9 +253,48 @@ class _Writer:
         s.append(h.para("runs: " + ", ".join(f"{v} = {k}" for k, v in chosen.items()), "note"))
 
 
+def stored_series(ts: pd.DataFrame):
+    """``run_ids -> (signals, {})`` from a study's ``timeseries.parquet`` alone (no run specs)."""
+    from ..study.series import long_to_signals
+
+    def series(run_ids):
+        have = set(ts["run_id"].unique())
+        return {r: long_to_signals(ts[ts["run_id"] == r]) for r in run_ids if r in have}, {}
+    return series
+
+
+def constant_responses(runs: pd.DataFrame, responses) -> dict:
+    """``{response: shown value}`` of responses with one value (or none) over the ok runs."""
+    ok = runs[runs["status"].astype(str) == OK]
+    out = {}
+    for r in responses:
+        values = ok[r].dropna().unique() if r in ok.columns else []
+        if len(values) == 0:
+            out[r] = "NaN"
+        elif len(values) == 1:
+            out[r] = f"{values[0]:.4g}" if is_numeric(ok[r]) else str(values[0])
+    return out
+
+
+def sobol_note(res: pd.DataFrame) -> str:
+    """Whether S1 > ST anywhere, and whether their 95 % intervals explain it."""
+    over = res[res["S1"] > res["ST"]]
+    if over.empty:
+        return "S1 ≤ ST for every factor, as it must be (bars: 95 % confidence intervals)."
+    beyond = over[over["S1"] - over["S1_conf"] > over["ST"] + over["ST_conf"]]
+    who = ", ".join(f"{names.name(f)}" + (f" ({k})" if BY in over.columns else "")
+                    for f, k in zip(over["factor"], over[BY] if BY in over.columns else over["factor"]))
+    if beyond.empty:
+        return (f"S1 > ST for {who}, but within their 95 % confidence intervals: sampling error, "
+                "consistent with S1 = ST (no interactions); more samples narrow the intervals.")
+    return (f"S1 > ST beyond the 95 % confidence intervals for {who}: the estimate has not "
+            "converged; raise design.samples.")
+
+
 def write_report(results_dir, responses=None, *, objectives: dict | None = None,
-                 timeseries_runs: dict | None = None) -> str:
-    """Write ``results_dir/report/index.html`` and its PNGs; return the page's path.
+                 timeseries_runs: dict | None = None, series=None, points=None,
+                 reference: str | None = None) -> str:
+    """Write ``results_dir/report/index.html`` (one file, images embedded); return its path.
 
     Parameters
     ----------
@@ -243,8 +308,18 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         Pareto objectives ``{response: "min"|"max"}``; default the first two
         responses with :func:`~suspension.analysis.pareto.default_sense`.
     timeseries_runs : dict, optional
-        ``run_id -> label`` for Fig. 10/11; default the lowest point with stored series.
+        ``run_id -> label`` for Fig. 10/11 of a one-suspension study; default
+        the lowest point with stored series.
+    series : callable, optional
+        ``run_ids -> (signals, specs)`` for the comparison's Fig. 10/11
+        (:func:`suspension.study.series.run_signals`); None: no such figures.
+    points : list of int, optional
+        Design points shown in detail in the comparison (at most 4).
+    reference : str, optional
+        The suspension others are compared with (default ``reference``).
     """
+    from .report_compare import comparison_section
+
     runs, manifest, curves, ts = read_results(results_dir)
     results_dir = results_folder(results_dir)
     declared = (manifest.get("resolved_study") or {}).get("responses") or []
@@ -258,6 +333,11 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     for old in out.glob("*.png"):  # stale figures of a previous report would mislead
         old.unlink()
     w = _Writer(out, runs, manifest, responses)
+    several = BY in runs.columns and runs[BY].nunique() > 1
+    if series is None and ts is not None:
+        series = stored_series(ts)
+    if several:
+        comparison_section(w, series, points, reference)
     w.study_section()
     w.status_section()
     w.main_effects_section()
@@ -266,7 +346,10 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     w.sensitivity_section()
     w.pareto_section(objectives)
     w.curves_section(curves)
-    w.timeseries_section(ts, timeseries_runs)
+    if not several:
+        w.timeseries_section(ts, timeseries_runs)
     path = out / "index.html"
-    path.write_text(w.page.render(), encoding="utf-8")
+    tmp = out / f".index.html.{os.getpid()}.{uuid.uuid4().hex}.tmp"
+    tmp.write_text(w.page.render(), encoding="utf-8")
+    os.replace(tmp, path)
     return str(path)

@@ -1,12 +1,12 @@
 """One module per subcommand, each with HELP, add_arguments(parser) and run(args)."""
 from __future__ import annotations
 
-from . import animate, check, curves, describe, fit, gc, nightly, report, rerun, run, simulate, validate
+from . import animate, check, compare, curves, describe, fit, gc, nightly, report, rerun, run, simulate, validate
 from . import list as list_
 
 COMMANDS = {
     "curves": curves, "describe": describe, "fit": fit, "check": check,            # kinetostatics
     "simulate": simulate, "animate": animate,                                      # multibody
     "run": run, "validate": validate, "list": list_, "rerun": rerun, "gc": gc,     # studies
-    "report": report, "nightly": nightly,                                          # analysis, gate
+    "report": report, "compare": compare, "nightly": nightly,                      # analysis, gate
 }

@@ -43,7 +43,7 @@ def run(args) -> int:
     for t, sol in zip(templates, sols):
         s = summary(t, sol)
         lines.append(f"{t.name}: static rear load {s['rear_static_load_N']:.0f} N, suspension share "
-                     f"{s['suspension_static_load_N']:.0f} N, sag {s['sag_mm']:.1f} mm ({s['sag_pct']:.0f} % of "
+                     f"{s['suspension_static_load_N']:.0f} N, kinetostatic sag {s['sag_mm']:.1f} mm ({s['sag_pct']:.0f} % of "
                      f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}")
     from ..config.runspec import match_reference_of
 

@@ -60,25 +60,26 @@ def run(args) -> int:
         before = record["metrics"].get(key, math.nan)
         print(f"{key.ljust(width)}  {value:12.6g}  (stored {before:.6g})")
     if args.plot and signals:
-        _plot(signals, out / "signals.png", run_id)
+        _plot(signals, out / "signals.png",
+              f"{spec.get('suspension', 'run')}, {spec.get('scenario_name', 'scenario')} at "
+              f"{spec['scenario'].get('speed_kmh', float('nan')):g} km/h (run {run_id[:8]})")
     print(f"wrote {out}", file=sys.stderr)
     return 0
 
 
 def _plot(signals: dict, path: Path, title: str) -> None:
-    import matplotlib
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from .. import names
 
-    names = [k for k in signals if k != "t_s"]
-    fig, axes = plt.subplots(len(names), 1, figsize=(8, 1.8 * len(names)), sharex=True, squeeze=False)
-    for ax, name in zip(axes[:, 0], names):
-        ax.plot(signals["t_s"], signals[name], lw=0.8)
-        ax.set_ylabel(name, fontsize=8)
+    keys = [k for k in signals if k != "t_s"]
+    fig = Figure(figsize=(8, 1.9 * len(keys) + 0.4))
+    axes = fig.subplots(len(keys), 1, sharex=True, squeeze=False)
+    for ax, key in zip(axes[:, 0], keys):
+        ax.plot(signals["t_s"], signals[key], lw=0.8)
+        ax.set_ylabel(names.label(key), fontsize=7)
         ax.grid(alpha=0.3)
-    axes[-1, 0].set_xlabel("t_s")
-    fig.suptitle(f"run {title}")
+    axes[-1, 0].set_xlabel(names.label("t_s"))
+    fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    plt.close(fig)

@@ -54,8 +54,12 @@ def run(args) -> int:
             print(f"{name}: {err}", file=sys.stderr)
             return 1
     table = _table(results, specs, scenario.kind)
-    with pd.option_context("display.max_columns", None, "display.width", 250, "display.float_format", "{:.4g}".format):
-        print(table.to_string(index=False))
+    if len(results) > 1 and scenario.kind != "static_sweep":
+        _print_comparison(table)
+    else:
+        with pd.option_context("display.max_columns", None, "display.width", 250,
+                               "display.float_format", "{:.4g}".format):
+            print(table.to_string(index=False))
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
@@ -68,6 +72,15 @@ def run(args) -> int:
             for path in dynamics_figures(results, specs, out):
                 print(f"wrote {path}", file=sys.stderr)
     return 0
+
+
+def _print_comparison(table: pd.DataFrame) -> None:
+    """Two or more suspensions: the metrics side by side with Δ %, as ``suspension compare`` prints them."""
+    from ..analysis.compare import compare
+    from .compare import print_comparison
+
+    runs = table.assign(point=0, run_id=table["suspension"], status="ok")
+    print_comparison(compare(runs))
 
 
 def _table(results: dict, specs: dict, kind: str) -> pd.DataFrame:

@@ -11,9 +11,9 @@ from .schema import suggest
 
 from ..kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
 
-#: Responses the study driver computes beside the metrics (suspension.study.kin_error,
-#: suspension.study.wheel_columns); ``runs.parquet`` has them after the metric columns.
-RESULT_COLUMNS = ("kin_max_error_pct", *WHEEL_COLUMNS)
+#: Responses the study driver computes beside the metrics (suspension.study.kin_sag,
+#: .kin_error, .wheel_columns); ``runs.parquet`` has them after the metric columns.
+RESULT_COLUMNS = ("sag_kin_mm", "kin_max_error_pct", *WHEEL_COLUMNS)
 
 
 def known_responses() -> list[str]:

@@ -1,26 +1,87 @@
 """Paper Fig. 10 (wheel-centre height) and Fig. 11 (wheel-centre vertical acceleration).
 
-Reference lines as in the paper: the unloaded tire radius above the flat road
-(where the axle would be without tire deflection) and the same above the bump
-tops; the static axle height sits below the first by the tire deflection.
-Bump passages (the wheel centre over each bump) are shaded.
+Reference lines as in the paper: the road under the axle lifted by R0, the
+unloaded tire radius R0 above the flat road (where the axle would be without tire
+deflection) and R0 above the bump tops; the static axle height sits below R0
+by the tire deflection. Bump passages (the wheel centre over each bump) are
+shaded. Each suspension keeps its colour of :func:`suspension.names.colour`.
+
+Built on :class:`matplotlib.figure.Figure` (no pyplot state), so reports can be
+drawn from several threads or processes.
 """
 from __future__ import annotations
 
-import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from ..road import bump_windows_m, road_section  # noqa: E402
+from .. import names
+from ..road import bump_windows_m, build_road, road_section
 
 
-def _bumps_s(scenario: dict):
+def _road(scenario: dict):
+    """(road section, bump windows [s], road height under the axle as a function of t [mm])."""
     road = road_section(scenario)
     speed = scenario["speed_kmh"] / 3.6
     if not road or speed <= 0.0:
-        return road, []
-    return road, [(x0 / speed, x1 / speed) for x0, x1 in bump_windows_m(road, where="scenario.road")]
+        return road, [], None
+    windows = [(x0 / speed, x1 / speed) for x0, x1 in bump_windows_m(road, where="scenario.road")]
+    profile = build_road(road, where="scenario.road")
+    # The axle starts above x = 0 and moves at the bench speed.
+    return road, windows, lambda t: 1000.0 * profile.height_m(speed * np.asarray(t, dtype=float))
+
+
+def _panel(ax, signal: str, series: dict, scenario: dict | None, r0_mm: float | None) -> None:
+    road, bumps, height = _road(scenario) if scenario else ({}, [], None)
+    for t0, t1 in bumps:
+        ax.axvspan(t0, t1, color="0.92", lw=0)
+    t_all = np.concatenate([np.asarray(sig["t_s"]) for _, sig in series.values()])
+    for label, (suspension, sig) in series.items():
+        ax.plot(sig["t_s"], sig[signal], lw=1.0, color=names.colour(suspension), label=label)
+    if signal == "wheel_y_mm" and r0_mm is not None:
+        if height is not None and t_all.size:
+            t = np.linspace(t_all.min(), t_all.max(), 2000)
+            # The road lifted by R0: where a rigid wheel of radius R0 would carry the axle.
+            ax.plot(t, r0_mm + height(t), color="0.35", lw=0.9, label="road + R0")
+        ax.axhline(r0_mm, color="k", ls="--", lw=0.8, label=f"R0 ({r0_mm:.0f} mm)")
+        if road.get("kind") in ("bumps", "step"):
+            top = r0_mm + road["height_mm"]
+            ax.axhline(top, color="k", ls=":", lw=0.8, label=f"R0 + {road['height_mm']:g} mm")
+    ax.set(xlabel=names.label("t_s"), ylabel=names.label(signal))
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right", ncol=2)
+
+
+def overlay_figure(series: dict, scenario: dict, r0_mm: float, path, title: str,
+                   signals=("wheel_y_mm", "wheel_ay_ms2")) -> str:
+    """Fig. 10 and Fig. 11 of several runs overlaid, one panel per signal.
+
+    Parameters
+    ----------
+    series : dict
+        legend label -> (suspension name, signals dict with ``t_s`` and ``signals``).
+    scenario : dict or None
+        The runs' resolved scenario (a run spec's ``scenario``): speed and road;
+        None draws no road.
+    r0_mm : float or None
+        Unloaded tire radius [mm]; None draws no R0 lines.
+    path : path
+        PNG to write.
+    title : str
+        Figure title (people's words: suspension and conditions, not a run id).
+
+    Returns
+    -------
+    str
+        ``path``.
+    """
+    fig = Figure(figsize=(10, 3.6 * len(signals) + 0.5))
+    axes = [fig.add_subplot(len(signals), 1, i + 1) for i in range(len(signals))]
+    for ax, sig in zip(axes, signals):
+        _panel(ax, sig, series, scenario, r0_mm)
+    fig.suptitle(title, fontsize=10.5)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    return str(path)
 
 
 def dynamics_figures(results: dict, specs: dict, out_dir) -> list:
@@ -30,32 +91,14 @@ def dynamics_figures(results: dict, specs: dict, out_dir) -> list:
     """
     first = next(iter(specs.values()))
     scenario = first["scenario"]
-    road, bumps = _bumps_s(scenario)
     r0_mm = 1000.0 * first["tire"]["radius_m"]
+    series = {name: (name, res["signals"]) for name, res in results.items()}
+    where = f"{first['scenario_name']} at {scenario['speed_kmh']:g} km/h"
     paths = []
-    for fname, signal, ylabel, title in (
-            ("fig10_wheel_height.png", "wheel_y_mm", "wheel-centre height above the flat road [mm]",
-             "Wheel-centre height (paper Fig. 10)"),
-            ("fig11_wheel_acceleration.png", "wheel_ay_ms2", "wheel-centre vertical acceleration [m/s$^2$]",
-             "Wheel-centre vertical acceleration (paper Fig. 11)")):
-        fig, ax = plt.subplots(figsize=(10, 4.8))
-        for t0, t1 in bumps:
-            ax.axvspan(t0, t1, color="0.9", lw=0)
-        for name, res in results.items():
-            sig = res["signals"]
-            ax.plot(sig["t_s"], sig[signal], lw=1.0, label=name)
-        if signal == "wheel_y_mm":
-            ax.axhline(r0_mm, color="k", ls="--", lw=0.8, label=f"road + R0 ({r0_mm:.0f} mm)")
-            if road.get("kind") in ("bumps", "step"):
-                top = r0_mm + road["height_mm"]
-                ax.axhline(top, color="k", ls=":", lw=0.8, label=f"bump top + R0 ({top:.0f} mm)")
-        ax.set(xlabel="time [s]", ylabel=ylabel,
-               title=f"{title}: {first['scenario_name']} at {scenario['speed_kmh']:g} km/h")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, loc="upper right")
-        fig.tight_layout()
+    for fname, signal, title in (
+            ("fig10_wheel_height.png", "wheel_y_mm", "Wheel-centre height (paper Fig. 10)"),
+            ("fig11_wheel_acceleration.png", "wheel_ay_ms2", "Wheel-centre vertical acceleration (paper Fig. 11)")):
         path = f"{out_dir}/{fname}"
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        overlay_figure(series, scenario, r0_mm, path, f"{title}: {where}", signals=(signal,))
         paths.append(path)
     return paths

@@ -147,10 +147,11 @@ def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None
 
 def _derived(study, by_id: dict, store: Store) -> dict:
     """Curves of every stored run (computed here, ~8 ms each, once) and the responses made from them."""
-    from . import curve_records, kin_error
+    from . import curve_records, kin_error, kin_sag
 
     curve_records.fill_missing(store, by_id)
-    return {kin_error.COLUMN: kin_error.errors(by_id, kin_error.reference_curve(study), store.read_curves)}
+    return {kin_sag.COLUMN: kin_sag.sags(by_id),
+            kin_error.COLUMN: kin_error.errors(by_id, kin_error.reference_curve(study), store.read_curves)}
 
 
 def _feasibility(params: dict, run_id: str, store: Store, judged: dict) -> str | None:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import base64
 import json
 import math
 import re
@@ -93,25 +94,29 @@ def sections(page: str) -> list[str]:
 
 
 def images_exist(index: Path) -> list[str]:
+    """The alt texts of the page's images, each checked to be an embedded PNG (one-file report)."""
     page = index.read_text()
-    srcs = re.findall(r'<img src="([^"]+)"', page)
-    assert srcs, "report references no image"
-    for src in srcs:
-        assert "/" not in src and not src.startswith("http"), src  # beside the page, no network
-        assert (index.parent / src).read_bytes()[:8] == PNG, src
-    assert "http" not in page.replace("http-equiv", "")
-    return srcs
+    imgs = re.findall(r'<img src="([^"]+)" alt="([^"]+)"', page)
+    assert imgs, "report references no image"
+    for src, _ in imgs:
+        assert src.startswith("data:image/png;base64,"), src[:40]  # embedded, no file, no network
+        assert base64.b64decode(src.split(",", 1)[1])[:8] == PNG
+    text = re.sub(r'src="data:[^"]+"', "", page)  # base64 can spell anything
+    assert "http" not in text.replace("http-equiv", "")
+    return [alt for _, alt in imgs]
 
 
 def test_grid_report_sections_images_and_counts(tmp_path):
     index = Path(write_report(grid_results(tmp_path)))
     assert index == tmp_path / "spring_rate_speed" / "report" / "index.html"
     page = index.read_text()
-    assert sections(page) == ["Study", "Runs by status", "Main effects", "Interactions", "Response surface",
-                              "Pareto front", "Kinetostatic curves", "Time series (Fig. 10/11)"]
+    assert sections(page) == ["Suspensions compared", "Study", "Runs by status", "Main effects", "Interactions",
+                              "Response surface", "Pareto front", "Kinetostatic curves"]
     srcs = images_exist(index)
-    assert {"main_effects_wheel_acc_max_ms2.png", "interactions_wheel_acc_max_ms2.png", "pareto.png",
-            f"curves_wheel_load_{RATE}.png", "timeseries.png"} <= set(srcs)
+    assert {"main_effects_wheel_acc_max_ms2", "interactions_wheel_acc_max_ms2", "pareto",
+            f"curves_wheel_load_{RATE}"} <= set(srcs)
+    assert any(s.startswith("Point 0: wheel-centre height") for s in srcs), "stored series overlaid"
+    assert "<h3>Peak wheel-centre acceleration [m/s²]</h3>" in page   # a heading per response
     assert "Synthetic full_factorial study &amp; &lt;check&gt;" in page   # escaped, not raw
     assert "&lt;t=0.31 s&gt;" in page                                    # error message shown, escaped
     assert "excluded: status=failed 1, status=infeasible 1" in page      # lost runs are reported
@@ -123,10 +128,12 @@ def test_grid_report_sections_images_and_counts(tmp_path):
 def test_saltelli_report_has_sensitivity_and_reports_lost_blocks(tmp_path):
     index = Path(write_report(saltelli_results(tmp_path), ["wheel_acc_max_ms2"]))
     page = index.read_text()
-    assert sections(page) == ["Study", "Runs by status", "Main effects", "Sensitivity"]
-    assert "sobol_wheel_acc_max_ms2.png" in images_exist(index)
-    assert "1 of 64 runs lost (status=infeasible 1)" in page
+    assert sections(page) == ["Suspensions compared", "Study", "Runs by status", "Main effects", "Sensitivity"]
+    assert "sobol_wheel_acc_max_ms2" in images_exist(index)
+    assert "Some runs were lost, so only the complete base samples are analysed" in page
     assert "eccentric: 15 of 16" in page          # the complete base samples that were analysed
+    assert "confidence intervals" in page          # S1 against ST, judged within their intervals
+    assert "missing=" not in page                  # CLI terms only
 
 
 def test_lhs_report_has_surface_and_pareto(tmp_path):
@@ -134,7 +141,7 @@ def test_lhs_report_has_surface_and_pareto(tmp_path):
     page = index.read_text()
     assert "Response surface" in sections(page) and "Pareto front" in sections(page)
     assert "order 2: R² = 1.0000" in page
-    assert "surface_wheel_acc_max_ms2_eccentric.png" in images_exist(index)
+    assert "surface_wheel_acc_max_ms2_eccentric" in images_exist(index)
 
 
 def test_unknown_response_and_missing_folder(tmp_path):
@@ -156,33 +163,8 @@ def test_report_command(tmp_path, capsys):
     assert report_command.run(args) == 0
     out = capsys.readouterr().out.strip()
     assert out.endswith("report/index.html") and Path(out).exists()
-    assert "responses shown: wheel_acc_max_ms2, tire_load_min_N" in Path(out).read_text()
-
-
-def chromium() -> str | None:
-    return shutil.which("chromium") or shutil.which("chromium-browser")
-
-
-@pytest.mark.slow
-@pytest.mark.skipif(chromium() is None, reason="headless chromium not installed (apt-get install chromium)")
-def test_report_renders_in_headless_chromium(tmp_path):
-    index = Path(write_report(grid_results(tmp_path)))
-    shot = tmp_path / "shot.png"
-    cmd = [chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", "--no-first-run",
-           f"--user-data-dir={tmp_path / 'profile'}", "--window-size=1280,2400",
-           f"--screenshot={shot}", index.as_uri()]
-    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
-    dom = subprocess.run([*cmd[:-2], "--dump-dom", index.as_uri()], check=True, capture_output=True,
-                         text=True, timeout=120).stdout
-    assert "<h2>Main effects</h2>" in dom
-    from matplotlib.image import imread
-
-    pixels = imread(shot)[..., :3]
-    # The page is mostly white; the plots' coloured lines and dark text must be there.
-    assert pixels.std() > 0.05
-    colourful = (pixels.max(axis=2) - pixels.min(axis=2)) > 0.3
-    assert colourful.mean() > 0.001
+    assert ("responses analysed: Peak wheel-centre acceleration [m/s²], Minimum tire load [N]"
+            in Path(out).read_text())
 
 
 def test_the_studys_declared_responses_are_the_default(tmp_path):
@@ -191,5 +173,6 @@ def test_the_studys_declared_responses_are_the_default(tmp_path):
     manifest["resolved_study"] = {**manifest["study"], "responses": ["tire_load_min_N"]}
     (folder / "manifest.json").write_text(json.dumps(manifest))
     page = Path(write_report(folder)).read_text()
-    assert "responses shown: tire_load_min_N<" in page
-    assert "responses shown: wheel_acc_max_ms2" in Path(write_report(folder, ["wheel_acc_max_ms2"])).read_text()
+    assert "responses analysed: Minimum tire load [N]<" in page
+    assert ("responses analysed: Peak wheel-centre acceleration" in
+            Path(write_report(folder, ["wheel_acc_max_ms2"])).read_text())

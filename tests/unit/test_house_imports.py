@@ -27,7 +27,7 @@ FLOORS = (
     ("suspension.multibody",),
     ("suspension.config",),
     ("suspension.kinetostatics", "suspension.road", "suspension.metrics", "suspension.errors",
-     "suspension.folders"),
+     "suspension.folders", "suspension.names", "suspension.delta"),
 )
 
 
