@@ -56,6 +56,14 @@ def run(args) -> int:
     table = _table(results, specs, scenario.kind)
     if len(results) > 1 and scenario.kind != "static_sweep":
         _print_comparison(table)
+    elif scenario.kind != "static_sweep":
+        # One run: a metric per line, named for people (the CSV keeps the column names).
+        from .. import names
+
+        for col in table.columns[1:]:
+            value = table[col].iloc[0]
+            if value == value:  # NaN: the metric does not apply to this scenario
+                print(f"{names.label(col):<45} {value:.4g}")
     else:
         with pd.option_context("display.max_columns", None, "display.width", 250,
                                "display.float_format", "{:.4g}".format):

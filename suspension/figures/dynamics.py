@@ -35,8 +35,10 @@ def _panel(ax, signal: str, series: dict, scenario: dict | None, r0_mm: float | 
     for t0, t1 in bumps:
         ax.axvspan(t0, t1, color="0.92", lw=0)
     t_all = np.concatenate([np.asarray(sig["t_s"]) for _, sig in series.values()])
-    for label, (suspension, sig) in series.items():
-        ax.plot(sig["t_s"], sig[signal], lw=1.0, color=names.colour(suspension), label=label)
+    for k, (label, (suspension, sig)) in enumerate(series.items()):
+        # The first (the reference) wider underneath, so nearly equal runs both stay visible.
+        ax.plot(sig["t_s"], sig[signal], lw=2.2 if k == 0 and len(series) > 1 else 1.0,
+                color=names.colour(suspension), label=label)
     if signal == "wheel_y_mm" and r0_mm is not None:
         if height is not None and t_all.size:
             t = np.linspace(t_all.min(), t_all.max(), 2000)

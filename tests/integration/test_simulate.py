@@ -100,7 +100,8 @@ def test_cli_writes_files_and_figures(tmp_path):
     r = _cli("simulate", "reference", "eccentric", "--scenario", "leyni", "--out", str(out), "--plot",
              "--set", "scenario.road.count=1", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert "wheel_rise_max_mm" in r.stdout and "eccentric" in r.stdout
+    # Two templates: the comparison table, metrics named for people, Δ % against the reference.
+    assert "Peak wheel-centre rise above static [mm]" in r.stdout and "Δ % eccentric" in r.stdout
     table = pd.read_csv(out / "metrics.csv")
     assert list(table["suspension"]) == BOTH and table.columns[0] == "suspension"
     ts = pd.read_parquet(out / "timeseries.parquet")
