@@ -73,3 +73,19 @@ def test_replicate_columns(tmp_path):
     assert list(table["replicate"]) == [0, 1, 0, 1] and table["run_id"].nunique() == 4
     assert table.groupby("replicate")["road_seed"].nunique().eq(1).all()
     assert table["road_seed"].nunique() == 2
+
+
+def test_kinetostatic_sag_beside_the_multibody_one(tmp_path):
+    from suspension import kinetostatics
+    from suspension.config.templates import load_suspension
+
+    path = tmp_path / "g.yaml"
+    path.write_text(GEOMETRY)
+    run(str(path), tmp_path / "res")
+    table = load_results("g", tmp_path / "res").set_index(["point", "suspension"])
+    # The shipped reference at every point (its geometry is not a factor): what `curves` prints.
+    ref_sag = kinetostatics.sag_mm(load_suspension("reference").params)
+    assert (table.xs("reference", level="suspension")["sag_kin_mm"] == ref_sag).all()
+    assert 90.0 < ref_sag < 100.0
+    # The eccentric with DE = 240 mm cannot move over its travel: no sag to report.
+    assert math.isnan(table.loc[(2, "eccentric"), "sag_kin_mm"])
