@@ -24,8 +24,8 @@ th,td{border:1px solid #d8dde6;padding:.2em .55em;text-align:right}th{background
 td:first-child,th:first-child{text-align:left}
 img{max-width:100%;border:1px solid #e3e6ea;margin:.4em 0}
 .note{color:#555;font-size:.9em}.warn{background:#fff4e0;border-left:4px solid #f0a020;padding:.4em .8em}
-code{background:#f3f5f8;padding:0 .25em}
-@media print{nav{display:none}body{max-width:none}img,table{break-inside:avoid}h2,h3{break-after:avoid}}
+code{background:#f3f5f8;padding:0 .25em}.tbl{overflow-x:auto;max-width:100%}
+@media print{nav{display:none}body{max-width:none}.tbl{overflow:visible}img,table{break-inside:avoid}h2,h3{break-after:avoid}}
 """
 
 
@@ -41,8 +41,9 @@ def slug(text: str) -> str:
 
 def table(frame: pd.DataFrame, float_format: str = "{:.4g}", index: bool = False) -> str:
     """A DataFrame as an escaped HTML table."""
-    return frame.to_html(index=index, border=0, escape=True, na_rep="–",
-                         float_format=lambda v: float_format.format(v))
+    # A wide table scrolls in its own box instead of widening the page.
+    return '<div class="tbl">' + frame.to_html(index=index, border=0, escape=True, na_rep="–",
+                                               float_format=lambda v: float_format.format(v)) + "</div>"
 
 
 def para(text: str, cls: str | None = None) -> str:

@@ -210,9 +210,9 @@ def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = 
     ax.scatter(front[a], front[b], s=60, facecolors="none", edgecolors="r", linewidths=1.5,
                label=f"Pareto front ({len(front)})")
     word = {"min": "lower", "max": "higher"}
-    ax.set(xlabel=names.label(a), ylabel=names.label(b),
-           title=f"Pareto front: {word.get(sa, sa)} {names.name(a).lower()}, "
-                 f"{word.get(sb, sb)} {names.name(b).lower()}")
+    ax.set(xlabel=names.label(a), ylabel=names.label(b))
+    ax.set_title(textwrap.fill(f"Pareto front: {word.get(sa, sa)} {names.name(a).lower()}, "
+                               f"{word.get(sb, sb)} {names.name(b).lower()}", 60), fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return _save(fig, path, describe_excluded(front.attrs))
@@ -237,7 +237,7 @@ def curves_plot(ceff: pd.DataFrame, path, by: str | None = "suspension") -> str:
         ax.grid(True, alpha=0.3)
         if legend:
             ax.legend(title=names.name(factor), fontsize=7, title_fontsize=7)
-    _title(fig, f"{names.name(quantity)} by {names.name(factor).lower()}")
+    _title(fig, f"{names.name(quantity)} by {names.name(factor)}")
     attrs = dict(ceff.attrs)
     return _save(fig, path, describe_excluded(attrs))
 

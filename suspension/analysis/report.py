@@ -118,7 +118,8 @@ class _Writer:
         fr = failure_rates(self.runs, self.factors, by=BY)
         cols = [c for c in fr.columns if c == "factor" or c == BY or c == "level" or c == "n"
                 or c.startswith("frac_")]
-        return h.para("Failure rates per factor level:") + h.table(fr[cols])
+        return h.para("Failure rates per factor level:") + h.table(fr[cols].assign(
+            factor=fr["factor"].map(names.label)))
 
     def main_effects_section(self) -> None:
         if not self.factors:
