@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from .. import names
 from .effects import level_label
@@ -106,6 +107,8 @@ def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension"
                     label=None if key is None else str(key))
         if cats:
             ax.set_xticks(range(len(cats)), cats)
+        else:
+            ax.xaxis.set_major_locator(MaxNLocator(5))  # bin centres are long numbers: keep ticks apart
         ax.set(xlabel=names.label(f), ylabel=names.label(response))
         if f in effects.attrs.get("binned", []):
             ax.set_title("binned into ranges", fontsize=8)

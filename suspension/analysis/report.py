@@ -197,7 +197,8 @@ class _Writer:
                             + " are analysed (wider intervals): "
                             + ", ".join(f"{k}: {v['blocks_used']} of {v['blocks_total']}"
                                         for k, v in res.attrs["groups"].items())
-                            + "; `suspension run` the study again to retry the lost runs.", "warn"))
+                            + ". Infeasible geometries stay lost; `suspension run` the study again "
+                            "retries failed and timed-out runs.", "warn"))
         self.figure(s, f"{method}_{r}", plots.sensitivity_plot, res)
         if method == "sobol":
             s.append(h.para(sobol_note(res), "note"))
@@ -206,7 +207,7 @@ class _Writer:
                         + (f"; not analysed (the design's factors are not theirs): {skipped}"
                            if skipped else ""),
                         "note"))
-        s.append(h.table(res))
+        s.append(h.table(res.assign(factor=res["factor"].map(names.label))))
 
     def pareto_section(self, objectives: dict | None) -> None:
         objectives = objectives or {r: default_sense(r) for r in self.responses[:2]}
@@ -283,7 +284,8 @@ def sobol_note(res: pd.DataFrame) -> str:
     if over.empty:
         return "S1 ≤ ST for every factor, as it must be (bars: 95 % confidence intervals)."
     beyond = over[over["S1"] - over["S1_conf"] > over["ST"] + over["ST_conf"]]
-    who = ", ".join(f"{names.name(f)}" + (f" ({k})" if BY in over.columns else "")
+    several = BY in over.columns and res[BY].nunique() > 1
+    who = "; ".join(names.name(f) + (f" ({k})" if several else "")
                     for f, k in zip(over["factor"], over[BY] if BY in over.columns else over["factor"]))
     if beyond.empty:
         return (f"S1 > ST for {who}, but within their 95 % confidence intervals: sampling error, "
