@@ -87,7 +87,8 @@ def compare(runs: pd.DataFrame, metrics=None, *, reference: str | None = None) -
     factors = varying(runs, [f for f in factor_columns(runs) if f != BY])
     rows, lost = [], 0
     for point, g in runs.groupby("point", sort=True):
-        good = ok[ok["point"] == point].groupby(BY, sort=False).first()
+        # Replicates (random roads) of a point are averaged before they are compared.
+        good = ok[ok["point"] == point].groupby(BY, sort=False)[metrics].mean()
         if ref not in good.index:
             lost += 1
             continue

@@ -80,7 +80,12 @@ def _figure(w, s: list, point, ref: str, series) -> None:
         s.append(h.para("no time series: the study stores none and this report was not asked to "
                         "repeat runs", "note"))
         return
-    signals, specs = series(list(ids))
+    try:
+        signals, specs = series(list(ids))
+    except Exception as err:  # noqa: BLE001 -- a run that cannot be repeated costs its figure only
+        s.append(h.para(f"point {point}: the runs could not be repeated for Fig. 10/11 "
+                        f"({type(err).__name__}: {err}); `suspension rerun` shows the whole story", "warn"))
+        return
     have = [r for r in ids if r in signals and "wheel_y_mm" in signals[r]]
     if not have:
         s.append(h.para(f"point {point}: no wheel signals to draw", "note"))

@@ -99,3 +99,13 @@ def test_print_comparison_shows_an_overview_for_many_points():
     text = buf.getvalue()
     assert text.startswith("Δ % over all compared points") and "+10.0 %" in text
     assert math.isclose(compare(pd.DataFrame(rows))["delta_pct"].iloc[0], 10.0)
+
+
+def test_replicates_of_a_point_are_averaged_before_the_delta():
+    rows = [{"run_id": f"{s}{k}", "point": 0, "suspension": s, "replicate": k, "wheel_acc_max_ms2": v,
+             "status": "ok"}
+            for s, values in (("reference", (100.0, 110.0)), ("eccentric", (90.0, 120.0)))
+            for k, v in enumerate(values)]
+    cmp = compare(pd.DataFrame(rows))
+    assert cmp["value"].iloc[0] == 105.0 and cmp["reference_value"].iloc[0] == 105.0
+    assert cmp["verdict"].iloc[0] == SAME
