@@ -88,6 +88,19 @@ RESULTS: dict[str, Quantity] = {
     "frame_mtvv_ms2": _m("Frame MTVV", "m/s²", "lower", rel=_F),
     # Kinetostatics on a 2 mm grid: differences below 0.01 %-points are interpolation.
     "kin_max_error_pct": _m("Max wheel-load error vs reference", "%", "lower", mm=0.01),
+    # Wheel-referenced numbers at the kinetostatic sag (exact kinetostatics: no accuracy floor
+    # beyond round-off, and no better direction: they are design choices, not merits).
+    "lever_ratio_sag": Quantity("Lever ratio at sag"),
+    "wheel_rate_sag_N_per_mm": Quantity("Wheel rate at sag", "N/mm"),
+    "damping_wheel_bump_Ns_per_m": Quantity("Damping at the wheel, bump", "N s/m"),
+    "damping_wheel_rebound_Ns_per_m": Quantity("Damping at the wheel, rebound", "N s/m"),
+    "damping_ratio_bump": Quantity("Damping ratio, bump"),
+    "damping_ratio_rebound": Quantity("Damping ratio, rebound"),
+    "sprung_mass_kg": Quantity("Sprung corner mass", "kg"),
+    "unsprung_mass_eff_kg": Quantity("Effective unsprung mass", "kg", "lower"),
+    "body_freq_hz": Quantity("Body natural frequency", "Hz"),
+    "wheel_hop_freq_hz": Quantity("Wheel-hop natural frequency", "Hz"),
+    "damper_match_k": Quantity("Damper match factor"),
 }
 
 #: Time signals of a multibody run.
@@ -142,7 +155,7 @@ OTHER: dict[str, Quantity] = {
 }
 
 # Unit suffixes of column and key names, longest first so "N_per_mm" wins over "mm".
-_UNITS = [("N_per_mm", "N/mm"), ("N_per_m", "N/m"), ("ms175", "m/s^1.75"), ("ms2", "m/s²"),
+_UNITS = [("N_per_mm", "N/mm"), ("Ns_per_m", "N s/m"), ("N_per_m", "N/m"), ("hz", "Hz"), ("ms175", "m/s^1.75"), ("ms2", "m/s²"),
           ("kmh", "km/h"), ("kg_m2", "kg·m²"), ("deg", "deg"), ("pct", "%"), ("mm", "mm"),
           ("Nm", "N·m"), ("kg", "kg"), ("Hz", "Hz"), ("N", "N"), ("m", "m"), ("s", "s")]
 

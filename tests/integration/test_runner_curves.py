@@ -35,7 +35,7 @@ def test_curves_and_kin_error_of_every_feasible_run(tmp_path):
     table = load_results("g", tmp_path / "res")
     curves = pd.read_parquet(tmp_path / "res" / "g" / "curves.parquet")
     cols = list(table.columns)
-    assert cols[cols.index("kin_max_error_pct"):cols.index("status")] == list(RESULT_COLUMNS), \
+    assert cols[cols.index("sag_kin_mm"):cols.index("status")] == list(RESULT_COLUMNS), \
         "the result columns beside the metrics"
     infeasible = table[table["status"] == "infeasible"]
     assert len(infeasible) == 2 and not set(infeasible["run_id"]) & set(curves["run_id"])
