@@ -12,7 +12,8 @@ from .schema import suggest
 from ..kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
 
 #: Responses the study driver computes beside the metrics (suspension.study.kin_error,
-#: suspension.study.wheel_columns); ``runs.parquet`` has them after the metric columns.
+#: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``); ``runs.parquet``
+#: has them after the metric columns.
 RESULT_COLUMNS = ("kin_max_error_pct", *WHEEL_COLUMNS)
 
 

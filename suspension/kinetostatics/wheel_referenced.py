@@ -30,7 +30,7 @@ from .damper import at_sag, effective_curve, low_speed_slopes_N_s_per_m
 from .masses import SHOCK_LOWER_SHARE, link_properties
 
 #: Result columns, in the order the tables show them.
-COLUMNS = ("lever_ratio_sag", "wheel_rate_sag_N_per_mm", "damping_wheel_bump_Ns_per_m",
+COLUMNS = ("sag_kin_mm", "lever_ratio_sag", "wheel_rate_sag_N_per_mm", "damping_wheel_bump_Ns_per_m",
            "damping_wheel_rebound_Ns_per_m", "damping_ratio_bump", "damping_ratio_rebound",
            "sprung_mass_kg", "unsprung_mass_eff_kg", "body_freq_hz", "wheel_hop_freq_hz", "damper_match_k")
 
@@ -172,7 +172,7 @@ def wheel_quantities(params: dict, damper_curve: dict, tire_rate_N_per_m: float,
     # (the two masses are < 0.01 % apart at the shipped sags).
     body, hop = quarter_car_freqs_hz(ms, 2.0 * t, rate_N_per_m, tire_rate_N_per_m)
     critical = 2.0 * math.sqrt(rate_N_per_m * ms) if rate_N_per_m > 0 else math.nan
-    return {"lever_ratio_sag": lr, "wheel_rate_sag_N_per_mm": rate_N_per_m / 1000.0,
+    return {"sag_kin_mm": float(sag), "lever_ratio_sag": lr, "wheel_rate_sag_N_per_mm": rate_N_per_m / 1000.0,
             "damping_wheel_bump_Ns_per_m": bump, "damping_wheel_rebound_Ns_per_m": rebound,
             "damping_ratio_bump": bump / critical, "damping_ratio_rebound": rebound / critical,
             "sprung_mass_kg": ms, "unsprung_mass_eff_kg": 2.0 * t / v_b ** 2, "body_freq_hz": body,
