@@ -141,7 +141,7 @@ def add_section(page, out, runs: pd.DataFrame) -> None:
     table = contact_table(runs)
     s = page.section("Tire contact")
     contact_map_plot(table, out / "contact_map.png")
-    s.append(h.image("contact_map.png", "minimum tire load over static load against ramp length"))
+    s.append(h.image(out / "contact_map.png", "minimum tire load over static load against ramp length"))
     wide = table.pivot_table(index=["speed_kmh", "spring_pct", "ramp_mm"], columns="suspension",
                              values=[RATIO, "liftoff_s"]).reset_index()
     wide.columns = [" ".join(str(p) for p in c if p != "").strip() for c in wide.columns]

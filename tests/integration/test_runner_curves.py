@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import io
 import math
-import shutil
 
 import pandas as pd
 import test_runner_support as fake
@@ -12,6 +11,7 @@ from suspension import load_results
 from suspension.config.responses import RESULT_COLUMNS
 from suspension.study import runner
 from suspension.study.curve_records import QUANTITIES
+from suspension.study.store import Store
 
 GEOMETRY = """\
 suspensions: [reference, eccentric]
@@ -54,7 +54,9 @@ def test_curves_of_stored_runs_are_filled_without_simulating(tmp_path):
     path.write_text(GEOMETRY)
     run(str(path), tmp_path / "res")
     before = pd.read_parquet(tmp_path / "res" / "g" / "curves.parquet")
-    shutil.rmtree(tmp_path / "res" / "g" / "curves")  # a store written before curves existed
+    store = Store(tmp_path / "res" / "g")
+    store.index.delete_curves(list(set(store.index.curve_digests().values())))  # a store from before curves
+    store.close()
     summary = run(str(path), tmp_path / "res")
     assert summary["runs_executed"] == 0
     pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "res" / "g" / "curves.parquet"), before)
@@ -73,3 +75,19 @@ def test_replicate_columns(tmp_path):
     assert list(table["replicate"]) == [0, 1, 0, 1] and table["run_id"].nunique() == 4
     assert table.groupby("replicate")["road_seed"].nunique().eq(1).all()
     assert table["road_seed"].nunique() == 2
+
+
+def test_kinetostatic_sag_beside_the_multibody_one(tmp_path):
+    from suspension import kinetostatics
+    from suspension.config.templates import load_suspension
+
+    path = tmp_path / "g.yaml"
+    path.write_text(GEOMETRY)
+    run(str(path), tmp_path / "res")
+    table = load_results("g", tmp_path / "res").set_index(["point", "suspension"])
+    # The shipped reference at every point (its geometry is not a factor): what `curves` prints.
+    ref_sag = kinetostatics.sag_mm(load_suspension("reference").params)
+    assert (table.xs("reference", level="suspension")["sag_kin_mm"] == ref_sag).all()
+    assert 90.0 < ref_sag < 100.0
+    # The eccentric with DE = 240 mm cannot move over its travel: no sag to report.
+    assert math.isnan(table.loc[(2, "eccentric"), "sag_kin_mm"])

@@ -61,6 +61,7 @@ def test_report_has_the_contact_section(tmp_path):
     _runs(_gentle).to_parquet(folder / "runs.parquet", index=False)
     (folder / "manifest.json").write_text(json.dumps({"study": {"description": "map", "design": {"method": "list"}}}))
     page = open(write_report(folder, ["tire_load_min_ratio"]), encoding="utf-8").read()
-    assert "Tire contact" in page and "contact_map.png" in page
+    section = page[page.index('<section id="tire_contact">'):]
+    assert "data:image/png;base64," in section  # the figure, embedded
     assert "at 45 km/h for every suspension and spring level (and every longer ramp): 500 mm" in page
     assert (folder / "report" / "contact_map.png").read_bytes()[:8] == PNG
