@@ -144,7 +144,9 @@ def add_section(page, out, runs: pd.DataFrame) -> None:
     s.append(h.image(out / "contact_map.png", "minimum tire load over static load against ramp length"))
     wide = table.pivot_table(index=["speed_kmh", "spring_pct", "ramp_mm"], columns="suspension",
                              values=[RATIO, "liftoff_s"]).reset_index()
-    wide.columns = [" ".join(str(p) for p in c if p != "").strip() for c in wide.columns]
+    heads = {"speed_kmh": "speed [km/h]", "spring_pct": "spring rate [%]", "ramp_mm": "ramp [mm]",
+             RATIO: "min. tire load / static,", "liftoff_s": "lift-off [s],"}
+    wide.columns = [" ".join(heads.get(str(p), str(p)) for p in c if p != "").strip() for c in wide.columns]
     s.append(h.table(wide, float_format="{:.3g}"))
     ramp = shortest_ramp(table)
     verdict = (f"shortest ramp keeping >= {100 * CONTACT_RATIO:g} % of the static load at {BENCH_SPEED_KMH:g} km/h "
