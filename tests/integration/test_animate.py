@@ -33,7 +33,9 @@ def test_every_bump_passage_gets_enough_frames(speed_kmh):
 
 
 def test_without_slow_motion_a_passage_is_about_one_frame():
-    spec = _spec("eccentric")
+    # the sharp bench: a 0.2 m bump plus the tire's reach passes in 0.038 s at 45 km/h,
+    # under one 25 fps frame (leyni's 0.9 m bumps take 0.094 s, three frames)
+    spec = _spec("eccentric", "leyni_sharp")
     windows = animation.slow_windows_s(spec)
     times = animation.frame_times_s(spec["scenario"]["duration_s"], windows, slow_motion=False)
     t0, t1, _ = windows[0]
