@@ -239,10 +239,11 @@ def test_ramp_mm_sets_both_ramps_and_an_own_ramp_key_wins():
 
 def test_leyni_ramp_is_one_scenario_key():
     from suspension.config.scenarios import load_scenario
-    shipped, longer = load_scenario("leyni").road, load_scenario("leyni", {"road.ramp_mm": 400.0}).road
-    r0, r1 = build_road(shipped), build_road(longer)
-    assert np.diff(r0.x_m)[1:4].tolist() == pytest.approx([0.05, 0.1, 0.05])
-    assert np.diff(r1.x_m)[1:4].tolist() == pytest.approx([0.4, 0.1, 0.4])
+    shipped, sharp = load_scenario("leyni").road, load_scenario("leyni", {"road.ramp_mm": 50.0}).road
+    r0, r1 = build_road(shipped), build_road(sharp)
+    assert np.diff(r0.x_m)[1:4].tolist() == pytest.approx([0.4, 0.1, 0.4])  # the contact map's 400 mm
+    assert np.diff(r1.x_m)[1:4].tolist() == pytest.approx([0.05, 0.1, 0.05])
+    assert build_road(load_scenario("leyni_sharp").road).x_m.tolist() == r1.x_m.tolist()  # the old road exactly
 
 
 @pytest.mark.parametrize("spec, keys, text", [
