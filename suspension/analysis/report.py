@@ -322,6 +322,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         The suspension others are compared with (default ``reference``).
     """
     from .report_compare import comparison_section
+    from .report_mechanism import mechanism_section
 
     runs, manifest, curves, ts = read_results(results_dir)
     results_dir = results_folder(results_dir)
@@ -342,6 +343,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     if several:
         comparison_section(w, series, points, reference)
     w.study_section()
+    mechanism_section(w)
     w.status_section()
     w.main_effects_section()
     w.interactions_section()
