@@ -11,7 +11,7 @@ params alone (~8 ms with numpy), not of the dynamic run. Computing it from the
 stored run's params before each compaction means it exists for runs stored
 before curves did (no re-simulation), for runs whose simulation failed or
 timed out (the geometry is still valid), and it keeps this code out of the
-model's hash (``code_version.MODEL_SOURCES``), so adding curves changed no
+model's hash (the worker never imports it, see ``code_version``), so adding curves changed no
 run_id. Infeasible runs have no curves: their loop does not close over the travel.
 
 The grid is coarse on purpose: :data:`STEP_MM` = 2 mm (86 points over 170 mm).

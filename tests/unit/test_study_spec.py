@@ -71,13 +71,6 @@ def test_a_test_double_never_shares_ids_with_the_model():
     assert identity.run_id(s, None) == identity.run_id(s, "suspension.multibody.simulate:simulate")
 
 
-def test_model_version_hashes_model_sources_only():
-    files = [p.relative_to(code_version.PACKAGE_DIR).as_posix() for p in code_version._files()]
-    assert "metrics.py" in files and "config/runspec.py" in files and "road.py" in files
-    assert any(f.startswith("kinetostatics/") for f in files)
-    assert not any(f.startswith(("commands/", "analysis/")) or f == "cli.py" for f in files)
-
-
 def test_combination_rejected_by_cross_checks_is_infeasible(tmp_path):
     text = """\
 suspensions: [eccentric]
