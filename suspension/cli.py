@@ -64,6 +64,14 @@ def _build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def os_error_line(err: OSError) -> str:
+    """One line for a failed read or write: the file (shortened) and the system's reason."""
+    name = str(err.filename) if err.filename is not None else ""
+    name = name if len(name) <= 120 else name[:60] + "..." + name[-40:]
+    reason = err.strerror or type(err).__name__
+    return f"{name}: {reason}" if name else f"cannot read or write a file: {reason}"
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
         args = _build_parser().parse_args(argv)
@@ -77,6 +85,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except BrokenPipeError:  # output piped into head & co.
         return 0
+    except OSError as err:  # a read-only or full disk, a name too long: the environment, not our code
+        if os.environ.get("SUSPENSION_DEBUG") == "1":
+            raise
+        print(os_error_line(err), file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

@@ -11,13 +11,15 @@ and the environment are those of the call):
 - results: ``--results``, else ``$SUSPENSION_RESULTS``, else ``./results``;
 - baselines: ``--baselines``, else ``./baselines``.
 
-Standard library only: every floor may ask where things are.
+Standard library (and the error family) only: every floor may ask where things are.
 """
 from __future__ import annotations
 
 import os
 from importlib import resources
 from pathlib import Path
+
+from .errors import UsageError
 
 #: The user's folders and the environment variable that may name each.
 USER_FOLDERS = {"studies": None, "results": "SUSPENSION_RESULTS", "baselines": None}
@@ -57,15 +59,28 @@ def user_folder(kind: str, given: str | Path | None = None) -> Path:
     -------
     pathlib.Path
         Relative paths stay relative to the working folder of the call.
+
+    Raises
+    ------
+    UsageError
+        The folder's path exists and is not a folder (``--results FILE``).
     """
     if kind not in USER_FOLDERS:
         raise ValueError(f"unknown folder kind {kind!r}; expected one of {', '.join(USER_FOLDERS)}")
-    if given:
-        return Path(given)
     variable = USER_FOLDERS[kind]
-    if variable and os.environ.get(variable):
-        return Path(os.environ[variable])
-    return Path(kind)
+    if given:
+        folder = Path(given)
+    elif variable and os.environ.get(variable):
+        folder = Path(os.environ[variable])
+    else:
+        folder = Path(kind)
+    try:
+        bad = folder.exists() and not folder.is_dir()
+    except OSError as err:  # a name too long for the file system
+        raise UsageError(f"--{kind}: {str(folder)[:80]}: {err.strerror}") from None
+    if bad:
+        raise UsageError(f"--{kind}: {folder} exists and is not a folder")
+    return folder
 
 
 def study_folders() -> list[Path]:

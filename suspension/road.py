@@ -142,7 +142,7 @@ def _check_spec(spec, where: str) -> dict:
         raise ConfigError([Problem(f"must be a mapping, got {type(spec).__name__}",
                                    key=where)])
     kind = spec.get("kind")
-    if kind not in _REQUIRED:
+    if not isinstance(kind, str) or kind not in _REQUIRED:
         msg = (f"unknown road {kind!r}; expected one of {', '.join(ROAD_KINDS)}"
                if "kind" in spec else f"missing; expected one of {', '.join(ROAD_KINDS)}")
         raise ConfigError([Problem(msg, key=f"{where}.kind")])
@@ -197,9 +197,27 @@ def _check_value(key: str, value) -> str | None:
     return None
 
 
+#: Upper bounds that keep a road's arrays (and the run's time steps) small:
+#: a road is checked before anything is built from it.
+MAX_COUNTS = {"count": 1000, "cycles": 1000}
+MAX_COURSE_M = 10_000.0
+MAX_ROAD_POINTS = 2_000_000
+
+
 def _check_consistency(s: dict, where: str) -> list[Problem]:
     """Problems between keys (each key on its own is already valid)."""
-    problems = []
+    problems = [Problem(f"must be <= {high}, got {s[key]!r}", key=f"{where}.{key}")
+                for key, high in MAX_COUNTS.items() if key in s and s[key] > high]
+    if problems:
+        return problems
+    length_m = _course_length(s)
+    if not length_m <= MAX_COURSE_M:
+        key = next((k for k in ("spacing_m", "length_m", "wavelength_m", "run_in_m", "run_out_m")
+                    if k in s and s[k] * s.get("count", s.get("cycles", 1)) >= length_m / 3), "length_m")
+        return [Problem(f"makes a course of {length_m:.4g} m; at most {MAX_COURSE_M:g} m", key=f"{where}.{key}")]
+    if s["kind"] == "iso8608" and s["length_m"] / s["dx_m"] > MAX_ROAD_POINTS:
+        return [Problem(f"gives {s['length_m'] / s['dx_m']:.3g} road points; at most {MAX_ROAD_POINTS}",
+                        key=f"{where}.dx_m")]
     if s["kind"] == "bumps" and s["count"] > 1:
         base_m = _bump_base_m(s)
         if s["spacing_m"] <= base_m:

@@ -9,6 +9,9 @@ import pandas as pd
 from ..config.templates import load_suspension
 from ..errors import UsageError
 
+#: Largest --load-factor: far beyond any design case (the paper's is 1), far below float overflow.
+MAX_LOAD_FACTOR = 1000.0
+
 HELP = ("joint forces, link stresses and safety factors over the travel, with link masses and inertias "
         "(exit 1 when a safety factor is below the template's structure.safety_factor_min)")
 
@@ -24,8 +27,9 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     from ..kinetostatics import check, structure
 
-    if not (math.isfinite(args.load_factor) and args.load_factor > 0):
-        raise UsageError(f"--load-factor: must be > 0, got {args.load_factor:g}")
+    # Bounded: a factor of 1e308 overflows the forces to inf (and the stresses to nan).
+    if not (math.isfinite(args.load_factor) and 0 < args.load_factor <= MAX_LOAD_FACTOR):
+        raise UsageError(f"--load-factor: must be > 0 and <= {MAX_LOAD_FACTOR:g}, got {args.load_factor:g}")
     if not args.step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
     if args.out and Path(args.out).suffix != ".csv":

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import sys
 
+from .run import positive_int
+
 HELP = "run every tagged study incrementally and compare it with its accepted baseline (exit 1 on regression)"
 
 
@@ -13,7 +15,7 @@ def add_arguments(p) -> None:
                    help="record the current results as baseline (every tagged study when none is named)")
     p.add_argument("--baselines", metavar="DIR", help="baselines folder (default: baselines/, tracked in git)")
     p.add_argument("--executor", choices=("serial", "process", "dask"))
-    p.add_argument("--workers", type=int)
+    p.add_argument("--workers", type=positive_int)
     p.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address, e.g. tcp://HOST:8786")
 
 

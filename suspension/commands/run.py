@@ -9,12 +9,15 @@ HELP = "run a study (a path or a name under studies/): only the runs not yet sto
 
 
 def positive_int(text: str) -> int:
+    from ..config.studies import MAX_WORKERS
+
+    shown = text if len(text) <= 20 else text[:17] + "..."
     try:
-        value = int(text)
+        value = int(text) if len(text) <= 12 else None
     except ValueError:
-        raise UsageError(f"--workers: must be an integer >= 1, got '{text}'") from None
-    if value < 1:
-        raise UsageError(f"--workers: must be an integer >= 1, got {value}")
+        value = None
+    if value is None or not 1 <= value <= MAX_WORKERS:
+        raise UsageError(f"--workers: must be an integer from 1 to {MAX_WORKERS}, got '{shown}'")
     return value
 
 
@@ -26,6 +29,8 @@ def add_arguments(p) -> None:
     p.add_argument("--scheduler", metavar="ADDR", help="an existing Dask scheduler, tcp://HOST:PORT (implies dask)")
     p.add_argument("--results", metavar="DIR", help="put NAME/ under DIR (default: $SUSPENSION_RESULTS, else ./results)")
     p.add_argument("--force", action="store_true", help="run every run again, stored or not")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="start as many local workers as asked for, even more than the CPUs")
 
 
 def run(args) -> int:
@@ -33,6 +38,7 @@ def run(args) -> int:
     from ..study.runner import run as run_study
 
     summary = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
-                        results_dir=user_folder("results", args.results), force=args.force)
+                        results_dir=user_folder("results", args.results), force=args.force,
+                        oversubscribe=args.oversubscribe)
     print(summary["line"], file=sys.stderr)
     return 0

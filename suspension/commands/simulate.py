@@ -34,6 +34,8 @@ def run(args) -> int:
 
     if args.plot and not args.out:
         raise UsageError("--plot: needs --out DIR (the figures are written there)")
+    if args.out and Path(args.out).exists() and not Path(args.out).is_dir():
+        raise UsageError(f"--out: {args.out} exists and is not a folder")
     keys = [_key(n) for n in args.suspensions]
     if len(set(keys)) != len(keys):
         raise UsageError(f"suspensions: each may be given once, got {' '.join(args.suspensions)}")

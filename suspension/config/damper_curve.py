@@ -18,6 +18,7 @@ import numpy as np
 
 from ..errors import ConfigError, Problem
 from .templates import find
+from .yamlio import read_text
 
 COLUMNS = ("velocity_m_per_s", "force_N")
 
@@ -30,10 +31,7 @@ def load_damper_curve(name_or_path: str, *, near: str | None = None) -> dict:
     """
     path = find(name_or_path, "curves", near=near, suffix=".csv")
     file = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as err:
-        raise ConfigError([Problem(f"cannot read file: {err.strerror}", file)]) from None
+    text = read_text(Path(path))
     curve = _parsed(file, text)
     return {"velocity_m_per_s": list(curve["velocity_m_per_s"]), "force_N": list(curve["force_N"]), "file": file}
 

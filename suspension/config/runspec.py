@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import json
 
-import yaml
-
 from .damper_curve import load_damper_curve
 from .scenarios import load_tire
 from .schema import raise_if, suggest
 from .solver import solver_settings
-from ..errors import Problem, UsageError
+from .yamlio import parse_value as yaml_value
+from ..errors import ConfigError, Problem, UsageError
 from ..kinetostatics import statics
+
 
 def resolve(template, scenario, solver: dict | None = None, *, match_reference: dict | None = None) -> dict:
     """The run spec of one suspension template in one scenario (see module doc).
@@ -82,19 +82,10 @@ def match_reference_of(templates) -> dict | None:
     return None
 
 
-def parse_value(text: str):
-    """A --set value as YAML would read it: 95 -> int, 1e-4 -> float, true -> bool, [1, 2] -> list."""
-    try:
-        value = yaml.safe_load(text)
-    except yaml.YAMLError:
-        return text
-    # YAML 1.1 reads '1e-4' as a string; a number is meant.
-    if isinstance(value, str):
-        try:
-            return float(value)
-        except ValueError:
-            return value
-    return value
+def parse_value(text: str, key: str | None = None):
+    """A --set value as a study file would read it (YAML 1.2 core): 95 -> int, 1e-4 -> float,
+    true -> bool, [1, 2] -> list; ``yes``, ``0x10``, ``1:30`` are errors with a hint."""
+    return yaml_value(text, "--set", key)
 
 
 def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dict, dict]:
@@ -118,7 +109,11 @@ def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dic
         if not dot or not rest:
             problems.append(Problem("must be <suspension>.<key>, scenario.<key> or solver.<key>", "--set", None, key))
             continue
-        value = parse_value(text)
+        try:
+            value = parse_value(text, key)
+        except ConfigError as err:
+            problems += err.problems
+            continue
         if head == "scenario":
             scenario[rest] = value
         elif head == "solver":

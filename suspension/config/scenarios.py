@@ -20,6 +20,8 @@ from .yamlio import flatten, load_yaml
 KINDS = ("leyni", "quarter_vehicle", "static_sweep")
 #: The flat road a bench needs before the first obstacle, whatever the speed.
 MIN_RUN_IN_S = 0.5
+#: Longest simulated time of one run: bounds its time steps and stored signals (~1e6 steps).
+MAX_DURATION_S = 600.0
 _POS = dict(low=0.0, low_open=True)
 
 TIRE_SCHEMA = {
@@ -50,7 +52,8 @@ SCENARIO_SCHEMA = {
                        doc="forward speed of the frame over the road"),
     "static_load_N": Field(float, "N", **_POS, required=False,
                            doc="static tire-road load; default: paper Eq. 2 from the suspension template"),
-    "duration_s": Field(float, "s", **_POS, required=False, doc="simulated time; default: the course at speed_kmh"),
+    "duration_s": Field(float, "s", **_POS, high=MAX_DURATION_S, required=False,
+                        doc="simulated time; default: the course at speed_kmh"),
     "release.wt_mm": Field(float, "mm", low=0.0, required=False,
                            doc="start at rest from this wheel travel (frame held at its static height)"),
     "model.damper_enabled": Field(bool, required=False, default=True, doc="damper curve on"),
@@ -87,11 +90,10 @@ def load_scenario(name_or_path: str, overrides: dict | None = None, override_whe
     doc = load_yaml(path)
     flat, lines, file = flatten(doc), dict(doc.lines), str(path)
     values, problems = validate(flat, SCENARIO_SCHEMA, file=file, lines=lines, ignore=("road.",))
-    raise_if(problems)
     overrides = dict(overrides or {})
-    values, problems = apply_overrides(values, overrides, SCENARIO_SCHEMA, override_where, prefix="scenario.",
-                                       passthrough=("road.",))
-    raise_if(problems)
+    values, found = apply_overrides(values, overrides, SCENARIO_SCHEMA, override_where, prefix="scenario.",
+                                    passthrough=("road.",))
+    raise_if(problems + found)  # the file's and the overrides' problems in one pass
 
     def where(key):  # file/line of a key: the override if it came from one
         if key in overrides:
@@ -133,7 +135,12 @@ def _cross_checks(v: dict, where) -> list[Problem]:
             problems.append(Problem(f"gives {flat_s:.2f} s of flat road before the first obstacle at "
                                     f"{v['speed_kmh']:g} km/h; needs >= {MIN_RUN_IN_S:g} s", *where("road.run_in_m")))
     if speed > 0.0 and "duration_s" not in v:
-        v["duration_s"] = length_m / speed
+        if length_m / speed > MAX_DURATION_S:
+            problems.append(Problem(f"takes {length_m / speed:.4g} s over the {length_m:.4g} m course; at most "
+                                    f"{MAX_DURATION_S:g} s (raise the speed or shorten the road)",
+                                    *where("speed_kmh")))
+        else:
+            v["duration_s"] = length_m / speed
     return problems
 
 

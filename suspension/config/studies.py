@@ -27,7 +27,7 @@ from ..errors import ConfigError, Problem, UsageError
 from .responses import check_responses
 from .schema import Field, suggest, validate
 from .suspension_schema import SCHEMAS
-from .templates import Template, load_suspension
+from .templates import Template, is_file, load_suspension
 from .yamlio import flatten, load_yaml
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
@@ -38,9 +38,14 @@ DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_orde
 RESERVED = ("scenario", "solver")
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 
+#: Most workers a study may ask for (local executors also cap at the CPUs).
+MAX_WORKERS = 1024
 OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run")}
 EXECUTION_SCHEMA = {
-    "workers": Field(int, low=1, required=False, doc="worker processes (default: the number of CPUs)"),
+    "workers": Field(int, low=1, high=MAX_WORKERS, required=False,
+                     doc="worker processes (default and cap: the number of CPUs, see --oversubscribe)"),
+    "max_runs": Field(int, low=1, high=10**9, required=False,
+                      doc="refuse a design with more rows than this (default 1 000 000)"),
     "timeout_s": Field(float, "s", low=0.0, low_open=True, required=False, doc="wall-time limit of one run"),
     "executor": Field(str, choices=("serial", "process", "dask"), required=False, doc="default executor"),
 }
@@ -79,6 +84,7 @@ class Study:
     nightly: dict = field(default_factory=dict)
     responses: list[str] = field(default_factory=list)
     problems: list[Problem] = field(default_factory=list)
+    yaml_problems: list[Problem] = field(default_factory=list)
 
     def problem(self, message: str, key: str) -> None:
         self.problems.append(Problem(message, self.file, line_of(key, self.lines), key))
@@ -96,7 +102,13 @@ class Study:
         """Why ``value`` is not allowed for ``factor``, or None (the templates' own checks)."""
         fld = self.field_of(factor)
         if fld is not None:
-            return fld.check(value)
+            head, _, rest = factor.partition(".")
+            text = fld.check(value)
+            if text is None and rest in FILE_KEYS and head in self.members:
+                member = self.members[head].template
+                bad = referenced_files({rest: value}, member.file)
+                text = "; ".join(str(p) if p.file else p.message for _, p in bad) or None
+            return text
         head, _, rest = factor.partition(".")
         if head != "scenario":
             return None
@@ -105,6 +117,33 @@ class Study:
         except ConfigError as err:
             return "; ".join(p.message for p in err.problems)
         return None
+
+
+#: Template keys that name another file, which must load and pass its own schema.
+FILE_KEYS = ("tire", "damper.curve")
+
+
+def referenced_files(params: dict, near: str) -> list[tuple[str, Problem]]:
+    """(key, problem) for every tire or damper curve named in ``params`` that does not load.
+
+    ``validate`` must refuse what ``run`` would fail on: a tire or curve is read
+    when a run is resolved, so a bad one would otherwise turn every row into a
+    ``failed`` one (``set: {tire: /etc/passwd}``).
+    """
+    from .damper_curve import load_damper_curve
+    from .scenarios import load_tire
+
+    out = []
+    for key, load in (("tire", lambda v: load_tire(v, near=near)),
+                      ("damper.curve", lambda v: load_damper_curve(v, near=near))):
+        value = params.get(key)
+        if not isinstance(value, str):
+            continue
+        try:
+            load(value)
+        except ConfigError as err:
+            out += [(key, p) for p in err.problems]
+    return out
 
 
 def line_of(key: str, lines: dict[str, int]) -> int | None:
@@ -128,13 +167,16 @@ def study_files() -> dict[str, Path]:
 def find_study(name_or_path: str) -> Path:
     """A study file by path, or by name: ``./studies`` first, then the shipped studies."""
     given = Path(name_or_path)
-    if given.is_file():
+    if is_file(given):
         return given
     search = folders.study_folders()
     for folder in search:
         path = folder / f"{name_or_path}.yaml"
-        if path.is_file():
+        if is_file(path):
             return path
+    if len(name_or_path) > 200:
+        raise UsageError(f"{name_or_path[:40]}...: no such study file or study name (name of "
+                         f"{len(name_or_path)} characters)")
     names = sorted({p.stem for d in search if d.is_dir() for p in d.glob("*.yaml")})
     hint = suggest(name_or_path, names)
     raise UsageError(f"{name_or_path}: no such study file or study name{hint} (studies: {', '.join(names)})")
@@ -172,10 +214,16 @@ def parse_study(name_or_path: str) -> Study:
     Raises ConfigError only when the file cannot be read as YAML at all.
     """
     path = find_study(name_or_path)
-    data = path.read_bytes()
-    doc = load_yaml(path)
+    yaml_problems: list[Problem] = []
+    doc = load_yaml(path, yaml_problems)  # first: it bounds the file's size before anything reads it whole
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        raise ConfigError([Problem(f"cannot read file: {err.strerror}", str(path))]) from None
     study = Study(name=path.stem, file=str(path), sha256=hashlib.sha256(data).hexdigest(),
                   lines=dict(doc.lines), raw=dict(doc))
+    study.problems += yaml_problems  # reported with everything below, in one pass
+    study.yaml_problems = list(yaml_problems)
     for key in doc:
         if key not in TOP_KEYS:
             study.problem(f"unknown key{suggest(key, list(TOP_KEYS))}", key)
@@ -198,7 +246,7 @@ def parse_study(name_or_path: str) -> Study:
 def _template_path(template: str, study_file: Path) -> str:
     """A template given as a path relative to the study file's folder, or a name."""
     beside = study_file.parent / template
-    return str(beside) if Path(template).suffix and not Path(template).is_absolute() and beside.is_file() else template
+    return str(beside) if Path(template).suffix and not Path(template).is_absolute() and is_file(beside) else template
 
 
 def _suspensions(study: Study, value, path: Path) -> None:
@@ -256,6 +304,13 @@ def _suspensions(study: Study, value, path: Path) -> None:
                       template_key=f"{key}.template" if isinstance(value, dict) else key)
             continue
         study.members[name] = Member(name, t, overrides)
+        for ref_key, message in referenced_files(t.params, t.file):
+            where = f"{set_key}.{ref_key}" if ref_key in overrides else None
+            if where:
+                study.problem(message.message, where)
+            else:
+                study.problems.append(Problem(message.message, message.file or t.file,
+                                              message.line or t.lines.get(ref_key), message.key or ref_key))
 
 
 def _relocate(study: Study, err: ConfigError, prefix: str, fallback: str, template_key: str) -> None:
@@ -397,12 +452,20 @@ def _check_target(study: Study, name: str, key: str) -> None:
 def _member_failed(study: Study, head: str) -> bool:
     """A suspension named in the study whose template had problems (already reported)."""
     value = study.raw.get("suspensions")
-    names = [Path(v).stem for v in value if isinstance(v, str)] if isinstance(value, list) else list(value or {})
+    if isinstance(value, list):
+        names = [Path(v).stem for v in value if isinstance(v, str)]
+    else:
+        names = list(value) if isinstance(value, dict) else []
     return head in names
 
 
 def raise_problems(study: Study) -> None:
     if study.problems:
+        # A value the YAML reader refused is None in the checks after it: keep the reader's
+        # message, not a second one about None for the same key or the list holding it.
+        refused = [p.key for p in study.yaml_problems if p.key and not p.message.startswith("duplicate key")]
+        study.problems = [p for p in study.problems if p in study.yaml_problems or not p.key
+                          or not any(k == p.key or k.startswith((f"{p.key}.", f"{p.key}[")) for k in refused)]
         order = {p: i for i, p in enumerate(study.problems)}
         raise ConfigError(sorted(dict.fromkeys(study.problems),
                                  key=lambda p: (p.file != study.file, p.file or "", p.line or 0, order[p])))

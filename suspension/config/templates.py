@@ -35,16 +35,24 @@ def shipped(category: str) -> list[str]:
     return sorted(p.stem for p in folder.glob("*.yaml")) + sorted(p.stem for p in folder.glob("*.csv"))
 
 
+def is_file(path: Path) -> bool:
+    """``Path.is_file`` that is False, not an OSError, for names too long or otherwise unusable."""
+    try:
+        return path.is_file()
+    except (OSError, ValueError):
+        return False
+
+
 def find(name_or_path: str, category: str, *, near: str | Path | None = None, suffix: str = ".yaml") -> Path:
     """Path of a template given by name or path; ConfigError naming the choices."""
     given = Path(name_or_path)
-    if given.suffix and given.is_file():
+    if given.suffix and is_file(given):
         return given
     candidates = [folders.shipped("templates", category, f"{name_or_path}{suffix}")]
     if near is not None:
         candidates.append(Path(near).parent / f"{name_or_path}{suffix}")
     for path in candidates:
-        if path.is_file():
+        if is_file(path):
             return path
     if given.suffix:
         raise ConfigError(f"{name_or_path}: no such file")
@@ -93,7 +101,7 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
     path = find(name_or_path, "suspensions")
     flat, sources, lines, files = _merged_params(path, (path.resolve(),))
     kind = flat.get("kind")
-    if kind not in SCHEMAS:
+    if not isinstance(kind, str) or kind not in SCHEMAS:
         raise ConfigError([Problem(f"must be one of {', '.join(SCHEMAS)}; got {kind!r}", str(path),
                                    lines.get("kind"), "kind")])
     schema = SCHEMAS[kind]
@@ -105,11 +113,11 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
         problems += [p for p in found if p.message != "missing key"]
     values, found = validate(flat, schema, file=str(path), lines=lines)
     problems += [p for p in found if p.message == "missing key"]
+    if overrides:  # checked with the template's own keys: every problem in one pass
+        values, found = apply_overrides(values, overrides, schema, override_where, override_lines or {},
+                                        override_prefix)
+        problems += found
     raise_if(problems)
-    if overrides:
-        values, problems = apply_overrides(values, overrides, schema, override_where, override_lines or {},
-                                            override_prefix)
-        raise_if(problems)
     raise_if([Problem(msg, override_where if overrides and key in overrides else str(path),
                       (override_lines or {}).get(key) if overrides and key in overrides else lines.get(key), key)
               for key, msg in cross_checks(values)])
@@ -126,6 +134,10 @@ def apply_overrides(values, overrides, schema, where, lines=None, prefix="", pas
     problems = []
     known = list(schema) + [k for k in values if k.startswith(passthrough)] if passthrough else list(schema)
     for key, value in overrides.items():
+        if key == "kind":  # another kind is another template: its schema, its model
+            problems.append(Problem("cannot be overridden: use a template of the kind you want", where,
+                                    lines.get(key), prefix + key))
+            continue
         if passthrough and key.startswith(passthrough):
             out[key] = value
             continue

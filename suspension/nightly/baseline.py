@@ -18,6 +18,7 @@ import pandas as pd
 
 from ..analysis.factors import factor_columns
 from ..folders import user_folder
+from ..errors import UsageError
 from ..metrics import METRIC_NAMES
 
 def metric_columns(df: pd.DataFrame) -> list[str]:
@@ -69,6 +70,11 @@ def load(name: str, root: Path | None = None) -> tuple[pd.DataFrame, dict, dict]
     if not (folder / "runs.csv").is_file():
         return None
     table = pd.read_csv(folder / "runs.csv")
+    # A baseline without rows would compare as "every point added" and pass: it gates nothing.
+    if table.empty or "status" not in table.columns:
+        what = "no rows" if "status" in table.columns else "no status column"
+        raise UsageError(f"{folder / 'runs.csv'}: baseline has {what}; accept it again "
+                         f"(suspension nightly --accept {name})")
     for col in factor_columns(table)[1:]:  # categorical factor values come back as text
         if table[col].dtype == object:
             table[col] = table[col].where(table[col].notna(), np.nan)

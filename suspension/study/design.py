@@ -32,12 +32,14 @@ Point numbering is positional: callers number points ``0 .. n-1``.
 from __future__ import annotations
 
 import itertools
+import math
 import warnings
 
 import numpy as np
 from scipy.stats import qmc
 
-from .factors import SAMPLING_METHODS, factor_bounds, factor_levels, is_int, is_number, is_scalar, plain
+from .factors import (SAMPLING_METHODS, factor_bounds, factor_levels, is_int, is_number, is_scalar, level_count,
+                      plain)
 from .salib_designs import salib_points
 
 GRID_METHODS = ("full_factorial", "zip")
@@ -188,6 +190,44 @@ def _sampled(method: str, design: dict, factors: dict) -> list[dict]:
 
 
 # --- public entry points ---------------------------------------------------
+def size(design: dict | None) -> int:
+    """Number of points :func:`expand` would make, from the design's arithmetic alone.
+
+    Checked against a study's ``execution.max_runs`` before anything is
+    expanded or sampled, so that ``samples: 1000000000`` is a one-line error,
+    not a MemoryError. Malformed options count as 1 (their own checks report them).
+
+    Returns
+    -------
+    int
+    """
+    if not isinstance(design, dict):
+        return 1
+    method = design.get("method", "full_factorial")
+    factors = design.get("factors") if isinstance(design.get("factors"), dict) else {}
+
+    def option(key, default=1):
+        value = plain(design.get(key, default))
+        return int(value) if is_int(value) and value >= 1 else 1
+
+    if method == "list":
+        rows = design.get("rows")
+        return len(rows) if isinstance(rows, list) else 1
+    if not factors:
+        return 1
+    if method == "full_factorial":
+        return math.prod(level_count(f) for f in factors.values())
+    if method == "zip":
+        return max(level_count(f) for f in factors.values())
+    bounded = sum(1 for f in factors.values() if isinstance(f, dict) and set(f) == {"low", "high"})
+    if method == "saltelli":
+        second = design.get("calc_second_order", True) is not False
+        return option("samples") * (2 * bounded + 2 if second else bounded + 2)
+    if method == "morris":
+        return option("trajectories", 2) * (bounded + 1)
+    return option("samples")
+
+
 def expand(design: dict | None) -> list[dict]:
     """Expand a ``design:`` block into its ordered list of points.
 

@@ -14,6 +14,8 @@ from . import design, factors, replicates
 _FACTOR_IN_MESSAGE = re.compile(r"factor '([^']+)'")
 _FACTOR_PREFIX = re.compile(r"^factor '[^']+':\s*")
 _OPTION_IN_MESSAGE = re.compile(r"^\w+ design: (\w+) must")
+#: Default bound of a study's rows (``execution.max_runs`` raises or lowers it).
+MAX_RUNS = 1_000_000
 #: Methods whose points come from a seeded sample, and those that need ``samples``.
 SEEDED = design.SAMPLING_METHODS + getattr(design, "SALIB_METHODS", ())
 WITH_SAMPLES = design.SAMPLING_METHODS + ("saltelli",)
@@ -47,6 +49,8 @@ def _check_design(study: Study) -> list[dict]:
                 study.problem(f"only used by {' | '.join(methods)}", f"design.{key}")
         elif method in methods:
             study.problem(f"missing key (required by {method})", f"design.{key}")
+    if _too_large(study, spec):
+        return []
     if method == "list":
         if "factors" in spec:
             study.problem("not used by the list method: give the points as rows", "design.factors")
@@ -79,6 +83,30 @@ def _check_design(study: Study) -> list[dict]:
                f"design.{option.group(1)}" if option else "design")
         study.problem(_FACTOR_PREFIX.sub("", text), key)
         return []
+
+
+def _too_large(study: Study, spec: dict) -> bool:
+    """Problem (and True) when the design would make more than ``execution.max_runs`` rows.
+
+    Counted from the design's arithmetic before any level is made or sample drawn.
+    """
+    limit = study.execution.get("max_runs") or MAX_RUNS
+    factor_specs = spec.get("factors") if isinstance(spec.get("factors"), dict) else {}
+    for name, fspec in factor_specs.items():
+        if factors.level_count(fspec) > limit:
+            study.problem(f"has {factors.level_count(fspec)} levels; execution.max_runs is {limit}",
+                          f"design.factors.{name}")
+            return True
+    reps = spec.get("replicates")
+    reps = reps if isinstance(reps, int) and not isinstance(reps, bool) and reps >= 1 else 1
+    points = design.size(spec)
+    rows = points * reps * max(1, len(study.members))
+    if rows > limit:
+        reps_text = f"{reps} replicates x " if reps > 1 else ""
+        study.problem(f"makes {rows} runs ({points} points x {reps_text}"
+                      f"{max(1, len(study.members))} suspensions); execution.max_runs is {limit}", "design")
+        return True
+    return False
 
 
 def _check(value, typ, **kw) -> str | None:

@@ -136,6 +136,24 @@ def factor_levels(spec, name: str = "?") -> list:
     raise ValueError(f"factor {name!r}: unsupported specification {spec!r}")
 
 
+def level_count(spec) -> int:
+    """Levels of one factor from its spec's arithmetic, without making them (1 if malformed)."""
+    spec = plain(spec)
+    if isinstance(spec, (list, tuple)):
+        return max(1, len(spec))
+    if not isinstance(spec, dict):
+        return 1
+    try:
+        if set(spec) == {"start", "stop", "num"} and is_int(plain(spec["num"])):
+            return max(1, int(spec["num"]))
+        if set(spec) == {"start", "stop", "step"}:
+            ratio = (float(spec["stop"]) - float(spec["start"])) / float(spec["step"])
+            return max(1, int(math.floor(ratio + _STEP_TOL)) + 1) if math.isfinite(ratio) else 1
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
+        return 1
+    return 1
+
+
 def factor_bounds(name: str, spec: dict) -> tuple[float, float]:
     """Validated ``(low, high)`` of a continuous factor."""
     low = finite(name, "low", spec["low"])

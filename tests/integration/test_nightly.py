@@ -108,3 +108,20 @@ def test_bad_tolerance_in_a_study_is_reported_with_file_and_line(house):
     with pytest.raises(ConfigError) as err:
         design_check.load(str(bad))
     assert f"{bad}:9: nightly.tolerances.sag_mm: unit 'N' does not match the metric's unit 'mm'" in str(err.value)
+
+
+def test_a_binary_file_in_studies_is_its_own_regression_not_the_nights(house):
+    (house["studies"] / "blob.yaml").write_bytes(b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR")
+    (house["studies"] / "latin1.yaml").write_bytes(b"description: caf\xe9\ntags: [nightly]\n")
+    by_name = {r.name: r for r in _night(house)}
+    assert "binary file" in by_name["blob"].error and "not UTF-8" in by_name["latin1"].error
+    assert by_name["blob"].regressed and by_name["tiny"].executed == 4 and not by_name["tiny"].regressed
+
+
+def test_a_baseline_with_only_its_header_does_not_pass(house):
+    _night(house)
+    _accept(house)
+    runs = house["baselines"] / "tiny" / "runs.csv"
+    runs.write_text(runs.read_text().splitlines()[0] + "\n")
+    r, = _night(house)
+    assert r.regressed and "baseline has no rows" in r.error  # was: "absent -> present", passed

@@ -72,6 +72,24 @@ EXPECTED = {
                                  "'leyni' drives a 'bumps' road: every replicate would be the same run"],
     "unknown_response.yaml": [":3: responses: unknown response 'kin_max_eror_pct'; "
                               "did you mean 'kin_max_error_pct'?"],
+    # bounded inputs (issue 11): refused before anything is allocated, all problems in one pass
+    "alias_bomb.yaml": [':4: YAML aliases (*name) are not allowed: write the values out'],
+    "deep_nesting.yaml": [':3: nested deeper than 32 levels'],
+    "yaml11_scalars.yaml": [":3: execution.workers: '0x10': hexadecimal integers are not read; write the number in decimal", ":3: execution.timeout_s: '1:30': sexagesimal numbers (1:30 = 90) are not read; write the number, or quote it if it is text", ":4: outputs.timeseries: 'yes': is not a boolean here; write true or false (or quote it if it is text)", ":7: design.factors.eccentric.spring.rate_N_per_mm[0]: '0o17': octal integers are not read; write the number in decimal without a leading 0", ":7: design.factors.eccentric.spring.rate_N_per_mm[1]: '1_000': digit separators '_' are not read; write the number without them"],
+    "huge_integer.yaml": [':3: execution.workers: integer with 5000 digits; at most 18'],
+    "suspensions_not_a_list.yaml": [':1: suspensions: must be a list of template names or a mapping name -> {template, set}', ":5: design.factors.eccentric.spring.rate_N_per_mm: unknown suspension 'eccentric'"],
+    "set_kind.yaml": [':4: suspensions.eccentric.set.kind: cannot be overridden: use a template of the kind you want', ':5: scenario.set.kind: cannot be overridden: use a template of the kind you want'],
+    "set_tire_not_a_tire.yaml": [":4: suspensions.eccentric.set.tire: unknown tire template '/etc/passwd' (shipped: rear_190_55_17)", ":4: suspensions.eccentric.set.damper.curve: unknown curve template '/etc/hostname' (shipped: damper)"],
+    "samples_huge.yaml": [':3: design: makes 1000000000 runs (1000000000 points x 1 suspensions); execution.max_runs is 1000000'],
+    "grid_huge.yaml": [':3: design: makes 1000000000 runs (1000000000 points x 1 suspensions); execution.max_runs is 1000000'],
+    "levels_huge.yaml": [':5: design.factors.scenario.speed_kmh: has 1000000000 levels; execution.max_runs is 1000000'],
+    "saltelli_huge.yaml": [':3: design: makes 6291456 runs (6291456 points x 1 suspensions); execution.max_runs is 1000000'],
+    "morris_huge.yaml": [':3: design: makes 2000000000 runs (2000000000 points x 1 suspensions); execution.max_runs is 1000000'],
+    "max_runs.yaml": [':4: design: makes 12 runs (6 points x 2 suspensions); execution.max_runs is 10'],
+    "workers_huge.yaml": [':3: execution.workers: must be <= 1024, got 100000'],
+    "road_count_huge.yaml": [':2: scenario.set.road.count: must be <= 1000, got 1000000000'],
+    "road_spacing_huge.yaml": [':2: scenario.set.road.spacing_m: makes a course of 3e+09 m; at most 10000 m'],
+    "one_pass.yaml": [":4: suspensions.eccentric.set.geometry.FG_mm: '0x10': hexadecimal integers are not read; write the number in decimal", ':4: suspensions.eccentric.set.spring.rate_N_per_mm: must be > 0, got -1', ':6: scenario: duplicate key (first on line 5)', ':7: execution.workers: must be >= 1, got 0', ':10: design.factors.scenario.speed_kmh: must be <= 72, got 100', ':11: tags: must be a list of names'],
 }
 
 
@@ -134,6 +152,11 @@ def test_validate_prints_count_and_table(capsys):
     assert out[1].split("\t") == ["point", "reference.spring.rate1_N_per_mm", "eccentric.spring.rate_N_per_mm",
                                   "scenario.speed_kmh"]
     assert len(out) == 2 + 27
+
+
+def test_one_pass_reports_what_took_several():
+    # Before: only the duplicate key (the YAML reader stopped there); fix it, then the rest appeared.
+    assert len(EXPECTED["one_pass.yaml"]) == 6
 
 
 def test_problems_are_a_config_error():

@@ -1,0 +1,2 @@
+suspensions: [eccentric]
+scenario: {template: leyni, set: {road.count: 1000000000}}

@@ -1,0 +1,5 @@
+suspensions:
+  eccentric:
+    template: eccentric
+    set: {kind: reference}
+scenario: {template: leyni, set: {kind: static_sweep}}

@@ -1,0 +1,5 @@
+suspensions:
+  eccentric:
+    template: eccentric
+    set: {tire: /etc/passwd, damper.curve: /etc/hostname}
+scenario: leyni

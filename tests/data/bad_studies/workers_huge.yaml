@@ -1,0 +1,3 @@
+suspensions: [eccentric]
+scenario: leyni
+execution: {workers: 100000}
