@@ -13,6 +13,7 @@ in the quarter vehicle the frame's mass is that force over g.
 """
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -63,12 +64,39 @@ def world_points(params: dict, wt_mm: float, frame_y_m: float) -> dict:
     return pts
 
 
+@contextmanager
+def freeing_systems():
+    """Empty every system built inside the block when it ends (``SystemContainer.Reset``).
+
+    A system holds our Python user functions, and they hold the model that
+    holds the system: a cycle through C++ that Python's collector cannot see,
+    so each run kept ~0.6 MB for the life of its process (bench/memory.py:
+    0.60 MB per run without this, 0.00 with it). ``simulate`` runs inside it,
+    so its systems go whether the run succeeded or not; a model built outside
+    (a test inspecting one) is left alone.
+    """
+    mine: list = []
+    _LIVE.append(mine)
+    try:
+        yield
+    finally:
+        _LIVE.remove(mine)
+        for sc in mine:
+            sc.Reset()
+
+
+#: One list per open :func:`freeing_systems` block; systems are added to the innermost.
+_LIVE: list[list] = []
+
+
 def build(spec: dict, *, wt0_mm: float, frame_y_m: float, mode: str = "bench") -> Model:
     """Build the system at wheel travel ``wt0_mm``; ``mode`` 'bench' (tire, road) or 'sweep' (axle load)."""
     p, sc = spec["params"], spec["scenario"]
     bench = mode == "bench"
     gravity = G_M_PER_S2 if bench and sc.get("model.gravity_enabled", True) else 0.0
     SC = exu.SystemContainer()
+    if _LIVE:
+        _LIVE[-1].append(SC)
     mbs = SC.AddSystem()
     pl = Planar(mbs, gravity)
     pts = world_points(p, wt0_mm, frame_y_m)

@@ -17,7 +17,7 @@ from ..errors import InfeasibleError
 from ..kinetostatics import shock_law
 from ..metrics import compute_metrics
 from .integrate import SolverFailure, event_windows_s, quiet, run_segments, segments, settings, unique_history
-from .model import G_M_PER_S2, OVT, build, world_points
+from .model import G_M_PER_S2, OVT, build, freeing_systems, world_points
 
 INITIAL = exu.ConfigurationType.Initial
 #: Largest WT change of one static solve in the sweep [mm].
@@ -29,9 +29,10 @@ def simulate(spec: dict) -> dict:
     quiet()
     feasibility = kinetostatics.check(spec["params"])
     feasibility.raise_if_infeasible()
-    if spec["scenario"]["kind"] == "static_sweep":
-        return static_sweep(spec)
-    return _bench(spec)
+    with freeing_systems():  # the results are plain data when it ends; the systems would otherwise leak
+        if spec["scenario"]["kind"] == "static_sweep":
+            return static_sweep(spec)
+        return _bench(spec)
 
 
 # ------------------------------------------------------------------ statics

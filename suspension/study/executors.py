@@ -20,41 +20,72 @@ EXECUTORS = ("serial", "process", "dask")
 
 
 class Serial:
-    """In this process, one run after another: for debugging and for benchmarks.
+    """One run after another: for debugging and for benchmarks.
 
-    Timeouts are watched by a thread (the run cannot be killed); a hard crash
-    of a run here ends the study, which is why ``process`` is the default.
+    Runs execute in this process, except under a ``timeout_s``: a thread
+    cannot stop an Exudyn solve, and one left running beside the next run
+    shares its process (and aborts the interpreter at exit). So a run with a
+    timeout executes in one child process, one at a time, which is killed when
+    it overruns. A hard crash of an in-process run ends the study, which is
+    why ``process`` is the default.
     """
 
-    def start(self, simulate: str | None = None) -> None:
+    def __init__(self):
+        self._child: ProcessPool | None = None
+
+    def start(self, simulate: str | None = None, pending: int | None = None) -> None:
         pass
 
     def run(self, tasks):
         for task in tasks:
-            yield worker.execute_guarded(task)
+            if task.get("timeout_s"):
+                if self._child is None:
+                    self._child = ProcessPool(1)
+                yield from self._child.run_kept([task])
+            else:
+                yield worker.execute(task)
 
     def close(self, graceful: bool = False) -> None:
-        pass
+        if self._child is not None:
+            self._child.close(graceful)
+            self._child = None
+
+
+#: The per-process pool that runs Dask tasks (one per Dask worker process).
+_DASK_CHILD: dict = {}
 
 
 def _dask_task(task: dict) -> dict:
-    """Body of a Dask task: the run, plus which worker to restart after a timeout."""
-    record = worker.execute_guarded(task)
-    if record["status"] == "timeout":
-        from distributed import get_worker
+    """Body of a Dask task: the run, in a child process of this Dask worker.
 
-        record["restart_worker"] = get_worker().address
-    return record
+    The child can be killed at the run's timeout and is recycled like the
+    process pool's workers, so neither a timeout nor the leak ever touches the
+    Dask worker (or the next run it is given). A daemonic worker (``dask
+    worker`` with a nanny, unless ``distributed.worker.daemon`` is false) may
+    not start processes: there a run executes in the worker itself, its
+    timeout watched by a thread that is abandoned, never by restarting the
+    worker.
+    """
+    import multiprocessing
+
+    if multiprocessing.current_process().daemon:
+        return worker.execute_guarded(task)
+    child = _DASK_CHILD.get("pool")
+    if child is None:
+        child = _DASK_CHILD["pool"] = ProcessPool(1)
+        child.start(task.get("simulate"))
+    return next(iter(child.run_kept([task])))
 
 
 class Dask:
     """``dask.distributed``: a LocalCluster of ``workers`` processes, or ``scheduler``.
 
-    A worker that dies is restarted by its nanny; on the LocalCluster we set
-    ``allowed-failures`` to 0 so that the run it held is reported at once as
-    ``failed: worker died`` instead of being retried on the next worker (an
-    external scheduler keeps its own setting, Dask's default retries 3 times).
-    A timed-out run's worker is restarted, because its thread cannot be stopped.
+    Each run executes in a child process of its Dask worker (see
+    :func:`_dask_task`): a timeout kills that child only. A worker that dies is
+    restarted by its nanny; on the LocalCluster we set ``allowed-failures`` to
+    0 so that the run it held is reported at once as ``failed: worker died``
+    instead of being retried on the next worker (an external scheduler keeps
+    its own setting, Dask's default retries 3 times).
     """
 
     #: LocalClusters by worker count, kept for the life of the process: starting one
@@ -75,12 +106,14 @@ class Dask:
         if self.scheduler:
             try:
                 self._client = Client(self.scheduler, timeout="10s")
-            except (OSError, TimeoutError) as err:
+            except (OSError, TimeoutError, ValueError) as err:
                 raise UsageError(f"--scheduler {self.scheduler}: cannot connect ({err})") from None
             return
         cluster = Dask._local.get(self.workers)
         if cluster is None or cluster.status.name != "running":
-            with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+            # Non-daemonic workers, so that each may start the child process its runs execute in.
+            with dask.config.set({"distributed.scheduler.allowed-failures": 0,
+                                  "distributed.worker.daemon": False}):
                 cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
                                        dashboard_address=None, silence_logs=logging.ERROR)
             Dask._local[self.workers] = cluster
@@ -88,8 +121,10 @@ class Dask:
         self._cluster = cluster
         self._client = cluster.get_client()
 
-    def start(self, simulate: str | None = None) -> None:
+    def start(self, simulate: str | None = None, pending: int | None = None) -> None:
         if self._client is None:
+            if pending is not None and not self.scheduler:
+                self.workers = max(1, min(self.workers, pending))
             self._connect()
 
     def run(self, tasks):
@@ -118,12 +153,6 @@ class Dask:
             return worker.base_record(task, "failed", "worker died")
         except Exception as err:  # e.g. the task could not be unpickled on the worker
             return worker.base_record(task, "failed", worker._error_text(err))
-        address = record.pop("restart_worker", None)
-        if address:
-            try:
-                self._client.restart_workers([address], raise_for_error=False)
-            except Exception:  # a worker without a nanny cannot be restarted; the thread stays
-                logging.getLogger(__name__).warning("could not restart worker %s after a timeout", address)
         return record
 
     def close(self, graceful: bool = False) -> None:
@@ -142,15 +171,54 @@ class Dask:
         self._cluster = None
 
 
-def make(name: str, workers: int | None, scheduler: str | None = None):
-    """The executor called ``name``; ``workers`` defaults to the number of CPUs."""
+def cpus() -> int:
+    """CPUs this process may use (its affinity, not the machine's count)."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
+def local_workers(requested: int | None, oversubscribe: bool = False) -> tuple[int, str]:
+    """(workers, note): ``requested`` capped at the CPUs unless ``oversubscribe``; note says why.
+
+    More processes than CPUs make every run slower and use more memory, never
+    finish sooner: a study asking for 100 000 workers once started 440.
+    """
+    n_cpus = cpus()
+    if not requested:
+        return n_cpus, ""
+    if requested > n_cpus and not oversubscribe:
+        return n_cpus, (f"using {n_cpus} workers, not {requested}: this machine has {n_cpus} CPUs "
+                        f"(--oversubscribe to start more)")
+    return requested, ""
+
+
+def make(name: str, workers: int | None, scheduler: str | None = None, oversubscribe: bool = False):
+    """The executor called ``name``; local ``workers`` default to and are capped at the CPUs.
+
+    The executor's ``note`` says when the request was capped. Workers are also
+    never more than the pending runs (see each executor's ``start``).
+    """
     if name not in EXECUTORS:
         raise UsageError(f"--executor: must be one of {', '.join(EXECUTORS)}, got {name!r}")
     if scheduler and name != "dask":
         raise UsageError("--scheduler: needs --executor dask")
-    workers = workers or os.cpu_count() or 1
-    if name == "serial":
-        return Serial()
-    if name == "process":
-        return ProcessPool(workers)
-    return Dask(workers, scheduler)
+    if scheduler:
+        check_scheduler(scheduler)
+        pool = Dask(workers or 1, scheduler)
+        pool.note = ""
+        return pool
+    workers, note = local_workers(workers, oversubscribe)
+    pool = Serial() if name == "serial" else ProcessPool(workers) if name == "process" else Dask(workers)
+    pool.note = note
+    return pool
+
+
+def check_scheduler(address: str) -> None:
+    """UsageError unless ``address`` looks like ``tcp://HOST:PORT`` (or another Dask protocol)."""
+    proto, sep, rest = address.partition("://")
+    host, colon, port = rest.rpartition(":")
+    if not sep or proto not in ("tcp", "tls", "ws", "wss", "inproc", "ucx") or not colon or not host \
+            or not port.isdigit() or not 0 < int(port) < 65536:
+        raise UsageError(f"--scheduler: expected tcp://HOST:PORT, got {address!r}")

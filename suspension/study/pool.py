@@ -21,6 +21,10 @@ from . import worker
 
 #: Longest the driver sleeps between checks; bounds how late a timeout is seen.
 _POLL_S = 0.5
+#: A worker is replaced after this many runs (0: never) ...
+RECYCLE_RUNS = 100
+#: ... or as soon as its resident memory exceeds this (MB; 0: never).
+RECYCLE_RSS_MB = 1500.0
 
 
 _READY = "ready"
@@ -36,6 +40,7 @@ def _serve(conn, preload: str | None) -> None:
         worker.load_callable(preload or worker.DEFAULT_SIMULATE)
     except Exception:
         pass  # the run itself reports the import error as its failure
+    worker.code_version.versions()  # hashing the model's code is start-up too, not the first run's time
     conn.send(_READY)
     while True:
         try:
@@ -44,7 +49,9 @@ def _serve(conn, preload: str | None) -> None:
             return
         if task is None:
             return
-        conn.send(worker.execute(task))
+        record = worker.execute(task)
+        record["_rss_mb"] = worker.rss_mb()
+        conn.send(record)
 
 
 def _death_text(exitcode: int | None) -> str:
@@ -67,6 +74,8 @@ class _Slot:
         self.ready = False
         self.task: dict | None = None
         self.started = 0.0
+        self.runs = 0
+        self.rss_mb = 0.0
 
     def give(self, task: dict) -> None:
         """Send a task; a worker still starting holds it in its pipe until ready."""
@@ -87,8 +96,12 @@ class _Slot:
 class ProcessPool:
     """Executor: ``run(tasks)`` yields one record per task as each finishes."""
 
-    def __init__(self, workers: int, start_method: str = "forkserver"):
+    def __init__(self, workers: int, start_method: str = "forkserver", *, recycle_runs: int = RECYCLE_RUNS,
+                 recycle_rss_mb: float = RECYCLE_RSS_MB):
         self.workers = max(1, int(workers))
+        self.recycle_runs, self.recycle_rss_mb = recycle_runs, recycle_rss_mb
+        #: (pid, runs, rss_mb) after every run, for the memory benchmark and its test.
+        self.memory: list[tuple[int, int, float]] = []
         self._ctx = mp.get_context(start_method)
         if start_method == "forkserver":
             # The server imports the model once; each worker is then a fork of a
@@ -96,21 +109,31 @@ class ProcessPool:
             self._ctx.set_forkserver_preload([worker.DEFAULT_SIMULATE.partition(":")[0]])
         self._slots: list[_Slot] = []
 
-    def start(self, simulate: str | None = None) -> None:
-        """Start every worker now, so that their start-up overlaps the driver's own work."""
+    def start(self, simulate: str | None = None, pending: int | None = None) -> None:
+        """Start the workers now, so that their start-up overlaps the driver's own work.
+
+        Never more than ``pending`` (the runs that may need them).
+        """
+        if pending is not None:
+            self.workers = max(1, min(self.workers, pending))
         while len(self._slots) < self.workers:
             self._slots.append(_Slot(self._ctx, simulate))
 
     def run(self, tasks: list[dict]):
-        pending = deque(tasks)
+        """Yield one record per task as each finishes; stop every worker at the end."""
         finished = False
         try:
-            while pending or any(s.task for s in self._slots):
-                self._assign(pending)
-                yield from self._collect()
+            yield from self.run_kept(tasks)
             finished = True
         finally:
             self.close(graceful=finished)
+
+    def run_kept(self, tasks):
+        """:meth:`run`, keeping the workers for the next call (serial and Dask reuse one pool)."""
+        pending = deque(tasks)
+        while pending or any(s.task for s in self._slots):
+            self._assign(pending)
+            yield from self._collect()
 
     def _assign(self, pending: deque) -> None:
         for slot in self._slots:
@@ -148,7 +171,26 @@ class ProcessPool:
                 self._replace(slot)
             if record is not None:
                 slot.task = None
+                if "_rss_mb" in record:
+                    slot.runs, slot.rss_mb = slot.runs + 1, record.pop("_rss_mb")
+                    self.memory.append((slot.proc.pid, slot.runs, slot.rss_mb))
+                    if self._worn(slot):
+                        self._retire(slot)
                 yield record
+
+    def _worn(self, slot: _Slot) -> bool:
+        return bool((self.recycle_runs and slot.runs >= self.recycle_runs)
+                    or (self.recycle_rss_mb and slot.rss_mb > self.recycle_rss_mb))
+
+    def _retire(self, slot: _Slot) -> None:
+        """Stop an idle worker politely (it holds no task); _assign starts its successor."""
+        try:
+            slot.conn.send(None)
+        except OSError:
+            pass
+        slot.proc.join(2)
+        slot.kill()
+        self._slots.remove(slot)
 
     def _replace(self, slot: _Slot) -> None:
         """Drop a dead or overrunning worker; _assign starts a new one when needed."""

@@ -31,7 +31,7 @@ def factor_names(study, points: list[dict]) -> list[str]:
 
 def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
         results_dir: str | Path | None = None, force: bool = False, simulate: str | None = None,
-        stream=None) -> dict:
+        stream=None, oversubscribe: bool = False) -> dict:
     """Run a study (a name, a path, or a ``(Study, points)`` pair); return the summary.
 
     ``simulate`` is an importable ``"module:function"`` taking a run spec; it
@@ -44,7 +44,9 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
     exec_name = executor or ("dask" if scheduler else study.execution.get("executor", "process"))
     workers = workers or study.execution.get("workers")
-    pool = executors.make(exec_name, workers, scheduler)
+    pool = executors.make(exec_name, workers, scheduler, oversubscribe)
+    if pool.note:
+        print(f"{study.name}: {pool.note}", file=stream)
     store = Store(user_folder("results", results_dir) / study.name)
     with store.lock():
         return _run_locked(study, points, pool, store, force, simulate, stream, exec_name)
@@ -87,7 +89,7 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
     try:
         if todo:
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
-            pool.start(simulate)
+            pool.start(simulate, len(todo))
         tasks, judged = [], {}
         for row in todo:
             stub = {"run_id": row["run_id"]}

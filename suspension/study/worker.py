@@ -103,5 +103,16 @@ def execute_guarded(task: dict) -> dict:
     return timeout_record(task)
 
 
+def rss_mb() -> float:
+    """Resident memory of this process in MB (Linux /proc; else the peak from getrusage)."""
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+    except (OSError, ValueError, IndexError):
+        import resource
+
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
 def timeout_record(task: dict) -> dict:
     return base_record(task, "timeout", f"exceeded timeout_s = {task['timeout_s']:g} s", task["timeout_s"])
