@@ -5,6 +5,11 @@ from run 20 on (the first runs fill caches and import lazily). Goal: <= 0.05 MB
 per run, so that a worker does not need recycling for its memory.
 
     python bench/memory.py [--runs 200] [--scenario leyni] [--suspension eccentric]
+    python bench/memory.py --pool [--runs 1000]   (2 pool workers, recycling off, then on)
+
+``--pool`` runs a real study's runs on a 2-worker process pool, first with
+recycling off (goal: each worker grows <= 0.05 MB per run), then on (goal: no
+worker's RSS exceeds its RSS after 20 runs by more than 100 MB).
 """
 from __future__ import annotations
 
@@ -45,6 +50,43 @@ def growth(runs: int, scenario: str, suspension: str, folder: Path) -> tuple[lis
     return samples, slope
 
 
+def _slope(points: list[tuple[int, float]]) -> float:
+    if len(points) < 2:
+        return float("nan")
+    n_mean = sum(n for n, _ in points) / len(points)
+    r_mean = sum(r for _, r in points) / len(points)
+    return sum((n - n_mean) * (r - r_mean) for n, r in points) / max(1e-9, sum((n - n_mean) ** 2 for n, _ in points))
+
+
+def pool_memory(runs: int, recycle: bool, folder: Path) -> list[str]:
+    """Per-worker RSS figures of ``runs`` real runs on a 2-worker pool."""
+    from suspension.study import code_version
+    from suspension.study.pool import RECYCLE_RSS_MB, RECYCLE_RUNS, ProcessPool
+
+    path = folder / "pool.yaml"
+    path.write_text(STUDY.format(scenario="leyni", suspension="eccentric"))
+    row = spec.plan(*spec.load(str(path)))[0]
+    expect = code_version.versions()
+    tasks = [{"run_id": f"r{i}", "spec": row["spec"], "expect": expect, "simulate": None, "timeseries": False,
+              "timeout_s": None} for i in range(runs)]
+    pool = ProcessPool(2, recycle_runs=RECYCLE_RUNS if recycle else 0, recycle_rss_mb=RECYCLE_RSS_MB if recycle else 0)
+    t0 = time.perf_counter()
+    statuses = [r["status"] for r in pool.run(tasks)]
+    wall = time.perf_counter() - t0
+    by_pid: dict[int, list[tuple[int, float]]] = {}
+    for pid, n, rss in pool.memory:
+        by_pid.setdefault(pid, []).append((n, rss))
+    lines = [f"pool, recycling {'on' if recycle else 'off'}: {runs} runs in {wall:.0f} s, "
+             f"{statuses.count('ok')} ok, {len(by_pid)} worker processes"]
+    for pid, points in by_pid.items():
+        at20 = dict(points).get(20)
+        worst = max(r for _, r in points)
+        above = f", max {worst - at20:+.1f} MB over its RSS after 20 runs" if at20 is not None else ""
+        lines.append(f"  worker {pid}: {len(points)} runs, {points[0][1]:.0f} -> {points[-1][1]:.0f} MB, "
+                     f"{_slope([p for p in points if p[0] >= 20]):.3f} MB per run from run 20{above}")
+    return lines
+
+
 def main(argv=None) -> None:
     import tempfile
 
@@ -52,7 +94,15 @@ def main(argv=None) -> None:
     parser.add_argument("--runs", type=int, default=200)
     parser.add_argument("--scenario", default="leyni")
     parser.add_argument("--suspension", default="eccentric")
+    parser.add_argument("--pool", action="store_true", help="2 pool workers, recycling off then on")
     args = parser.parse_args(argv)
+    if args.pool:
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as tmp:
+            for recycle in (False, True):
+                print("\n".join(pool_memory(args.runs, recycle, Path(tmp))), flush=True)
+        return
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         samples, slope = growth(args.runs, args.scenario, args.suspension, Path(tmp))

@@ -129,7 +129,7 @@ def test_check_command_prints_and_writes_the_table(tmp_path, capsys):
     (["check", "eccentirc"], "unknown suspension template 'eccentirc'; did you mean 'eccentric'? "
                              "(shipped: eccentric, reference)"),
     (["check", "eccentric", "--out", "x.txt"], "--out: must end in .csv, got x.txt"),
-    (["check", "eccentric", "--load-factor", "0"], "--load-factor: must be > 0, got 0"),
+    (["check", "eccentric", "--load-factor", "0"], "--load-factor: must be > 0 and <= 1000, got 0"),
     (["check", "missing.yaml"], "missing.yaml: no such file"),
 ])
 def test_bad_check_arguments_exit_2_with_one_line(argv, message, capsys, tmp_path, monkeypatch):
