@@ -11,7 +11,7 @@ A factor key addresses a value the way ``simulate --set`` does:
 ``<suspension>.<template key>`` (that suspension only), ``scenario.<key>``
 (every run) or ``solver.<key>``. This module checks the file's shape and what
 every factor and override addresses; the design itself (levels, ranges,
-expansion) is checked by :mod:`suspension.study.spec`, which adds its problems
+expansion) is checked by :mod:`suspension.study.design_check`, which adds its problems
 to :attr:`Study.problems` so the user still sees them all at once.
 """
 from __future__ import annotations
@@ -27,8 +27,9 @@ from ..errors import ConfigError, Problem, UsageError
 from .responses import check_responses
 from .schema import Field, suggest, validate
 from .suspension_schema import SCHEMAS
+from .references import FILE_KEYS, referenced_files
 from .templates import Template, is_file, load_suspension
-from .yamlio import flatten, load_yaml
+from .yamlio import flatten, load_yaml, without_echoes
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
             "nightly", "responses")
@@ -117,33 +118,6 @@ class Study:
         except ConfigError as err:
             return "; ".join(p.message for p in err.problems)
         return None
-
-
-#: Template keys that name another file, which must load and pass its own schema.
-FILE_KEYS = ("tire", "damper.curve")
-
-
-def referenced_files(params: dict, near: str) -> list[tuple[str, Problem]]:
-    """(key, problem) for every tire or damper curve named in ``params`` that does not load.
-
-    ``validate`` must refuse what ``run`` would fail on: a tire or curve is read
-    when a run is resolved, so a bad one would otherwise turn every row into a
-    ``failed`` one (``set: {tire: /etc/passwd}``).
-    """
-    from .damper_curve import load_damper_curve
-    from .scenarios import load_tire
-
-    out = []
-    for key, load in (("tire", lambda v: load_tire(v, near=near)),
-                      ("damper.curve", lambda v: load_damper_curve(v, near=near))):
-        value = params.get(key)
-        if not isinstance(value, str):
-            continue
-        try:
-            load(value)
-        except ConfigError as err:
-            out += [(key, p) for p in err.problems]
-    return out
 
 
 def line_of(key: str, lines: dict[str, int]) -> int | None:
@@ -461,11 +435,7 @@ def _member_failed(study: Study, head: str) -> bool:
 
 def raise_problems(study: Study) -> None:
     if study.problems:
-        # A value the YAML reader refused is None in the checks after it: keep the reader's
-        # message, not a second one about None for the same key or the list holding it.
-        refused = [p.key for p in study.yaml_problems if p.key and not p.message.startswith("duplicate key")]
-        study.problems = [p for p in study.problems if p in study.yaml_problems or not p.key
-                          or not any(k == p.key or k.startswith((f"{p.key}.", f"{p.key}[")) for k in refused)]
+        study.problems = without_echoes(study.problems, study.yaml_problems)
         order = {p: i for i, p in enumerate(study.problems)}
         raise ConfigError(sorted(dict.fromkeys(study.problems),
                                  key=lambda p: (p.file != study.file, p.file or "", p.line or 0, order[p])))

@@ -293,6 +293,18 @@ def decode(data: bytes, file: str) -> str:
         raise ConfigError([Problem(f"is not UTF-8 text (byte {data[err.start]:#04x})", file, line)]) from None
 
 
+def without_echoes(problems: list[Problem], refused: list[Problem]) -> list[Problem]:
+    """``problems`` less the later checks' echoes of a value the reader refused.
+
+    A refused value is None to the checks after it: keep the reader's message,
+    not a second one for the same key or the list holding it. A duplicate key
+    keeps its first value, so the checks of that value stay.
+    """
+    keys = [p.key for p in refused if p.key and not p.message.startswith("duplicate key")]
+    return [p for p in problems if p in refused or not p.key
+            or not any(k == p.key or k.startswith((f"{p.key}.", f"{p.key}[")) for k in keys)]
+
+
 def flatten(data: dict, prefix: str = "") -> dict[str, Any]:
     """Nested mapping -> {"a.b.c": leaf}; lists are leaves."""
     out: dict[str, Any] = {}

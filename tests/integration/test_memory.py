@@ -5,7 +5,7 @@ import gc
 
 import pytest
 
-from suspension.study import spec
+from suspension.study import design_check, plan
 from suspension.study.worker import rss_mb
 
 pytestmark = pytest.mark.slow
@@ -16,7 +16,7 @@ def test_simulate_does_not_grow_per_run(tmp_path):
 
     path = tmp_path / "m.yaml"
     path.write_text("suspensions: [eccentric]\nscenario: leyni\n")
-    run_spec = spec.plan(*spec.load(str(path)))[0]["spec"]
+    run_spec = plan.plan(*design_check.load(str(path)))[0]["spec"]
     rss = []
     for _ in range(25):
         simulate(run_spec)
@@ -32,7 +32,7 @@ def test_a_model_built_outside_simulate_is_left_alone(tmp_path):
 
     path = tmp_path / "m.yaml"
     path.write_text("suspensions: [eccentric]\nscenario: leyni\n")
-    run_spec = spec.plan(*spec.load(str(path)))[0]["spec"]
+    run_spec = plan.plan(*design_check.load(str(path)))[0]["spec"]
     mine = model.build(run_spec, wt0_mm=10.0, frame_y_m=0.0)
     n_objects = mine.mbs.systemData.NumberOfObjects()
     simulate(run_spec)

@@ -144,7 +144,7 @@ def test_simulate_set_is_bounded(capsys, setting, text):
 
 
 def test_bounded_roads_in_numbers():
-    from suspension.multibody.road import MAX_COURSE_M, course_length_m
+    from suspension.road import MAX_COURSE_M, course_length_m
 
     base = {"kind": "bumps", "height_mm": 30, "ramp_up_mm": 50, "top_mm": 100, "ramp_down_mm": 50,
             "spacing_m": 6, "count": 4, "run_in_m": 10, "run_out_m": 10}
