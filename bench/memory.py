@@ -65,7 +65,7 @@ def pool_memory(runs: int, recycle: bool, folder: Path) -> list[str]:
 
     path = folder / "pool.yaml"
     path.write_text(STUDY.format(scenario="leyni", suspension="eccentric"))
-    row = spec.plan(*spec.load(str(path)))[0]
+    row = plan.plan(*design_check.load(str(path)))[0]
     expect = code_version.versions()
     tasks = [{"run_id": f"r{i}", "spec": row["spec"], "expect": expect, "simulate": None, "timeseries": False,
               "timeout_s": None} for i in range(runs)]
