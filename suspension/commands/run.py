@@ -9,12 +9,15 @@ HELP = "run a study (a path or a name under studies/): only the runs not yet sto
 
 
 def positive_int(text: str) -> int:
+    from ..config.studies import MAX_WORKERS
+
+    shown = text if len(text) <= 20 else text[:17] + "..."
     try:
-        value = int(text)
+        value = int(text) if len(text) <= 12 else None
     except ValueError:
-        raise UsageError(f"--workers: must be an integer >= 1, got '{text}'") from None
-    if value < 1:
-        raise UsageError(f"--workers: must be an integer >= 1, got {value}")
+        value = None
+    if value is None or not 1 <= value <= MAX_WORKERS:
+        raise UsageError(f"--workers: must be an integer from 1 to {MAX_WORKERS}, got '{shown}'")
     return value
 
 
@@ -29,6 +32,8 @@ def add_arguments(p) -> None:
     p.add_argument("--retry", metavar="STATUSES", default="",
                    help="run stored rows with these statuses again, e.g. failed,timeout (a timeout row also "
                         "runs again by itself when timeout_s was raised)")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="start as many local workers as asked for, even more than the CPUs")
 
 
 def run(args) -> int:
@@ -36,6 +41,7 @@ def run(args) -> int:
     from ..study.runner import run as run_study
 
     summary = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
-                        results_dir=user_folder("results", args.results), force=args.force, retry=args.retry)
+                        results_dir=user_folder("results", args.results), force=args.force, retry=args.retry,
+                        oversubscribe=args.oversubscribe)
     print(summary["line"], file=sys.stderr)
     return 0
