@@ -43,7 +43,7 @@ def factor_names(study, points: list[dict]) -> list[str]:
 
 def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
         results_dir: str | Path | None = None, force: bool = False, retry=(), simulate: str | None = None,
-        stream=None) -> dict:
+        stream=None, oversubscribe: bool = False) -> dict:
     """Run a study (a name, a path, or a ``(Study, points)`` pair); return the summary.
 
     ``retry`` names stored statuses to run again (``failed``, ``timeout``);
@@ -66,7 +66,9 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     store = Store(user_folder("results", results_dir) / check_name(study.name))
     exec_name = executor or ("dask" if scheduler else study.execution.get("executor", "process"))
     workers = workers or study.execution.get("workers")
-    pool = executors.make(exec_name, workers, scheduler)
+    pool = executors.make(exec_name, workers, scheduler, oversubscribe)
+    if pool.note:
+        print(f"{study.name}: {pool.note}", file=stream)
     with store.lock():
         return _run_locked(study, points, pool, store, force, retry, simulate, stream, exec_name, inputs)
 
@@ -137,7 +139,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     try:
         if todo:
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
-            pool.start(simulate)
+            pool.start(simulate, todo)
         inflight: dict = {}  # specs of the runs handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, timeseries, limit, inflight)
         results = pool.run(tasks) if todo else iter(())
