@@ -152,6 +152,10 @@ OTHER: dict[str, Quantity] = {
     "factor": Quantity("Factor", ""),
     "x_mm": Quantity("x", "mm"),
     "y_mm": Quantity("y", "mm"),
+    # Mechanism drawings (figures.mechanism, figures.animation): frame coordinates.
+    "pivot_x_mm": Quantity("x forward from the swing-arm pivot", "mm"),
+    "pivot_y_mm": Quantity("y up from the swing-arm pivot", "mm"),
+    "road_y_mm": Quantity("Height above the flat road", "mm"),
 }
 
 # Unit suffixes of column and key names, longest first so "N_per_mm" wins over "mm".

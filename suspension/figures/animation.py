@@ -22,6 +22,7 @@ import numpy as np
 
 from .. import kinetostatics
 from ..errors import UsageError
+from ..names import label
 from ..road import build_road, bump_windows_m, road_section
 from .mechanism import LinkageArtist, frame_points, points_at
 
@@ -170,7 +171,7 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
     fig, ax = plt.subplots(figsize=(8.0, 8.0 * (y_hi + 40.0) / (x_hi - x_lo) + 1.2))
     fig.subplots_adjust(top=0.9)
     ax.set(xlim=(x_lo, x_hi), ylim=(-40.0, y_hi), aspect="equal",
-           xlabel="x forward from the swing-arm pivot [mm]", ylabel="height above the flat road [mm]",
+           xlabel=label("pivot_x_mm"), ylabel=label("road_y_mm"),
            title=f"{spec['suspension']} on {spec.get('scenario_name', sc['kind'])} at {sc['speed_kmh']:g} km/h")
     ax.grid(True, alpha=0.25)
     linkage = LinkageArtist(ax, spec["kind"])

@@ -14,6 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .. import kinetostatics  # noqa: E402
+from ..names import label  # noqa: E402
 
 #: Links of each mechanism as pairs of point names, and what each link is. The
 #: eccentric's damper: the lower body C-H carries D, the upper body slides in
@@ -105,16 +106,16 @@ def mechanism_figure(templates, path: str, *, radius_mm: dict[str, float] | None
         close = [n for n in pts if n not in ("O", "B")]
         for row, ax in enumerate(axes[:, col]):
             _ground_marks(ax, pts, frame_points(pts))
-            for i, (label, ls, alpha) in enumerate(zip(names, (":", "-", "--"), (0.5, 1.0, 0.5))):
+            for i, (what, ls, alpha) in enumerate(zip(names, (":", "-", "--"), (0.5, 1.0, 0.5))):
                 art = LinkageArtist(ax, t.kind, alpha=alpha, labels=i == 1, linestyle=ls)
                 art.update({k: v[i] for k, v in pts.items()})
                 r = (radius_mm or {}).get(t.name)
                 if r and row == 0:
                     ax.add_patch(plt.Circle(pts["B"][i], r, fill=False, ls=ls, lw=1.0, alpha=0.6 * alpha,
                                             color="0.2"))
-                ax.plot([], [], color="black", ls=ls, alpha=alpha, label=f"{label}, WT {wts[i]:.0f} mm")
-            ax.set(aspect="equal", xlabel="x forward from the swing-arm pivot [mm]",
-                   ylabel="y up from the swing-arm pivot [mm]")
+                ax.plot([], [], color="black", ls=ls, alpha=alpha, label=f"{what}, WT {wts[i]:.0f} mm")
+            ax.set(aspect="equal", xlabel=label("pivot_x_mm"),
+                   ylabel=label("pivot_y_mm"))
             ax.grid(True, alpha=0.3)
         xy = np.concatenate([pts[n] for n in close])
         lo, hi = xy.min(axis=0) - 30.0, xy.max(axis=0) + 30.0
