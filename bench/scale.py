@@ -3,7 +3,7 @@
 One geometry (the shipped eccentric), speed x bump height (two scenario
 factors, so every run has its own scenario and spec), the process executor
 with 2 workers, and a stand-in for simulate that costs nothing
-(:func:`instant`, through the runner's ``simulate="module:function"`` test
+(:func:`instant`, through the runner's private ``_simulate="module:function"`` test
 hook), so that what is timed is the framework: planning, the pre-pass,
 shipping specs to the workers, storing records, building the tables.
 
@@ -45,7 +45,7 @@ DRIVER = """\
 import resource, sys, time
 from suspension.study.runner import run
 t0 = time.perf_counter()
-s = run(sys.argv[1], results_dir=sys.argv[2], executor="process", workers=2, simulate="scale:instant")
+s = run(sys.argv[1], results_dir=sys.argv[2], executor="process", workers=2, _simulate="scale:instant")
 print("RESULT", time.perf_counter() - t0, s["runs_executed"], s["rows"],
       resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, flush=True)
 """

@@ -104,9 +104,9 @@ def main(argv: list[str] | None = None) -> None:
 
         big = _study(tmp, THOUSAND, "thousand")
         target = f"{_instant.__module__}:_instant"
-        runner.run(big, results_dir=tmp / "big", executor="serial", simulate=target, stream=io.StringIO())
+        runner.run(big, results_dir=tmp / "big", executor="serial", _simulate=target, stream=io.StringIO())
         again, summary = _timed(lambda: runner.run(big, results_dir=tmp / "big", executor="serial",
-                                                   simulate=target, stream=io.StringIO()))
+                                                   _simulate=target, stream=io.StringIO()))
         note = "" if summary["runs_executed"] == 0 else \
             f" [{summary['runs_executed']} runs re-executed: model code changed during the benchmark]"
         print(f"  re-run of a finished {summary['rows']}-row study: {again:.2f} s  (goal < 2 s){note}")

@@ -67,10 +67,10 @@ def tagged_studies(tag: str, only: list[str] | None = None) -> list[Path]:
     return found
 
 
-def run_study(path: Path, *, results_dir, executor, workers, scheduler, simulate=None):
+def run_study(path: Path, *, results_dir, executor, workers, scheduler, _simulate=None):
     """Run one study incrementally; return (summary, table, manifest, study).
 
-    ``simulate`` is the runner's test hook (see ``runner.run``); None = the model.
+    ``_simulate`` is the runner's test hook (see ``runner.run``); None = the model.
     """
     from ..results import read_results
     from ..study import design_check, runner
@@ -78,20 +78,20 @@ def run_study(path: Path, *, results_dir, executor, workers, scheduler, simulate
     study, points = design_check.load(str(path))
     quiet = io.StringIO()  # per-run progress would drown the night's summary
     summary = runner.run((study, points), executor=executor, workers=workers, scheduler=scheduler,
-                         results_dir=results_dir, stream=quiet, simulate=simulate)
+                         results_dir=results_dir, stream=quiet, _simulate=_simulate)
     table, manifest, _, _ = read_results(study.name, results_dir)
     return summary, table, manifest, study
 
 
 def night(paths: list[Path], *, results_dir=None, executor=None, workers=None, scheduler=None,
-          baselines_root=None, simulate=None) -> list[StudyNight]:
+          baselines_root=None, _simulate=None) -> list[StudyNight]:
     """Run and compare every study; exceptions become that study's error."""
     out = []
     for path in paths:
         s = StudyNight(name=path.stem)
         try:
             summary, table, _, study = run_study(path, results_dir=results_dir, executor=executor,
-                                                 workers=workers, scheduler=scheduler, simulate=simulate)
+                                                 workers=workers, scheduler=scheduler, _simulate=_simulate)
             s.executed, s.reused = summary["runs_executed"], summary["runs_cached"]
             base = baseline.load(study.name, baselines_root)
             if base is not None:
@@ -114,12 +114,12 @@ def night(paths: list[Path], *, results_dir=None, executor=None, workers=None, s
 
 
 def accept(paths: list[Path], *, results_dir=None, executor=None, workers=None, scheduler=None,
-           baselines_root=None, simulate=None) -> list[str]:
+           baselines_root=None, _simulate=None) -> list[str]:
     """Run each study (incrementally) and record its table as the baseline."""
     lines = []
     for path in paths:
         summary, table, manifest, study = run_study(path, results_dir=results_dir, executor=executor,
-                                                    workers=workers, scheduler=scheduler, simulate=simulate)
+                                                    workers=workers, scheduler=scheduler, _simulate=_simulate)
         folder = baseline.accept(study.name, table, manifest, baselines_root)
         lines.append(f"{study.name}: baseline of {len(table)} rows written to {folder}")
     return lines

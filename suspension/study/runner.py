@@ -17,6 +17,7 @@ import socket
 import sys
 import time
 from pathlib import Path
+from typing import Iterable
 
 from ..errors import UsageError
 from ..safe_io import check_name
@@ -42,17 +43,17 @@ def factor_names(study, points: list[dict]) -> list[str]:
 
 
 def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
-        results_dir: str | Path | None = None, force: bool = False, retry=(), simulate: str | None = None,
-        stream=None, oversubscribe: bool = False) -> dict:
+        results_dir: str | Path | None = None, force: bool = False, retry: Iterable[str] | str = (),
+        stream=None, oversubscribe: bool = False, _simulate: str | None = None) -> dict:
     """Run a study (a name, a path, or a ``(Study, points)`` pair); return the summary.
 
     ``retry`` names stored statuses to run again (``failed``, ``timeout``);
     a ``timeout`` row also runs again by itself when the study's ``timeout_s``
-    is now larger than the one it timed out under. ``simulate`` is an
-    importable ``"module:function"`` taking a run spec; it defaults to the
-    multibody model and exists so that tests can inject failures, hangs and
-    crashes. A non-default target changes every run_id, so its results can
-    never be mistaken for the model's.
+    is now larger than the one it timed out under. ``_simulate`` is a private
+    test hook: an importable ``"module:function"`` taking a run spec, defaulting
+    to the multibody model, so that tests and benchmarks can inject failures,
+    hangs and crashes. A non-default target changes every run_id, so its
+    results can never be mistaken for the model's.
     """
     stream = stream if stream is not None else sys.stderr
     code_version.model_version.cache_clear()  # this invocation's code, even in a long-lived process
@@ -70,7 +71,7 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     if pool.note:
         print(f"{study.name}: {pool.note}", file=stream)
     with store.lock():
-        return _run_locked(study, points, pool, store, force, retry, simulate, stream, exec_name, inputs)
+        return _run_locked(study, points, pool, store, force, retry, _simulate, stream, exec_name, inputs)
 
 
 def _retry_set(retry) -> frozenset:
@@ -297,11 +298,11 @@ def _kin_errors(study, store: Store, plan, reference) -> dict:
     return out
 
 
-def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None = None) -> dict:
-    """Delete the stored runs of a study that its current design does not have."""
+def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:
+    """Delete the stored runs of a study that its current design does not have (``_simulate``: see :func:`run`)."""
     study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
     store = Store(user_folder("results", results_dir) / check_name(study.name))
-    keep = {r["run_id"] for r in plans.iter_plan(study, points, simulate)}
+    keep = {r["run_id"] for r in plans.iter_plan(study, points, _simulate)}
     with store.lock():
         deleted, freed = store.gc(keep)
         kept = len(keep & store.stored_ids())

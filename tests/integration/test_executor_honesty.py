@@ -28,7 +28,7 @@ SCRIPT = """\
 import io, sys
 sys.path.insert(0, {support!r})
 from suspension.study import runner
-s = runner.run({study!r}, results_dir={results!r}, simulate="test_runner_support:simulate", stream=io.StringIO())
+s = runner.run({study!r}, results_dir={results!r}, _simulate="test_runner_support:simulate", stream=io.StringIO())
 print(s["status_counts"])
 """
 
@@ -95,7 +95,7 @@ def test_the_cap_is_said(tmp_path):
     study = tmp_path / "many.yaml"
     study.write_text("suspensions: [eccentric]\nscenario: leyni\nexecution: {workers: 1000}\n")
     stream = io.StringIO()
-    runner.run(str(study), results_dir=tmp_path / "r", simulate=fake.TARGET, stream=stream, executor="process")
+    runner.run(str(study), results_dir=tmp_path / "r", _simulate=fake.TARGET, stream=stream, executor="process")
     assert f"using {executors.cpus()} workers, not 1000" in stream.getvalue()
 
 

@@ -41,12 +41,12 @@ def house(tmp_path, monkeypatch):
 def _night(house):
     paths = nights.tagged_studies("nightly")
     return nights.night(paths, results_dir=house["results"], executor="serial", baselines_root=house["baselines"],
-                        simulate=fake.TARGET)
+                        _simulate=fake.TARGET)
 
 
 def _accept(house):
     return nights.accept(nights.tagged_studies("nightly"), results_dir=house["results"], executor="serial",
-                         baselines_root=house["baselines"], simulate=fake.TARGET)
+                         baselines_root=house["baselines"], _simulate=fake.TARGET)
 
 
 def _edit(template, old, new):

@@ -43,7 +43,7 @@ window.addEventListener("load", function () {
 def leyni_report(tmp_path_factory, monkeypatch_module):
     root = tmp_path_factory.mktemp("browser")
     monkeypatch_module.setenv(fake.DELAY_ENV, "0")
-    runner.run(shipped("studies", "leyni.yaml"), executor="serial", results_dir=root, simulate=fake.TARGET,
+    runner.run(shipped("studies", "leyni.yaml"), executor="serial", results_dir=root, _simulate=fake.TARGET,
                stream=open("/dev/null", "w"))
     store = store_of(root / "leyni")
     return Path(write_report(root / "leyni", series=lambda ids: run_signals(store, ids, None, fake.TARGET)))

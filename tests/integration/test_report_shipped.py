@@ -45,7 +45,7 @@ def shipped_reports(request, tmp_path_factory, monkeypatch_session):
     pages = {}
     for name in studies:
         current[0] = name
-        runner.run(shipped("studies", f"{name}.yaml"), executor="serial", results_dir=root, simulate=fake.TARGET,
+        runner.run(shipped("studies", f"{name}.yaml"), executor="serial", results_dir=root, _simulate=fake.TARGET,
                    stream=open("/dev/null", "w"))
         folder = root / name
         ts = pd.read_parquet(folder / "timeseries.parquet") if (folder / "timeseries.parquet").exists() else None

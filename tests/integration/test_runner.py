@@ -40,7 +40,7 @@ def study(tmp_path, text, name="s"):
 
 def run(path, results, **kw):
     kw.setdefault("executor", "serial")
-    return runner.run(path, results_dir=results, simulate=fake.TARGET, stream=io.StringIO(), **kw)
+    return runner.run(path, results_dir=results, _simulate=fake.TARGET, stream=io.StringIO(), **kw)
 
 
 def by_gas(frame):
@@ -90,7 +90,7 @@ def test_rerun_edit_force_and_gc(tmp_path):
     frame = load_results("s", res)
     assert sorted(set(frame["scenario.speed_kmh"])) == [45, 60] and len(frame) == 4
     assert len(Store(res / "s").stored_ids()) == 6, "removed points stay cached on disk"
-    assert runner.gc(path, results_dir=res, simulate=fake.TARGET)["deleted"] == 2
+    assert runner.gc(path, results_dir=res, _simulate=fake.TARGET)["deleted"] == 2
     assert run(path, res, force=True)["runs_executed"] == 4
 
 

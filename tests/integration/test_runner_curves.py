@@ -24,7 +24,7 @@ design:
 
 
 def run(path, results, **kw):
-    return runner.run(path, results_dir=results, simulate=fake.TARGET, executor="serial",
+    return runner.run(path, results_dir=results, _simulate=fake.TARGET, executor="serial",
                       stream=io.StringIO(), **kw)
 
 

@@ -41,7 +41,7 @@ COLUMNS = ["run_id", "point", "suspension", "sag_mm", "wheel_rise_max_mm", "whee
 def run(tmp_path, text, results, **kw):
     path = tmp_path / "d.yaml"
     path.write_text(text)
-    runner.run(str(path), results_dir=tmp_path / results, simulate=fake.TARGET, stream=io.StringIO(), **kw)
+    runner.run(str(path), results_dir=tmp_path / results, _simulate=fake.TARGET, stream=io.StringIO(), **kw)
     return load_results("d", tmp_path / results)
 
 

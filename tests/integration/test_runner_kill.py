@@ -28,7 +28,7 @@ DRIVER = """\
 import sys
 from suspension.study.runner import run
 try:
-    run(sys.argv[1], results_dir=sys.argv[2], simulate="test_runner_support:simulate")
+    run(sys.argv[1], results_dir=sys.argv[2], _simulate="test_runner_support:simulate")
 except KeyboardInterrupt:
     sys.exit(130)
 """
@@ -63,7 +63,7 @@ def test_kill_9_then_rerun_gives_the_complete_table(tmp_path):
     assert 3 <= len(kept) < 16
     os.environ[fake.DELAY_ENV] = "0.01"
     try:
-        summary = runner.run(str(path), results_dir=tmp_path / "res", simulate=fake.TARGET, executor="serial",
+        summary = runner.run(str(path), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
                              stream=io.StringIO())
     finally:
         del os.environ[fake.DELAY_ENV]

@@ -24,7 +24,7 @@ outputs: {timeseries: true}
 
 
 def run(path, results, **kw):
-    return runner.run(str(path), results_dir=results, simulate=fake.TARGET, executor="serial",
+    return runner.run(str(path), results_dir=results, _simulate=fake.TARGET, executor="serial",
                       stream=io.StringIO(), **kw)
 
 
@@ -63,7 +63,7 @@ def test_symlinked_subfolders_are_refused_and_gc_deletes_nothing_through_them(tm
     os.symlink(elsewhere, folder / "timeseries")
     os.symlink(elsewhere, folder / "runs")  # where the old store kept its fragments
     with pytest.raises(UsageError, match="timeseries is a symlink"):
-        runner.gc(str(study), results_dir=tmp_path / "res", simulate=fake.TARGET)
+        runner.gc(str(study), results_dir=tmp_path / "res", _simulate=fake.TARGET)
     with pytest.raises(UsageError, match="timeseries is a symlink"):
         run(study, tmp_path / "res", force=True)
     assert all(p.read_text() == "someone else's" for p in bystanders.values())

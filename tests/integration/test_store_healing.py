@@ -39,7 +39,7 @@ def run(path, results, **kw):
     kw.setdefault("executor", "process")
     kw.setdefault("workers", 1)
     stream = io.StringIO()
-    summary = runner.run(str(path), results_dir=results, simulate=fake.TARGET, stream=stream, **kw)
+    summary = runner.run(str(path), results_dir=results, _simulate=fake.TARGET, stream=stream, **kw)
     return summary, stream.getvalue()
 
 
