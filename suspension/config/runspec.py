@@ -9,9 +9,11 @@ Pure: no Exudyn here.
 from __future__ import annotations
 
 import json
+from typing import Any, Mapping, TypedDict
 
 from .damper_curve import load_damper_curve
-from .scenarios import load_tire
+from .scenarios import Scenario, load_tire
+from .templates import Template
 from .schema import raise_if, suggest
 from .solver import solver_settings
 from .yamlio import parse_value as yaml_value
@@ -19,8 +21,31 @@ from ..errors import ConfigError, Problem, UsageError
 from ..kinetostatics import statics
 
 
-def resolve(template, scenario, solver: dict | None = None, *, match_reference: dict | None = None,
-            memo: dict | None = None) -> dict:
+
+class DamperCurve(TypedDict):
+    """The damper's force against velocity, by value."""
+
+    velocity_m_per_s: list[float]
+    force_N: list[float]
+
+
+class RunSpec(TypedDict):
+    """One simulation's inputs, by value: what crosses into a worker and is hashed for the run_id."""
+
+    suspension: str
+    kind: str                   # reference | eccentric
+    params: dict[str, Any]      # the template's flat dotted params
+    damper_curve: DamperCurve
+    damper_match_k: float       # the damper's scale from damper.match (1 for match: none)
+    tire_name: str
+    tire: dict[str, Any]
+    scenario_name: str
+    scenario: dict[str, Any]    # with kind, road and static_load_N resolved
+    solver: dict[str, Any]      # every solver key, defaults filled
+
+
+def resolve(template: Template, scenario: Scenario, solver: Mapping[str, Any] | None = None, *,
+            match_reference: dict | None = None, memo: dict | None = None) -> RunSpec:
     """The run spec of one suspension template in one scenario (see module doc).
 
     ``match_reference`` is the flat params of the suspension whose wheel
@@ -107,24 +132,48 @@ def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dic
     ``scenario.<key path>``, ``solver.<key>``. Suspension and scenario keys are
     checked when their templates load; solver keys here.
     """
-    per_suspension: dict[str, dict] = {name: {} for name in suspensions}
-    scenario: dict = {}
-    solver: dict = {}
-    problems = []
-    targets = list(suspensions) + ["scenario", "solver"]
+    values: dict[str, Any] = {}
+    problems: list[Problem] = []
     for item in assignments or []:
         key, sep, text = item.partition("=")
         key = key.strip()
         if not sep or not key:
             raise UsageError(f"--set: expected KEY=VALUE, got '{item}'")
-        head, dot, rest = key.partition(".")
-        if not dot or not rest:
-            problems.append(Problem("must be <suspension>.<key>, scenario.<key> or solver.<key>", "--set", None, key))
-            continue
         try:
-            value = parse_value(text, key)
+            values[key] = parse_value(text, key)
         except ConfigError as err:
             problems += err.problems
+    raise_if(problems)
+    return split_overrides(values, suspensions)
+
+
+def split_overrides(overrides: Mapping[str, Any] | None, suspensions: list[str],
+                    where: str = "--set") -> tuple[dict, dict, dict]:
+    """Split ``{address: value}`` into (per-suspension, scenario, solver) overrides.
+
+    Parameters
+    ----------
+    overrides : mapping
+        ``{"eccentric.spring.rate_N_per_mm": 95, "scenario.speed_kmh": 60, "solver.step_s": 5e-4}``.
+    suspensions : list of str
+        The names a ``<suspension>.`` address may start with.
+    where : str
+        What an error message names as the source (``--set``, ``overrides``).
+
+    Returns
+    -------
+    tuple of dict
+        ``({suspension: {key: value}}, {scenario key: value}, {solver key: value})``.
+    """
+    per_suspension: dict[str, dict] = {name: {} for name in suspensions}
+    scenario: dict = {}
+    solver: dict = {}
+    problems = []
+    targets = list(suspensions) + ["scenario", "solver"]
+    for key, value in (overrides or {}).items():
+        head, dot, rest = str(key).partition(".")
+        if not dot or not rest:
+            problems.append(Problem("must be <suspension>.<key>, scenario.<key> or solver.<key>", where, None, key))
             continue
         if head == "scenario":
             scenario[rest] = value
@@ -134,7 +183,7 @@ def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dic
             per_suspension[head][rest] = value
         else:
             problems.append(Problem(f"unknown target '{head}' (expected one of {', '.join(targets)})"
-                                    f"{suggest(head, targets)}", "--set", None, key))
+                                    f"{suggest(head, targets)}", where, None, key))
     raise_if(problems)
     solver_settings(solver)  # report a bad solver key before any simulation runs
     return per_suspension, scenario, solver
