@@ -1,14 +1,62 @@
-"""suspension: parametric kinetostatic and multibody studies of motorcycle rear suspensions."""
+"""suspension: parametric kinetostatic and multibody studies of motorcycle rear suspensions.
+
+The Python facade. Every name is imported when first used (module
+``__getattr__``), so ``import suspension`` loads neither pandas nor Exudyn::
+
+    import suspension as s
+    run = s.simulate("eccentric", scenario="leyni", overrides={"scenario.speed_kmh": 60})
+    run.metrics["wheel_acc_max_ms2"]
+    r = s.run_study("leyni")                      # -> Results: .runs .curves .timeseries .manifest
+    s.load_results("studies/leyni.yaml")          # the runs table, as s.load_results("leyni")
+
+The implementation lives in :mod:`suspension.api`; each CLI command wraps one
+of these functions.
+"""
 from __future__ import annotations
 
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
+
 __version__ = "0.1.0"
-__all__ = ["load_results", "__version__"]
+
+#: Public name -> module that defines it (imported on first use).
+_EXPORTS = {
+    "simulate": "suspension.api.simulation", "Run": "suspension.api.simulation",
+    "Runs": "suspension.api.simulation",
+    "load_template": "suspension.api.kinematics", "describe": "suspension.api.kinematics",
+    "curves": "suspension.api.kinematics", "check": "suspension.api.kinematics",
+    "fit": "suspension.api.kinematics", "Check": "suspension.api.kinematics",
+    "run_study": "suspension.api.studies", "validate": "suspension.api.studies",
+    "list_studies": "suspension.api.studies", "gc": "suspension.api.studies",
+    "rerun": "suspension.api.studies", "report": "suspension.api.studies",
+    "run_nightly": "suspension.api.studies", "accept_baselines": "suspension.api.studies",
+    "Validation": "suspension.api.studies", "Night": "suspension.api.studies",
+    "open_results": "suspension.api.study_results", "Results": "suspension.api.study_results",
+    "load_results": "suspension.results",
+    "SuspensionError": "suspension.errors", "UsageError": "suspension.errors",
+    "ConfigError": "suspension.errors", "InfeasibleError": "suspension.errors",
+}
+
+__all__ = sorted(_EXPORTS) + ["__version__"]
+
+if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ imports lazily
+    from .api.kinematics import Check, check, curves, describe, fit, load_template
+    from .api.simulation import Run, Runs, simulate
+    from .api.studies import (Night, Validation, accept_baselines, gc, list_studies, report, rerun,
+                              run_nightly, run_study, validate)
+    from .api.study_results import Results, open_results
+    from .errors import ConfigError, InfeasibleError, SuspensionError, UsageError
+    from .results import load_results
 
 
-def __getattr__(name: str):
-    # Lazy, so that `import suspension` stays light (no pandas until results are read).
-    if name == "load_results":
-        from .results import load_results
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'suspension' has no attribute {name!r}")
+    value = getattr(import_module(module), name)
+    globals()[name] = value  # later lookups skip __getattr__
+    return value
 
-        return load_results
-    raise AttributeError(f"module 'suspension' has no attribute {name!r}")
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

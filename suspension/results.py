@@ -15,6 +15,10 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 from .errors import UsageError
 from .folders import user_folder
@@ -49,7 +53,8 @@ def _missing(name_or_path, path: Path, what: str = "results", hint: str = "") ->
     return UsageError(f"no {what} for '{name_or_path}' at {path}: run `suspension run {name_or_path}` first{hint}")
 
 
-def load_results(name_or_path: str | Path, results_dir: str | Path | None = None, *, timeseries: bool = False):
+def load_results(name_or_path: str | Path, results_dir: str | Path | None = None, *,
+                 timeseries: bool = False) -> "pd.DataFrame":
     """The result table of a study (or, with ``timeseries=True``, its long-form signals).
 
     Parameters
@@ -67,7 +72,10 @@ def load_results(name_or_path: str | Path, results_dir: str | Path | None = None
 
     >>> from suspension import load_results
     >>> df = load_results("leyni")                     # results/leyni/runs.parquet
-    >>> df.pivot_table(index="suspension", values="wheel_rise_max_mm")
+    >>> df.equals(load_results("studies/leyni.yaml")) and df.equals(load_results("results/leyni"))
+    True
+    >>> sorted(df.suspension)
+    ['eccentric', 'reference']
     """
     import pandas as pd
 
@@ -79,7 +87,8 @@ def load_results(name_or_path: str | Path, results_dir: str | Path | None = None
     return pd.read_parquet(path)
 
 
-def read_results(name_or_path: str | Path, results_dir: str | Path | None = None):
+def read_results(name_or_path: str | Path, results_dir: str | Path | None = None
+                 ) -> "tuple[pd.DataFrame, dict[str, Any], pd.DataFrame | None, pd.DataFrame | None]":
     """Everything stored for a study: ``(runs, manifest, curves or None, timeseries or None)``.
 
     Parameters are those of :func:`load_results`. The manifest is ``{}`` when

@@ -1,0 +1,229 @@
+"""Kinetostatic questions of templates (paper sections 2.1-2.3), answered as tables.
+
+``load_template``, ``describe``, ``curves``, ``check`` and ``fit``: numpy,
+scipy and pandas only, no Exudyn.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
+
+from ..config.templates import Template
+from ..kinetostatics.feasibility import Feasibility
+from ..kinetostatics.fit import DEFAULT_OBJECTIVE, RELATIVE_SPAN, FitResult
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+
+def load_template(name_or_path: str | Path, overrides: Mapping[str, Any] | None = None) -> Template:
+    """A suspension template, resolved: flat dotted params, their sources and its file.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A shipped name (``"eccentric"``, ``"reference"``), a name under
+        ``./templates/suspensions/`` or a YAML file.
+    overrides : mapping, optional
+        ``{key: value}`` in the template's own addressing (``"spring.rate_N_per_mm"``).
+
+    Returns
+    -------
+    Template
+        ``name, kind, params, sources, file, lines``.
+
+    >>> import suspension as s
+    >>> t = s.load_template("eccentric")
+    >>> t.kind, t.params["geometry.FG_mm"]
+    ('eccentric', 8.8)
+    """
+    from ..config.templates import load_suspension
+
+    return load_suspension(str(name_or_path), dict(overrides) if overrides else None)
+
+
+def describe(template: str | Path) -> "pd.DataFrame":
+    """Every key of a template: ``key, unit, range, value, source`` (what ``suspension describe`` prints).
+
+    >>> import suspension as s
+    >>> d = s.describe("eccentric").set_index("key")
+    >>> d.loc["spring.rate_N_per_mm", "unit"]
+    'N/mm'
+    """
+    import pandas as pd
+
+    from ..config.suspension_schema import SCHEMAS
+
+    t = load_template(template)
+    rows = [{"key": key, "unit": fld.unit or "-", "range": fld.range_text(), "value": t.params.get(key),
+             "source": t.sources.get(key, "default" if key not in t.lines else "")}
+            for key, fld in SCHEMAS[t.kind].items()]
+    out = pd.DataFrame(rows, columns=["key", "unit", "range", "value", "source"])
+    out.attrs.update(name=t.name, kind=t.kind, file=t.file)
+    return out
+
+
+def _step(step_mm: float) -> None:
+    from ..errors import UsageError
+
+    if not step_mm > 0:
+        raise UsageError(f"--step-mm: must be > 0, got {step_mm:g}")
+
+
+def curves(*templates: str | Path | Template, step_mm: float = 1.0) -> "pd.DataFrame":
+    """Kinetostatic curves over the travel: one row per (suspension, WT).
+
+    Parameters
+    ----------
+    *templates : str, Path or Template
+        Suspension templates by name or file, or already loaded.
+    step_mm : float, default 1
+        WT step [mm].
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``suspension, wt_mm, wo_mm, shock_length_mm, lever_ratio, spring_force_N,
+        wheel_load_N, wheel_rate_N_per_mm, transmission_deg`` and each point's
+        ``<P>_x_mm, <P>_y_mm``.
+
+    >>> import suspension as s
+    >>> c = s.curves("reference", "eccentric", step_mm=5)
+    >>> c.groupby("suspension").wt_mm.max().round().to_dict()
+    {'eccentric': 170.0, 'reference': 170.0}
+    """
+    import pandas as pd
+
+    from ..kinetostatic_table import curve_frame
+
+    _step(step_mm)
+    loaded = [t if isinstance(t, Template) else load_template(t) for t in templates]
+    return pd.concat([curve_frame(t, step_mm)[0] for t in loaded], ignore_index=True)
+
+
+@dataclass
+class Check:
+    """Structural check of one template over its travel (paper section 2.3).
+
+    Attributes
+    ----------
+    template : Template
+    links : pandas.DataFrame
+        Per link: mass, inertia, cg, worst force and stress, ``safety_factor``, ``at_wt_mm``.
+    joints : pandas.DataFrame
+        Per joint: force on ``link`` from ``other``, largest and at sag.
+    feasibility : Feasibility
+        Whether the geometry moves over its whole travel.
+    load_factor : float
+    """
+
+    template: Template
+    links: "pd.DataFrame"
+    joints: "pd.DataFrame"
+    feasibility: Feasibility
+    load_factor: float
+
+    @property
+    def worst(self) -> "pd.Series":
+        """The link row with the smallest safety factor."""
+        return self.links.loc[self.links["safety_factor"].idxmin()]
+
+    @property
+    def required(self) -> float:
+        """The template's required safety factor (``structure.safety_factor_min``, default 3)."""
+        return float(self.template.params.get("structure.safety_factor_min", 3.0))
+
+
+def check(template: str | Path | Template, *, load_factor: float = 1.0, step_mm: float = 1.0) -> Check:
+    """Joint forces, link stresses, safety factors, masses and inertias over the travel.
+
+    Parameters
+    ----------
+    template : str, Path or Template
+    load_factor : float, default 1
+        Multiplies the wheel load the spring holds at every WT.
+    step_mm : float, default 1
+        WT step [mm].
+
+    Returns
+    -------
+    Check
+
+    >>> import suspension as s
+    >>> c = s.check("eccentric")
+    >>> bool(c.worst["safety_factor"] > c.required)
+    True
+    """
+    import pandas as pd
+
+    from ..errors import UsageError
+    from ..kinetostatics import check as feasibility, structure
+
+    if not (math.isfinite(load_factor) and load_factor > 0):
+        raise UsageError(f"--load-factor: must be > 0, got {load_factor:g}")
+    _step(step_mm)
+    t = template if isinstance(template, Template) else load_template(template)
+    links, joints = structure.report(t.params, load_factor=load_factor, step_mm=step_mm)
+    return Check(t, pd.DataFrame(links), pd.DataFrame(joints), feasibility(t.params), load_factor)
+
+
+def fit(reference: str | Path = "reference", start: str | Path = "eccentric", *,
+        vary: Sequence[str] | None = None, objective: str = DEFAULT_OBJECTIVE, span: float = RELATIVE_SPAN,
+        global_search: bool = False, out: str | Path | None = None) -> FitResult:
+    """Fit a template's dimensions to a reference wheel-load curve (paper section 2.2).
+
+    Parameters
+    ----------
+    reference, start : str or Path
+        The curve to match and the template to start from.
+    vary : sequence of str, optional
+        Keys to fit; default the Table 1 variables but the gas force.
+    objective : {"max", "rms", "paper"}
+    span : float
+        Search box: start +- this fraction of a size (+- 100 span deg or mm of an angle or coordinate).
+    global_search : bool
+        Differential evolution over the box first (slow).
+    out : str or Path, optional
+        Write the fitted template there (a ``.yaml`` file).
+
+    Returns
+    -------
+    FitResult
+        ``params`` (the fitted flat params), ``max_rel``, ``rms_rel``, ``bounds`` ...
+
+    >>> import suspension as s
+    >>> r = s.fit(vary=["geometry.FG_mm"])
+    >>> r.feasible, r.vary
+    (True, ('geometry.FG_mm',))
+    """
+    from ..config.schema import suggest
+    from ..config.suspension_schema import SCHEMAS
+    from ..config.writer import write_template
+    from ..errors import InfeasibleError, UsageError
+    from ..kinetostatics.fit import fit as run_fit
+
+    if out is not None and Path(out).suffix not in (".yaml", ".yml"):
+        raise UsageError(f"--out: must end in .yaml, got {out}")
+    if not (math.isfinite(span) and 0 < span < 1):
+        raise UsageError(f"--span-pct: must be between 0 and 100, got {100 * span:g}")
+    ref, first = load_template(reference), load_template(start)
+    schema = SCHEMAS[first.kind]
+    for key in vary or ():
+        if key not in schema:
+            raise UsageError(f"--vary: {key}: unknown parameter of a {first.kind} template{suggest(key, list(schema))}")
+    res = run_fit(ref.params, first.params, vary=list(vary) if vary else None, objective=objective, span=span,
+                  global_search=global_search)
+    if not res.feasible:
+        raise InfeasibleError(f"fit: {res.message}; try --global or a start nearer a working design")
+    if out is not None:
+        sources = dict(first.sources)
+        for key in res.vary:
+            sources[key] = (f"suspension fit: objective {res.objective} against '{ref.name}' from '{first.name}' "
+                            f"({first.params[key]:g}); max WL error {100 * res.max_rel:.2f} %")
+        params = dict(res.params, description=f"{first.name} fitted to the {ref.name} WL/WT curve by suspension fit")
+        header = (f"Written by `suspension fit --reference {reference} --start {start} --objective "
+                  f"{res.objective}`.\nFitted: {', '.join(res.vary)}; every other key as in {first.file}.")
+        write_template(str(out), params, sources, header=header)
+    return res

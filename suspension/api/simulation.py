@@ -1,0 +1,232 @@
+"""``simulate``: multibody runs of suspension templates in one scenario, as tables.
+
+One call resolves the templates and the scenario, applies the overrides
+(addressed as a study's factors), runs each suspension and returns a
+:class:`Run` (one template) or :class:`Runs` (several).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Iterator, Mapping
+
+from ..config.runspec import RunSpec
+
+if TYPE_CHECKING:  # pandas only when a table is asked for
+    import pandas as pd
+
+
+@dataclass
+class Run:
+    """One suspension's multibody run.
+
+    Attributes
+    ----------
+    name : str
+        The suspension's name (a template name, or a path's file stem).
+    spec : RunSpec
+        Everything the run used, by value (``config.runspec.resolve``).
+    result : dict
+        What ``multibody.simulate.simulate`` returned: ``metrics``,
+        ``static``, ``signals`` (arrays), or ``sweep`` for a static sweep.
+    """
+
+    name: str
+    spec: RunSpec
+    result: dict
+
+    @property
+    def metrics(self) -> "pd.Series":
+        """The run's metrics (units in their names), a pandas Series named for the suspension.
+
+        A static sweep has no dynamic metrics: its table is :attr:`sweep`.
+
+        >>> import suspension as s
+        >>> round(float(s.simulate("eccentric").metrics["wheel_acc_max_ms2"]), 1) > 0
+        True
+        """
+        import pandas as pd
+
+        values = {k: (math.nan if v is None else float(v)) for k, v in (self.result.get("metrics") or {}).items()}
+        return pd.Series(values, name=self.name, dtype=float)
+
+    @property
+    def static(self) -> dict[str, float]:
+        """The static equilibrium before the dynamic run (sag, preloads), as ``{name: value}``."""
+        return {k: float(v) for k, v in (self.result.get("static") or {}).items()
+                if isinstance(v, (int, float)) and not isinstance(v, bool)}
+
+    @property
+    def timeseries(self) -> "pd.DataFrame":
+        """Signals in long form: columns ``t_s, signal, value`` (empty for a static sweep).
+
+        >>> import suspension as s
+        >>> ts = s.simulate("eccentric").timeseries
+        >>> list(ts.columns)
+        ['t_s', 'signal', 'value']
+        """
+        import numpy as np
+        import pandas as pd
+
+        sig = self.result.get("signals") or {}
+        if not sig:
+            return pd.DataFrame({"t_s": [], "signal": [], "value": []})
+        t = np.asarray(sig["t_s"], dtype=float)
+        parts = [pd.DataFrame({"t_s": t, "signal": name, "value": np.asarray(v, dtype=float)})
+                 for name, v in sig.items() if name != "t_s"]
+        return pd.concat(parts, ignore_index=True)
+
+    @property
+    def sweep(self) -> "pd.DataFrame":
+        """A static sweep's equilibria against the kinetostatic wheel load at the same WT.
+
+        Columns: those of the sweep (``wt_mm``, ``wheel_load_N``, ...) plus
+        ``kinetostatic_load_N`` and ``load_error_pct``; empty for a dynamic run.
+        """
+        import pandas as pd
+
+        from .. import kinetostatics
+
+        rows = []
+        for row in self.result.get("sweep") or ():
+            ks = float(kinetostatics.solve(self.spec["params"], [row["wt_mm"]])["wheel_load_N"][0])
+            rows.append({"suspension": self.name, **row, "kinetostatic_load_N": ks,
+                         "load_error_pct": 100.0 * (ks - row["wheel_load_N"]) / row["wheel_load_N"]})
+        return pd.DataFrame(rows)
+
+    @property
+    def table(self) -> "pd.DataFrame":
+        """What ``suspension simulate`` prints: one metrics row, or the sweep table."""
+        import pandas as pd
+
+        if self.spec["scenario"]["kind"] == "static_sweep":
+            return self.sweep
+        return pd.DataFrame([{"suspension": self.name, **self.metrics.to_dict()}])
+
+
+class Runs:
+    """Several suspensions run in one scenario; indexable by name or position.
+
+    >>> import suspension as s
+    >>> runs = s.simulate("reference", "eccentric")
+    >>> list(runs.metrics.suspension), runs["eccentric"].name
+    (['reference', 'eccentric'], 'eccentric')
+    """
+
+    def __init__(self, runs: list[Run]):
+        self._runs = list(runs)
+
+    def __len__(self) -> int:
+        return len(self._runs)
+
+    def __iter__(self) -> Iterator[Run]:
+        return iter(self._runs)
+
+    def __getitem__(self, key: int | str) -> Run:
+        if isinstance(key, int):
+            return self._runs[key]
+        for run in self._runs:
+            if run.name == key:
+                return run
+        raise KeyError(f"no suspension '{key}' in these runs ({', '.join(self.names)})")
+
+    @property
+    def names(self) -> list[str]:
+        """The suspensions' names, in the order given."""
+        return [r.name for r in self._runs]
+
+    @property
+    def metrics(self) -> "pd.DataFrame":
+        """One row per suspension: a ``suspension`` column, then the metrics."""
+        import pandas as pd
+
+        return pd.concat([r.table for r in self._runs], ignore_index=True)
+
+    @property
+    def timeseries(self) -> "pd.DataFrame":
+        """Every run's signals: ``suspension, t_s, signal, value``."""
+        import pandas as pd
+
+        return pd.concat([r.timeseries.assign(suspension=r.name)[["suspension", "t_s", "signal", "value"]]
+                          for r in self._runs], ignore_index=True)
+
+    def __repr__(self) -> str:
+        return f"Runs({', '.join(self.names)})"
+
+
+def address(name: str | Path) -> str:
+    """How overrides address a suspension: its name, or a path's file stem."""
+    text = str(name)
+    return Path(text).stem if text.endswith((".yaml", ".yml")) else text
+
+
+def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "leyni",
+                  overrides: Mapping[str, Any] | None = None, where: str = "overrides") -> dict[str, RunSpec]:
+    """The run spec of each template in the scenario, with the overrides applied (see :func:`simulate`).
+
+    >>> specs = resolve_specs(("eccentric",), overrides={"eccentric.spring.rate_N_per_mm": 95})
+    >>> specs["eccentric"]["params"]["spring.rate_N_per_mm"] == 95
+    True
+    """
+    from ..config.runspec import resolve, split_overrides
+    from ..config.scenarios import load_scenario
+    from ..config.templates import load_suspension
+    from ..errors import UsageError
+
+    if not templates:
+        raise UsageError("simulate: name at least one suspension template")
+    keys = [address(n) for n in templates]
+    if len(set(keys)) != len(keys):
+        raise UsageError(f"suspensions: each may be given once, got {' '.join(map(str, templates))}")
+    per, scen_over, solver_over = split_overrides(overrides, keys, where)
+    scen = load_scenario(str(scenario), scen_over, override_where=where)
+    loaded = [load_suspension(str(n), per[k] or None, override_prefix=f"{k}.") for n, k in zip(templates, keys)]
+    return {k: resolve(t, scen, solver_over) for k, t in zip(keys, loaded)}
+
+
+def simulate(*templates: str | Path, scenario: str | Path = "leyni",
+             overrides: Mapping[str, Any] | None = None, where: str = "overrides") -> Run | Runs:
+    """Run suspension templates in one scenario (paper section 2.4).
+
+    Parameters
+    ----------
+    *templates : str or Path
+        Suspension template names (``"eccentric"``, ``"reference"``) or files.
+    scenario : str or Path, default "leyni"
+        A scenario template: ``leyni``, ``quarter_vehicle``, ``static_sweep`` or a file.
+    overrides : mapping, optional
+        Values addressed as a study's factors: ``"<suspension>.<key>"``,
+        ``"scenario.<key>"``, ``"solver.<key>"`` (e.g. ``{"solver.step_s": 5e-4}``).
+    where : str, default "overrides"
+        What an error message names as the overrides' source (the CLI says ``--set``).
+
+    Returns
+    -------
+    Run or Runs
+        A :class:`Run` for one template, :class:`Runs` for several.
+
+    Raises
+    ------
+    SolverFailure
+        When a run does not converge; its message starts with the suspension's name.
+
+    >>> import suspension as s
+    >>> run = s.simulate("eccentric", overrides={"eccentric.spring.rate_N_per_mm": 95, "scenario.speed_kmh": 60})
+    >>> run.spec["scenario"]["speed_kmh"] == 60, run.spec["params"]["spring.rate_N_per_mm"] == 95
+    (True, True)
+    >>> bool(run.metrics["wheel_acc_max_ms2"] > 0)
+    True
+    """
+    specs = resolve_specs(templates, scenario, overrides, where)
+
+    from ..multibody.integrate import SolverFailure
+    from ..multibody.simulate import simulate as run_model
+
+    runs = []
+    for name, spec in specs.items():
+        try:
+            runs.append(Run(name, spec, run_model(spec)))
+        except SolverFailure as err:
+            raise SolverFailure(f"{name}: {err}") from err
+    return runs[0] if len(runs) == 1 else Runs(runs)

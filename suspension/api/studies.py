@@ -1,0 +1,278 @@
+"""Studies from Python: run, validate, list, rerun, gc, report and the nightly gate.
+
+Each function is what one CLI command does, returning data instead of printing.
+"""
+from __future__ import annotations
+
+import io
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Iterable, TextIO
+
+from .simulation import Run
+from .study_results import Results, open_results
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from ..nightly.night import StudyNight
+
+
+def run_study(study: str | Path, workers: int | None = None, executor: str | None = None,
+              scheduler: str | None = None, results: str | Path | None = None, force: bool = False,
+              retry: Iterable[str] | None = None, *, progress: TextIO | None = None) -> Results:
+    """Run a study, skipping every run already stored; return its results.
+
+    Parameters
+    ----------
+    study : str or Path
+        A name (``./studies/NAME.yaml``, else a shipped study) or a study file.
+    workers : int, optional
+        Worker processes; default the study's ``execution.workers``, else the CPUs.
+    executor : {"serial", "process", "dask"}, optional
+        Default the study's ``execution.executor``, else ``process``.
+    scheduler : str, optional
+        An existing Dask scheduler, ``tcp://HOST:PORT`` (implies dask).
+    results : str or Path, optional
+        Root of the results; default ``$SUSPENSION_RESULTS``, else ``./results``.
+    force : bool
+        Run every run again, stored or not.
+    retry : iterable of str, optional
+        Stored statuses to run again, e.g. ``["failed", "timeout"]``.
+    progress : file, optional
+        Where the progress bar goes; default stderr.
+
+    Returns
+    -------
+    Results
+        The study's tables (see :func:`open_results`), with ``summary`` (rows,
+        runs executed and cached, statuses, wall time, ``line``).
+
+    >>> import suspension as s
+    >>> r = s.run_study("leyni", executor="serial", progress=io.StringIO())
+    >>> r.runs.groupby("suspension").wheel_rise_max_mm.mean().index.tolist()
+    ['eccentric', 'reference']
+    """
+    from ..study.runner import run
+
+    summary = run(str(study), executor=executor, workers=workers, scheduler=scheduler, results_dir=results,
+                  force=force, retry=retry, stream=progress)
+    out = open_results(Path(summary["table"]).parent)
+    out.summary = summary
+    return out
+
+
+@dataclass
+class Validation:
+    """A study file checked and planned, nothing run (what ``suspension validate`` prints)."""
+
+    file: str
+    method: str
+    replicates: int | None
+    suspensions: list[str]
+    points: "pd.DataFrame"      # one row per design point, a column per factor
+    rows: int
+    runs: int
+    known: int                  # rows whose outcome is known without simulating
+    stored: int                 # distinct runs already in the results
+    design: list[dict[str, Any]]  # the points as planned, by value
+
+    @property
+    def line(self) -> str:
+        reps = f"{self.replicates} replicates (road seeds) x " if self.replicates else ""
+        known = f", {self.known} known infeasible or unresolvable" if self.known else ""
+        return (f"{self.file}: valid; {self.method}, {len(self.points)} points x {reps}{len(self.suspensions)} "
+                f"suspensions ({', '.join(self.suspensions)}) = {self.rows} rows, {self.runs} distinct runs"
+                f"{known}; {self.stored} already stored")
+
+
+def validate(study: str | Path, results: str | Path | None = None) -> Validation:
+    """Check a study file and plan its runs; runs nothing, writes nothing.
+
+    >>> import suspension as s
+    >>> v = s.validate("spring_rate_speed")
+    >>> v.rows, v.runs, list(v.points.columns)
+    (54, 18, ['reference.spring.rate1_N_per_mm', 'eccentric.spring.rate_N_per_mm', 'scenario.speed_kmh'])
+    """
+    import pandas as pd
+
+    from ..folders import user_folder
+    from ..study import design_check, plan
+    from ..study.store import Store
+
+    spec, points = design_check.load(str(study))
+    rows = plan.plan(spec, points)
+    ids = {r["run_id"] for r in rows}
+    design = spec.design or {}
+    return Validation(
+        file=str(spec.file), method=design.get("method", "full_factorial") if design else "single point",
+        replicates=design.get("replicates"), suspensions=list(spec.members),
+        points=pd.DataFrame(points, columns=list(dict.fromkeys(k for p in points for k in p))),
+        rows=len(rows), runs=len(ids), known=len({r["run_id"] for r in rows if r["status"]}),
+        stored=len(ids & Store(user_folder("results", results) / spec.name).stored_ids()), design=points)
+
+
+def _state(root: Path, file: Path) -> str:
+    import hashlib
+
+    from ..study.store import Store
+
+    manifest = Store(root).manifest()
+    if manifest is None:
+        return "no results"
+    counts = manifest.get("status_counts", {})
+    text = ", ".join(f"{n} {s}" for s, n in counts.items() if n)
+    state = "interrupted" if manifest.get("interrupted") else "done"
+    if manifest.get("study_sha256") != hashlib.sha256(file.read_bytes()).hexdigest():
+        state += ", study edited since (run again to update)"
+    return f"{state}: {manifest.get('rows', '?')} rows ({text or 'none'}), last run {manifest.get('end', '?')}"
+
+
+def list_studies(results: str | Path | None = None) -> "pd.DataFrame":
+    """The studies there are (``./studies`` shadowing the shipped ones) and the state of their results.
+
+    >>> import suspension as s
+    >>> "leyni" in set(s.list_studies().study)
+    True
+    """
+    import pandas as pd
+
+    from ..config.studies import study_files
+    from ..folders import user_folder
+
+    root = user_folder("results", results)
+    return pd.DataFrame([{"study": name, "file": str(file), "state": _state(root / name, file)}
+                         for name, file in sorted(study_files().items())], columns=["study", "file", "state"])
+
+
+def gc(study: str | Path, results: str | Path | None = None) -> dict[str, Any]:
+    """Delete the stored runs a study's current design no longer has; ``{study, deleted, bytes, kept}``.
+
+    >>> import suspension as s
+    >>> s.gc("leyni")["deleted"]
+    0
+    """
+    from ..folders import user_folder
+    from ..study.runner import gc as collect
+
+    return collect(str(study), results_dir=user_folder("results", results))
+
+
+def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
+          results: str | Path | None = None) -> Run:
+    """Repeat one stored run exactly, from its stored spec, in this process.
+
+    Writes ``spec.json``, ``metrics.csv`` and ``timeseries.parquet`` into
+    ``out`` (default ``results/NAME/rerun/RUN_ID/``). A failure raises with
+    its whole traceback: that is the point of a rerun.
+
+    >>> import suspension as s
+    >>> r = s.open_results("leyni")
+    >>> row = r.runs.set_index("suspension").loc["eccentric"]
+    >>> again = s.rerun("leyni", row.run_id[:8])
+    >>> bool(abs(again.metrics["wheel_acc_max_ms2"] - row.wheel_acc_max_ms2) < 1e-9)
+    True
+    """
+    import pandas as pd
+
+    from ..errors import UsageError
+    from ..folders import user_folder
+    from ..study.store import Store, long_form
+    from ..study.worker import DEFAULT_SIMULATE, load_callable
+
+    store = Store(user_folder("results", results) / Path(str(study)).stem)
+    if not store.runs_dir.is_dir():
+        raise UsageError(f"{store.root}: no stored runs; run the study first")
+    full_id = store.find(run_id)
+    record = store.read(full_id)
+    spec = record.get("spec")
+    if spec is None:
+        raise UsageError(f"run {full_id} has no run spec to repeat ({record['status']}: {record['error']})")
+    folder = Path(out) if out else store.root / "rerun" / full_id
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "spec.json").write_text(json.dumps(spec, indent=2))
+    result = load_callable(DEFAULT_SIMULATE)(spec)
+    again = Run(spec["suspension"], spec, result)
+    again.result["stored"] = record
+    again.result["folder"] = str(folder)
+    pd.DataFrame([{"run_id": full_id, **(result.get("metrics") or {})}]).to_csv(folder / "metrics.csv", index=False)
+    if result.get("signals"):
+        (folder / "timeseries.parquet").write_bytes(long_form(full_id, result["signals"]))
+    return again
+
+
+def report(study: str | Path, responses: list[str] | None = None, results: str | Path | None = None) -> Path:
+    """Write the study's HTML report (main effects, surfaces, sensitivity, Pareto, curves); return its path.
+
+    >>> import suspension as s
+    >>> s.report("leyni").name
+    'index.html'
+    """
+    from ..analysis.report import write_report
+    from ..errors import UsageError
+    from ..results import results_folder
+
+    folder = results_folder(study, results)
+    if not (folder / "runs.parquet").is_file():
+        raise UsageError(f"report: no results at {folder / 'runs.parquet'}; run `suspension run {study}` first")
+    return Path(write_report(folder, responses))
+
+
+@dataclass
+class Night:
+    """One nightly: each tagged study's outcome, and the summary page written."""
+
+    studies: "list[StudyNight]"
+    summary: Path
+
+    @property
+    def regressed(self) -> bool:
+        return any(s.regressed for s in self.studies)
+
+
+def run_nightly(tag: str = "nightly", results: str | Path | None = None, baselines: str | Path | None = None,
+            executor: str | None = None, workers: int | None = None, scheduler: str | None = None) -> Night:
+    """Run every study tagged ``tag`` incrementally and compare it with its accepted baseline.
+
+    (``suspension nightly``; not called ``nightly``, which is the name of the subpackage
+    :mod:`suspension.nightly`.) Writes the night's summary under ``results/nightly/DATE/``.
+
+    >>> import suspension as s
+    >>> night = s.run_nightly(tag="paper", executor="serial")   # leyni, already stored
+    >>> [(n.name, n.executed, n.regressed) for n in night.studies]
+    [('leyni', 0, False)]
+    """
+    from ..errors import UsageError
+    from ..folders import user_folder
+    from ..nightly import night as nights
+    from ..nightly import summary
+
+    if workers is not None and workers < 1:
+        raise UsageError(f"--workers: must be >= 1, got {workers}")
+    paths = nights.tagged_studies(tag)
+    if not paths:
+        raise UsageError(f"no study in ./studies or the shipped studies carries the tag '{tag}'")
+    found = nights.night(paths, results_dir=results, executor=executor, workers=workers, scheduler=scheduler,
+                         baselines_root=baselines)
+    date = nights.today()
+    path = summary.write(found, user_folder("results", results) / "nightly" / date, date, nights.commit_range(found))
+    return Night(found, Path(path))
+
+
+def accept_baselines(studies: list[str] | None = None, tag: str = "nightly", results: str | Path | None = None,
+                     baselines: str | Path | None = None, executor: str | None = None,
+                     workers: int | None = None, scheduler: str | None = None) -> list[str]:
+    """Record the current results of the tagged (or the named) studies as their baselines; one line each.
+
+    >>> import suspension as s
+    >>> s.accept_baselines(["leyni"], executor="serial")[0].startswith("leyni: baseline of 2 rows")
+    True
+    """
+    from ..errors import UsageError
+    from ..nightly import night as nights
+
+    if workers is not None and workers < 1:
+        raise UsageError(f"--workers: must be >= 1, got {workers}")
+    return nights.accept(nights.tagged_studies(tag, studies or None), results_dir=results, executor=executor,
+                         workers=workers, scheduler=scheduler, baselines_root=baselines)

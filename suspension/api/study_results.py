@@ -1,0 +1,108 @@
+"""``open_results``: everything stored for a study, as DataFrames and a dict."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import pandas as pd
+    import xarray
+
+
+@dataclass
+class Results:
+    """A study's results folder, read once.
+
+    Attributes
+    ----------
+    folder : Path
+        ``results/NAME`` (or wherever the results were given).
+    runs : pandas.DataFrame
+        ``runs.parquet``: one row per (point, suspension); see :func:`suspension.load_results`.
+    manifest : dict
+        ``manifest.json`` (study hash, resolved study, versions, commit, host, start, end).
+    curves : pandas.DataFrame
+        ``curves.parquet``: kinetostatic curves of every feasible run (empty when none).
+    timeseries : pandas.DataFrame
+        ``timeseries.parquet``, ``run_id, t_s, signal, value`` (empty unless the
+        study asked for ``outputs: {timeseries: true}``).
+    summary : dict
+        What the run that returned these results did (empty from :func:`open_results`).
+    """
+
+    folder: Path
+    runs: "pd.DataFrame"
+    manifest: dict[str, Any]
+    curves: "pd.DataFrame"
+    timeseries: "pd.DataFrame"
+    summary: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def factors(self) -> list[str]:
+        """The study's factor columns, in file order (empty for a single point)."""
+        design = (self.manifest.get("resolved_study") or {}).get("design") or {}
+        return [f for f in (design.get("factors") or {}) if f in self.runs.columns]
+
+    def to_xarray(self, status: str = "ok") -> "xarray.Dataset":
+        """The runs of a grid design (``full_factorial``) as an xarray Dataset.
+
+        Dimensions are ``suspension`` and the factors; variables the numeric
+        columns. Rows of another status are left out (their metrics are NaN
+        anyway); pass ``status=None`` to keep every row. Needs xarray
+        (``pip install xarray``), which the package does not require.
+
+        >>> import suspension as s
+        >>> r = s.open_results("leyni")
+        >>> try:
+        ...     ds = r.to_xarray()
+        ... except s.UsageError as err:      # xarray not installed, or not a grid
+        ...     ds = str(err)
+        """
+        from ..errors import UsageError
+
+        design = (self.manifest.get("resolved_study") or {}).get("design") or {}
+        method = design.get("method", "full_factorial") if design else "single point"
+        if method not in ("full_factorial", "single point"):
+            raise UsageError(f"to_xarray: needs a grid design (full_factorial), this study's is {method}")
+        try:
+            import xarray  # noqa: F401 -- pandas' to_xarray needs it
+        except ImportError:
+            raise UsageError("to_xarray: needs xarray, which is not installed: pip install xarray") from None
+        rows = self.runs if status is None else self.runs[self.runs["status"] == status]
+        dims = ["suspension", *self.factors]
+        numeric = [c for c in rows.select_dtypes("number").columns if c not in dims and c != "point"]
+        return rows.set_index(dims)[numeric].to_xarray()
+
+
+def open_results(study_or_path: str | Path, results: str | Path | None = None) -> Results:
+    """Everything stored for a study: runs, curves and time series tables, manifest.
+
+    Parameters
+    ----------
+    study_or_path : str or Path
+        A study name (``"leyni"``), a study file (``"studies/leyni.yaml"``) or a
+        results folder (``"results/leyni"``).
+    results : str or Path, optional
+        Root of the results by name; default ``$SUSPENSION_RESULTS``, else ``./results``.
+
+    Returns
+    -------
+    Results
+
+    >>> import suspension as s
+    >>> r = s.open_results("leyni")          # after s.run_study("leyni")
+    >>> sorted(r.runs.suspension)
+    ['eccentric', 'reference']
+    >>> r.manifest["study"]
+    'leyni'
+    """
+    import pandas as pd
+
+    from ..results import read_results, results_folder
+
+    runs, manifest, curves, timeseries = read_results(study_or_path, results)
+    return Results(folder=results_folder(study_or_path, results), runs=runs, manifest=manifest,
+                   curves=curves if curves is not None else pd.DataFrame(),
+                   timeseries=timeseries if timeseries is not None else
+                   pd.DataFrame({"run_id": [], "t_s": [], "signal": [], "value": []}))
