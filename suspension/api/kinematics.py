@@ -17,6 +17,9 @@ from ..kinetostatics.fit import DEFAULT_OBJECTIVE, RELATIVE_SPAN, FitResult
 if TYPE_CHECKING:
     import pandas as pd
 
+#: Largest load factor of :func:`check`: far beyond any design case (the paper's is 1), far below float overflow.
+MAX_LOAD_FACTOR = 1000.0
+
 
 def load_template(name_or_path: str | Path, overrides: Mapping[str, Any] | None = None) -> Template:
     """A suspension template, resolved: flat dotted params, their sources and its file.
@@ -161,8 +164,9 @@ def check(template: str | Path | Template, *, load_factor: float = 1.0, step_mm:
     from ..errors import UsageError
     from ..kinetostatics import check as feasibility, structure
 
-    if not (math.isfinite(load_factor) and load_factor > 0):
-        raise UsageError(f"--load-factor: must be > 0, got {load_factor:g}")
+    # Bounded: a factor of 1e308 overflows the forces to inf (and the stresses to nan).
+    if not (math.isfinite(load_factor) and 0 < load_factor <= MAX_LOAD_FACTOR):
+        raise UsageError(f"--load-factor: must be > 0 and <= {MAX_LOAD_FACTOR:g}, got {load_factor:g}")
     _step(step_mm)
     t = template if isinstance(template, Template) else load_template(template)
     links, joints = structure.report(t.params, load_factor=load_factor, step_mm=step_mm)

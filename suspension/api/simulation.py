@@ -40,7 +40,9 @@ class Run:
     def metrics(self) -> "pd.Series":
         """The run's metrics (units in their names), a pandas Series named for the suspension.
 
-        A static sweep has no dynamic metrics: its table is :attr:`sweep`.
+        Also the wheel-referenced columns at sag (rate, damping, modes, unsprung
+        mass), as in a study's ``runs.parquet``. A static sweep has no dynamic
+        metrics: its table is :attr:`sweep`.
 
         >>> import suspension as s
         >>> round(float(s.simulate("eccentric").metrics["wheel_acc_max_ms2"]), 1) > 0
@@ -48,7 +50,12 @@ class Run:
         """
         import pandas as pd
 
+        from ..study.wheel_columns import COLUMNS, of_spec
+
         values = {k: (math.nan if v is None else float(v)) for k, v in (self.result.get("metrics") or {}).items()}
+        if "wheel" not in self.result:  # ~0.1 s of kinetostatics: once per run
+            self.result["wheel"] = of_spec(dict(self.spec))
+        values.update({c: float(self.result["wheel"].get(c, math.nan)) for c in COLUMNS})
         return pd.Series(values, name=self.name, dtype=float)
 
     @property
@@ -169,7 +176,7 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     >>> specs["eccentric"]["params"]["spring.rate_N_per_mm"] == 95
     True
     """
-    from ..config.runspec import resolve, split_overrides
+    from ..config.runspec import match_reference_of, resolve, split_overrides
     from ..config.scenarios import load_scenario
     from ..config.templates import load_suspension
     from ..errors import UsageError
@@ -182,7 +189,8 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     per, scen_over, solver_over = split_overrides(overrides, keys, where)
     scen = load_scenario(str(scenario), scen_over, override_where=where)
     loaded = [load_suspension(str(n), per[k] or None, override_prefix=f"{k}.") for n, k in zip(templates, keys)]
-    return {k: resolve(t, scen, solver_over) for k, t in zip(keys, loaded)}
+    reference = match_reference_of(loaded)  # damper.match: wheel copies this one (else the shipped reference)
+    return {k: resolve(t, scen, solver_over, match_reference=reference) for k, t in zip(keys, loaded)}
 
 
 def simulate(*templates: str | Path, scenario: str | Path = "leyni",

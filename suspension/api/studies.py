@@ -21,7 +21,8 @@ if TYPE_CHECKING:
 
 def run_study(study: str | Path, workers: int | None = None, executor: str | None = None,
               scheduler: str | None = None, results: str | Path | None = None, force: bool = False,
-              retry: Iterable[str] | None = None, *, progress: TextIO | None = None) -> Results:
+              retry: Iterable[str] | str = (), *, progress: TextIO | None = None,
+              oversubscribe: bool = False) -> Results:
     """Run a study, skipping every run already stored; return its results.
 
     Parameters
@@ -38,10 +39,13 @@ def run_study(study: str | Path, workers: int | None = None, executor: str | Non
         Root of the results; default ``$SUSPENSION_RESULTS``, else ``./results``.
     force : bool
         Run every run again, stored or not.
-    retry : iterable of str, optional
-        Stored statuses to run again, e.g. ``["failed", "timeout"]``.
+    retry : iterable of str, or str
+        Stored statuses to run again, ``["failed", "timeout"]`` or ``"failed,timeout"``;
+        a timeout row also runs again by itself when ``timeout_s`` was raised.
     progress : file, optional
         Where the progress bar goes; default stderr.
+    oversubscribe : bool
+        Start as many local workers as asked for, even more than the CPUs.
 
     Returns
     -------
@@ -57,7 +61,7 @@ def run_study(study: str | Path, workers: int | None = None, executor: str | Non
     from ..study.runner import run
 
     summary = run(str(study), executor=executor, workers=workers, scheduler=scheduler, results_dir=results,
-                  force=force, retry=retry, stream=progress)
+                  force=force, retry=retry, stream=progress, oversubscribe=oversubscribe)
     out = open_results(Path(summary["table"]).parent)
     out.summary = summary
     return out
@@ -116,9 +120,14 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
 def _state(root: Path, file: Path) -> str:
     import hashlib
 
+    from ..errors import UsageError
     from ..study.store import Store
 
-    manifest = Store(root).manifest()
+    try:
+        store = Store(root)
+    except UsageError as err:  # a file whose name cannot name a results folder
+        return f"cannot run: {err}"
+    manifest = store.manifest()
     if manifest is None:
         return "no results"
     counts = manifest.get("status_counts", {})
@@ -182,7 +191,7 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     from ..study.worker import DEFAULT_SIMULATE, load_callable
 
     store = Store(user_folder("results", results) / Path(str(study)).stem)
-    if not store.runs_dir.is_dir():
+    if not store.stored_ids():
         raise UsageError(f"{store.root}: no stored runs; run the study first")
     full_id = store.find(run_id)
     record = store.read(full_id)
@@ -236,7 +245,7 @@ def run_nightly(tag: str = "nightly", results: str | Path | None = None, baselin
     """Run every study tagged ``tag`` incrementally and compare it with its accepted baseline.
 
     (``suspension nightly``; not called ``nightly``, which is the name of the subpackage
-    :mod:`suspension.nightly`.) Writes the night's summary under ``results/nightly/DATE/``.
+    :mod:`suspension.nightly`.) Writes the night's summary under ``results/nightly/DATE/HHMMSS/`` and ``latest/``.
 
     >>> import suspension as s
     >>> night = s.run_nightly(tag="paper", executor="serial")   # leyni, already stored
@@ -255,8 +264,8 @@ def run_nightly(tag: str = "nightly", results: str | Path | None = None, baselin
         raise UsageError(f"no study in ./studies or the shipped studies carries the tag '{tag}'")
     found = nights.night(paths, results_dir=results, executor=executor, workers=workers, scheduler=scheduler,
                          baselines_root=baselines)
-    date = nights.today()
-    path = summary.write(found, user_folder("results", results) / "nightly" / date, date, nights.commit_range(found))
+    path = summary.write_night(found, user_folder("results", results) / "nightly", nights.now(),
+                               nights.commit_range(found))
     return Night(found, Path(path))
 
 

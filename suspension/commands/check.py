@@ -1,16 +1,11 @@
 """suspension check: joint forces, link stresses, safety factors, masses and inertias (paper section 2.3)."""
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import pandas as pd
 
-from ..config.templates import load_suspension
 from ..errors import UsageError
-
-#: Largest --load-factor: far beyond any design case (the paper's is 1), far below float overflow.
-MAX_LOAD_FACTOR = 1000.0
 
 HELP = ("joint forces, link stresses and safety factors over the travel, with link masses and inertias "
         "(exit 1 when a safety factor is below the template's structure.safety_factor_min)")
@@ -25,18 +20,12 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..kinetostatics import check, structure
+    from ..api.kinematics import check
 
-    # Bounded: a factor of 1e308 overflows the forces to inf (and the stresses to nan).
-    if not (math.isfinite(args.load_factor) and 0 < args.load_factor <= MAX_LOAD_FACTOR):
-        raise UsageError(f"--load-factor: must be > 0 and <= {MAX_LOAD_FACTOR:g}, got {args.load_factor:g}")
-    if not args.step_mm > 0:
-        raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
     if args.out and Path(args.out).suffix != ".csv":
         raise UsageError(f"--out: must end in .csv, got {args.out}")
-    t = load_suspension(args.suspension)
-    links, joints = structure.report(t.params, load_factor=args.load_factor, step_mm=args.step_mm)
-    link_table, joint_table = pd.DataFrame(links), pd.DataFrame(joints)
+    result = check(args.suspension, load_factor=args.load_factor, step_mm=args.step_mm)
+    t, link_table, joint_table, joints = result.template, result.links, result.joints, result.joints.to_dict("records")
     p = t.params
     print(f"{t.name} ({t.kind}): {p['material.name']}, E {p['material.E_MPa']:g} MPa, yield "
           f"{p['material.yield_MPa']:g} MPa, density {p['material.density_kg_per_m3']:g} kg/m^3")
@@ -48,11 +37,10 @@ def run(args) -> int:
         print(joint_table.drop(columns=["sag_mm"]).to_string(index=False, float_format=lambda v: f"{v:.1f}"))
         print("\nlinks (cg in frame coordinates at full extension; inertia about the cg):")
         print(link_table.to_string(index=False, formatters=_formats()))
-    state = check(p)
+    state = result.feasibility
     if not state.feasible:  # forces still computed: the loop closes, but a user should know
         print(f"\nnote: outside the feasibility limits at WT {state.wt_mm:.0f} mm: {state.reason}")
-    worst = link_table.loc[link_table["safety_factor"].idxmin()]
-    need = p.get("structure.safety_factor_min", 3.0)
+    worst, need = result.worst, result.required
     verdict = "meets" if worst["safety_factor"] > need else "FAILS"
     print(f"\nworst safety factor {worst['safety_factor']:.2f} ({worst['link']}, {worst['mode']}, at WT "
           f"{worst['at_wt_mm']:.0f} mm): {verdict} the required > {need:g}")

@@ -4,11 +4,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ..config.schema import suggest
-from ..config.suspension_schema import SCHEMAS
 from ..config.templates import load_suspension
-from ..config.writer import write_template
-from ..errors import InfeasibleError, UsageError
+from ..errors import UsageError
 
 HELP = "fit the eccentric's dimensions (Table 1 variables) to the reference WL/WT curve; write a template"
 
@@ -34,32 +31,16 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
+    from ..api.kinematics import fit
     from ..kinetostatics import check
-    from ..kinetostatics.fit import fit
 
-    if Path(args.out).suffix not in (".yaml", ".yml"):
-        raise UsageError(f"--out: must end in .yaml, got {args.out}")
     if args.plot and Path(args.plot).suffix != ".png":
         raise UsageError(f"--plot: must end in .png, got {args.plot}")
     if not (math.isfinite(args.span_pct) and 0 < args.span_pct < 100):
         raise UsageError(f"--span-pct: must be between 0 and 100, got {args.span_pct:g}")
+    res = fit(args.reference, args.start, vary=args.vary, objective=args.objective, span=args.span_pct / 100,
+              global_search=args.global_search, out=args.out)
     ref, start = load_suspension(args.reference), load_suspension(args.start)
-    schema = SCHEMAS[start.kind]
-    for key in args.vary or ():
-        if key not in schema:
-            raise UsageError(f"--vary: {key}: unknown parameter of a {start.kind} template{suggest(key, list(schema))}")
-    res = fit(ref.params, start.params, vary=args.vary, objective=args.objective, span=args.span_pct / 100,
-              global_search=args.global_search)
-    if not res.feasible:
-        raise InfeasibleError(f"fit: {res.message}; try --global or a start nearer a working design")
-    sources = dict(start.sources)
-    for key in res.vary:
-        sources[key] = (f"suspension fit: objective {res.objective} against '{ref.name}' from '{start.name}' "
-                        f"({start.params[key]:g}); max WL error {100 * res.max_rel:.2f} %")
-    params = dict(res.params, description=f"{start.name} fitted to the {ref.name} WL/WT curve by suspension fit")
-    header = (f"Written by `suspension fit --reference {args.reference} --start {args.start} --objective "
-              f"{res.objective}`.\nFitted: {', '.join(res.vary)}; every other key as in {start.file}.")
-    write_template(args.out, params, sources, header=header)
     fitted = load_suspension(args.out)  # the written file is what a user gets: report on it
     start_state = check(start.params)
     unit = "%" if res.objective == "max" else "%^2"
@@ -72,7 +53,7 @@ def run(args) -> int:
     width = max(len(k) for k in res.vary)
     print(f"  {'key'.ljust(width)}  {'start':>10}  {'fitted':>10}  bounds")
     for key in res.vary:
-        lo, hi, value = *res.bounds[key], fitted.params[key]
+        (lo, hi), value = res.bounds[key], fitted.params[key]
         # a variable on its bound says the box, not the mechanism, stopped the fit: --span-pct widens it
         at = "  (at bound)" if min(abs(value - lo), abs(value - hi)) < 1e-6 * max(1.0, abs(hi)) else ""
         print(f"  {key.ljust(width)}  {start.params[key]:>10.4g}  {value:>10.4g}  [{lo:.4g}, {hi:.4g}]{at}")

@@ -20,29 +20,19 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..errors import UsageError
-    from ..nightly import night as nights
-    from ..nightly import summary
-    from ..folders import user_folder
+    from ..api.studies import accept_baselines, run_nightly
 
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"--workers: must be >= 1, got {args.workers}")
-    opts = dict(results_dir=args.results, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
-                baselines_root=args.baselines)
     if args.accept is not None:
-        for line in nights.accept(nights.tagged_studies(args.tag, args.accept or None), **opts):
+        for line in accept_baselines(args.accept or None, args.tag, args.results, args.baselines, args.executor,
+                                     args.workers, args.scheduler):
             print(line)
         return 0
-    paths = nights.tagged_studies(args.tag)
-    if not paths:
-        raise UsageError(f"no study in ./studies or the shipped studies carries the tag '{args.tag}'")
-    results = nights.night(paths, **opts)
-    path = summary.write_night(results, user_folder("results", args.results) / "nightly", nights.now(),
-                               nights.commit_range(results))
+    night = run_nightly(args.tag, args.results, args.baselines, args.executor, args.workers, args.scheduler)
+    results, path = night.studies, night.summary
     for r in results:
         state = "REGRESSED" if r.regressed else ("no baseline" if not r.has_baseline and not r.error else "ok")
         print(f"{r.name}: {state}; {r.executed} runs executed, {r.reused} reused"
               + (f"; {r.error}" if r.error else "")
               + "".join(f"\n  {f.what} at {f.where}: {f.old} -> {f.new}" for f in r.findings if f.regression))
     print(f"summary: {path}", file=sys.stderr)
-    return 1 if any(r.regressed for r in results) else 0
+    return 1 if night.regressed else 0

@@ -6,7 +6,6 @@ with the full traceback if it fails, whatever the study file says today.
 """
 from __future__ import annotations
 
-import json
 import math
 import sys
 import traceback
@@ -26,43 +25,29 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    import pandas as pd
+    from ..api.studies import rerun
 
-    from ..folders import user_folder
-    from ..study.store import Store, long_form
-    from ..study.worker import DEFAULT_SIMULATE, load_callable
-
-    store = Store(user_folder("results", args.results) / Path(args.name).stem)
-    if not store.stored_ids():
-        raise UsageError(f"{store.root}: no stored runs; run the study first")
-    run_id = store.find(args.run_id)
-    record = store.read(run_id)
-    spec = record.get("spec")
-    if spec is None:
-        raise UsageError(f"run {run_id} has no run spec to repeat ({record['status']}: {record['error']})")
-    out = Path(args.out) if args.out else store.root / "rerun" / run_id
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "spec.json").write_text(json.dumps(spec, indent=2))
-    print(f"{run_id}: stored status {record['status']}{': ' + record['error'] if record['error'] else ''}",
-          file=sys.stderr)
     try:
-        result = load_callable(DEFAULT_SIMULATE)(spec)
+        again = rerun(args.name, args.run_id, args.out, args.results)
+    except UsageError:
+        raise
     except Exception:  # the point of rerun: show the whole story of a failure
         traceback.print_exc()
         return 1
-    metrics = result.get("metrics", {})
-    pd.DataFrame([{"run_id": run_id, **metrics}]).to_csv(out / "metrics.csv", index=False)
-    signals = result.get("signals", {})
-    if signals:
-        (out / "timeseries.parquet").write_bytes(long_form(run_id, signals))
+    record, out = again.result["stored"], Path(again.result["folder"])
+    print(f"{record['run_id']}: stored status {record['status']}{': ' + record['error'] if record['error'] else ''}",
+          file=sys.stderr)
+    metrics = again.result.get("metrics") or {}
     width = max((len(k) for k in metrics), default=0)
     for key, value in metrics.items():
         before = record["metrics"].get(key, math.nan)
         print(f"{key.ljust(width)}  {value:12.6g}  (stored {before:.6g})")
+    signals = again.result.get("signals") or {}
     if args.plot and signals:
+        spec = again.spec
         _plot(signals, out / "signals.png",
               f"{spec.get('suspension', 'run')}, {spec.get('scenario_name', 'scenario')} at "
-              f"{spec['scenario'].get('speed_kmh', float('nan')):g} km/h (run {run_id[:8]})")
+              f"{spec['scenario'].get('speed_kmh', float('nan')):g} km/h (run {record['run_id'][:8]})")
     print(f"wrote {out}", file=sys.stderr)
     return 0
 

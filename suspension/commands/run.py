@@ -29,19 +29,17 @@ def add_arguments(p) -> None:
     p.add_argument("--scheduler", metavar="ADDR", help="an existing Dask scheduler, tcp://HOST:PORT (implies dask)")
     p.add_argument("--results", metavar="DIR", help="put NAME/ under DIR (default: $SUSPENSION_RESULTS, else ./results)")
     p.add_argument("--force", action="store_true", help="run every run again, stored or not")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="start as many local workers as asked for, even more than the CPUs")
     p.add_argument("--retry", metavar="STATUSES", default="",
                    help="run stored rows with these statuses again, e.g. failed,timeout (a timeout row also "
                         "runs again by itself when timeout_s was raised)")
-    p.add_argument("--oversubscribe", action="store_true",
-                   help="start as many local workers as asked for, even more than the CPUs")
 
 
 def run(args) -> int:
-    from ..folders import user_folder
-    from ..study.runner import run as run_study
+    from ..api.studies import run_study
 
-    summary = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
-                        results_dir=user_folder("results", args.results), force=args.force, retry=args.retry,
-                        oversubscribe=args.oversubscribe)
-    print(summary["line"], file=sys.stderr)
+    results = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
+                        results=args.results, force=args.force, retry=args.retry, oversubscribe=args.oversubscribe)
+    print(results.summary["line"], file=sys.stderr)
     return 0

@@ -1,11 +1,9 @@
 """suspension simulate: multibody runs of suspension templates in one scenario (paper section 2.4, 3)."""
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from ..errors import UsageError
@@ -22,43 +20,33 @@ def add_arguments(p) -> None:
     p.add_argument("--plot", action="store_true", help="also write Fig. 10 and Fig. 11 PNGs into --out DIR")
 
 
-def _key(name: str) -> str:
-    """How --set addresses a suspension: its name, or a path's file stem."""
-    return Path(name).stem if name.endswith((".yaml", ".yml")) else name
-
-
 def run(args) -> int:
-    from ..config.scenarios import load_scenario
-    from ..config.templates import load_suspension
-    from ..config.runspec import apply_set, match_reference_of, resolve
+    from ..api.simulation import Runs, simulate
+    from ..config.runspec import parse_value
+    from ..errors import UsageError as Usage
+    from ..multibody.integrate import SolverFailure
 
     if args.plot and not args.out:
         raise UsageError("--plot: needs --out DIR (the figures are written there)")
     if args.out and Path(args.out).exists() and not Path(args.out).is_dir():
         raise UsageError(f"--out: {args.out} exists and is not a folder")
-    keys = [_key(n) for n in args.suspensions]
-    if len(set(keys)) != len(keys):
-        raise UsageError(f"suspensions: each may be given once, got {' '.join(args.suspensions)}")
-    per, scen_over, solver_over = apply_set(args.set, keys)
-    scenario = load_scenario(args.scenario, scen_over)
-    templates = [load_suspension(n, per[k] or None, override_prefix=f"{k}.") for n, k in zip(args.suspensions, keys)]
-    reference = match_reference_of(templates)  # damper.match: wheel copies this one (else the shipped reference)
-    specs = {t.name: resolve(t, scenario, solver_over, match_reference=reference) for t in templates}
-
-    from ..multibody.integrate import SolverFailure
-    from ..multibody.simulate import simulate
-
-    results = {}
-    for name, spec in specs.items():
-        try:
-            results[name] = simulate(spec)
-        except SolverFailure as err:
-            print(f"{name}: {err}", file=sys.stderr)
-            return 1
-    table = _table(results, specs, scenario.kind)
-    if len(results) > 1 and scenario.kind != "static_sweep":
+    overrides = {}
+    for item in args.set:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise Usage(f"--set: expected KEY=VALUE, got '{item}'")
+        overrides[key.strip()] = parse_value(text)
+    try:
+        out = simulate(*args.suspensions, scenario=args.scenario, overrides=overrides, where="--set")
+    except SolverFailure as err:
+        print(err, file=sys.stderr)
+        return 1
+    runs = out if isinstance(out, Runs) else Runs([out])
+    table = runs.metrics
+    static = runs[0].spec["scenario"]["kind"] == "static_sweep"
+    if len(runs) > 1 and not static:
         _print_comparison(table)
-    elif scenario.kind != "static_sweep":
+    elif not static:
         # One run: a metric per line, named for people (the CSV keeps the column names).
         from .. import names
 
@@ -71,15 +59,17 @@ def run(args) -> int:
                                "display.float_format", "{:.4g}".format):
             print(table.to_string(index=False))
     if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        table.to_csv(out / "metrics.csv", index=False, float_format="%.10g")
-        if scenario.kind != "static_sweep":
-            _timeseries(results).to_parquet(out / "timeseries.parquet", index=False)
-        if args.plot and scenario.kind != "static_sweep":
+        folder = Path(args.out)
+        folder.mkdir(parents=True, exist_ok=True)
+        table.to_csv(folder / "metrics.csv", index=False, float_format="%.10g")
+        if not static:
+            runs.timeseries.to_parquet(folder / "timeseries.parquet", index=False)
+        if args.plot and not static:
             from ..figures.dynamics import dynamics_figures
 
-            for path in dynamics_figures(results, specs, out):
+            results = {r.name: r.result for r in runs}
+            specs = {r.name: r.spec for r in runs}
+            for path in dynamics_figures(results, specs, folder):
                 print(f"wrote {path}", file=sys.stderr)
     return 0
 
@@ -91,39 +81,3 @@ def _print_comparison(table: pd.DataFrame) -> None:
 
     runs = table.assign(point=0, run_id=table["suspension"], status="ok")
     print_comparison(compare(runs))
-
-
-def _table(results: dict, specs: dict, kind: str) -> pd.DataFrame:
-    if kind == "static_sweep":
-        from .. import kinetostatics
-
-        rows = []
-        for name, res in results.items():
-            p = specs[name]["params"]
-            for row in res["sweep"]:
-                ks = float(kinetostatics.solve(p, [row["wt_mm"]])["wheel_load_N"][0])
-                rows.append({"suspension": name, **row, "kinetostatic_load_N": ks,
-                             "load_error_pct": 100.0 * (ks - row["wheel_load_N"]) / row["wheel_load_N"]})
-        return pd.DataFrame(rows)
-    from ..study.wheel_columns import COLUMNS, of_spec
-
-    rows = []
-    for name, res in results.items():
-        wheel = of_spec(specs[name])  # the rate, damping and modes at sag, as in a study's runs.parquet
-        rows.append({"suspension": name, **{k: (v if v is not None else math.nan) for k, v in res["metrics"].items()},
-                     **{c: wheel.get(c, math.nan) for c in COLUMNS}})
-    return pd.DataFrame(rows)
-
-
-def _timeseries(results: dict) -> pd.DataFrame:
-    """Long form: suspension, t_s, signal, value."""
-    parts = []
-    for name, res in results.items():
-        sig = res["signals"]
-        t = np.asarray(sig["t_s"])
-        for signal, values in sig.items():
-            if signal == "t_s":
-                continue
-            parts.append(pd.DataFrame({"suspension": name, "t_s": t, "signal": signal,
-                                       "value": np.asarray(values, dtype=float)}))
-    return pd.concat(parts, ignore_index=True)

@@ -10,22 +10,11 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..folders import user_folder
-    from ..study import design_check, plan
-    from ..study.store import Store
+    from ..api.studies import validate
 
-    study, points = design_check.load(args.study)
-    rows = plan.plan(study, points)
-    ids = {r["run_id"] for r in rows}
-    known = len({r["run_id"] for r in rows if r["status"]})
-    stored = len(ids & Store(user_folder("results", args.results) / study.name).stored_ids())
-    method = (study.design or {}).get("method", "full_factorial") if study.design else "single point"
-    reps = (study.design or {}).get("replicates")
-    print(f"{study.file}: valid; {method}, {len(points)} points x "
-          f"{f'{reps} replicates (road seeds) x ' if reps else ''}{len(study.members)} suspensions "
-          f"({', '.join(study.members)}) = {len(rows)} rows, {len(ids)} distinct runs"
-          f"{f', {known} known infeasible or unresolvable' if known else ''}; {stored} already stored")
-    for line in design_table(points):
+    v = validate(args.study, args.results)
+    print(v.line)
+    for line in design_table(v.design):
         print(line)
     return 0
 

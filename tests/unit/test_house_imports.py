@@ -21,6 +21,7 @@ ROOT = "suspension"
 #: floor and the floors below it, never one above.
 FLOORS = (
     ("suspension.cli", "suspension.__main__", "suspension.commands"),
+    ("suspension.api",),  # the facade's implementation, re-exported lazily by suspension/__init__.py
     ("suspension.nightly",),
     ("suspension.analysis", "suspension.figures"),
     ("suspension.study", "suspension.results", "suspension.kinetostatic_table"),
