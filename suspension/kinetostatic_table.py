@@ -1,21 +1,25 @@
 """Kinetostatic curves of templates as one tidy table (one row per suspension and WT)."""
 from __future__ import annotations
 
+from typing import Any, Mapping
+
 import numpy as np
 import pandas as pd
 
 from . import kinetostatics
+from .kinetostatics import KinematicSolution
 from .config.templates import Template
 
 CURVE_COLUMNS = ("suspension", "wt_mm", "wo_mm", "shock_length_mm", "lever_ratio", "spring_force_N",
                  "wheel_load_N", "wheel_rate_N_per_mm", "transmission_deg")
 
 
-def curve_frame(template: Template, step_mm: float = 1.0, wt_mm=None) -> tuple[pd.DataFrame, dict]:
+def curve_frame(template: Template, step_mm: float = 1.0, wt_mm=None) -> tuple[pd.DataFrame, KinematicSolution]:
     """Table of one template's curves, and the raw solution it came from."""
     sol = kinetostatics.solve(template.params, wt_mm, step_mm=step_mm)
-    cols = {"suspension": template.name}
-    cols.update({c: sol[c] for c in CURVE_COLUMNS[1:]})
+    table: Mapping[str, Any] = sol
+    cols: dict[str, Any] = {"suspension": template.name}
+    cols.update({c: table[c] for c in CURVE_COLUMNS[1:]})
     for point in kinetostatics.POINTS[template.kind]:
         xy = sol["points"][point]
         cols[f"{point}_x_mm"] = np.asarray(xy[:, 0], dtype=float)
@@ -23,7 +27,7 @@ def curve_frame(template: Template, step_mm: float = 1.0, wt_mm=None) -> tuple[p
     return pd.DataFrame(cols), sol
 
 
-def summary(template: Template, sol: dict) -> dict:
+def summary(template: Template, sol: KinematicSolution) -> dict:
     """Sag and the static numbers a suspension engineer reads first."""
     p = template.params
     sag = kinetostatics.sag_mm(p)

@@ -99,7 +99,7 @@ def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None =
     """
     used, excluded = split_usable(df, [response] + _by_keys(by))
     factors = resolve_factors(used, factors, exclude=_by_keys(by))
-    frames, not_applicable, binned = [], {}, set()
+    frames, not_applicable, binned = [], {}, set[str]()
     for a, b in itertools.combinations(factors, 2):
         sub = used[used[a].notna() & used[b].notna()]
         not_applicable[f"{a} x {b}"] = int(len(used) - len(sub))

@@ -166,7 +166,8 @@ def sensitivity(df: pd.DataFrame, response: str, method: str = "sobol", *, desig
         require(df, names)
     df = mask_foreign_factors(df)
     groups = [(None, df)] if by is None or by not in df.columns else list(df.groupby(by, sort=True))
-    frames, info, s2, skipped, total_excluded, n_used = [], {}, {}, [], {}, 0
+    frames, info, s2, skipped, n_used = [], {}, {}, [], 0
+    total_excluded: dict[str, int] = {}
     for key, g in groups:
         cols = names or varying(g, [c for c in factor_columns(g) if c != "suspension"])
         if not cols or g[cols].isna().all().all():

@@ -22,7 +22,7 @@ KINDS = ("leyni", "quarter_vehicle", "static_sweep")
 MIN_RUN_IN_S = 0.5
 #: Longest simulated time of one run: bounds its time steps and stored signals (~1e6 steps).
 MAX_DURATION_S = 600.0
-_POS = dict(low=0.0, low_open=True)
+_POS: dict[str, Any] = dict(low=0.0, low_open=True)
 
 TIRE_SCHEMA = {
     "radius_m": Field(float, "m", low=0.1, high=1.0, doc="unloaded radius R0"),

@@ -5,6 +5,8 @@ factors without importing the spec resolver.
 """
 from __future__ import annotations
 
+from typing import Any, Mapping
+
 from ..errors import Problem
 from .schema import Field, raise_if, suggest, validate
 
@@ -25,7 +27,7 @@ SOLVER_SCHEMA = {
 }
 
 
-def solver_settings(solver: dict | None, where: str = "--set") -> dict:
+def solver_settings(solver: Mapping[str, Any] | None, where: str = "--set") -> dict[str, Any]:
     """Solver settings with defaults; ConfigError naming any unknown or bad key."""
     solver = dict(solver or {})
     problems = []

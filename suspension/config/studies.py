@@ -203,7 +203,8 @@ def parse_study(name_or_path: str) -> Study:
             study.problem(f"unknown key{suggest(key, list(TOP_KEYS))}", key)
     if not isinstance(doc.get("description", ""), str):
         study.problem("must be free text", "description")
-    study.description = doc.get("description") if isinstance(doc.get("description"), str) else ""
+    description = doc.get("description")
+    study.description = description if isinstance(description, str) else ""
     _suspensions(study, doc.get("suspensions"), path)
     _scenario(study, doc.get("scenario"))
     study.solver = _flat_block(study, doc, "solver", None)

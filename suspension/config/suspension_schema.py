@@ -6,10 +6,12 @@ points are given at full extension (WT = 0).
 """
 from __future__ import annotations
 
+from typing import Any
+
 from .schema import Field
 
-_POS = dict(low=0.0, low_open=True)
-_NONNEG = dict(low=0.0)
+_POS: dict[str, Any] = dict(low=0.0, low_open=True)
+_NONNEG: dict[str, Any] = dict(low=0.0)
 
 COMMON = {
     "kind": Field(str, choices=("reference", "eccentric"), doc="which mechanism"),
@@ -74,7 +76,7 @@ def _link(name: str, section: str, depth_mm: float, width_mm: float, wall_mm: fl
     existed still load; the shipped templates set every one with a source.
     """
     k = f"links.{name}."
-    opt = dict(required=False)
+    opt: dict[str, Any] = dict(required=False)
     return {
         k + "section": Field(str, choices=("rect", "round"), default=section, **opt,
                              doc=f"{what}: cross-section shape (rect, or round; hollow when wall_mm > 0)"),

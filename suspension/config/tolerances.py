@@ -33,7 +33,7 @@ class Tolerance:
         return abs(new - old) <= (self.relative or 0.0) * abs(old)
 
     def text(self) -> str:
-        return f"{100 * self.relative:g}%" if self.absolute is None else f"{self.absolute:g}"
+        return f"{100 * (self.relative or 0.0):g}%" if self.absolute is None else f"{self.absolute:g}"
 
 
 def metric_unit(metric: str) -> str:

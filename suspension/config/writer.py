@@ -47,7 +47,7 @@ def _emit(node: dict, indent: int, lines: list[str]) -> None:
 
 def ordered_keys(params: dict) -> list[str]:
     """Keys of ``params`` in schema order (kind and description first), unknown keys last."""
-    schema = SCHEMAS.get(params.get("kind"), {})
+    schema = SCHEMAS.get(str(params.get("kind")), {})
     known = [k for k in _TOP_LEVEL_FIRST if k in params]
     known += [k for k in schema if k in params and k not in known]
     return known + [k for k in params if k not in known]

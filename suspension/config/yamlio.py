@@ -100,6 +100,9 @@ for _tag, _regex, _first in (
 class Located(dict):
     """A parsed document: the data plus ``lines`` (key path -> 1-based line)."""
 
+    lines: dict[str, int]
+    file: str
+
 
 def _line(node: yaml.Node) -> int:
     return node.start_mark.line + 1

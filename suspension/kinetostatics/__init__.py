@@ -5,6 +5,8 @@ pre-pass and the multibody initial positions all use.
 """
 from __future__ import annotations
 
+from typing import TypedDict, cast
+
 import numpy as np
 
 from ..errors import InfeasibleError
@@ -16,6 +18,24 @@ _SOLVERS = {"reference": reference.solve, "eccentric": eccentric.solve}
 POINTS = {"reference": ("B", "C", "A"), "eccentric": ("B", "C", "D", "E", "F", "G", "H")}
 
 
+class KinematicSolution(TypedDict, total=False):
+    """What :func:`solve` returns: equal-length arrays over ``wt_mm``, plus the points and the extended length."""
+
+    wt_mm: np.ndarray                   # wheel travel [mm]
+    wo_mm: np.ndarray                   # swing-arm rotation as axle travel [mm]
+    points: dict[str, np.ndarray]       # mechanism point -> (n, 2) in frame coordinates [mm]
+    psi_rad: np.ndarray                 # eccentric's angle (eccentric only)
+    shock_length_mm: np.ndarray
+    dl_dwo: np.ndarray                  # shock length per wheel travel [-]
+    transmission_deg: np.ndarray        # rod-eccentric transmission angle (NaN for the reference)
+    extended_length_mm: float
+    compression_mm: np.ndarray
+    lever_ratio: np.ndarray
+    spring_force_N: np.ndarray
+    wheel_load_N: np.ndarray
+    wheel_rate_N_per_mm: np.ndarray
+
+
 def positions(params: dict, wt_mm) -> dict:
     """Mechanism points, shock length and dl/dWO at each wheel travel (mm)."""
     wt = np.atleast_1d(np.asarray(wt_mm, dtype=float))
@@ -24,7 +44,7 @@ def positions(params: dict, wt_mm) -> dict:
     return sol
 
 
-def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0) -> dict:
+def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0) -> KinematicSolution:
     """Positions, lever ratio, shock force, wheel load and wheel rate over the travel.
 
     Returns a dict of equal-length arrays plus ``points`` (name -> (n, 2)) and
@@ -57,7 +77,7 @@ def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0) -> dict:
         wheel_load_N=statics.wheel_load_N(force, sol["dl_dwo"]),
         wheel_rate_N_per_mm=law.rate_N_per_mm(s) * sol["dl_dwo"] ** 2 + force * dlever,
     )
-    return sol
+    return cast(KinematicSolution, sol)
 
 
 def sag_mm(params: dict, *, tol_rel: float = 1e-12) -> float:
@@ -96,7 +116,7 @@ def check(params: dict, step_mm: float = 1.0) -> Feasibility:
     return check_with_curves(params, step_mm)[0]
 
 
-def check_with_curves(params: dict, step_mm: float = 1.0) -> tuple[Feasibility, dict | None]:
+def check_with_curves(params: dict, step_mm: float = 1.0) -> tuple[Feasibility, KinematicSolution | None]:
     """Feasibility and, when the loop closes everywhere, the solution it was judged on.
 
     One solve serves both the pre-pass and the stored curves of a study run.

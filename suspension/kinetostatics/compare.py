@@ -1,10 +1,12 @@
 """How far one wheel-load curve is from another (the fit's and the paper's error)."""
 from __future__ import annotations
 
+from typing import Any, Mapping
+
 import numpy as np
 
 
-def wheel_load_error(reference: dict, other: dict) -> dict:
+def wheel_load_error(reference: Mapping[str, Any], other: Mapping[str, Any]) -> dict:
     """Relative wheel-load difference of ``other`` against ``reference``.
 
     Both are solutions from :func:`suspension.kinetostatics.solve` on the same

@@ -10,6 +10,7 @@ at 0 deg the mechanism locks (dead point) and small errors flip the branch;
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any, Mapping
 
 import numpy as np
 
@@ -27,7 +28,7 @@ class Feasibility:
             raise InfeasibleError(self.reason, self.wt_mm)
 
 
-def assess(p: dict, sol: dict) -> Feasibility:
+def assess(p: dict, sol: Mapping[str, Any]) -> Feasibility:
     """Check a position solution over the travel (see kinetostatics.solve)."""
     wt = sol["wt_mm"]
     mu = sol["transmission_deg"]

@@ -119,7 +119,7 @@ def free_bodies(jf: dict) -> dict:
     that every link is in equilibrium without trusting the solver.
     """
     pts, n = jf["points"], jf["wt_mm"].size
-    bodies = {link: ([], np.zeros(n)) for link in LINKS[jf["kind"]]}
+    bodies: dict[str, tuple[list, np.ndarray]] = {link: ([], np.zeros(n)) for link in LINKS[jf["kind"]]}
     for name, (link, other, force) in jf["joints"].items():
         bodies[link][0].append((name, pts[name], force))
         if other in bodies:

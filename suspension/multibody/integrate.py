@@ -10,6 +10,7 @@ through the segments, so sensor histories and the integrator state carry over.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import exudyn as exu
@@ -64,7 +65,7 @@ def event_windows_s(scenario: dict, tire: dict, solver: dict, end_s: float) -> l
     if road["kind"] == "iso8608":
         windows = [(road["run_in_m"], road["run_in_m"] + road["length_m"])]
     reach = _cam_reach_m(tire, road)
-    out = []
+    out: list[Any] = []
     for x0, x1 in windows:
         t0 = max(0.0, (x0 - reach) / speed - 0.005)
         t1 = min(end_s, (x1 + reach) / speed + tail)

@@ -15,12 +15,14 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import exudyn as exu
 import exudyn.itemInterface as eii
 
 from .. import kinetostatics
+from ..config.runspec import RunSpec
 from ..errors import ConfigError
 from .bodies import Planar
 from .linkages import BUILDERS
@@ -35,9 +37,9 @@ OVT = exu.OutputVariableType
 @dataclass
 class Model:
     SC: object
-    mbs: object
+    mbs: Any  # exudyn.MainSystem
     planar: Planar
-    spec: dict
+    spec: RunSpec
     frame_y_m: float
     points_m: dict
     extended_length_m: float
@@ -89,7 +91,7 @@ def freeing_systems():
 _LIVE: list[list] = []
 
 
-def build(spec: dict, *, wt0_mm: float, frame_y_m: float, mode: str = "bench") -> Model:
+def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench") -> Model:
     """Build the system at wheel travel ``wt0_mm``; ``mode`` 'bench' (tire, road) or 'sweep' (axle load)."""
     p, sc = spec["params"], spec["scenario"]
     bench = mode == "bench"

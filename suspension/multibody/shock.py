@@ -10,6 +10,8 @@ results) -- so it may only use the operations that module converts: +, *, max.
 """
 from __future__ import annotations
 
+from typing import Any, Mapping
+
 import exudyn as exu
 from exudyn.advancedUtilities import CreateSymbolicUserFunction
 import exudyn.itemInterface as eii
@@ -27,7 +29,7 @@ def _hinge(a, b, knots, changes, x, hinge_max):
     return out
 
 
-def shock_coefficients(params: dict, curve: dict, damper_on: bool = True, match_k: float = 1.0):
+def shock_coefficients(params: dict, curve: Mapping[str, Any], damper_on: bool = True, match_k: float = 1.0):
     """(spring hinge in mm -> N, damper hinge in m/s -> N) coefficient tuples.
 
     The damper is the template curve with ``damper.scale`` and the resolved

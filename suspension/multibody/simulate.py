@@ -13,6 +13,7 @@ import exudyn as exu
 from scipy.optimize import brentq
 
 from .. import kinetostatics
+from ..config.runspec import RunSpec
 from ..errors import InfeasibleError
 from ..kinetostatics import shock_law
 from ..metrics import compute_metrics
@@ -24,7 +25,7 @@ INITIAL = exu.ConfigurationType.Initial
 _SWEEP_STEP_MM = 5.0
 
 
-def simulate(spec: dict) -> dict:
+def simulate(spec: RunSpec) -> dict:
     """Run one spec; see the module doc. Raises InfeasibleError for a geometry that cannot assemble."""
     quiet()
     feasibility = kinetostatics.check(spec["params"])
@@ -42,7 +43,7 @@ def _solve_static(model, ss) -> None:
         raise SolverFailure("static equilibrium not found")
 
 
-def static_sweep(spec: dict) -> dict:
+def static_sweep(spec: RunSpec) -> dict:
     """Equilibrium WT under each axle load: frame fixed, no tire, the parts weightless.
 
     A free static solve of the loop converges only linearly (the joints' analytic
@@ -101,7 +102,7 @@ def _bracket(fun, x0: float, x_max: float):
 
 # -------------------------------------------------------------------- bench
 
-def _bench(spec: dict) -> dict:
+def _bench(spec: RunSpec) -> dict:
     p, sc, tire_p, solver = spec["params"], spec["scenario"], spec["tire"], spec["solver"]
     load = sc["static_load_N"]
     sag_ks = kinetostatics.sag_mm(p)
@@ -117,6 +118,7 @@ def _bench(spec: dict) -> dict:
         model = _released(spec, sc["release.wt_mm"], frame_y + frame_dy)
         frame_dy = 0.0
     mbs, tire = model.mbs, model.tire
+    assert tire is not None  # a bench model always has its tire (only the static sweep has none)
     if sc["kind"] != "quarter_vehicle":
         mbs.SetObjectParameter(model.holds["frame_y"], "offset", float(frame_dy))
         mbs.SetObjectParameter(model.holds["frame_y"], "activeConnector", True)
@@ -134,7 +136,7 @@ def _bench(spec: dict) -> dict:
     return {"metrics": metrics, "signals": signals, "static": static, "checks": checks}
 
 
-def _released(spec: dict, wt_mm: float, frame_y_m: float):
+def _released(spec: RunSpec, wt_mm: float, frame_y_m: float):
     """The same bench rebuilt at rest at ``wt_mm``, frame held at its static height."""
     if not 0.0 <= wt_mm <= spec["params"]["travel.wheel_travel_mm"]:
         raise InfeasibleError("release position outside the travel", wt_mm)

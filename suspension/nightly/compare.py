@@ -91,7 +91,7 @@ def compare_rankings(old_effects: dict[str, dict[str, float]], new_effects: dict
                 if before * after >= 0:
                     continue
                 big = max(abs(new[a]), abs(new[b]))
-                margin = tol.absolute if tol.absolute is not None else tol.relative * big
+                margin = tol.absolute if tol.absolute is not None else (tol.relative or 0.0) * big
                 if abs(after) > margin:
                     first, second = (a, b) if before > 0 else (b, a)
                     found.append(Finding("ranking", response, f"{first} vs {second}",

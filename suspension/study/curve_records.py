@@ -23,8 +23,11 @@ This module is the study layer's (the analysis reads the tables only).
 from __future__ import annotations
 
 import json
+from typing import Any, Mapping
 
 import numpy as np
+
+from ..kinetostatics import KinematicSolution
 
 #: Curve quantities stored per run, as named in the kinetostatics solution.
 QUANTITIES = ("lever_ratio", "wheel_load_N", "wheel_rate_N_per_mm")
@@ -56,7 +59,7 @@ def curves_records(run_id: str, point: int, suspension: str, sol: dict) -> list[
         A quantity is missing or its length differs from ``wt_mm``.
     """
     wt = np.asarray(sol["wt_mm"], dtype=float).ravel()
-    rows = []
+    rows: list[dict[str, Any]] = []
     for q in QUANTITIES:
         if q not in sol:
             raise ValueError(f"curves_records: solution has no {q!r}")
@@ -99,9 +102,12 @@ def solve_curves(params: dict) -> dict | None:
         return None
 
 
-def curve_of(sol: dict) -> dict | None:
+def curve_of(sol: KinematicSolution | None) -> dict | None:
     """The stored form of a kinetostatic solution (float lists), or None if not finite."""
-    out = {k: np.asarray(sol[k], dtype=float) for k in ("wt_mm", *QUANTITIES)}
+    if sol is None:
+        return None
+    table: Mapping[str, Any] = sol
+    out = {k: np.asarray(table[k], dtype=float) for k in ("wt_mm", *QUANTITIES)}
     if not all(np.all(np.isfinite(v)) for v in out.values()):
         return None
     return {k: v.tolist() for k, v in out.items()}

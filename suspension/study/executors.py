@@ -11,12 +11,27 @@ import atexit
 import logging
 import os
 import uuid
+from typing import Any, Generator, Iterable, Protocol
 
 from ..errors import UsageError
 from . import worker
 from .pool import ProcessPool
+from .worker import RunRecord, Task
 
 EXECUTORS = ("serial", "process", "dask")
+
+
+class Executor(Protocol):
+    """Where runs execute. The runner calls ``start``, then ``run``, then always ``close``."""
+
+    def start(self, simulate: str | None = None) -> None:
+        """Get workers ready (spawn, import Exudyn) while the driver still plans."""
+
+    def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
+        """One record per task, in completion order; closing the generator stops the rest."""
+
+    def close(self, graceful: bool = False) -> None:
+        """Release the workers; ``graceful=False`` after Ctrl-C or a refusal kills what still runs."""
 
 
 class Serial:
@@ -36,7 +51,7 @@ class Serial:
     def start(self, simulate: str | None = None, pending: int | None = None) -> None:
         pass
 
-    def run(self, tasks):
+    def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
         for task in tasks:
             if task.get("timeout_s"):
                 if self._child is None:
@@ -96,8 +111,8 @@ class Dask:
     def __init__(self, workers: int, scheduler: str | None = None):
         self.workers = max(1, int(workers))
         self.scheduler = scheduler
-        self._client = None
-        self._cluster = None
+        self._client: Any = None
+        self._cluster: Any = None
 
     def _connect(self):
         import dask
@@ -127,7 +142,7 @@ class Dask:
                 self.workers = max(1, min(self.workers, pending))
             self._connect()
 
-    def run(self, tasks):
+    def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
         from distributed import as_completed
 
         self.start()
@@ -144,7 +159,7 @@ class Dask:
         finally:
             self.close(graceful=finished)
 
-    def _record(self, future, task: dict) -> dict:
+    def _record(self, future: Any, task: Task) -> RunRecord:
         from distributed import KilledWorker
 
         try:

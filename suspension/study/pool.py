@@ -15,9 +15,11 @@ import multiprocessing as mp
 import signal
 import time
 from collections import deque
+from typing import Generator, Iterable
 from multiprocessing.connection import wait
 
 from . import worker
+from .worker import RunRecord, Task
 
 #: Longest the driver sleeps between checks; bounds how late a timeout is seen.
 _POLL_S = 0.5
@@ -84,7 +86,7 @@ class _Slot:
 
     def overdue(self) -> bool:
         limit = self.task.get("timeout_s") if self.task else None
-        return bool(limit) and self.ready and time.monotonic() - self.started > limit
+        return bool(limit) and self.ready and time.monotonic() - self.started > float(limit or 0.0)
 
     def kill(self) -> None:
         if self.proc.is_alive():
@@ -143,7 +145,7 @@ class ProcessPool:
         while len(self._slots) < self.workers:
             self._slots.append(_Slot(self._ctx, simulate))
 
-    def run(self, tasks):
+    def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
         """Yield one record per task as each finishes; stop every worker at the end.
 
         ``tasks`` is any iterable, pulled one task per free worker (a plan is never held whole).

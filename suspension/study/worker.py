@@ -17,8 +17,11 @@ import os
 import socket
 import threading
 import time
+from typing import Any, TypedDict
 
 import numpy as np
+
+from ..config.runspec import RunSpec
 
 from . import code_version
 
@@ -29,6 +32,38 @@ DEFAULT_SIMULATE = "suspension.multibody.simulate:simulate"
 MAX_ERROR_CHARS = 500
 
 _loaded: dict = {}
+
+
+class _TaskRequired(TypedDict):
+    run_id: str
+
+
+class Task(_TaskRequired, total=False):
+    """What an executor ships to a worker: one run, by value."""
+
+    spec: RunSpec
+    expect: dict[str, str]          # code_version.versions() of the driver
+    simulate: str | None            # "module:function"; None = the model
+    timeseries: bool
+    timeout_s: float | None
+
+
+class _RecordRequired(TypedDict):
+    run_id: str
+    status: str                     # ok | failed | infeasible | timeout | refused
+    error: str
+    wall_s: float
+    metrics: dict[str, float]
+    static: dict[str, float]
+    host: str
+    pid: int
+
+
+class RunRecord(_RecordRequired, total=False):
+    """What a worker returns for one run: plain data, stored by the driver as one fragment."""
+
+    signals: dict[str, Any]         # name -> float array, with "t_s"; only when time series are asked for
+    spec: RunSpec                   # added by the store
 
 
 def load_callable(target: str):
@@ -53,13 +88,13 @@ def _plain_float(value) -> float:
         return math.nan
 
 
-def base_record(task: dict, status: str, error: str = "", wall_s: float = 0.0) -> dict:
+def base_record(task: Task, status: str, error: str = "", wall_s: float = 0.0) -> RunRecord:
     """A record with no results: for refusals, failures, timeouts and dead workers."""
     return {"run_id": task["run_id"], "status": status, "error": error, "wall_s": float(wall_s),
             "metrics": {}, "static": {}, "host": socket.gethostname(), "pid": os.getpid()}
 
 
-def execute(task: dict) -> dict:
+def execute(task: Task) -> RunRecord:
     """Run ``task`` and return its record; never raises for a run's own failure."""
     why = code_version.mismatch(task["expect"])
     if why:
@@ -83,7 +118,7 @@ def execute(task: dict) -> dict:
     return record
 
 
-def execute_guarded(task: dict) -> dict:
+def execute_guarded(task: Task) -> RunRecord:
     """:func:`execute` with ``task["timeout_s"]`` enforced by a watchdog thread.
 
     For executors that cannot kill the process running the task (serial, Dask).
@@ -114,5 +149,6 @@ def rss_mb() -> float:
         return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def timeout_record(task: dict) -> dict:
-    return base_record(task, "timeout", f"exceeded timeout_s = {task['timeout_s']:g} s", task["timeout_s"])
+def timeout_record(task: Task) -> RunRecord:
+    limit = float(task.get("timeout_s") or 0.0)
+    return base_record(task, "timeout", f"exceeded timeout_s = {limit:g} s", limit)
