@@ -1,0 +1,55 @@
+"""The README's Python examples run, in an empty folder, against a small study run there.
+
+Every ```python block of README.md is executed in order in one namespace
+(later blocks may use earlier names), from a temporary folder holding the
+results of the shipped ``leyni`` study and of a two-point copy of
+``spring_rate_speed``, the studies the README's examples read.
+"""
+from __future__ import annotations
+
+import io
+import re
+from pathlib import Path
+
+import pytest
+
+README = Path(__file__).resolve().parents[2] / "README.md"
+BLOCK = re.compile(r"^```python\n(.*?)^```", re.S | re.M)
+
+#: A small stand-in for the shipped spring_rate_speed study: same factors, 2 x 2 points, one suspension
+#: varied, so that main effects have two levels of each factor and the example runs in a few seconds.
+SMALL_STUDY = """\
+description: README example stand-in for spring_rate_speed.
+suspensions: [reference, eccentric]
+scenario: leyni
+design:
+  method: full_factorial
+  factors:
+    eccentric.spring.rate_N_per_mm: [85.0, 95.0]
+    scenario.speed_kmh: [40, 50]
+"""
+
+
+def blocks() -> list[str]:
+    return BLOCK.findall(README.read_text(encoding="utf-8"))
+
+
+def test_the_readme_has_python_examples():
+    assert len(blocks()) >= 2
+
+
+def test_readme_python_blocks_run(tmp_path, monkeypatch):
+    import suspension as s
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("SUSPENSION_RESULTS", raising=False)
+    (tmp_path / "studies").mkdir()
+    (tmp_path / "studies" / "spring_rate_speed.yaml").write_text(SMALL_STUDY)
+    for study in ("leyni", "spring_rate_speed"):
+        s.run_study(study, executor="serial", progress=io.StringIO())
+    namespace: dict = {}
+    for i, code in enumerate(blocks()):
+        try:
+            exec(compile(code, f"README.md python block {i + 1}", "exec"), namespace)
+        except Exception as err:  # name the block, not this test's line
+            pytest.fail(f"README.md python block {i + 1} failed: {type(err).__name__}: {err}\n{code}")
