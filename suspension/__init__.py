@@ -22,6 +22,7 @@ __version__ = "0.1.0"
 #: Public name -> module that defines it (imported on first use).
 _EXPORTS = {
     "simulate": "suspension.api.simulation", "Run": "suspension.api.simulation",
+    "animate": "suspension.api.simulation",
     "Runs": "suspension.api.simulation",
     "load_template": "suspension.api.kinematics", "describe": "suspension.api.kinematics",
     "curves": "suspension.api.kinematics", "check": "suspension.api.kinematics",
@@ -41,7 +42,7 @@ __all__ = sorted(_EXPORTS) + ["__version__"]
 
 if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ imports lazily
     from .api.kinematics import Check, check, curves, describe, fit, load_template
-    from .api.simulation import Run, Runs, simulate
+    from .api.simulation import Run, Runs, animate, simulate
     from .api.studies import (Night, Validation, accept_baselines, gc, list_studies, report, rerun,
                               run_nightly, run_study, validate)
     from .api.study_results import Results, open_results

@@ -238,3 +238,49 @@ def simulate(*templates: str | Path, scenario: str | Path = "leyni",
         except SolverFailure as err:
             raise SolverFailure(f"{name}: {err}") from err
     return runs[0] if len(runs) == 1 else Runs(runs)
+
+
+def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni",
+            overrides: Mapping[str, Any] | None = None, *, slow_motion: bool = True,
+            where: str = "overrides") -> int:
+    """Run one suspension and draw the run as a film (linkage, tire, road), slow motion on the bumps.
+
+    Parameters
+    ----------
+    template : str or Path
+        One suspension template.
+    out : str or Path
+        ``FILE.gif`` (Pillow) or ``FILE.mp4`` (needs ffmpeg).
+    scenario, overrides, where
+        As for :func:`simulate`; a static sweep has no motion to draw.
+    slow_motion : bool
+        Slow down while the tire passes an obstacle (else about one frame per bump).
+
+    Returns
+    -------
+    int
+        The number of frames written to ``out``.
+
+    >>> import suspension as s
+    >>> one_bump = {"scenario.road.count": 1, "scenario.road.run_in_m": 7.0, "scenario.road.run_out_m": 1.0}
+    >>> s.animate("eccentric", "film.gif", overrides=one_bump) > 10
+    True
+    """
+    from ..errors import UsageError
+    from ..figures.animation import animate_run, writer_for
+    from ..multibody.integrate import SolverFailure
+    from ..multibody.simulate import simulate as run_model
+
+    path = Path(out)
+    writer_for(str(path))  # a bad suffix or a missing ffmpeg fails before the run
+    if path.is_dir():
+        raise UsageError(f"--out {path}: is a folder; give a file name ending in .gif or .mp4")
+    (name, spec), = resolve_specs((template,), scenario, overrides, where).items()
+    if spec["scenario"]["kind"] == "static_sweep":
+        raise UsageError(f"--scenario {scenario}: a static sweep has no motion to draw")
+    try:
+        result = run_model(spec)
+    except SolverFailure as err:
+        raise SolverFailure(f"{name}: {err}") from err
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return animate_run(dict(spec), result["signals"], str(path), slow_motion=slow_motion)

@@ -2,8 +2,6 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
-
 from ..errors import UsageError
 
 HELP = "draw one suspension's multibody run (linkage, tire, road) as a GIF or MP4, slow motion on the bumps"
@@ -20,32 +18,16 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..config.runspec import apply_set, resolve
-    from ..config.scenarios import load_scenario
-    from ..config.templates import load_suspension
-    from ..figures.animation import animate_run, writer_for
-
-    out = Path(args.out)
-    writer_for(str(out))  # a bad suffix or a missing ffmpeg fails before the run
-    if out.is_dir():
-        raise UsageError(f"--out {out}: is a folder; give a file name ending in .gif or .mp4")
-    key = Path(args.suspension).stem if args.suspension.endswith((".yaml", ".yml")) else args.suspension
-    per, scen_over, solver_over = apply_set(args.set, [key])
-    scenario = load_scenario(args.scenario, scen_over)
-    if scenario.kind == "static_sweep":
-        raise UsageError(f"--scenario {args.scenario}: a static sweep has no motion to draw")
-    template = load_suspension(args.suspension, per[key] or None, override_prefix=f"{key}.")
-    spec = resolve(template, scenario, solver_over)
-
+    from ..api.simulation import animate
+    from ..config.runspec import parse_assignments
     from ..multibody.integrate import SolverFailure
-    from ..multibody.simulate import simulate
 
+    overrides = parse_assignments(args.set)
     try:
-        result = simulate(spec)
+        frames = animate(args.suspension, args.out, args.scenario, overrides, slow_motion=not args.no_slow_motion,
+                         where="--set")
     except SolverFailure as err:
-        print(f"{template.name}: {err}", file=sys.stderr)
+        print(err, file=sys.stderr)
         return 1
-    out.parent.mkdir(parents=True, exist_ok=True)
-    frames = animate_run(spec, result["signals"], str(out), slow_motion=not args.no_slow_motion)
-    print(f"wrote {out} ({frames} frames)", file=sys.stderr)
+    print(f"wrote {args.out} ({frames} frames)", file=sys.stderr)
     return 0

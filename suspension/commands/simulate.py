@@ -22,20 +22,14 @@ def add_arguments(p) -> None:
 
 def run(args) -> int:
     from ..api.simulation import Runs, simulate
-    from ..config.runspec import parse_value
-    from ..errors import UsageError as Usage
+    from ..config.runspec import parse_assignments
     from ..multibody.integrate import SolverFailure
 
     if args.plot and not args.out:
         raise UsageError("--plot: needs --out DIR (the figures are written there)")
     if args.out and Path(args.out).exists() and not Path(args.out).is_dir():
         raise UsageError(f"--out: {args.out} exists and is not a folder")
-    overrides = {}
-    for item in args.set:
-        key, sep, text = item.partition("=")
-        if not sep or not key.strip():
-            raise Usage(f"--set: expected KEY=VALUE, got '{item}'")
-        overrides[key.strip()] = parse_value(text)
+    overrides = parse_assignments(args.set)
     try:
         out = simulate(*args.suspensions, scenario=args.scenario, overrides=overrides, where="--set")
     except SolverFailure as err:

@@ -132,6 +132,11 @@ def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dic
     ``scenario.<key path>``, ``solver.<key>``. Suspension and scenario keys are
     checked when their templates load; solver keys here.
     """
+    return split_overrides(parse_assignments(assignments), suspensions)
+
+
+def parse_assignments(assignments: list[str] | None) -> dict[str, Any]:
+    """``["KEY=VALUE", ...]`` (``--set``) as ``{KEY: value}``, each value read as YAML (:func:`parse_value`)."""
     values: dict[str, Any] = {}
     problems: list[Problem] = []
     for item in assignments or []:
@@ -144,7 +149,7 @@ def apply_set(assignments: list[str], suspensions: list[str]) -> tuple[dict, dic
         except ConfigError as err:
             problems += err.problems
     raise_if(problems)
-    return split_overrides(values, suspensions)
+    return values
 
 
 def split_overrides(overrides: Mapping[str, Any] | None, suspensions: list[str],

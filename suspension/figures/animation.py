@@ -98,7 +98,8 @@ def frame_times_s(end_s: float, windows, *, slow_motion: bool = True) -> np.ndar
     enough frames to see the tire meet the bump.
     """
     real = 1.0 / FPS
-    times, t = [], 0.0
+    times: list[float] = []
+    t = 0.0
     for t0, t1, t2 in (windows if slow_motion else []):
         if t0 > t:
             times.extend(np.arange(t, t0, real))

@@ -7,6 +7,8 @@ the swing-arm pivot O, mm.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -49,7 +51,7 @@ class LinkageArtist:
         self.kind = kind
         self.lines = {}
         for link, role in LINKS[kind].items():
-            style = dict(_STYLE[role])
+            style: dict[str, Any] = dict(_STYLE[role])
             style["alpha"] = style.get("alpha", 1.0) * alpha
             (self.lines[link],) = ax.plot([], [], ls=linestyle, solid_capstyle="round", zorder=3, **style)
         (self.joints,) = ax.plot([], [], "o", ms=4.5, mfc="white", mec="black", zorder=4, alpha=alpha)

@@ -20,6 +20,11 @@ spec and stores it as a number (``damper_match_k``), the shock only reads it.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # the package imports this module's users; the type only for checkers
+    from . import KinematicSolution
+
 import math
 
 import numpy as np
@@ -71,7 +76,7 @@ def low_speed_slopes_N_s_per_m(velocity_m_per_s, force_N) -> tuple[float, float]
     return float(slopes[bump]), float(slopes[rebound])
 
 
-def at_sag(params: dict) -> tuple[float, dict]:
+def at_sag(params: dict) -> tuple[float, KinematicSolution]:
     """(sag WT in mm, ``solve`` at the sag) of a suspension; InfeasibleError without a sag."""
     from . import sag_mm, solve
 

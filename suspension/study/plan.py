@@ -92,7 +92,7 @@ def iter_plan(study: Study, points, simulate: str | None = None):
         solver = {**study.solver, **solver_over}
         ref_params = None if ref_name is None else {**study.members[ref_name].template.params, **members[ref_name]}
         for name, member in study.members.items():
-            key = (name, _key(members[name]), scen_key, _key(solver))
+            key: tuple = (name, _key(members[name]), scen_key, _key(solver))
             if {**member.template.params, **members[name]}.get("damper.match") == "wheel" and ref_name:
                 key += (_key(members[ref_name]),)
             if key not in resolved:
