@@ -47,25 +47,79 @@ def load_template(name_or_path: str | Path, overrides: Mapping[str, Any] | None 
     return load_suspension(str(name_or_path), dict(overrides) if overrides else None)
 
 
-def describe(template: str | Path) -> "pd.DataFrame":
+def describe(name: str | Path, kind: str = "suspension") -> "pd.DataFrame":
     """Every key of a template: ``key, unit, range, value, source`` (what ``suspension describe`` prints).
 
+    Parameters
+    ----------
+    name : str or Path
+        A shipped template name or a file.
+    kind : {"suspension", "scenario", "tire"}
+        What ``name`` is.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per key; ``attrs["title"]`` says which template and file.
+
     >>> import suspension as s
-    >>> d = s.describe("eccentric").set_index("key")
-    >>> d.loc["spring.rate_N_per_mm", "unit"]
+    >>> s.describe("eccentric").set_index("key").loc["spring.rate_N_per_mm", "unit"]
     'N/mm'
+    >>> s.describe("rear_190_55_17", kind="tire").set_index("key").loc["radius_m", "unit"]
+    'm'
     """
     import pandas as pd
 
+    from ..errors import UsageError
+
+    readers = {"suspension": _suspension_keys, "scenario": _scenario_keys, "tire": _tire_keys}
+    if kind not in readers:
+        raise UsageError(f"--kind: must be one of {', '.join(readers)}, got {kind!r}")
+    title, rows = readers[kind](str(name))
+    out = pd.DataFrame(rows, columns=["key", "unit", "range", "value", "source"])
+    out.attrs["title"] = title
+    return out
+
+
+def _suspension_keys(name: str) -> tuple[str, list[tuple]]:
     from ..config.suspension_schema import SCHEMAS
 
-    t = load_template(template)
-    rows = [{"key": key, "unit": fld.unit or "-", "range": fld.range_text(), "value": t.params.get(key),
-             "source": t.sources.get(key, "default" if key not in t.lines else "")}
-            for key, fld in SCHEMAS[t.kind].items()]
-    out = pd.DataFrame(rows, columns=["key", "unit", "range", "value", "source"])
-    out.attrs.update(name=t.name, kind=t.kind, file=t.file)
-    return out
+    t = load_template(name)
+    rows = [(key, fld.unit or "-", fld.range_text(), t.params.get(key),
+             t.sources.get(key, "default" if key not in t.lines else "")) for key, fld in SCHEMAS[t.kind].items()]
+    return f"{t.name} ({t.kind}) from {t.file}", rows
+
+
+def _scenario_keys(name: str) -> tuple[str, list[tuple]]:
+    from ..config.scenarios import SCENARIO_SCHEMA, load_scenario
+
+    sc = load_scenario(name)
+    rows = [(key, fld.unit or "-", fld.range_text(), sc.params[key], "file" if key in sc.lines else "default")
+            for key, fld in SCENARIO_SCHEMA.items() if key in sc.params]
+    # The road's keys are checked by the road's own schema (suspension.road), per road kind.
+    rows += [(key, _unit(key), "-", v, "file" if key in sc.lines else "default")
+             for key, v in sc.params.items() if key.startswith("road.")]
+    return f"{sc.name} ({sc.kind}) from {sc.file}", rows
+
+
+def _tire_keys(name: str) -> tuple[str, list[tuple]]:
+    from ..config.scenarios import TIRE_SCHEMA, load_tire
+    from ..config.templates import find
+    from ..config.yamlio import flatten, load_yaml
+
+    path = find(name, "tires")
+    stem, values = load_tire(name)
+    sources = flatten(load_yaml(path).get("sources") or {})
+    rows = [(key, fld.unit or "-", fld.range_text(), values.get(key), str(sources.get(key, "")))
+            for key, fld in TIRE_SCHEMA.items()]
+    return f"{stem} (tire) from {path}", rows
+
+
+def _unit(key: str) -> str:
+    for suffix, unit in (("_mm", "mm"), ("_m", "m"), ("_kmh", "km/h"), ("_s", "s")):
+        if key.endswith(suffix):
+            return unit
+    return "-"
 
 
 def _step(step_mm: float) -> None:

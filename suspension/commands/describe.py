@@ -1,10 +1,7 @@
 """suspension describe: every key of a template with unit, range, value and source."""
 from __future__ import annotations
 
-from ..config.scenarios import SCENARIO_SCHEMA, TIRE_SCHEMA, load_scenario, load_tire
-from ..config.suspension_schema import SCHEMAS
-from ..config.templates import find, load_suspension
-from ..config.yamlio import flatten, load_yaml
+from ..config.templates import load_suspension
 
 HELP = "list every key of a suspension, scenario or tire template with its unit, allowed range, value and source"
 KINDS = ("suspension", "scenario", "tire")
@@ -17,10 +14,13 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    title, rows = {"suspension": _suspension, "scenario": _scenario, "tire": _tire}[args.kind](args.name)
-    rows = [("key", "unit", "range", "value", "source"), *rows]
+    from ..api.kinematics import describe
+
+    table = describe(args.name, args.kind)
+    rows = [("key", "unit", "range", "value", "source"),
+            *((r.key, r.unit, r.range, _text(r.value), r.source) for r in table.itertuples(index=False))]
     widths = [max(len(r[i]) for r in rows) for i in range(4)]
-    print(title)
+    print(table.attrs["title"])
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r[:4], widths)) + "  " + r[4])
     if args.kind == "suspension":
@@ -30,39 +30,6 @@ def run(args) -> int:
 
 def _text(value) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
-
-
-def _suspension(name: str):
-    t = load_suspension(name)
-    rows = [(key, fld.unit or "-", fld.range_text(), _text(t.params.get(key)),
-             t.sources.get(key, "default" if key not in t.lines else "")) for key, fld in SCHEMAS[t.kind].items()]
-    return f"{t.name} ({t.kind}) from {t.file}", rows
-
-
-def _scenario(name: str):
-    s = load_scenario(name)
-    rows = [(key, fld.unit or "-", fld.range_text(), _text(s.params[key]), "file" if key in s.lines else "default")
-            for key, fld in SCENARIO_SCHEMA.items() if key in s.params]
-    # The road's keys are checked by the road's own schema (suspension.road), per road kind.
-    rows += [(key, _unit(key), "-", _text(v), "file" if key in s.lines else "default")
-             for key, v in s.params.items() if key.startswith("road.")]
-    return f"{s.name} ({s.kind}) from {s.file}", rows
-
-
-def _tire(name: str):
-    path = find(name, "tires")
-    stem, values = load_tire(name)
-    sources = flatten(load_yaml(path).get("sources") or {})
-    rows = [(key, fld.unit or "-", fld.range_text(), _text(values.get(key)), str(sources.get(key, "")))
-            for key, fld in TIRE_SCHEMA.items()]
-    return f"{stem} (tire) from {path}", rows
-
-
-def _unit(key: str) -> str:
-    for suffix, unit in (("_mm", "mm"), ("_m", "m"), ("_kmh", "km/h"), ("_s", "s")):
-        if key.endswith(suffix):
-            return unit
-    return "-"
 
 
 def _wheel(t) -> None:
