@@ -29,7 +29,7 @@ _EXPORTS = {
     "fit": "suspension.api.kinematics", "Check": "suspension.api.kinematics",
     "run_study": "suspension.api.studies", "validate": "suspension.api.studies",
     "list_studies": "suspension.api.studies", "gc": "suspension.api.studies",
-    "rerun": "suspension.api.studies", "report": "suspension.api.studies",
+    "rerun": "suspension.api.studies", "report": "suspension.api.studies", "compare": "suspension.api.studies",
     "run_nightly": "suspension.api.studies", "accept_baselines": "suspension.api.studies",
     "Validation": "suspension.api.studies", "Night": "suspension.api.studies",
     "open_results": "suspension.api.study_results", "Results": "suspension.api.study_results",
@@ -43,7 +43,7 @@ __all__ = sorted(_EXPORTS) + ["__version__"]
 if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ imports lazily
     from .api.kinematics import Check, check, curves, describe, fit, load_template
     from .api.simulation import Run, Runs, animate, simulate
-    from .api.studies import (Night, Validation, accept_baselines, gc, list_studies, report, rerun,
+    from .api.studies import (Night, Validation, accept_baselines, compare, gc, list_studies, report, rerun,
                               run_nightly, run_study, validate)
     from .api.study_results import Results, open_results
     from .errors import ConfigError, InfeasibleError, SuspensionError, UsageError

@@ -211,21 +211,81 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     return again
 
 
-def report(study: str | Path, responses: list[str] | None = None, results: str | Path | None = None) -> Path:
-    """Write the study's HTML report (main effects, surfaces, sensitivity, Pareto, curves); return its path.
+def existing_results(study: str | Path, results: str | Path | None = None) -> Path:
+    """The results folder of a study (:func:`suspension.results.results_folder`); UsageError without a table."""
+    from ..errors import UsageError
+    from ..results import results_folder
+
+    folder = results_folder(study, results)
+    if not (folder / "runs.parquet").is_file():
+        raise UsageError(f"no results at {folder / 'runs.parquet'}; run `suspension run {study}` first")
+    return folder
+
+
+def series_source(folder: Path):
+    """``run_ids -> (signals, specs)``: stored series, else the runs repeated (``rerun``'s cache)."""
+    import pandas as pd
+
+    from ..study.series import run_signals, store_of
+
+    ts_path = folder / "timeseries.parquet"
+    stored = pd.read_parquet(ts_path) if ts_path.exists() else None
+    store = store_of(folder)
+    return lambda run_ids: run_signals(store, run_ids, stored)
+
+
+def report(study: str | Path, responses: list[str] | None = None, results: str | Path | None = None, *,
+           points: list[int] | None = None, reference: str | None = None) -> Path:
+    """Write the study's report, one HTML file (comparison, main effects, surfaces, sensitivity, Pareto, curves).
+
+    Parameters
+    ----------
+    study : str or Path
+        A study name, study file or results folder.
+    responses : list of str, optional
+        Response columns to analyse; default the study's ``responses:``, else the main ride/road metrics.
+    results : str or Path, optional
+        Root of the results by name.
+    points : list of int, optional
+        Design points shown in detail in the comparison (at most 4).
+    reference : str, optional
+        The suspension the others are compared with (default ``reference``).
+
+    Returns
+    -------
+    Path
+        ``results/NAME/report/index.html``.
 
     >>> import suspension as s
     >>> s.report("leyni").name
     'index.html'
     """
     from ..analysis.report import write_report
-    from ..errors import UsageError
-    from ..results import results_folder
 
-    folder = results_folder(study, results)
-    if not (folder / "runs.parquet").is_file():
-        raise UsageError(f"report: no results at {folder / 'runs.parquet'}; run `suspension run {study}` first")
-    return Path(write_report(folder, responses))
+    folder = existing_results(study, results)
+    return Path(write_report(folder, responses, series=series_source(folder), points=points, reference=reference))
+
+
+def compare(study: str | Path, reference: str | None = None, results: str | Path | None = None) -> "pd.DataFrame":
+    """Every metric of each suspension per design point, absolute and Δ % against the reference (long form).
+
+    Δ % = 100 (x - x_ref) / x_ref against the reference's row at the same point.
+
+    >>> import suspension as s
+    >>> c = s.compare("leyni")
+    >>> sorted(set(c.columns) & {"point", "metric"})
+    ['metric', 'point']
+    """
+    import pandas as pd
+
+    from ..analysis.compare import compare as compare_runs
+    from ..errors import UsageError
+
+    folder = existing_results(study, results)
+    cmp = compare_runs(pd.read_parquet(folder / "runs.parquet"), reference=reference)
+    if cmp.empty:
+        raise UsageError(f"compare {study}: no design point has an ok run of the reference and another suspension")
+    return cmp
 
 
 @dataclass

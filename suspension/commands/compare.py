@@ -4,8 +4,6 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from .report import existing_results
-
 HELP = "print every metric of each suspension per design point, absolute and Δ % against the reference"
 
 
@@ -47,17 +45,10 @@ def print_comparison(cmp, points=None, stream=None) -> None:
 
 
 def run(args) -> int:
-    import pandas as pd
-
-    from ..analysis.compare import compare
+    from ..api.studies import compare
     from ..errors import UsageError
 
-    folder = existing_results(args.name, args.results)
-    runs = pd.read_parquet(folder / "runs.parquet")
-    cmp = compare(runs, reference=args.reference)
-    if cmp.empty:
-        raise UsageError(f"compare {args.name}: no design point has an ok run of the reference and "
-                         "another suspension")
+    cmp = compare(args.name, args.reference, args.results)
     bad = [p for p in args.point or [] if p not in set(cmp["point"])]
     if bad:
         raise UsageError(f"--point {', '.join(map(str, bad))}: no compared point with that number "

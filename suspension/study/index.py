@@ -23,6 +23,7 @@ import json
 import math
 import sqlite3
 import zlib
+from typing import Sequence
 
 FILE = "index.sqlite"
 STATUSES = ("ok", "failed", "infeasible", "timeout")
@@ -90,9 +91,10 @@ class RunIndex:
         self.db.close()
 
     # --- runs --------------------------------------------------------------
-    def put_many(self, items: list[tuple[dict, dict | None]], curves: list[tuple[str, str, str]] = ()) -> None:
+    def put_many(self, items: list[tuple[dict, dict | None]], curves: Sequence[tuple[str, str, str]] = ()) -> None:
         """Store ``(record, spec)`` pairs and ``(run_id, digest, text)`` curves in one transaction."""
-        rows, names = [], set()
+        rows: list = []
+        names: set[str] = set()
         for record, spec in items:
             metrics = record.get("metrics") or {}
             names.update(metrics)
@@ -146,7 +148,7 @@ class RunIndex:
     def metric_names(self) -> list[str]:
         return sorted(n for (n,) in self.db.execute("SELECT name FROM metric_names"))
 
-    def records_frame(self, metrics: list[str], wheel: list[str] = ()):
+    def records_frame(self, metrics: list[str], wheel: Sequence[str] = ()):
         """Every stored run as a DataFrame: run_id, status, error, wall_s, ``metrics`` and ``wheel``.
 
         ``wheel`` columns come from the record's ``wheel`` entry (.wheel_columns).

@@ -27,7 +27,7 @@ from .progress import Progress
 from .spool import Spool
 from .store import Store
 from .tables import PlanColumns
-from .worker import base_record
+from .worker import RunRecord, Task, base_record
 
 #: Statuses ``--retry`` can ask for.
 RETRYABLE = frozenset({"failed", "timeout"})
@@ -60,7 +60,7 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     inputs = None  # files the study was made from; unknown for a Study given ready-made (no plan cache then)
     if isinstance(study_ref, (str, Path)):
         with plan_cache.Recorder() as inputs:
-            study, points = design_check.load(study_ref)
+            study, points = design_check.load(str(study_ref))
     else:
         study, points = study_ref
     retry = _retry_set(retry)
@@ -105,7 +105,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
 
     def needs(rid) -> bool:
         old = stored.get(rid)
-        return _needs_run(old, force, retry, limit) or (timeseries and old[0] == "ok" and rid not in have_ts)
+        return _needs_run(old, force, retry, limit) or (timeseries and old is not None and old[0] == "ok" and rid not in have_ts)
 
     plan, plan_fp, todo = None, None, 0  # todo: how many runs execute
     spool = Spool()
@@ -115,7 +115,8 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                                     for r in set(plan.cols["run_id"])):
             plan = None  # something to run or fill: plan afresh (pass 2 needs the specs anyway)
     if plan is None:
-        plan, seen, solved = PlanColumns(factors), set(), {}
+        plan, seen = PlanColumns(factors), set()
+        solved: dict = {}
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
@@ -193,7 +194,7 @@ class _Batch:
         self.items: list = []
         self.last = time.monotonic()
 
-    def add(self, record: dict, spec) -> None:
+    def add(self, record: RunRecord, spec) -> None:
         record.setdefault("timeout_s", self.limit)
         if record["status"] != "infeasible":  # the numbers at sag, kept with the run (.wheel_columns)
             record["wheel"] = self.wheel.of(spec)
@@ -215,7 +216,7 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, timeseries, limit, infl
     expect = code_version.versions()
     judged: dict = {}
     for row in spool:
-        stub = {"run_id": row["run_id"]}
+        stub: Task = {"run_id": row["run_id"]}
         if row["status"]:
             batch.add(base_record(stub, row["status"], row["error"]), row["spec"])
             continue
@@ -300,7 +301,7 @@ def _kin_errors(study, store: Store, plan, reference) -> dict:
 
 def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:
     """Delete the stored runs of a study that its current design does not have (``_simulate``: see :func:`run`)."""
-    study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
+    study, points = design_check.load(str(study_ref)) if isinstance(study_ref, (str, Path)) else study_ref
     store = Store(user_folder("results", results_dir) / check_name(study.name))
     keep = {r["run_id"] for r in plans.iter_plan(study, points, _simulate)}
     with store.lock():

@@ -64,6 +64,8 @@ class RunRecord(_RecordRequired, total=False):
 
     signals: dict[str, Any]         # name -> float array, with "t_s"; only when time series are asked for
     spec: RunSpec                   # added by the store
+    timeout_s: float | None         # the limit the run ran under (a timeout re-runs when it is raised)
+    wheel: dict[str, float]         # wheel-referenced columns at sag (study.wheel_columns), added by the driver
 
 
 def load_callable(target: str):
