@@ -200,12 +200,12 @@ def parse_yaml(text: str, file: str, problems: list | None = None) -> Located:
     if not isinstance(root, yaml.MappingNode):
         raise ConfigError([Problem("top level must be a mapping of keys to values", file, _line(root))])
     lines: dict[str, int] = {}
-    problems: list[Problem] = []
-    data = _build(root, "", lines, problems, _Loader(""), file)
-    if problems and collect is None:
-        raise ConfigError(problems)
+    found: list[Problem] = []
+    data = _build(root, "", lines, found, _Loader(""), file)
+    if found and collect is None:
+        raise ConfigError(found)
     if collect is not None:
-        collect += problems
+        collect += found
     doc = Located(data)
     doc.lines = lines
     doc.file = file
@@ -241,7 +241,7 @@ def parse_value(text: str, where: str = "--set", key: str | None = None):
 #: Longest ``--set`` value read.
 MAX_SET_CHARS = 10_000
 
-_PARSED: dict[tuple, Located] = {}
+_PARSED: dict[tuple, tuple[Located, list]] = {}
 _PARSED_MAX = 256
 
 

@@ -72,7 +72,7 @@ def _imported(package_dir: Path, file: Path, tree: ast.AST) -> set[str]:
                 target = node.module or ""
             found.add(target)
             found.update(f"{target}.{alias.name}" for alias in node.names)  # a submodule, if it is one
-    out = set()
+    out: set[str] = set()
     for dotted in found:
         parts = dotted.split(".")
         # Importing a.b.c runs a/__init__, a/b/__init__ and a/b/c.

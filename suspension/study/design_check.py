@@ -91,7 +91,8 @@ def _too_large(study: Study, spec: dict) -> bool:
     Counted from the design's arithmetic before any level is made or sample drawn.
     """
     limit = study.execution.get("max_runs") or MAX_RUNS
-    factor_specs = spec.get("factors") if isinstance(spec.get("factors"), dict) else {}
+    given = spec.get("factors")
+    factor_specs: dict = given if isinstance(given, dict) else {}
     for name, fspec in factor_specs.items():
         if factors.level_count(fspec) > limit:
             study.problem(f"has {factors.level_count(fspec)} levels; execution.max_runs is {limit}",

@@ -24,6 +24,8 @@ EXECUTORS = ("serial", "process", "dask")
 class Executor(Protocol):
     """Where runs execute. The runner calls ``start``, then ``run``, then always ``close``."""
 
+    note: str  # why the workers differ from those asked for (capped at the CPUs), or ""
+
     def start(self, simulate: str | None = None) -> None:
         """Get workers ready (spawn, import Exudyn) while the driver still plans."""
 
@@ -70,7 +72,7 @@ class Serial:
 _DASK_CHILD: dict = {}
 
 
-def _dask_task(task: dict) -> dict:
+def _dask_task(task: Task) -> RunRecord:
     """Body of a Dask task: the run, in a child process of this Dask worker.
 
     The child can be killed at the run's timeout and is recycled like the
@@ -209,7 +211,7 @@ def local_workers(requested: int | None, oversubscribe: bool = False) -> tuple[i
     return requested, ""
 
 
-def make(name: str, workers: int | None, scheduler: str | None = None, oversubscribe: bool = False):
+def make(name: str, workers: int | None, scheduler: str | None = None, oversubscribe: bool = False) -> Executor:
     """The executor called ``name``; local ``workers`` default to and are capped at the CPUs.
 
     The executor's ``note`` says when the request was capped. Workers are also
@@ -219,6 +221,7 @@ def make(name: str, workers: int | None, scheduler: str | None = None, oversubsc
         raise UsageError(f"--executor: must be one of {', '.join(EXECUTORS)}, got {name!r}")
     if scheduler and name != "dask":
         raise UsageError("--scheduler: needs --executor dask")
+    pool: Any
     if scheduler:
         check_scheduler(scheduler)
         pool = Dask(workers or 1, scheduler)

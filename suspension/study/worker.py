@@ -66,6 +66,7 @@ class RunRecord(_RecordRequired, total=False):
     spec: RunSpec                   # added by the store
     timeout_s: float | None         # the limit the run ran under (a timeout re-runs when it is raised)
     wheel: dict[str, float]         # wheel-referenced columns at sag (study.wheel_columns), added by the driver
+    _rss_mb: float                  # the worker's memory after the run (process pool), read by the pool
 
 
 def load_callable(target: str):

@@ -53,7 +53,7 @@ def test_curves_refuses_a_bad_step(bad, message):
 
 
 def test_check_and_fit_refuse_bad_options():
-    with pytest.raises(s.UsageError, match="--load-factor: must be > 0, got -1"):
+    with pytest.raises(s.UsageError, match="--load-factor: must be > 0 and <= 1000, got -1"):
         s.check("eccentric", load_factor=-1)
     with pytest.raises(s.UsageError, match="--out: must end in .yaml, got x.txt"):
         s.fit(out="x.txt")
