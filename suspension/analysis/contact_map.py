@@ -111,7 +111,7 @@ def contact_map_plot(table: pd.DataFrame, path, ratio: float = CONTACT_RATIO) ->
     axes = [fig.add_subplot(1, len(names), i + 1) for i in range(len(names))]
     speeds = sorted(table["speed_kmh"].unique())
     colours = dict(zip(speeds, ["tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown"] * 4))
-    styles = {}
+    styles: dict[float, str] = {}
     for ax, name in zip(axes, names):
         for (speed, spring), g in table[table["suspension"] == name].groupby(["speed_kmh", "spring_pct"]):
             style = "-" if not spring else styles.setdefault(spring, ["--", ":", "-."][len(styles) % 3])
