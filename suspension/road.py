@@ -14,7 +14,7 @@ A spec is the plain dict of a scenario's ``road`` section, keys carrying units::
      run_in_m, run_out_m}
     {kind: step, height_mm, run_in_m, run_out_m}
     {kind: sine, amplitude_mm, wavelength_m, cycles, run_in_m, run_out_m}
-    {kind: iso8608, road_class, seed, length_m, run_in_m,
+    {kind: iso8608, class, seed, length_m, run_in_m,
      dx_m: 0.01, n0_cycles_per_m: 0.1, waviness: 2, fade_m: 2.0}
 """
 from __future__ import annotations
@@ -51,7 +51,7 @@ _REQUIRED = {
               "count", "run_in_m", "run_out_m"),
     "step": ("height_mm", "run_in_m", "run_out_m"),
     "sine": ("amplitude_mm", "wavelength_m", "cycles", "run_in_m", "run_out_m"),
-    "iso8608": ("road_class", "seed", "length_m", "run_in_m"),
+    "iso8608": ("class", "seed", "length_m", "run_in_m"),
 }
 _OPTIONAL = {
     "iso8608": {"dx_m": 0.01, "n0_cycles_per_m": 0.1, "waviness": 2.0, "fade_m": 2.0},
@@ -165,7 +165,7 @@ def _check_spec(spec, where: str) -> dict:
         if msg:
             problems.append(Problem(msg, key=f"{where}.{key}"))
         else:
-            out[key] = value.upper() if key == "road_class" else (
+            out[key] = value.upper() if key == "class" else (
                 int(value) if key in ("seed", "count") else float(value))
     if not problems:
         problems.extend(_check_consistency(out, where))
@@ -176,7 +176,7 @@ def _check_spec(spec, where: str) -> dict:
 
 def _check_value(key: str, value) -> str | None:
     """Problem message for one key's value, or None if it is fine."""
-    if key == "road_class":
+    if key == "class":
         if not isinstance(value, str) or value.upper() not in ISO8608_GD_N0_M3:
             return f"must be one of {', '.join(ISO8608_GD_N0_M3)}, got {value!r}"
         return None
@@ -313,7 +313,7 @@ def _iso8608_vertices(s: dict):
     in_band = (n_k >= lo) & (n_k <= hi) & (k < n_pts / 2.0)
     amp_m = np.zeros(k.size)
     amp_m[in_band] = np.sqrt(2.0 * dn * iso8608_gd_m3(
-        n_k[in_band], s["road_class"], s["n0_cycles_per_m"], s["waviness"]))
+        n_k[in_band], s["class"], s["n0_cycles_per_m"], s["waviness"]))
     rng = np.random.default_rng(s["seed"])
     phase = rng.uniform(0.0, 2.0 * np.pi, size=k.size)
     # irfft sums (2/N) Re(c_k e^{i 2 pi k j / N}); scale so each line has amplitude amp_m.

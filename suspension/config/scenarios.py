@@ -46,7 +46,9 @@ TIRE_SCHEMA = {
 SCENARIO_SCHEMA = {
     "kind": Field(str, choices=KINDS, doc="what the bench does"),
     "description": Field(str, required=False, default="", doc="free text"),
-    "speed_kmh": Field(float, "km/h", low=0.0, high=72.0, required=False, default=0.0,
+    # 130 km/h: the 1 ms contact step then advances <= 36 mm of road, a third of the
+    # ~110 mm contact patch. A course's own limits (the Leyni run-in) are checked below.
+    "speed_kmh": Field(float, "km/h", low=0.0, high=130.0, required=False, default=0.0,
                        doc="forward speed of the frame over the road"),
     "static_load_N": Field(float, "N", **_POS, required=False,
                            doc="static tire-road load; default: paper Eq. 2 from the suspension template"),

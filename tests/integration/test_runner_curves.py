@@ -63,7 +63,7 @@ def test_curves_of_stored_runs_are_filled_without_simulating(tmp_path):
 def test_replicate_columns(tmp_path):
     road = tmp_path / "random_road.yaml"
     road.write_text("kind: leyni\ndescription: random road\nspeed_kmh: 30.0\n"
-                    "road: {kind: iso8608, road_class: B, seed: 3, length_m: 30.0, run_in_m: 5.0}\n")
+                    "road: {kind: iso8608, class: B, seed: 3, length_m: 30.0, run_in_m: 5.0}\n")
     path = tmp_path / "r.yaml"
     path.write_text(f"suspensions: [eccentric]\nscenario: {road}\ndesign:\n  replicates: 2\n  factors:\n"
                     "    eccentric.spring.rate_N_per_mm: [80.0, 100.0]\n")

@@ -124,7 +124,7 @@ def test_cli_static_sweep_table(tmp_path):
     (["--scenario", "leyni", "--set", "eccentric.spring.rate_N_per_m=95"],
      "--set: eccentric.spring.rate_N_per_m: unknown parameter; did you mean 'rate_N_per_mm'"),
     (["--scenario", "leyni", "--set", "eccentric.geometry.FG_mm=-1"], "--set: eccentric.geometry.FG_mm: must be > 0, got -1"),
-    (["--scenario", "leyni", "--set", "scenario.speed_kmh=500"], "scenario.speed_kmh: must be <= 72"),
+    (["--scenario", "leyni", "--set", "scenario.speed_kmh=500"], "scenario.speed_kmh: must be <= 130"),
     (["--scenario", "leyni", "--set", "solver.stepsize=1"], "solver.stepsize: unknown parameter"),
 ])
 def test_cli_errors_exit_2_with_one_line(tmp_path, args, text):

@@ -19,7 +19,7 @@ def test_shipped_scenarios_load():
 
 
 @pytest.mark.parametrize("over, text", [
-    ({"speed_kmh": 100}, "scenario.speed_kmh: must be <= 72"),
+    ({"speed_kmh": 200}, "scenario.speed_kmh: must be <= 130"),
     ({"sped_kmh": 3}, "did you mean 'speed_kmh'"),
     ({"road.run_in_m": 3.0}, "needs >= 0.5 s"),
     ({"road.height_mm": -1}, "scenario.road.height_mm"),

@@ -15,7 +15,7 @@ LEYNI = {"kind": "bumps", "height_mm": 30, "ramp_up_mm": 100, "top_mm": 200,
 
 
 def iso_spec(**over):
-    spec = {"kind": "iso8608", "road_class": "C", "seed": 3, "length_m": 1000.0,
+    spec = {"kind": "iso8608", "class": "C", "seed": 3, "length_m": 1000.0,
             "run_in_m": 4.0}
     spec.update(over)
     return spec
@@ -158,7 +158,7 @@ def test_iso8608_deterministic_and_scales_with_class():
     other = build_road(iso_spec(seed=4))
     assert not np.allclose(a.y_m, other.y_m)
     # two classes apart is 16x the PSD, 4x the amplitude, same phases
-    d, bcls = build_road(iso_spec(road_class="D")), build_road(iso_spec(road_class="b"))
+    d, bcls = build_road(iso_spec(**{"class": "D"})), build_road(iso_spec(**{"class": "b"}))
     np.testing.assert_allclose(d.y_m, 4.0 * bcls.y_m, atol=1e-12)
 
 
@@ -202,7 +202,7 @@ def test_all_problems_reported_at_once():
     ({"kind": "flat"}, "road.length_m"),
     ({"kind": "flat", "length_m": "long"}, "road.length_m"),
     (dict(LEYNI, spacing_m=0.4), "road.spacing_m"),
-    (iso_spec(road_class="Z"), "road.road_class"),
+    (iso_spec(**{"class": "Z"}), "road.class"),
     (iso_spec(seed=-1), "road.seed"),
     (iso_spec(dx_m=-0.01), "road.dx_m"),
     ({"kind": "sine", "amplitude_mm": 5, "wavelength_m": 1, "cycles": 1.3,
@@ -220,3 +220,55 @@ def test_where_prefix():
     with pytest.raises(ConfigError) as err:
         build_road({"kind": "flat", "length_m": -1}, where="scenario.road")
     assert str(err.value) == "scenario.road.length_m: must be > 0, got -1"
+
+
+# ------------------------------------------------------ shipped random roads
+
+def _shipped_road(cls: str) -> dict:
+    from suspension.config.scenarios import load_scenario
+    return load_scenario(f"random_road_{cls.lower()}").road
+
+
+#: Octave bands [cycles/m] the comfort study excites: from the body mode (~1 Hz) at
+#: 90 km/h (0.04 cycles/m) to 20 Hz, above the wheel hop, at 30 km/h (2.4 cycles/m).
+EXCITED_BANDS = np.array([0.04, 0.08, 0.16, 0.32, 0.64, 1.28, 2.4])
+
+
+def _band_levels(road, cls):
+    """Mean of Welch PSD / ISO 8608 PSD in each excited octave band (82 m Hann segments)."""
+    rough = road.y_m[road.x_m >= road.x_m[1]]
+    n, psd = signal.welch(rough, fs=1.0 / 0.01, nperseg=2 ** 13)
+    ratio = psd[1:] / iso8608_gd_m3(n[1:], cls)
+    # Arithmetic means: the geometric mean of a periodogram is biased low (e^-gamma = 0.56).
+    return np.array([ratio[(n[1:] >= lo) & (n[1:] < hi)].mean()
+                     for lo, hi in zip(EXCITED_BANDS[:-1], EXCITED_BANDS[1:])])
+
+
+@pytest.mark.parametrize("cls", ["A", "B", "C"])
+def test_shipped_random_roads_match_their_class_psd(cls):
+    from suspension.study.replicates import road_seed
+    spec = _shipped_road(cls)
+    assert spec["class"] == cls and spec["length_m"] >= 200.0
+    levels = np.array([_band_levels(build_road({**spec, "seed": road_seed(spec["seed"], k)}), cls)
+                       for k in range(10)])                       # the study's 10 replicate roads
+    # One 200 m profile: above 0.32 cycles/m a band holds >= 26 Welch bins of 3 averaged
+    # segments; over 60 seeds the band means stayed within 0.75-1.23. +-35 % fails a
+    # missing factor 2 in the amplitude^2 (0.5) and a class off by one (0.25 or 4).
+    assert np.all(np.abs(levels[:, 3:] - 1.0) < 0.35), levels[:, 3:]
+    # The low bands hold 2-13 bins each: single profiles scatter (0.4-1.6), their mean over the
+    # study's 10 roads has a standard error of ~0.1, so +-30 % is 3 of them and still fails 0.5.
+    assert np.all(np.abs(levels.mean(axis=0) - 1.0) < 0.30), levels.mean(axis=0)
+
+
+def test_random_road_is_pinned_across_platforms():
+    # numpy's PCG64 (default_rng) with an explicit seed, summed by an inverse real FFT:
+    # the same road everywhere. nm-rounded samples hash the same unless the generator,
+    # its seed handling or the synthesis changes (FFT round-off is ~1e-18 m).
+    import hashlib
+    road = build_road({"kind": "iso8608", "class": "B", "seed": 2631, "length_m": 200.0, "run_in_m": 10.0})
+    assert road.x_m.size == 20002
+    np.testing.assert_allclose(road.y_m[[500, 5000, 10000, 15000, 20000]],
+                               [-0.0015167293614821713, -0.004038903013581979, -0.007370782201206185,
+                                -0.00034000356875635627, 0.0005003651184252877], rtol=0, atol=1e-12)
+    digest = hashlib.sha256(np.round(road.y_m * 1e9).astype(np.int64).tobytes()).hexdigest()[:16]
+    assert digest == "a533e6a37fb4d683"

@@ -24,12 +24,12 @@ EXPECTED = {
     "unknown_template.yaml": [":3: suspensions.novel.template: unknown suspension template 'eccentirc'; "
                               "did you mean 'eccentric'? (shipped: eccentric, reference)"],
     "unknown_scenario.yaml": [":2: scenario: unknown scenario template 'leyny'; did you mean 'leyni'? "
-                              "(shipped: leyni, quarter_vehicle, static_sweep)"],
+                              "(shipped: leyni, quarter_vehicle, random_road_a, random_road_b, random_road_c, static_sweep)"],
     "negative_length_level.yaml": [":6: design.factors.eccentric.geometry.FG_mm: must be > 0, got -2"],
     "damper_levels.yaml": [":5: design.factors.eccentric.damper.match: must be one of none, wheel; got 'shaft'",
                            ":6: design.factors.eccentric.damper.scale: must be > 0, got 0"],
     "negative_speed.yaml": [":5: design.factors.scenario.speed_kmh: must be >= 0, got -10"],
-    "speed_range_too_fast.yaml": [":5: design.factors.scenario.speed_kmh: must be <= 72, got 80"],
+    "speed_range_too_fast.yaml": [":5: design.factors.scenario.speed_kmh: must be <= 130, got 200"],
     "duplicate_factor.yaml": [":6: design.factors.eccentric.geometry.FG_mm: duplicate key (first on line 5)"],
     "duplicate_suspension.yaml": [":1: suspensions: suspension 'eccentric' is listed twice"],
     "sampling_without_seed.yaml": [":3: design.seed: missing key (required by latin_hypercube)"],
@@ -43,7 +43,7 @@ EXPECTED = {
     "bad_set_key.yaml": [":6: suspensions.eccentric.set.spring.rate_N_per_m: unknown parameter; "
                          "did you mean 'rate_N_per_mm'?"],
     "bad_set_value.yaml": [":6: suspensions.short_link.set.geometry.FG_mm: must be > 0, got 0",
-                           ":7: scenario.set.speed_kmh: must be <= 72, got 200"],
+                           ":7: scenario.set.speed_kmh: must be <= 130, got 200"],
     "unknown_solver_key.yaml": [":6: design.factors.solver.step: unknown solver setting; did you mean 'step_s'?"],
     "bad_execution.yaml": [":4: execution.workers: must be >= 1, got 0",
                            ":5: execution.timeout_s: must be > 0, got -1",

@@ -12,7 +12,7 @@ ROAD = """\
 kind: leyni
 description: Leyni bench on a random ISO 8608 class B road.
 speed_kmh: 45.0
-road: {kind: iso8608, road_class: B, seed: 7, length_m: 30.0, run_in_m: 5.0}
+road: {kind: iso8608, class: B, seed: 7, length_m: 30.0, run_in_m: 5.0}
 """
 
 STUDY = """\

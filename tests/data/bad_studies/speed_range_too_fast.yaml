@@ -2,4 +2,4 @@ suspensions: [eccentric]
 scenario: leyni
 design:
   factors:
-    scenario.speed_kmh: {start: 40, stop: 100, num: 4}
+    scenario.speed_kmh: {start: 40, stop: 200, num: 2}

@@ -3,7 +3,7 @@
 # the shipped ones), then held at that height and moved at 45 km/h over four trapezoidal
 # bumps 30 mm high.
 # The paper gives neither the bump ramps nor their spacing: our choice, in metres so that
-# the duration follows from the speed. Valid for every speed up to the schema's 72 km/h:
+# the duration follows from the speed. Valid for every speed up to 72 km/h (the run-in check):
 #   run-in 10 m  -> >= 0.5 s of flat road before the first bump (0.8 s at 45 km/h);
 #   spacing 6 m  -> >= 0.3 s between bumps, ~4 periods of the 14 Hz wheel hop, which
 #                   decays within that time on the held frame (0.48 s at 45 km/h);
