@@ -38,7 +38,9 @@ DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_orde
 RESERVED = ("scenario", "solver")
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 
-OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run")}
+OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run"),
+                  "spectra": Field(bool, required=False, default=False,
+                                   doc="store the frame and wheel acceleration PSDs of every run")}
 EXECUTION_SCHEMA = {
     "workers": Field(int, low=1, required=False, doc="worker processes (default: the number of CPUs)"),
     "timeout_s": Field(float, "s", low=0.0, low_open=True, required=False, doc="wall-time limit of one run"),

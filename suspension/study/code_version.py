@@ -22,9 +22,10 @@ PACKAGE_DIR = Path(__file__).resolve().parents[1]
 #: Files and folders (relative to the package) whose content defines a result.
 #: config/runspec.py and config/solver.py fill defaults into specs; kinetostatics gives the initial
 #: positions and the feasibility verdict; multibody and metrics make the
-#: numbers; study/worker.py turns simulate's output into the stored record.
-MODEL_SOURCES = ("kinetostatics", "multibody", "road.py", "metrics.py", "config/runspec.py", "config/solver.py",
-                 "errors.py", "study/worker.py")
+#: numbers; study/worker.py turns simulate's output into the stored record, with
+#: the spectra of spectra.py.
+MODEL_SOURCES = ("kinetostatics", "multibody", "road.py", "metrics.py", "spectra.py", "config/runspec.py",
+                 "config/solver.py", "errors.py", "study/worker.py")
 
 _SKIP_SUFFIXES = (".pyc", ".pyo")
 

@@ -50,15 +50,16 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
         return _run_locked(study, points, pool, store, force, simulate, stream, exec_name)
 
 
-def _todo(rows_by_id: dict, store: Store, force: bool, timeseries: bool) -> list[dict]:
+def _todo(rows_by_id: dict, store: Store, force: bool, timeseries: bool, spectra: bool = False) -> list[dict]:
     if force:
         return list(rows_by_id.values())
     stored = store.stored_ids()
     todo = [r for i, r in rows_by_id.items() if i not in stored]
-    if timeseries:  # runs stored before timeseries were asked for must run again for their signals
-        have = store.timeseries_ids()
+    # Runs stored before timeseries or spectra were asked for must run again for them.
+    wanted = [have() for on, have in ((timeseries, store.timeseries_ids), (spectra, store.spectra_ids)) if on]
+    if wanted:
         todo += [r for i, r in rows_by_id.items()
-                 if i in stored and i not in have and store.read(i)["status"] == "ok"]
+                 if i in stored and any(i not in have for have in wanted) and store.read(i)["status"] == "ok"]
     return todo
 
 
@@ -68,8 +69,8 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
     by_id: dict[str, dict] = {}
     for row in rows:  # equal simulations share a run_id: run the first, fill every row with it
         by_id.setdefault(row["run_id"], row)
-    timeseries = bool(study.outputs.get("timeseries"))
-    todo = _todo(by_id, store, force, timeseries)
+    timeseries, spectra = bool(study.outputs.get("timeseries")), bool(study.outputs.get("spectra"))
+    todo = _todo(by_id, store, force, timeseries, spectra)
     progress = Progress(len(todo), study.name, stream)
     counts = {"ok": 0, "failed": 0, "infeasible": 0, "timeout": 0}
 
@@ -99,7 +100,8 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
                 keep(base_record(stub, "infeasible", verdict), row["spec"])
                 continue
             tasks.append({"run_id": row["run_id"], "spec": row["spec"], "expect": expect, "simulate": simulate,
-                          "timeseries": timeseries, "timeout_s": study.execution.get("timeout_s")})
+                          "timeseries": timeseries, "spectra": spectra,
+                          "timeout_s": study.execution.get("timeout_s")})
         if tasks:
             results = pool.run(tasks)
             for record in results:
@@ -115,7 +117,7 @@ def _run_locked(study, points, pool, store: Store, force, simulate, stream, exec
         progress.close()
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
     factors = factor_names(study, points)
-    table = store.compact(rows, factors, timeseries, _derived(study, by_id, store))
+    table = store.compact(rows, factors, timeseries, _derived(study, by_id, store), spectra)
     executed = sum(counts.values())
     summary = {
         "study": study.name, "rows": len(rows), "runs_total": len(by_id), "runs_executed": executed,

@@ -5,10 +5,12 @@ Layout::
     runs.parquet        one row per (design point, [replicate,] suspension) of the current design
     curves.parquet      long form (run_id, point, suspension, wt_mm, quantity, value), see .curves
     timeseries.parquet  long form (run_id, t_s, signal, value), when outputs.timeseries
+    spectra.parquet     long form (run_id, f_hz, signal, psd), when outputs.spectra (see suspension.spectra)
     manifest.json       what was run, with which code, where and when
     runs/RUN_ID.json    one fragment per finished run: the record and its spec
     curves/RUN_ID.json  its kinetostatic curves (not for infeasible runs)
     timeseries/RUN_ID.parquet
+    spectra/RUN_ID.parquet
 
 Columns of ``runs.parquet``, in this order::
 
@@ -75,6 +77,8 @@ class Store:
         self.curves_path = self.root / "curves.parquet"
         self.table_path = self.root / "runs.parquet"
         self.timeseries_path = self.root / "timeseries.parquet"
+        self.spectra_dir = self.root / "spectra"
+        self.spectra_path = self.root / "spectra.parquet"
         self.manifest_path = self.root / "manifest.json"
 
     # --- locking -----------------------------------------------------------
@@ -110,6 +114,11 @@ class Store:
             return set()
         return {name[:-8] for name in os.listdir(self.ts_dir) if name.endswith(".parquet")}
 
+    def spectra_ids(self) -> set[str]:
+        if not self.spectra_dir.is_dir():
+            return set()
+        return {name[:-8] for name in os.listdir(self.spectra_dir) if name.endswith(".parquet")}
+
     def curves_ids(self) -> set[str]:
         if not self.curves_dir.is_dir():
             return set()
@@ -127,11 +136,14 @@ class Store:
             return None
 
     def write(self, record: dict, spec: dict | None) -> None:
-        """Store one finished run (its signals first, so a record implies its series)."""
+        """Store one finished run (signals and spectra first, so a record implies them)."""
         record = dict(record)
         signals = record.pop("signals", None)
         if signals and "t_s" in signals:
             atomic_write(self.ts_dir / f"{record['run_id']}.parquet", long_form(record["run_id"], signals))
+        spectra = record.pop("spectra", None)
+        if spectra is not None:
+            atomic_write(self.spectra_dir / f"{record['run_id']}.parquet", _spectra_table(record["run_id"], spectra))
         record["spec"] = spec
         atomic_write(self.runs_dir / f"{record['run_id']}.json",
                      json.dumps(record, default=_json_default).encode())
@@ -149,7 +161,8 @@ class Store:
         return hits[0]
 
     # --- tables ------------------------------------------------------------
-    def compact(self, rows: list[dict], factors: list[str], timeseries: bool, results: dict | None = None):
+    def compact(self, rows: list[dict], factors: list[str], timeseries: bool, results: dict | None = None,
+                spectra: bool = False):
         """Rewrite the tables from the fragments of ``rows`` (the current design).
 
         ``rows`` carry ``run_id, point, suspension`` (and ``replicate,
@@ -196,8 +209,11 @@ class Store:
         frame.to_parquet(tmp, index=False)
         os.replace(tmp, self.table_path)
         self._compact_curves(rows, records)
+        ok_ids = [i for i, rec in records.items() if rec["status"] == "ok"]
         if timeseries:
-            self._compact_timeseries([i for i, rec in records.items() if rec["status"] == "ok"])
+            self._compact_long(ok_ids, self.ts_dir, self.timeseries_path, ("t_s", "value"))
+        if spectra:
+            self._compact_long(ok_ids, self.spectra_dir, self.spectra_path, ("f_hz", "psd"))
         return frame
 
     def _compact_curves(self, rows: list[dict], records: dict) -> None:
@@ -227,18 +243,18 @@ class Store:
         frame.to_parquet(tmp, index=False)
         os.replace(tmp, self.curves_path)
 
-    def _compact_timeseries(self, run_ids: list[str]) -> None:
+    def _compact_long(self, run_ids: list[str], folder: Path, path: Path, floats: tuple[str, str]) -> None:
+        """One long table (run_id, floats[0], signal, floats[1]) from the runs' fragments."""
         import pyarrow as pa
         import pyarrow.parquet as pq
 
-        parts = [pq.read_table(self.ts_dir / f"{i}.parquet") for i in run_ids
-                 if (self.ts_dir / f"{i}.parquet").is_file()]
+        parts = [pq.read_table(folder / f"{i}.parquet") for i in run_ids if (folder / f"{i}.parquet").is_file()]
         table = pa.concat_tables(parts) if parts else pa.table(
-            {"run_id": pa.array([], pa.string()), "t_s": pa.array([], pa.float64()),
-             "signal": pa.array([], pa.string()), "value": pa.array([], pa.float64())})
-        tmp = self.root / ".timeseries.parquet.tmp"
+            {"run_id": pa.array([], pa.string()), floats[0]: pa.array([], pa.float64()),
+             "signal": pa.array([], pa.string()), floats[1]: pa.array([], pa.float64())})
+        tmp = self.root / f".{path.name}.tmp"
         pq.write_table(table, tmp)
-        os.replace(tmp, self.timeseries_path)
+        os.replace(tmp, path)
 
     # --- manifest and clean-up --------------------------------------------
     def write_manifest(self, manifest: dict) -> None:
@@ -253,12 +269,12 @@ class Store:
     def gc(self, keep: set[str]) -> tuple[int, int]:
         """Delete fragments whose run_id is not in ``keep``: (runs deleted, bytes freed)."""
         count = freed = 0
-        for run_id in self.stored_ids() | self.timeseries_ids() | self.curves_ids():
+        for run_id in self.stored_ids() | self.timeseries_ids() | self.curves_ids() | self.spectra_ids():
             if run_id in keep:
                 continue
             count += 1
             for path in (self.runs_dir / f"{run_id}.json", self.ts_dir / f"{run_id}.parquet",
-                         self.curves_dir / f"{run_id}.json"):
+                         self.curves_dir / f"{run_id}.json", self.spectra_dir / f"{run_id}.parquet"):
                 if path.is_file():
                     freed += path.stat().st_size
                     path.unlink()
@@ -280,6 +296,21 @@ def long_form(run_id: str, signals: dict) -> bytes:
         "signal": pa.array([n for n in names for _ in range(t.size)], pa.string()),
         "value": pa.array(np.concatenate(values) if values else np.array([], dtype=float)),
     })
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink)
+    return sink.getvalue().to_pybytes()
+
+
+def _spectra_table(run_id: str, spectra: dict) -> bytes:
+    """Parquet bytes of one run's PSDs as rows (run_id, f_hz, signal, psd)."""
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    f = np.asarray(spectra["f_hz"], dtype=float)
+    table = pa.table({"run_id": pa.array([run_id] * f.size, pa.string()), "f_hz": pa.array(f),
+                      "signal": pa.array(list(spectra["signal"]), pa.string()),
+                      "psd": pa.array(np.asarray(spectra["psd"], dtype=float))})
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink)
     return sink.getvalue().to_pybytes()

@@ -20,6 +20,7 @@ import time
 
 import numpy as np
 
+from ..spectra import acceleration_psd
 from . import code_version
 
 #: The production simulate; tests pass another importable target (see runner.run).
@@ -80,6 +81,9 @@ def execute(task: dict) -> dict:
                         if isinstance(v, (int, float, np.floating, np.integer))}
     if task.get("timeseries"):
         record["signals"] = {str(k): np.asarray(v, dtype=float) for k, v in (out.get("signals") or {}).items()}
+    if task.get("spectra") and "t_s" in (out.get("signals") or {}):
+        # In the worker: only ~200 PSD rows per signal cross back, not the time series.
+        record["spectra"] = acceleration_psd(out["signals"])
     return record
 
 
