@@ -13,10 +13,11 @@ from __future__ import annotations
 from .effects import curve_effects, failure_rates, interactions, main_effects
 from .factors import factor_columns, response_columns
 from .pareto import pareto
+from .replicates import replicate_summary
 from .sensitivity import sensitivity
 from .surface import Surface, fit_surface
 from .table import AnalysisError
 
 __all__ = ["AnalysisError", "Surface", "curve_effects", "factor_columns",
-           "failure_rates", "fit_surface", "interactions", "main_effects", "pareto",
+           "failure_rates", "fit_surface", "interactions", "main_effects", "pareto", "replicate_summary",
            "response_columns", "sensitivity"]

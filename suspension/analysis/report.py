@@ -13,6 +13,7 @@ Sensitivity               Sobol (saltelli design) or Morris (morris design)
 Pareto front              two or more responses
 Kinetostatic curves       WL/WT per factor level, when curves.parquet exists
 Time series (Fig. 10/11)  chosen runs, when timeseries.parquet exists
+Ride comfort (random roads)  replicated studies with frame comfort metrics (report_comfort.py)
 
 A section that cannot be computed (an :class:`AnalysisError`: too few runs,
 lost Sobol blocks, ...) shows the reason instead of numbers. Images are PNGs
@@ -31,6 +32,7 @@ from . import plots
 from .effects import curve_effects, failure_rates, interactions, level_label, main_effects
 from .factors import default_responses, factor_columns, is_numeric, varying
 from .pareto import default_sense, pareto
+from .report_comfort import comfort_section
 from .sensitivity import sensitivity
 from .surface import fit_surface
 from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
@@ -267,6 +269,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     w.pareto_section(objectives)
     w.curves_section(curves)
     w.timeseries_section(ts, timeseries_runs)
+    comfort_section(w, results_dir)  # replicated random-road studies only
     path = out / "index.html"
     path.write_text(w.page.render(), encoding="utf-8")
     return str(path)

@@ -1,0 +1,164 @@
+"""Report section "Ride comfort (random roads)" for replicated random-road studies.
+
+Applies when the table has replicates (``replicate`` column) and the ride
+metric of a free frame (``frame_acc_wk_rms_ms2``) has values. For every
+design point (e.g. ISO 8608 class × speed) it shows both suspensions' mean
+± 95 % CI over the replicate roads and the paired Δ % of each suspension
+against the reference with its CI (:func:`.replicates.replicate_summary`),
+a figure of those Δ %, and the replicate-mean acceleration spectra when
+``spectra.parquet`` exists. Kept out of report.py, which only calls
+:func:`comfort_section`.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from . import html as h
+from .replicates import REFERENCE, replicate_summary
+from .spectra_plots import mean_spectra, spectra_plot
+from .table import AnalysisError, describe_excluded
+
+#: Responses of the section, with display names and units.
+COMFORT_RESPONSES = {
+    "frame_acc_wk_rms_ms2": ("Wk-weighted frame acceleration, RMS", "m/s²"),
+    "frame_vdv_ms175": ("vibration dose value (VDV)", "m/s^1.75"),
+    "tire_load_dlc": ("tire-load dynamic load coefficient", "-"),
+    "shock_travel_max_mm": ("peak shock travel", "mm"),
+}
+_FACTOR_NAMES = {"scenario.road.class": "class", "scenario.speed_kmh": "speed [km/h]"}
+TITLE = "Ride comfort (random roads)"
+
+
+def applies(runs: pd.DataFrame) -> bool:
+    """True for a replicated table with the free frame's ride metric."""
+    return ("replicate" in runs.columns and "frame_acc_wk_rms_ms2" in runs.columns
+            and runs["frame_acc_wk_rms_ms2"].notna().any())
+
+
+def _pm(mean: float, lo: float, hi: float, sig: int = 3) -> str:
+    """``mean ± half width``, both to the decimal place of the mean's ``sig``-th digit."""
+    if not math.isfinite(mean):
+        return "–"
+    decimals = max(0, sig - 1 - math.floor(math.log10(abs(mean)))) if mean else sig - 1
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return f"{mean:.{decimals}f}"
+    return f"{mean:.{decimals}f} ± {(hi - lo) / 2:.{decimals}f}"
+
+
+def _pct(mean: float, lo: float, hi: float) -> str:
+    """A Δ % and its interval to 0.1 %."""
+    if not math.isfinite(mean):
+        return "–"
+    return f"{mean:+.1f} ± {(hi - lo) / 2:.1f}" if math.isfinite(lo) and math.isfinite(hi) else f"{mean:+.1f}"
+
+
+def _point_factors(summary: pd.DataFrame) -> list[str]:
+    return [c for c in summary.columns if "." in c and summary[c].nunique() > 1]
+
+
+def comfort_table(summary: pd.DataFrame, reference: str = REFERENCE) -> pd.DataFrame:
+    """One row per design point: each suspension's mean ± CI half width, paired and unpaired Δ %."""
+    factors = _point_factors(summary)
+    rows = []
+    for _, g in summary.groupby(factors or ["point"], sort=True):
+        first = g.iloc[0]
+        row = {_FACTOR_NAMES.get(f, f): first[f] for f in factors}
+        for r in g.sort_values("suspension", key=lambda s: s != reference).itertuples():
+            row[f"{r.suspension} mean ± CI"] = _pm(r.mean, r.ci_low, r.ci_high)
+            row[f"{r.suspension} n (failed)"] = f"{r.n} ({r.n_failed})"
+            if r.suspension != reference:
+                row["Δ % paired ± CI"] = _pct(r.delta_pct, r.delta_ci_low_pct, r.delta_ci_high_pct)
+                half = r.delta_unpaired_half_pct
+                row["Δ % unpaired ± CI"] = _pct(r.delta_unpaired_pct, r.delta_unpaired_pct - half,
+                                               r.delta_unpaired_pct + half)
+                row["pairs (lost)"] = f"{r.n_pairs} ({r.pairs_lost})"
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def delta_plot(summaries: dict, path, reference: str = REFERENCE) -> str:
+    """Paired Δ % ± CI per response (one panel each) against speed, a line per road class."""
+    fig = Figure(figsize=(4.4 * len(summaries), 3.6))
+    for i, (response, s) in enumerate(summaries.items()):
+        ax = fig.add_subplot(1, len(summaries), i + 1)
+        d = s[s["suspension"] != reference]
+        x_col = "scenario.speed_kmh" if "scenario.speed_kmh" in d.columns else "point"
+        groups = d.groupby("scenario.road.class") if "scenario.road.class" in d.columns else [("", d)]
+        for j, (cls, g) in enumerate(groups):
+            g = g.sort_values(x_col)
+            x = g[x_col].to_numpy(dtype=float) + (j - 1) * 1.2   # side by side, not on top
+            err = np.vstack([g["delta_pct"] - g["delta_ci_low_pct"], g["delta_ci_high_pct"] - g["delta_pct"]])
+            ax.errorbar(x, g["delta_pct"], yerr=err, marker="o", ms=4, capsize=3, lw=1,
+                        label=f"class {cls}" if cls != "" else None)
+        ax.axhline(0.0, color="0.4", lw=0.8)
+        name, _ = COMFORT_RESPONSES.get(response, (response, ""))
+        ax.set_title(name, fontsize=9)
+        ax.set_xlabel(_FACTOR_NAMES.get(x_col, x_col), fontsize=8)
+        if i == 0:
+            ax.set_ylabel(f"Δ % vs {reference} (paired, 95 % CI)", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+        if i == 0 and "scenario.road.class" in d.columns:
+            ax.legend(fontsize=7)
+    fig.suptitle("Each suspension against the reference on the same roads (negative: lower)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    return str(path)
+
+
+def comfort_section(w, results_dir) -> None:
+    """Add the section to a report writer ``w`` (its page, runs and ``figure``) when it applies."""
+    runs = w.runs
+    if not applies(runs):
+        return
+    s = w.page.section(TITLE)
+    s.append(h.para(
+        "Each design point is run on the same replicate roads for every suspension (common random "
+        "numbers). Mean ± CI: Student-t 95 % interval of the mean over the replicates. Paired Δ %: "
+        "100 (x − x_ref)/x_ref per road, averaged, with its Student-t 95 % interval; the unpaired "
+        "interval (Welch, difference of the means over the reference mean) shows what pairing gains. "
+        "n (failed): replicates with a value and without one; a pair with a lost run is not used."))
+    summaries = {}
+    for response, (name, unit) in COMFORT_RESPONSES.items():
+        if response not in runs.columns or not runs[response].notna().any():
+            continue
+        try:
+            summary = replicate_summary(runs, response)
+        except AnalysisError as err:
+            s.append(h.para(f"{name}: not computed: {err}", "warn"))
+            continue
+        summaries[response] = summary
+        s.append(f"<h3>{h.esc(name)} [{h.esc(unit)}]</h3>")
+        s.append(h.table(comfort_table(summary)))
+        s.append(h.para(describe_excluded(summary.attrs), "note"))
+    if summaries:
+        w.figure(s, "comfort_delta_pct", delta_plot, summaries)
+    _spectra(w, s, Path(results_dir))
+
+
+def _spectra(w, s: list, results_dir: Path) -> None:
+    path = results_dir / "spectra.parquet"
+    if not path.is_file():
+        s.append(h.para("No spectra stored (outputs: {spectra: true} stores them).", "note"))
+        return
+    runs = w.runs
+    keys = ["suspension", *[k for k in ("scenario.road.class", "scenario.speed_kmh") if k in runs.columns]]
+    try:
+        mean = mean_spectra(pd.read_parquet(path), runs, keys)
+    except AnalysisError as err:
+        s.append(h.para(f"spectra: not computed: {err}", "warn"))
+        return
+    s.append("<h3>Acceleration spectra</h3>")
+    s.append(h.para("Welch PSDs (Hann, 4.1 s segments), averaged over the replicate roads; ▼ marks the "
+                    "body peak (frame, 0.5-4 Hz) and the wheel hop (wheel, 6-30 Hz). Dashed: the ISO 2631-1 "
+                    "Wk gain that turns the frame's acceleration into the comfort measures above.", "note"))
+    column = "scenario.speed_kmh" if "scenario.speed_kmh" in keys else "suspension"
+    groups = mean.groupby("scenario.road.class") if "scenario.road.class" in keys else [("", mean)]
+    for cls, g in groups:
+        title = f"ISO 8608 class {cls}" if cls != "" else "random road"
+        w.figure(s, f"spectra_class_{cls}", spectra_plot, g, column=column, title=title)
