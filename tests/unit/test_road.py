@@ -237,7 +237,8 @@ EXCITED_BANDS = np.array([0.04, 0.08, 0.16, 0.32, 0.64, 1.28, 2.4])
 def _band_levels(road, cls):
     """Mean of Welch PSD / ISO 8608 PSD in each excited octave band (82 m Hann segments)."""
     rough = road.y_m[road.x_m >= road.x_m[1]]
-    n, psd = signal.welch(rough, fs=1.0 / 0.01, nperseg=2 ** 13)
+    dx_m = road.x_m[2] - road.x_m[1]
+    n, psd = signal.welch(rough, fs=1.0 / dx_m, nperseg=int(round(81.92 / dx_m)))
     ratio = psd[1:] / iso8608_gd_m3(n[1:], cls)
     # Arithmetic means: the geometric mean of a periodogram is biased low (e^-gamma = 0.56).
     return np.array([ratio[(n[1:] >= lo) & (n[1:] < hi)].mean()
