@@ -157,7 +157,9 @@ def _spectra(w, s: list, results_dir: Path) -> None:
     s.append(h.para("Welch PSDs (Hann, 4.1 s segments), averaged over the replicate roads; ▼ marks the "
                     "body peak (frame, 0.5-4 Hz) and the wheel hop (wheel, 6-30 Hz). Dashed: the ISO 2631-1 "
                     "Wk gain that turns the frame's acceleration into the comfort measures above.", "note"))
-    column = "scenario.speed_kmh" if "scenario.speed_kmh" in keys else "suspension"
+    column = "scenario.speed_kmh"
+    if column not in keys:  # no speed factor: one column of panels
+        mean = mean.assign(**{column: "-"})
     groups = mean.groupby("scenario.road.class") if "scenario.road.class" in keys else [("", mean)]
     for cls, g in groups:
         title = f"ISO 8608 class {cls}" if cls != "" else "random road"

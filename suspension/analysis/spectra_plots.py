@@ -9,9 +9,9 @@ ISO 2631-1 Wk gain on a second axis and the body and wheel-hop peaks marked.
 """
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
-import numpy as np
 
 from ..metrics import wk_response
 from ..spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, peak_hz
@@ -83,7 +83,8 @@ def spectra_plot(mean: pd.DataFrame, path, *, column: str, title: str, by: str =
                 wk_ax.set_ylabel("ISO 2631-1 Wk gain (dashed)", fontsize=8, color="0.45")
             ax.set_xlim(0.3, 50.0)
             ax.grid(True, alpha=0.25)
-            ax.set_title(f"{name}\n{_label(column)} = {value:g}", fontsize=9)
+            shown = f"{value:g}" if isinstance(value, (int, float, np.number)) else value
+            ax.set_title(f"{name}\n{_label(column)} = {shown}", fontsize=9)
             ax.set_xlabel("frequency [Hz]", fontsize=8)
             if c == 0:
                 ax.set_ylabel(f"PSD [{unit}]", fontsize=8)

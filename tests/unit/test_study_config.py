@@ -29,6 +29,7 @@ EXPECTED = {
     "damper_levels.yaml": [":5: design.factors.eccentric.damper.match: must be one of none, wheel; got 'shaft'",
                            ":6: design.factors.eccentric.damper.scale: must be > 0, got 0"],
     "negative_speed.yaml": [":5: design.factors.scenario.speed_kmh: must be >= 0, got -10"],
+    "bad_outputs_spectra.yaml": [":3: outputs.spectra: must be true or false, got 3"],
     "speed_range_too_fast.yaml": [":5: design.factors.scenario.speed_kmh: must be <= 130, got 200"],
     "duplicate_factor.yaml": [":6: design.factors.eccentric.geometry.FG_mm: duplicate key (first on line 5)"],
     "duplicate_suspension.yaml": [":1: suspensions: suspension 'eccentric' is listed twice"],

@@ -1,0 +1,3 @@
+suspensions: [reference]
+scenario: random_road_b
+outputs: {spectra: 3}
