@@ -109,3 +109,15 @@ def test_delta_pct_and_bad_input():
         replicate_summary(table(), R, reference="ref")
     with pytest.raises(AnalysisError, match="no column 'replicate'"):
         replicate_summary(table().drop(columns="replicate"), R)
+
+
+def test_paired_narrower_on_the_shipped_study_rows():
+    # tests/data/comfort_random_road_rows.csv: the four responses of
+    # `make study NAME=comfort_random_road` (180 runs, as measured for the README).
+    from pathlib import Path
+    rows = pd.read_csv(Path(__file__).parents[1] / "data" / "comfort_random_road_rows.csv")
+    for response in ("frame_acc_wk_rms_ms2", "frame_vdv_ms175", "tire_load_dlc", "shock_travel_max_mm"):
+        ecc = replicate_summary(rows, response).query("suspension == 'eccentric'")
+        assert len(ecc) == 9 and (ecc["n_pairs"] == 10).all()
+        paired_half = (ecc["delta_ci_high_pct"] - ecc["delta_ci_low_pct"]) / 2
+        assert (paired_half < ecc["delta_unpaired_half_pct"]).all(), response
