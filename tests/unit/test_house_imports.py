@@ -26,7 +26,7 @@ FLOORS = (
     ("suspension.study", "suspension.results", "suspension.kinetostatic_table"),
     ("suspension.multibody",),
     ("suspension.config",),
-    ("suspension.kinetostatics", "suspension.road", "suspension.metrics", "suspension.errors",
+    ("suspension.kinetostatics", "suspension.road", "suspension.metrics", "suspension.spectra", "suspension.errors",
      "suspension.folders"),
 )
 
