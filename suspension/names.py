@@ -141,6 +141,7 @@ KEYS: dict[str, str] = {
     "geometry.FG_mm": "FG (eccentricity)",
     "geometry.omega_deg": "Eccentric angle ω",
     "road.height_mm": "Bump height",
+    "road.class": "ISO 8608 road class",
     "step_s": "Solver step",
 }
 
@@ -152,6 +153,13 @@ OTHER: dict[str, Quantity] = {
     "factor": Quantity("Factor", ""),
     "x_mm": Quantity("x", "mm"),
     "y_mm": Quantity("y", "mm"),
+    "x_pivot_mm": Quantity("x forward from the swing-arm pivot", "mm"),
+    "y_pivot_mm": Quantity("y up from the swing-arm pivot", "mm"),
+    # Random-road comfort (analysis.report_comfort, analysis.spectra_plots).
+    "f_hz": Quantity("Frequency", "Hz"),
+    "acc_psd": Quantity("Acceleration PSD", "(m/s²)²/Hz"),
+    "wk_gain": Quantity("ISO 2631-1 Wk gain (dashed)", ""),
+    "delta_paired_pct": Quantity("Δ % vs the reference, paired (95 % CI)", "%"),
 }
 
 # Unit suffixes of column and key names, longest first so "N_per_mm" wins over "mm".

@@ -41,7 +41,9 @@ _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 
 #: Most workers a study may ask for (local executors also cap at the CPUs).
 MAX_WORKERS = 1024
-OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run")}
+OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run"),
+                  "spectra": Field(bool, required=False, default=False,
+                                   doc="store the frame and wheel acceleration PSDs of every run")}
 EXECUTION_SCHEMA = {
     "workers": Field(int, low=1, high=MAX_WORKERS, required=False,
                      doc="worker processes (default and cap: the number of CPUs, see --oversubscribe)"),

@@ -14,6 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .. import kinetostatics  # noqa: E402
+from .. import names as display  # noqa: E402 -- "names" is a local here
 
 #: Links of each mechanism as pairs of point names, and what each link is. The
 #: eccentric's damper: the lower body C-H carries D, the upper body slides in
@@ -113,8 +114,7 @@ def mechanism_figure(templates, path: str, *, radius_mm: dict[str, float] | None
                     ax.add_patch(plt.Circle(pts["B"][i], r, fill=False, ls=ls, lw=1.0, alpha=0.6 * alpha,
                                             color="0.2"))
                 ax.plot([], [], color="black", ls=ls, alpha=alpha, label=f"{label}, WT {wts[i]:.0f} mm")
-            ax.set(aspect="equal", xlabel="x forward from the swing-arm pivot [mm]",
-                   ylabel="y up from the swing-arm pivot [mm]")
+            ax.set(aspect="equal", xlabel=display.label("x_pivot_mm"), ylabel=display.label("y_pivot_mm"))
             ax.grid(True, alpha=0.3)
         xy = np.concatenate([pts[n] for n in close])
         lo, hi = xy.min(axis=0) - 30.0, xy.max(axis=0) + 30.0

@@ -95,16 +95,20 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     started, t0 = _now(), time.monotonic()
     for line in store.heal():
         print(line, file=stream)
-    timeseries = bool(study.outputs.get("timeseries"))
+    timeseries, spectra = bool(study.outputs.get("timeseries")), bool(study.outputs.get("spectra"))
     limit = study.execution.get("timeout_s")
     factors = factor_names(study, points)
     stored = store.statuses()
+    # Runs stored before timeseries or spectra were asked for must run again for them.
     have_ts = store.timeseries_ids() if timeseries else set()
+    have_spectra = store.spectra_ids() if spectra else set()
     have_curves = store.curves_ids()
 
     def needs(rid) -> bool:
         old = stored.get(rid)
-        return _needs_run(old, force, retry, limit) or (timeseries and old[0] == "ok" and rid not in have_ts)
+        if _needs_run(old, force, retry, limit):
+            return True
+        return old[0] == "ok" and ((timeseries and rid not in have_ts) or (spectra and rid not in have_spectra))
 
     plan, plan_fp, todo = None, None, 0  # todo: how many runs execute
     spool = Spool()
@@ -141,7 +145,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
             pool.start(simulate, todo)
         inflight: dict = {}  # specs of the runs handed out and not yet back: a few per worker
-        tasks = _tasks(spool, simulate, store, batch, timeseries, limit, inflight)
+        tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
         results = pool.run(tasks) if todo else iter(())
         for record in results:
             if record["status"] == "refused":
@@ -157,7 +161,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         pool.close(graceful=not interrupted)  # workers started for runs that all turned out infeasible or cached
         progress.close()
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
-    table_status = _tables(study, store, plan, factors, timeseries, plan_fp)
+    table_status = _tables(study, store, plan, factors, (timeseries, spectra), plan_fp)
     executed = sum(counts.values())
     summary = {
         "study": study.name, "rows": len(plan), "runs_total": len(set(plan.cols["run_id"])),
@@ -209,8 +213,12 @@ class _Batch:
             self.progress.update(record["status"])
 
 
-def _tasks(spool: Spool, simulate, store, batch: _Batch, timeseries, limit, inflight: dict):
-    """The second pass, over the spooled rows: tasks for the pool, decided rows stored on the way."""
+def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bool], limit, inflight: dict):
+    """The second pass, over the spooled rows: tasks for the pool, decided rows stored on the way.
+
+    ``outputs`` is ``(timeseries, spectra)``: what each worker sends back besides the metrics.
+    """
+    timeseries, spectra = outputs
     expect = code_version.versions()
     judged: dict = {}
     for row in spool:
@@ -226,7 +234,7 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, timeseries, limit, infl
             continue
         inflight[row["run_id"]] = row["spec"]
         yield {"run_id": row["run_id"], "spec": row["spec"], "expect": expect, "simulate": simulate,
-               "timeseries": timeseries, "timeout_s": limit}
+               "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
 
 def _fill_curve(store, run_id: str, row: dict, solved: dict) -> None:
@@ -242,7 +250,7 @@ def _fill_curve(store, run_id: str, row: dict, solved: dict) -> None:
         store.write_curves(run_id, solved[key])
 
 
-def _tables(study, store: Store, plan, factors, timeseries, plan_fp: str | None):
+def _tables(study, store: Store, plan, factors, outputs: tuple[bool, bool], plan_fp: str | None):
     """Rebuild the tables unless nothing they show changed since the last rebuild; their statuses.
 
     The fingerprint covers the plan (its inputs' fingerprint, else its
@@ -263,13 +271,15 @@ def _tables(study, store: Store, plan, factors, timeseries, plan_fp: str | None)
     else:
         for col in (*plan.cols.values(), *plan.replicated.values(), *(plan.values.get(f, ()) for f in factors)):
             h.update("\x1f".join(map(repr, col)).encode())
-    h.update(repr((factors, timeseries, reference, store.index.generation(), TABLES_FORMAT)).encode())
+    h.update(repr((factors, outputs, reference, store.index.generation(), TABLES_FORMAT)).encode())
     fingerprint = h.hexdigest()
-    paths = [store.table_path, store.curves_path] + ([store.timeseries_path] if timeseries else [])
+    timeseries, spectra = outputs
+    paths = [store.table_path, store.curves_path] + ([store.timeseries_path] if timeseries else []) \
+        + ([store.spectra_path] if spectra else [])
     if store.index.get_meta("compacted") == fingerprint and all(p.is_file() for p in paths):
         return pd.read_parquet(store.table_path, columns=["status"])["status"]
     results = {kin_error.COLUMN: _kin_errors(study, store, plan, reference)}
-    table = store.compact(plan, factors, timeseries, results)
+    table = store.compact(plan, factors, timeseries, results, spectra)
     store.index.set_meta("compacted", fingerprint)
     return table["status"]
 

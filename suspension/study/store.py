@@ -5,9 +5,11 @@ Layout::
     runs.parquet        one row per (design point, [replicate,] suspension) of the current design
     curves.parquet      long form (run_id, point, suspension, wt_mm, quantity, value), see .curves
     timeseries.parquet  long form (run_id, t_s, signal, value), when outputs.timeseries
+    spectra.parquet     long form (run_id, f_hz, signal, psd), when outputs.spectra (see suspension.spectra)
     manifest.json       what was run, with which code, where and when
     index.sqlite        the run index: every finished run's record and spec, the curves (see .index)
     timeseries/RUN_ID.parquet   one run's signals
+    spectra/RUN_ID.parquet      one run's acceleration PSDs
     quarantine/         unreadable records and parts, moved aside (see :meth:`Store.heal`)
 
 Columns of ``runs.parquet``, in this order::
@@ -41,7 +43,10 @@ from ..safe_io import SafeDir, check_name
 from . import index as run_index
 
 from .index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
-from .tables import REPLICATE_COLUMNS, TS_DIR  # noqa: F401
+from .tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
+
+#: The per-run parts beside the index: (folder, what check/heal call an unreadable one).
+PARTS = ((TS_DIR, "time series"), (SPECTRA_DIR, "spectra"))
 
 TAIL_COLUMNS = ("status", "error", "wall_s")
 QUARANTINE = "quarantine"
@@ -58,6 +63,7 @@ class Store:
         self.curves_path = self.root / "curves.parquet"
         self.table_path = self.root / "runs.parquet"
         self.timeseries_path = self.root / "timeseries.parquet"
+        self.spectra_path = self.root / "spectra.parquet"
         self.manifest_path = self.root / "manifest.json"
         self.index_path = self.root / run_index.FILE
         self._index: run_index.RunIndex | None = None
@@ -123,7 +129,7 @@ class Store:
     def write_many(self, items: list[tuple[dict, dict | None]]) -> None:
         """Store finished runs in one transaction: each ``(record, spec)``.
 
-        Signals go first to their own part, so a stored record implies its series.
+        Signals and spectra go first to their own parts, so a stored record implies them.
         """
         batch = []
         for record, spec in items:
@@ -131,6 +137,10 @@ class Store:
             signals = record.pop("signals", None)
             if signals and "t_s" in signals:
                 self.dir.write_bytes(f"{TS_DIR}/{record['run_id']}.parquet", long_form(record["run_id"], signals))
+            spectra = record.pop("spectra", None)
+            if spectra is not None:
+                self.dir.write_bytes(f"{SPECTRA_DIR}/{record['run_id']}.parquet",
+                                     spectra_form(record["run_id"], spectra))
             batch.append((record, spec))
         if batch or self._curves:
             self.index.put_many(batch, self._curves)
@@ -186,15 +196,22 @@ class Store:
         return self.index.curve_run_ids()
 
     def timeseries_ids(self) -> set[str]:
-        return {n[:-8] for n in self.dir.listdir(TS_DIR) if n.endswith(".parquet") and not n.startswith(".")}
+        return self._part_ids(TS_DIR)
+
+    def spectra_ids(self) -> set[str]:
+        return self._part_ids(SPECTRA_DIR)
+
+    def _part_ids(self, folder: str) -> set[str]:
+        return {n[:-8] for n in self.dir.listdir(folder) if n.endswith(".parquet") and not n.startswith(".")}
 
     # --- tables ------------------------------------------------------------
-    def compact(self, rows, factors: list[str], timeseries: bool, results: dict | None = None):
+    def compact(self, rows, factors: list[str], timeseries: bool, results: dict | None = None,
+                spectra: bool = False):
         """Rewrite the tables from the index for ``rows`` (the current design); see .tables."""
         from .tables import PlanColumns, compact
 
         plan = rows if isinstance(rows, PlanColumns) else PlanColumns.of(rows)
-        return compact(self, plan, factors, timeseries, results or {})
+        return compact(self, plan, factors, timeseries, results or {}, spectra)
 
     # --- manifest and clean-up --------------------------------------------
     def write_manifest(self, manifest: dict) -> None:
@@ -210,13 +227,16 @@ class Store:
     def gc(self, keep: set[str]) -> tuple[int, int]:
         """Delete stored runs whose run_id is not in ``keep``: (runs deleted, bytes freed).
 
-        Deletes index rows and ``timeseries/`` parts only, through
-        :class:`SafeDir`: a symlinked ``timeseries`` folder is refused, and a
+        Deletes index rows and ``timeseries/`` and ``spectra/`` parts only,
+        through :class:`SafeDir`: a symlinked part folder is refused, and a
         symlink inside it is removed itself, never its target.
         """
         gone = self.stored_ids() - keep
-        parts = {i for i in self.timeseries_ids() if i not in keep}
-        freed = sum(self.dir.unlink(f"{TS_DIR}/{i}.parquet") for i in parts)
+        parts, freed = set(), 0
+        for folder, _ in PARTS:
+            mine = self._part_ids(folder) - keep
+            freed += sum(self.dir.unlink(f"{folder}/{i}.parquet") for i in mine)
+            parts |= mine
         if gone:
             before = os.path.getsize(self.index_path)
             self.index.delete(gone)
@@ -234,7 +254,7 @@ class Store:
 
         A whole index that SQLite cannot read is moved aside as one file (all
         its runs run again); single bad rows and curves are exported to a
-        quarantine file and deleted; a bad time-series part is moved. Returns
+        quarantine file and deleted; a bad time-series or spectra part is moved. Returns
         (and keeps in :attr:`notes`) one line per record moved.
         """
         lines = []
@@ -271,13 +291,14 @@ class Store:
             for digest in self.index.bad_curves():
                 out.append((f"{self.index_path}: curves {digest[:12]}: unreadable",
                             lambda d=digest: self.index.delete_curves([d])))
-        for run_id in sorted(self.timeseries_ids()):
-            rel = f"{TS_DIR}/{run_id}.parquet"
-            try:
-                pq.read_metadata(self.dir.path(rel))
-            except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
-                out.append((f"{self.root / rel}: unreadable time series ({type(err).__name__})",
-                            lambda r=rel: self.dir.move_aside(r, QUARANTINE)))
+        for folder, what in PARTS:
+            for run_id in sorted(self._part_ids(folder)):
+                rel = f"{folder}/{run_id}.parquet"
+                try:
+                    pq.read_metadata(self.dir.path(rel))
+                except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
+                    out.append((f"{self.root / rel}: unreadable {what} ({type(err).__name__})",
+                                lambda r=rel: self.dir.move_aside(r, QUARANTINE)))
         return out
 
     def _quarantine_row(self, run_id: str) -> None:
@@ -301,6 +322,21 @@ def long_form(run_id: str, signals: dict) -> bytes:
         "signal": pa.array([n for n in names for _ in range(t.size)], pa.string()),
         "value": pa.array(np.concatenate(values) if values else np.array([], dtype=float)),
     })
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink)
+    return sink.getvalue().to_pybytes()
+
+
+def spectra_form(run_id: str, spectra: dict) -> bytes:
+    """Parquet bytes of one run's PSDs (``f_hz, signal, psd`` from .spectra) as rows (run_id, f_hz, signal, psd)."""
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    f = np.asarray(spectra["f_hz"], dtype=float)
+    table = pa.table({"run_id": pa.array([run_id] * f.size, pa.string()), "f_hz": pa.array(f),
+                      "signal": pa.array([str(x) for x in spectra["signal"]], pa.string()),
+                      "psd": pa.array(np.asarray(spectra["psd"], dtype=float))})
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink)
     return sink.getvalue().to_pybytes()

@@ -1,4 +1,6 @@
-"""Building ``runs.parquet``, ``curves.parquet`` and ``timeseries.parquet`` from the run index.
+"""Building ``runs.parquet``, ``curves.parquet``, ``timeseries.parquet`` and ``spectra.parquet``.
+
+The first two come from the run index, the long tables from the per-run parts.
 
 The plan arrives as columns (:class:`PlanColumns`: one list per column, no
 spec, no dict per row), the records as one SQL query; the two are joined by
@@ -18,6 +20,8 @@ _KEYS = ("run_id", "point", "suspension")
 REPLICATE_COLUMNS = ("replicate", "road_seed")
 #: Folder of the per-run time-series parts.
 TS_DIR = "timeseries"
+#: Folder of the per-run spectra parts (see suspension.spectra).
+SPECTRA_DIR = "spectra"
 
 
 class PlanColumns:
@@ -68,7 +72,8 @@ class PlanColumns:
         return pd.DataFrame(data)
 
 
-def compact(store, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict):
+def compact(store, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
+            spectra: bool = False):
     """Rewrite the study's tables for the rows of ``plan`` that have a stored run; return runs.
 
     ``results`` maps some of :data:`RESULT_COLUMNS` to ``{run_id: value}`` or a
@@ -103,8 +108,11 @@ def compact(store, plan: PlanColumns, factors: list[str], timeseries: bool, resu
     with store.dir.open_write("runs.parquet") as fh:
         frame.to_parquet(fh, index=False)
     _curves(store, frame, has_index)
+    ok_ids = frame.loc[frame["status"] == "ok", "run_id"].unique()
     if timeseries:
-        _timeseries(store, frame.loc[frame["status"] == "ok", "run_id"].unique())
+        _long_table(store, ok_ids, TS_DIR, "timeseries.parquet", ("t_s", "value"), store.timeseries_ids())
+    if spectra:
+        _long_table(store, ok_ids, SPECTRA_DIR, "spectra.parquet", ("f_hz", "psd"), store.spectra_ids())
     return frame
 
 
@@ -152,16 +160,16 @@ def _curves(store, frame, has_index: bool) -> None:
             writer.write_table(schema.empty_table())
 
 
-def _timeseries(store, run_ids) -> None:
+def _long_table(store, run_ids, folder: str, name: str, floats: tuple[str, str], have: set) -> None:
+    """``name``: the parts ``folder/RUN_ID.parquet`` of ``run_ids`` as one (run_id, floats[0], signal, floats[1])."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    schema = pa.schema([("run_id", pa.string()), ("t_s", pa.float64()), ("signal", pa.string()),
-                        ("value", pa.float64())])
-    have = store.timeseries_ids()
-    with store.dir.open_write("timeseries.parquet") as fh, pq.ParquetWriter(fh, schema) as writer:
+    schema = pa.schema([("run_id", pa.string()), (floats[0], pa.float64()), ("signal", pa.string()),
+                        (floats[1], pa.float64())])
+    with store.dir.open_write(name) as fh, pq.ParquetWriter(fh, schema) as writer:
         for run_id in run_ids:
             if run_id in have:
-                data = store.dir.read_bytes(f"{TS_DIR}/{run_id}.parquet")  # never through a symlink
+                data = store.dir.read_bytes(f"{folder}/{run_id}.parquet")  # never through a symlink
                 writer.write_table(pq.read_table(pa.BufferReader(data)).cast(schema))
         writer.write_table(schema.empty_table())

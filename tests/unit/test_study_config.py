@@ -24,12 +24,13 @@ EXPECTED = {
     "unknown_template.yaml": [":3: suspensions.novel.template: unknown suspension template 'eccentirc'; "
                               "did you mean 'eccentric'? (shipped: eccentric, reference)"],
     "unknown_scenario.yaml": [":2: scenario: unknown scenario template 'leyny'; did you mean 'leyni'? "
-                              "(shipped: leyni, quarter_vehicle, static_sweep)"],
+                              "(shipped: leyni, quarter_vehicle, random_road_a, random_road_b, random_road_c, static_sweep)"],
     "negative_length_level.yaml": [":6: design.factors.eccentric.geometry.FG_mm: must be > 0, got -2"],
     "damper_levels.yaml": [":5: design.factors.eccentric.damper.match: must be one of none, wheel; got 'shaft'",
                            ":6: design.factors.eccentric.damper.scale: must be > 0, got 0"],
     "negative_speed.yaml": [":5: design.factors.scenario.speed_kmh: must be >= 0, got -10"],
-    "speed_range_too_fast.yaml": [":5: design.factors.scenario.speed_kmh: must be <= 72, got 80"],
+    "bad_outputs_spectra.yaml": [":3: outputs.spectra: must be true or false, got 3"],
+    "speed_range_too_fast.yaml": [":5: design.factors.scenario.speed_kmh: must be <= 130, got 200"],
     "duplicate_factor.yaml": [":6: design.factors.eccentric.geometry.FG_mm: duplicate key (first on line 5)"],
     "duplicate_suspension.yaml": [":1: suspensions: suspension 'eccentric' is listed twice"],
     "sampling_without_seed.yaml": [":3: design.seed: missing key (required by latin_hypercube)"],
@@ -43,7 +44,7 @@ EXPECTED = {
     "bad_set_key.yaml": [":6: suspensions.eccentric.set.spring.rate_N_per_m: unknown parameter; "
                          "did you mean 'rate_N_per_mm'?"],
     "bad_set_value.yaml": [":6: suspensions.short_link.set.geometry.FG_mm: must be > 0, got 0",
-                           ":7: scenario.set.speed_kmh: must be <= 72, got 200"],
+                           ":7: scenario.set.speed_kmh: must be <= 130, got 200"],
     "unknown_solver_key.yaml": [":6: design.factors.solver.step: unknown solver setting; did you mean 'step_s'?"],
     "bad_execution.yaml": [":4: execution.workers: must be >= 1, got 0",
                            ":5: execution.timeout_s: must be > 0, got -1",
@@ -89,7 +90,7 @@ EXPECTED = {
     "workers_huge.yaml": [':3: execution.workers: must be <= 1024, got 100000'],
     "road_count_huge.yaml": [':2: scenario.set.road.count: must be <= 1000, got 1000000000'],
     "road_spacing_huge.yaml": [':2: scenario.set.road.spacing_m: makes a course of 3e+09 m; at most 10000 m'],
-    "one_pass.yaml": [":4: suspensions.eccentric.set.geometry.FG_mm: '0x10': hexadecimal integers are not read; write the number in decimal", ':4: suspensions.eccentric.set.spring.rate_N_per_mm: must be > 0, got -1', ':6: scenario: duplicate key (first on line 5)', ':7: execution.workers: must be >= 1, got 0', ':10: design.factors.scenario.speed_kmh: must be <= 72, got 100', ':11: tags: must be a list of names'],
+    "one_pass.yaml": [":4: suspensions.eccentric.set.geometry.FG_mm: '0x10': hexadecimal integers are not read; write the number in decimal", ':4: suspensions.eccentric.set.spring.rate_N_per_mm: must be > 0, got -1', ':6: scenario: duplicate key (first on line 5)', ':7: execution.workers: must be >= 1, got 0', ':10: design.factors.scenario.speed_kmh: gives 0.36 s of flat road before the first obstacle at 100 km/h; needs >= 0.5 s', ':11: tags: must be a list of names'],
 }
 
 
