@@ -153,8 +153,10 @@ OTHER: dict[str, Quantity] = {
     "factor": Quantity("Factor", ""),
     "x_mm": Quantity("x", "mm"),
     "y_mm": Quantity("y", "mm"),
-    "x_pivot_mm": Quantity("x forward from the swing-arm pivot", "mm"),
-    "y_pivot_mm": Quantity("y up from the swing-arm pivot", "mm"),
+    # Mechanism drawings (figures.mechanism, figures.animation): frame coordinates.
+    "pivot_x_mm": Quantity("x forward from the swing-arm pivot", "mm"),
+    "pivot_y_mm": Quantity("y up from the swing-arm pivot", "mm"),
+    "road_y_mm": Quantity("Height above the flat road", "mm"),
     # Random-road comfort (analysis.report_comfort, analysis.spectra_plots).
     "f_hz": Quantity("Frequency", "Hz"),
     "acc_psd": Quantity("Acceleration PSD", "(m/s²)²/Hz"),

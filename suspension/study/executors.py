@@ -11,12 +11,29 @@ import atexit
 import logging
 import os
 import uuid
+from typing import Any, Generator, Iterable, Protocol
 
 from ..errors import UsageError
 from . import worker
 from .pool import ProcessPool
+from .worker import RunRecord, Task
 
 EXECUTORS = ("serial", "process", "dask")
+
+
+class Executor(Protocol):
+    """Where runs execute. The runner calls ``start``, then ``run``, then always ``close``."""
+
+    note: str  # why the workers differ from those asked for (capped at the CPUs), or ""
+
+    def start(self, simulate: str | None = None) -> None:
+        """Get workers ready (spawn, import Exudyn) while the driver still plans."""
+
+    def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
+        """One record per task, in completion order; closing the generator stops the rest."""
+
+    def close(self, graceful: bool = False) -> None:
+        """Release the workers; ``graceful=False`` after Ctrl-C or a refusal kills what still runs."""
 
 
 class Serial:
@@ -36,7 +53,7 @@ class Serial:
     def start(self, simulate: str | None = None, pending: int | None = None) -> None:
         pass
 
-    def run(self, tasks):
+    def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
         for task in tasks:
             if task.get("timeout_s"):
                 if self._child is None:
@@ -55,7 +72,7 @@ class Serial:
 _DASK_CHILD: dict = {}
 
 
-def _dask_task(task: dict) -> dict:
+def _dask_task(task: Task) -> RunRecord:
     """Body of a Dask task: the run, in a child process of this Dask worker.
 
     The child can be killed at the run's timeout and is recycled like the
@@ -96,8 +113,8 @@ class Dask:
     def __init__(self, workers: int, scheduler: str | None = None):
         self.workers = max(1, int(workers))
         self.scheduler = scheduler
-        self._client = None
-        self._cluster = None
+        self._client: Any = None
+        self._cluster: Any = None
 
     def _connect(self):
         import dask
@@ -127,7 +144,7 @@ class Dask:
                 self.workers = max(1, min(self.workers, pending))
             self._connect()
 
-    def run(self, tasks):
+    def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
         from distributed import as_completed
 
         self.start()
@@ -144,7 +161,7 @@ class Dask:
         finally:
             self.close(graceful=finished)
 
-    def _record(self, future, task: dict) -> dict:
+    def _record(self, future: Any, task: Task) -> RunRecord:
         from distributed import KilledWorker
 
         try:
@@ -194,7 +211,7 @@ def local_workers(requested: int | None, oversubscribe: bool = False) -> tuple[i
     return requested, ""
 
 
-def make(name: str, workers: int | None, scheduler: str | None = None, oversubscribe: bool = False):
+def make(name: str, workers: int | None, scheduler: str | None = None, oversubscribe: bool = False) -> Executor:
     """The executor called ``name``; local ``workers`` default to and are capped at the CPUs.
 
     The executor's ``note`` says when the request was capped. Workers are also
@@ -204,6 +221,7 @@ def make(name: str, workers: int | None, scheduler: str | None = None, oversubsc
         raise UsageError(f"--executor: must be one of {', '.join(EXECUTORS)}, got {name!r}")
     if scheduler and name != "dask":
         raise UsageError("--scheduler: needs --executor dask")
+    pool: Any
     if scheduler:
         check_scheduler(scheduler)
         pool = Dask(workers or 1, scheduler)

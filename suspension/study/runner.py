@@ -17,6 +17,7 @@ import socket
 import sys
 import time
 from pathlib import Path
+from typing import Iterable
 
 from ..errors import UsageError
 from ..safe_io import check_name
@@ -26,7 +27,7 @@ from .progress import Progress
 from .spool import Spool
 from .store import Store
 from .tables import PlanColumns
-from .worker import base_record
+from .worker import RunRecord, Task, base_record
 
 #: Statuses ``--retry`` can ask for.
 RETRYABLE = frozenset({"failed", "timeout"})
@@ -42,24 +43,24 @@ def factor_names(study, points: list[dict]) -> list[str]:
 
 
 def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
-        results_dir: str | Path | None = None, force: bool = False, retry=(), simulate: str | None = None,
-        stream=None, oversubscribe: bool = False) -> dict:
+        results_dir: str | Path | None = None, force: bool = False, retry: Iterable[str] | str = (),
+        stream=None, oversubscribe: bool = False, _simulate: str | None = None) -> dict:
     """Run a study (a name, a path, or a ``(Study, points)`` pair); return the summary.
 
     ``retry`` names stored statuses to run again (``failed``, ``timeout``);
     a ``timeout`` row also runs again by itself when the study's ``timeout_s``
-    is now larger than the one it timed out under. ``simulate`` is an
-    importable ``"module:function"`` taking a run spec; it defaults to the
-    multibody model and exists so that tests can inject failures, hangs and
-    crashes. A non-default target changes every run_id, so its results can
-    never be mistaken for the model's.
+    is now larger than the one it timed out under. ``_simulate`` is a private
+    test hook: an importable ``"module:function"`` taking a run spec, defaulting
+    to the multibody model, so that tests and benchmarks can inject failures,
+    hangs and crashes. A non-default target changes every run_id, so its
+    results can never be mistaken for the model's.
     """
     stream = stream if stream is not None else sys.stderr
     code_version.model_version.cache_clear()  # this invocation's code, even in a long-lived process
     inputs = None  # files the study was made from; unknown for a Study given ready-made (no plan cache then)
     if isinstance(study_ref, (str, Path)):
         with plan_cache.Recorder() as inputs:
-            study, points = design_check.load(study_ref)
+            study, points = design_check.load(str(study_ref))
     else:
         study, points = study_ref
     retry = _retry_set(retry)
@@ -70,7 +71,7 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     if pool.note:
         print(f"{study.name}: {pool.note}", file=stream)
     with store.lock():
-        return _run_locked(study, points, pool, store, force, retry, simulate, stream, exec_name, inputs)
+        return _run_locked(study, points, pool, store, force, retry, _simulate, stream, exec_name, inputs)
 
 
 def _retry_set(retry) -> frozenset:
@@ -108,7 +109,8 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         old = stored.get(rid)
         if _needs_run(old, force, retry, limit):
             return True
-        return old[0] == "ok" and ((timeseries and rid not in have_ts) or (spectra and rid not in have_spectra))
+        return old is not None and old[0] == "ok" and ((timeseries and rid not in have_ts)
+                                                       or (spectra and rid not in have_spectra))
 
     plan, plan_fp, todo = None, None, 0  # todo: how many runs execute
     spool = Spool()
@@ -118,7 +120,8 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                                     for r in set(plan.cols["run_id"])):
             plan = None  # something to run or fill: plan afresh (pass 2 needs the specs anyway)
     if plan is None:
-        plan, seen, solved = PlanColumns(factors), set(), {}
+        plan, seen = PlanColumns(factors), set()
+        solved: dict = {}
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
@@ -196,7 +199,7 @@ class _Batch:
         self.items: list = []
         self.last = time.monotonic()
 
-    def add(self, record: dict, spec) -> None:
+    def add(self, record: RunRecord, spec) -> None:
         record.setdefault("timeout_s", self.limit)
         if record["status"] != "infeasible":  # the numbers at sag, kept with the run (.wheel_columns)
             record["wheel"] = self.wheel.of(spec)
@@ -222,7 +225,7 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
     expect = code_version.versions()
     judged: dict = {}
     for row in spool:
-        stub = {"run_id": row["run_id"]}
+        stub: Task = {"run_id": row["run_id"]}
         if row["status"]:
             batch.add(base_record(stub, row["status"], row["error"]), row["spec"])
             continue
@@ -307,11 +310,11 @@ def _kin_errors(study, store: Store, plan, reference) -> dict:
     return out
 
 
-def gc(study_ref, *, results_dir: str | Path | None = None, simulate: str | None = None) -> dict:
-    """Delete the stored runs of a study that its current design does not have."""
-    study, points = design_check.load(study_ref) if isinstance(study_ref, (str, Path)) else study_ref
+def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:
+    """Delete the stored runs of a study that its current design does not have (``_simulate``: see :func:`run`)."""
+    study, points = design_check.load(str(study_ref)) if isinstance(study_ref, (str, Path)) else study_ref
     store = Store(user_folder("results", results_dir) / check_name(study.name))
-    keep = {r["run_id"] for r in plans.iter_plan(study, points, simulate)}
+    keep = {r["run_id"] for r in plans.iter_plan(study, points, _simulate)}
     with store.lock():
         deleted, freed = store.gc(keep)
         kept = len(keep & store.stored_ids())
