@@ -142,6 +142,7 @@ KEYS: dict[str, str] = {
     "geometry.FG_mm": "FG (eccentricity)",
     "geometry.omega_deg": "Eccentric angle ω",
     "road.height_mm": "Bump height",
+    "road.class": "ISO 8608 road class",
     "step_s": "Solver step",
 }
 
@@ -157,6 +158,11 @@ OTHER: dict[str, Quantity] = {
     "pivot_x_mm": Quantity("x forward from the swing-arm pivot", "mm"),
     "pivot_y_mm": Quantity("y up from the swing-arm pivot", "mm"),
     "road_y_mm": Quantity("Height above the flat road", "mm"),
+    # Random-road comfort (analysis.report_comfort, analysis.spectra_plots).
+    "f_hz": Quantity("Frequency", "Hz"),
+    "acc_psd": Quantity("Acceleration PSD", "(m/s²)²/Hz"),
+    "wk_gain": Quantity("ISO 2631-1 Wk gain (dashed)", ""),
+    "delta_paired_pct": Quantity("Δ % vs the reference, paired (95 % CI)", "%"),
 }
 
 # Unit suffixes of column and key names, longest first so "N_per_mm" wins over "mm".

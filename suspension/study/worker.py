@@ -22,6 +22,7 @@ from typing import Any, TypedDict
 import numpy as np
 
 from ..config.runspec import RunSpec
+from ..spectra import acceleration_psd
 
 from . import code_version
 
@@ -63,6 +64,7 @@ class RunRecord(_RecordRequired, total=False):
     """What a worker returns for one run: plain data, stored by the driver as one fragment."""
 
     signals: dict[str, Any]         # name -> float array, with "t_s"; only when time series are asked for
+    spectra: dict[str, Any]         # f_hz and Welch PSDs of frame and wheel acceleration, when asked for
     spec: RunSpec                   # added by the store
     timeout_s: float | None         # the limit the run ran under (a timeout re-runs when it is raised)
     wheel: dict[str, float]         # wheel-referenced columns at sag (study.wheel_columns), added by the driver
@@ -118,6 +120,9 @@ def execute(task: Task) -> RunRecord:
                         if isinstance(v, (int, float, np.floating, np.integer))}
     if task.get("timeseries"):
         record["signals"] = {str(k): np.asarray(v, dtype=float) for k, v in (out.get("signals") or {}).items()}
+    if task.get("spectra") and "t_s" in (out.get("signals") or {}):
+        # In the worker: only ~200 PSD rows per signal cross back, not the time series.
+        record["spectra"] = acceleration_psd(out["signals"])
     return record
 
 
