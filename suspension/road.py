@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 from numbers import Integral, Real
 
 import numpy as np
@@ -45,14 +46,14 @@ ISO8608_GD_N0_M3 = {
 ISO8608_BAND_CYCLES_PER_M = (0.011, 2.83)
 
 # For each kind: required keys, then optional keys with defaults.
-_REQUIRED = {
+_REQUIRED: dict[str, tuple[str, ...]] = {
     "flat": ("length_m",),
     "bumps": ("height_mm", "top_mm", "spacing_m", "count", "run_in_m", "run_out_m"),
     "step": ("height_mm", "run_in_m", "run_out_m"),
     "sine": ("amplitude_mm", "wavelength_m", "cycles", "run_in_m", "run_out_m"),
     "iso8608": ("class", "seed", "length_m", "run_in_m"),
 }
-_OPTIONAL = {
+_OPTIONAL: dict[str, dict[str, Any]] = {
     # Filled from ramp_mm when not given (see _fill_ramps); None means "not given".
     "bumps": {"ramp_mm": None, "ramp_up_mm": None, "ramp_down_mm": None},
     "iso8608": {"dx_m": 0.01, "n0_cycles_per_m": 0.1, "waviness": 2.0, "fade_m": 2.0},
@@ -156,15 +157,15 @@ def _check_spec(spec, where: str) -> dict:
             problems.append(Problem(
                 f"unknown key for a {kind} road; expected {', '.join(sorted(known - {'kind'}))}",
                 key=f"{where}.{key}"))
-    out = {"kind": kind, **optional}
+    out: dict[str, Any] = {"kind": kind, **optional}
     for key in _REQUIRED[kind]:
         if key not in spec:
             problems.append(Problem("missing", key=f"{where}.{key}"))
     for key in (k for k in spec if k in known and k != "kind"):
         value = spec[key]
-        msg = _check_value(key, value)
-        if msg:
-            problems.append(Problem(msg, key=f"{where}.{key}"))
+        bad = _check_value(key, value)
+        if bad:
+            problems.append(Problem(bad, key=f"{where}.{key}"))
         else:
             out[key] = value.upper() if key == "class" else (
                 int(value) if key in ("seed", "count") else float(value))

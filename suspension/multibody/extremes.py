@@ -18,6 +18,8 @@ Pure numpy; the tire force is passed in as a function of the wheel state.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 #: Sub-points per step interval where a peak is refined. No parabola through the best
@@ -145,7 +147,7 @@ def refine(dense: Dense, fz_at, samples: dict) -> dict:
         return np.abs(dense.state(tt)[5])
 
     fz_s, y_s, ay_s = samples["tire_fz_N"], samples["wheel_y_mm"], np.abs(samples["wheel_ay_ms2"])
-    out = {
+    out: dict[str, Any] = {
         "wheel_y_max_mm": max(_refined_max(y_mm, dense, _candidates(ts, y_s)), float(np.max(y_s))),
         "wheel_y_min_mm": -max(_refined_max(lambda tt: -y_mm(tt), dense, _candidates(ts, -y_s)), -float(np.min(y_s))),
         "wheel_ay_absmax_ms2": max(_refined_max(ay_abs, dense, _candidates(ts, ay_s)), float(np.max(ay_s))),
