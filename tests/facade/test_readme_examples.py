@@ -2,8 +2,8 @@
 
 Every ```python block of README.md is executed in order in one namespace
 (later blocks may use earlier names), from a temporary folder holding the
-results of the shipped ``leyni`` study and of a two-point copy of
-``spring_rate_speed``, the studies the README's examples read.
+results of the shipped ``leyni`` study and of small copies of
+``spring_rate_speed`` and ``comfort_random_road``, the studies the README's examples read.
 """
 from __future__ import annotations
 
@@ -29,6 +29,21 @@ design:
     scenario.speed_kmh: [40, 50]
 """
 
+#: A small stand-in for comfort_random_road: both suspensions, one class and one speed factor level
+#: each of two, 2 replicate roads of 30 m, so replicate_summary has pairs to compare.
+SMALL_COMFORT = """\
+description: README example stand-in for comfort_random_road.
+suspensions: [reference, eccentric]
+scenario: {template: random_road_a, set: {road.length_m: 30.0}}
+solver: {bump_step_s: 0.002}
+design:
+  method: full_factorial
+  replicates: 2
+  factors:
+    scenario.speed_kmh: [90]
+    scenario.road.class: [A, B]
+"""
+
 
 def blocks() -> list[str]:
     return BLOCK.findall(README.read_text(encoding="utf-8"))
@@ -45,7 +60,8 @@ def test_readme_python_blocks_run(tmp_path, monkeypatch):
     monkeypatch.delenv("SUSPENSION_RESULTS", raising=False)
     (tmp_path / "studies").mkdir()
     (tmp_path / "studies" / "spring_rate_speed.yaml").write_text(SMALL_STUDY)
-    for study in ("leyni", "spring_rate_speed"):
+    (tmp_path / "studies" / "comfort_random_road.yaml").write_text(SMALL_COMFORT)
+    for study in ("leyni", "spring_rate_speed", "comfort_random_road"):
         s.run_study(study, executor="serial", progress=io.StringIO())
     namespace: dict = {}
     for i, code in enumerate(blocks()):

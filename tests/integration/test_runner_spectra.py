@@ -38,7 +38,7 @@ def simulate(spec: dict) -> dict:
 
 
 def run(path, results):
-    return runner.run(str(path), results_dir=results, simulate=TARGET, executor="serial", stream=io.StringIO())
+    return runner.run(str(path), results_dir=results, _simulate=TARGET, executor="serial", stream=io.StringIO())
 
 
 def test_spectra_stored_in_long_form_and_rerun_when_missing(tmp_path):
@@ -87,7 +87,7 @@ def test_gc_deletes_the_spectra_parts_of_runs_the_design_dropped(tmp_path):
     path, root = _store_with_spectra(tmp_path)
     path.write_text(STUDY.replace("[30, 45]", "[30]"))
     kept = set(pd.read_parquet(root / "runs.parquet").query("`scenario.speed_kmh` == 30")["run_id"])
-    result = runner.gc(str(path), results_dir=tmp_path / "res", simulate=TARGET)
+    result = runner.gc(str(path), results_dir=tmp_path / "res", _simulate=TARGET)
     assert result["deleted"] == 2 and result["kept"] == 2
     assert {p.stem for p in (root / "spectra").iterdir()} == kept
 
@@ -110,7 +110,7 @@ def test_spectra_are_written_only_inside_their_folder(tmp_path):
     shutil.move(root / "spectra", elsewhere)
     os.symlink(elsewhere, root / "spectra")
     with pytest.raises(UsageError, match="spectra is a symlink"):
-        runner.gc(str(path), results_dir=tmp_path / "res", simulate=TARGET)
+        runner.gc(str(path), results_dir=tmp_path / "res", _simulate=TARGET)
     with pytest.raises(UsageError, match="spectra is a symlink"):
         run(path, tmp_path / "res")
     assert len(list(elsewhere.iterdir())) == 4, "nothing deleted through the link"
