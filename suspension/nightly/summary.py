@@ -4,10 +4,9 @@ from __future__ import annotations
 import datetime as dt
 import html
 import math
-import os
-import tempfile
 from pathlib import Path
 
+from ..safe_io import SafeDir
 from .night import StudyNight
 
 
@@ -93,10 +92,9 @@ def page(results: list[StudyNight], date: str, commits: str) -> str:
 
 def write(results: list[StudyNight], folder: Path, date: str, commits: str) -> Path:
     """summary.md and summary.html into ``folder``; returns the path of summary.md."""
-    folder.mkdir(parents=True, exist_ok=True)
-    texts = {"summary.md": markdown(results, date, commits), "summary.html": page(results, date, commits)}
-    for name, text in texts.items():
-        _publish(folder / name, text)
+    out = SafeDir(folder)
+    out.write_text("summary.md", markdown(results, date, commits))
+    out.write_text("summary.html", page(results, date, commits))
     return folder / "summary.md"
 
 
@@ -115,17 +113,6 @@ def write_night(results: list[StudyNight], nightly_root: Path, now: dt.datetime,
         folder = nightly_root / date / f"{stamp}-{n}"
     path = write(results, folder, date, commits)
     latest = write(results, nightly_root / "latest", date, commits)
-    _publish(latest.with_name("run.txt"), f"{folder.relative_to(nightly_root)}\n")
+    SafeDir(latest.parent).write_text("run.txt", f"{folder.relative_to(nightly_root)}\n")
     return path
 
-
-def _publish(path: Path, text: str) -> None:
-    """Write ``text`` to a unique temp file beside ``path``, then rename it into place."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
