@@ -69,7 +69,9 @@ class SafeDir:
     """
 
     def __init__(self, base: str | Path):
-        self.base = Path(base)
+        # "." and "x/.." have no usable name to open from their parent; the
+        # lexical absolute form does, and follows no symlink to get it.
+        self.base = Path(os.path.abspath(base))
 
     # --- descriptors ---------------------------------------------------------
     def _base_fd(self, create: bool) -> int:

@@ -1,11 +1,10 @@
 """suspension claim: the README's paper_claim block from the study's results."""
 from __future__ import annotations
 
-import os
-import uuid
 from pathlib import Path
 
 from ..errors import UsageError
+from ..safe_io import SafeDir
 
 HELP = ("rewrite the README block between <!-- paper_claim --> markers (and its table, claims/NAME.csv) "
         "from results/NAME")
@@ -23,10 +22,8 @@ def add_arguments(p) -> None:
 
 
 def _publish(path: Path, text: str) -> None:
-    """Write beside the target under a unique name, then replace it in one step."""
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    """Replace ``path`` in one step, never writing through a symlink."""
+    SafeDir(path.parent).write_text(path.name, text)
 
 
 def run(args) -> int:

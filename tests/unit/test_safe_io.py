@@ -67,3 +67,11 @@ def test_unlink_removes_a_symlink_itself_and_move_aside_keeps_the_bytes(tmp_path
     assert moved.startswith("quarantine/") and (tmp_path / "s" / moved).read_text() == "bad"
     with pytest.raises(ValueError):
         out.write_text("../escape.txt", "no")
+
+
+def test_the_working_folder_itself_can_be_the_base(tmp_path, monkeypatch):
+    # commands that rewrite a file beside the user (README.md in ".") go through SafeDir too
+    monkeypatch.chdir(tmp_path)
+    SafeDir(".").write_text("README.md", "new")
+    SafeDir("sub/..").write_text("other.md", "x")
+    assert (tmp_path / "README.md").read_text() == "new" and (tmp_path / "other.md").read_text() == "x"
