@@ -66,15 +66,21 @@ def comparison_section(w, series=None, points=None, reference: str | None = None
         for line in describe_point(cmp, p):
             s.append(h.para(line))
         s.append(h.table(point_table(cmp, p)))
-        _figure(w, s, p, ref, series)
+        _figure(w, s, p, ref, series, conditions_text(sub.iloc[0], cmp.attrs["factors"]))
     if cmp.attrs["excluded"]:
         s.append(h.para("; ".join(f"{k}: {v}" for k, v in cmp.attrs["excluded"].items()), "warn"))
 
 
-def _figure(w, s: list, point, ref: str, series) -> None:
+def _figure(w, s: list, point, ref: str, series, conditions: str = "") -> None:
     from ..figures.dynamics import overlay_figure
 
     rows = w.runs[(w.runs["point"] == point) & (w.runs["status"].astype(str) == "ok")]
+    if "replicate" in rows.columns and rows["replicate"].notna().any():
+        # One road for every suspension (common random numbers), and one repeat per
+        # suspension instead of one per replicate: the figure shows a run, not a mean.
+        rows = rows[rows["replicate"] == rows["replicate"].min()]
+        conditions = f"{conditions[:-1]}, replicate road {int(rows['replicate'].iloc[0])})" \
+            if conditions else f" (replicate road {int(rows['replicate'].iloc[0])})"
     ids = dict(zip(rows["run_id"], rows[BY].astype(str)))
     if series is None:
         s.append(h.para("no time series: the study stores none and this report was not asked to "
@@ -97,8 +103,9 @@ def _figure(w, s: list, point, ref: str, series) -> None:
     # Reference first, so the other suspensions are drawn on top of it.
     have.sort(key=lambda r: ids[r] != ref)
     lines = {ids[r]: (ids[r], signals[r]) for r in have}
-    where = (f", {spec.get('scenario_name', 'scenario')} at {scenario['speed_kmh']:g} km/h"
-             if scenario else "")
+    # The base scenario's name would be wrong where a factor overrides its road or speed.
+    where = conditions or (f", {spec.get('scenario_name', 'scenario')} at {scenario['speed_kmh']:g} km/h"
+                           if scenario else "")
     title = f"Point {point}: wheel-centre height (Fig. 10) and acceleration (Fig. 11){where}"
     path = w.out / f"compare_point_{point}.png"
     drawn = tuple(k for k in ("wheel_y_mm", "wheel_ay_ms2") if all(k in signals[r] for r in have))

@@ -91,3 +91,24 @@ def test_section_without_spectra_says_so_and_other_studies_skip_it(tmp_path):
     w = _Writer(runs.drop(columns="replicate"))
     comfort_section(w, folder)
     assert w.page.sections == [], "a study without replicates gets no section"
+
+
+def test_comparison_figure_repeats_one_replicate_road_per_suspension_and_names_its_class(tmp_path):
+    # Repeating every replicate for a figure that shows one run made the shipped report
+    # repeat 80 runs; and the base scenario's name is wrong where road.class is a factor.
+    from suspension.analysis.report_compare import comparison_section
+
+    runs = pd.read_parquet(replicated(tmp_path / "c") / "runs.parquet")
+    asked = []
+
+    def series(ids):
+        asked.append(sorted(ids))
+        t = np.linspace(0, 1, 50)
+        return {r: {"t_s": t, "wheel_y_mm": 300 + np.sin(t), "wheel_ay_ms2": np.cos(t)} for r in ids}, {}
+
+    w = _Writer(runs)
+    w.out = tmp_path
+    comparison_section(w, series=series, points=[0, 3])
+    assert asked == [["0-0-eccentric", "0-0-reference"], ["3-0-eccentric", "3-0-reference"]]
+    html = "".join(str(p) for _, _, parts in w.page.sections for p in parts)
+    assert "ISO 8608 road class B" in html and "replicate road 0" in html
