@@ -120,7 +120,7 @@ def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float
         wf, _ = cam_envelope(x_m, y_m, grid + 0.5 * ls, a, b, c)
         wr, _ = cam_envelope(x_m, y_m, grid - 0.5 * ls, a, b, c)
         w, s = 0.5 * (wf + wr), (wf - wr) / ls
-    return float(grid[0]), list(w), list(s)
+    return float(grid[0]), w.tolist(), s.tolist()  # Python floats: numpy scalars are ~10x slower per operation
 
 
 # ------------------------------------------------------------ force law
@@ -150,11 +150,12 @@ class TireForce:
         self.pkx1, self.pkx2, self.pkx3 = p["magic_formula.pkx1"], p["magic_formula.pkx2"], p["magic_formula.pkx3"]
         self.pex1 = p["magic_formula.pex1"]
         self.v_min = p["slip.min_speed_m_per_s"]
-        self.speed, self.x_ref, self.x_start = speed_m_per_s, x_ref_m, x_start_m
+        self.speed, self.x_ref, self.x_start = float(speed_m_per_s), float(x_ref_m), float(x_start_m)
         self.slip_on_config = slip_on
         # Switched by the simulation: statics holds the road still and the slip force off.
         self.moving = False
         self.slip_on = False
+        self._law = _scalar_law(self)
 
     def road_at(self, X: float):
         """Effective height w [m], slope s [-], dw/dX [-] and ds/dX [1/m] at road position X.
@@ -176,39 +177,7 @@ class TireForce:
 
     def force(self, t, x, y, vx, vy, wz):
         """(Fx, Fy, Mz, Fn, rho): road force on the wheel (world), torque, normal load, deflection."""
-        if self.moving:
-            X, Xdot = self.x_start + self.speed * t + (x - self.x_ref), self.speed + vx
-        else:
-            X, Xdot = self.x_start + (x - self.x_ref), vx
-        w, s, dw, ds = self.road_at(X)
-        cos_b = 1.0 / math.sqrt(1.0 + s * s)
-        h = y - w
-        rho = self.r0 - h * cos_b
-        if rho <= 0.0:
-            return 0.0, 0.0, 0.0, 0.0, rho
-        # d/dt of r0 - (y - w) cos(beta): the height term and the tilt of the effective
-        # plane, d(cos beta)/dt = -s cos^3(beta) ds/dX dX/dt.
-        rho_dot = (-(vy - dw * Xdot) + h * s * cos_b * cos_b * ds * Xdot) * cos_b
-        fn = self.k * rho + self.c * rho_dot
-        if fn <= 0.0:  # no adhesion: the damper may not pull the wheel down
-            return 0.0, 0.0, 0.0, 0.0, rho
-        fx = self._fx(fn, rho, Xdot, wz) if self.slip_on else 0.0
-        # normal (-s, 1) and tangent (1, s) of the effective plane, both times cos_b
-        force_x = (-s * fn + fx) * cos_b
-        force_y = (fn + s * fx) * cos_b
-        return force_x, force_y, fx * (self.r0 - rho), fn, rho
-
-    def _fx(self, fn, rho, v_x, wz):
-        """Magic Formula longitudinal force from the slip ratio (pure slip)."""
-        re = self.r0 - rho / 3.0  # effective rolling radius of a radial tire
-        kappa = (-wz * re - v_x) / max(abs(v_x), self.v_min)
-        d = self.pdx1 * fn
-        fz_k = fn if fn < self.kx_load_max else self.kx_load_max  # see KX_LOAD_MAX_FZ0
-        dfz = (fz_k - self.fz0) / self.fz0
-        kx = fz_k * (self.pkx1 + self.pkx2 * dfz) * math.exp(self.pkx3 * dfz)
-        bx = kx / (self.pcx1 * d)
-        bk = bx * kappa
-        return d * math.sin(self.pcx1 * math.atan(bk - self.pex1 * (bk - math.atan(bk))))
+        return self._law(t, x, y, vx, vy, wz)
 
     def force_array(self, t, x, y, vx, vy, wz):
         """:meth:`force` for arrays of states (post-processing: signals, peaks, lift-off).
@@ -257,12 +226,73 @@ class TireForce:
 
     def user_function(self):
         """The connector user function (its 6-vector acts negatively on the wheel)."""
-        force = self.force
+        law = self._law
 
-        def uf(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity, stiffness, damping,
-               rotJ0, rotJ1, offset):
-            fx, fy, mz, _, _ = force(t, displacement[0], displacement[1], velocity[0], velocity[1],
-                                     angularVelocity[2])
+        def uf(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity, *_):
+            fx, fy, mz, _, _ = law(t, displacement[0], displacement[1], velocity[0], velocity[1], angularVelocity[2])
             return [-fx, -fy, 0.0, 0.0, 0.0, -mz]
 
         return uf
+
+
+def _scalar_law(tire: TireForce):
+    """:meth:`TireForce.force` as one closure over the tire's constants.
+
+    The solver calls it several times a step (it was ~40 % of a Leyni run), so
+    the table look-up and the Magic Formula are written out inline on local
+    names: no attribute look-ups or nested calls. Only ``moving`` and ``slip_on``
+    are read at call time (the simulation switches them after statics). The
+    arithmetic is :meth:`TireForce.road_at` and the Magic Formula in the same order,
+    so results are bit-identical to them (tests compare with ``force_array``).
+    """
+    r0, k, c = tire.r0, tire.k, tire.c
+    x_lo, inv_dx, last = tire.x_lo, tire.inv_dx, tire.n - 1
+    w_tab, s_tab = tire.w, tire.s
+    w_first, s_first, w_end, s_end = w_tab[0], s_tab[0], w_tab[-1], s_tab[-1]
+    speed, x_ref, x_start = tire.speed, tire.x_ref, tire.x_start
+    fz0, kx_load_max, v_min = tire.fz0, tire.kx_load_max, tire.v_min
+    pcx1, pdx1, pkx1, pkx2, pkx3, pex1 = tire.pcx1, tire.pdx1, tire.pkx1, tire.pkx2, tire.pkx3, tire.pex1
+    sqrt, exp, sin, atan = math.sqrt, math.exp, math.sin, math.atan
+
+    def law(t, x, y, vx, vy, wz):
+        if tire.moving:
+            X, Xdot = x_start + speed * t + (x - x_ref), speed + vx
+        else:
+            X, Xdot = x_start + (x - x_ref), vx
+        f = (X - x_lo) * inv_dx
+        i = int(f)
+        if i < 0:
+            w, s, dw, ds = w_first, s_first, 0.0, 0.0
+        elif i >= last:
+            w, s, dw, ds = w_end, s_end, 0.0, 0.0
+        else:
+            f -= i
+            w0, s0 = w_tab[i], s_tab[i]
+            dw, ds = w_tab[i + 1] - w0, s_tab[i + 1] - s0
+            w, s, dw, ds = w0 + f * dw, s0 + f * ds, dw * inv_dx, ds * inv_dx
+        cos_b = 1.0 / sqrt(1.0 + s * s)
+        h = y - w
+        rho = r0 - h * cos_b
+        if rho <= 0.0:
+            return 0.0, 0.0, 0.0, 0.0, rho
+        # d/dt of r0 - (y - w) cos(beta): the height term and the tilt of the effective
+        # plane, d(cos beta)/dt = -s cos^3(beta) ds/dX dX/dt.
+        rho_dot = (-(vy - dw * Xdot) + h * s * cos_b * cos_b * ds * Xdot) * cos_b
+        fn = k * rho + c * rho_dot
+        if fn <= 0.0:  # no adhesion: the damper may not pull the wheel down
+            return 0.0, 0.0, 0.0, 0.0, rho
+        if tire.slip_on:  # Magic Formula, pure longitudinal slip
+            re = r0 - rho / 3.0  # effective rolling radius of a radial tire
+            a_x = -Xdot if Xdot < 0.0 else Xdot
+            kappa = (-wz * re - Xdot) / (a_x if a_x > v_min else v_min)
+            d = pdx1 * fn
+            fz_k = fn if fn < kx_load_max else kx_load_max  # see KX_LOAD_MAX_FZ0
+            dfz = (fz_k - fz0) / fz0
+            bk = fz_k * (pkx1 + pkx2 * dfz) * exp(pkx3 * dfz) / (pcx1 * d) * kappa
+            fx = d * sin(pcx1 * atan(bk - pex1 * (bk - atan(bk))))
+        else:
+            fx = 0.0
+        # normal (-s, 1) and tangent (1, s) of the effective plane, both times cos_b
+        return (-s * fn + fx) * cos_b, (fn + s * fx) * cos_b, fx * (r0 - rho), fn, rho
+
+    return law
