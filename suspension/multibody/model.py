@@ -21,9 +21,9 @@ import numpy as np
 import exudyn as exu
 import exudyn.itemInterface as eii
 
-from .. import kinetostatics
 from ..config.runspec import RunSpec
 from ..errors import ConfigError
+from . import kinetostatic_cache
 from .bodies import Planar
 from .linkages import BUILDERS
 from ..road import build_road, road_section
@@ -60,8 +60,8 @@ class Model:
 
 def world_points(params: dict, wt_mm: float, frame_y_m: float) -> dict:
     """Kinetostatic points at ``wt_mm`` in world metres (pivot O at height ``frame_y_m``)."""
-    sol = kinetostatics.positions(params, [wt_mm])
-    pts = {k: np.array([v[0, 0] / 1000.0, v[0, 1] / 1000.0 + frame_y_m]) for k, v in sol["points"].items()}
+    points, _ = kinetostatic_cache.positions_mm(params, wt_mm)
+    pts = {k: np.array([v[0] / 1000.0, v[1] / 1000.0 + frame_y_m]) for k, v in points.items()}
     pts["O"] = np.array([0.0, frame_y_m])
     return pts
 
@@ -108,7 +108,7 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
     mech = BUILDERS[spec["kind"]](pl, p, pts, weight=gravity > 0.0)
     # Sweep: the arm's angle is prescribed and its reaction read (see simulate.static_sweep).
     holds["arm"] = pl.hold("swingarm", 2, active=not bench)
-    l_ext = kinetostatics.positions(p, [0.0])["shock_length_mm"][0] / 1000.0
+    l_ext = kinetostatic_cache.positions_mm(p, 0.0)[1] / 1000.0
     spring, damper = shock_coefficients(p, spec["damper_curve"], sc.get("model.damper_enabled", True) if bench else False,
                                         spec.get("damper_match_k", 1.0))
     o_shock, handle = add_shock(mbs, *mech["shock_markers"], l_ext, spring, damper)

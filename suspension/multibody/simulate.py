@@ -17,9 +17,10 @@ from ..config.runspec import RunSpec
 from ..errors import InfeasibleError
 from ..kinetostatics import shock_law
 from ..metrics import compute_metrics
+from . import kinetostatic_cache
 from .extremes import Dense, refine
 from .integrate import SolverFailure, event_windows_s, quiet, run_segments, segments, settings, unique_history
-from .model import G_M_PER_S2, OVT, build, freeing_systems, world_points
+from .model import G_M_PER_S2, OVT, build, freeing_systems
 
 INITIAL = exu.ConfigurationType.Initial
 #: Largest WT change of one static solve in the sweep [mm].
@@ -29,7 +30,7 @@ _SWEEP_STEP_MM = 5.0
 def simulate(spec: RunSpec) -> dict:
     """Run one spec; see the module doc. Raises InfeasibleError for a geometry that cannot assemble."""
     quiet()
-    feasibility = kinetostatics.check(spec["params"])
+    feasibility = kinetostatic_cache.feasibility(spec["params"])
     feasibility.raise_if_infeasible()
     with freeing_systems():  # the results are plain data when it ends; the systems would otherwise leak
         if spec["scenario"]["kind"] == "static_sweep":
@@ -69,7 +70,7 @@ def static_sweep(spec: RunSpec) -> dict:
         # Walk there in small steps: one big jump could close the loop on its other branch.
         n = max(1, math.ceil(abs(wt_mm - at[0]) / _SWEEP_STEP_MM))
         for wt in np.linspace(at[0], wt_mm, n + 1)[1:]:
-            b = world_points(p, wt, 0.0)["B"]
+            b = kinetostatics.positions(p, [wt])["points"]["B"][0] / 1000.0  # not cached: one WT of many
             turn = math.atan2(b_start[0] * b[1] - b_start[1] * b[0], b_start[0] * b[0] + b_start[1] * b[1])
             mbs.SetObjectParameter(hold, "offset", float(turn))
             _solve_static(model, ss)
@@ -106,9 +107,9 @@ def _bracket(fun, x0: float, x_max: float):
 def _bench(spec: RunSpec) -> dict:
     p, sc, tire_p, solver = spec["params"], spec["scenario"], spec["tire"], spec["solver"]
     load = sc["static_load_N"]
-    sag_ks = kinetostatics.sag_mm(p)
+    sag_ks = kinetostatic_cache.sag_mm(p)
     wt0 = sag_ks if math.isfinite(sag_ks) else 0.5 * p["travel.wheel_travel_mm"]
-    b_y_m = kinetostatics.positions(p, [wt0])["points"]["B"][0, 1] / 1000.0
+    b_y_m = kinetostatic_cache.positions_mm(p, wt0)[0]["B"][1] / 1000.0
     # Quasi-static guess: the tire deflected by the static load under the kinetostatic sag.
     frame_y = tire_p["radius_m"] - load / tire_p["vertical.stiffness_N_per_m"] - b_y_m
     model = build(spec, wt0_mm=wt0, frame_y_m=frame_y)

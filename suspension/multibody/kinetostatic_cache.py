@@ -1,0 +1,115 @@
+"""The kinetostatic numbers a run starts from, computed once per geometry in a process.
+
+Every run asks for the feasibility over the travel, the static sag, the
+positions at the start and the links' masses; for the eccentric that is four
+loop-closure solves (~50 ms beside a ~0.1 s run), and a study's runs, a bench's
+repetitions and a worker's queue share them whenever only the scenario, the
+solver or the damper changes. Each answer is cached keyed on the *whole*
+parameter dict (every key, exact values), so a different value of any
+parameter -- geometry or not -- is a different entry: a cached answer is always
+what the same inputs computed. Arrays come back read-only and dicts as copies,
+so no caller can change a cached entry. Parameters that cannot be hashed
+(none today) bypass the cache.
+"""
+from __future__ import annotations
+
+import copy
+from functools import lru_cache
+from typing import Any, Callable
+
+import numpy as np
+
+from .. import kinetostatics
+from ..kinetostatics.feasibility import Feasibility
+from ..kinetostatics.masses import link_properties as _link_properties
+
+#: Geometries kept per process (each entry is a few kB).
+MAX_GEOMETRIES = 256
+
+
+def _key(params: dict):
+    try:
+        key = tuple(sorted(params.items()))
+        hash(key)
+    except TypeError:
+        return None
+    return key
+
+
+def _cached(compute: Callable, params: dict, cache: Callable, *extra):
+    key = _key(params)
+    return compute(params, *extra) if key is None else cache(key, *extra)
+
+
+def _frozen(points: dict) -> dict:
+    out = {}
+    for name, xy in points.items():
+        a = np.array(xy, dtype=float)
+        a.flags.writeable = False
+        out[name] = a
+    return out
+
+
+# ------------------------------------------------------------ computations
+
+def _feasibility(params: dict) -> Feasibility:
+    return kinetostatics.check(params)
+
+
+def _sag(params: dict) -> float:
+    return float(kinetostatics.sag_mm(params))
+
+
+def _positions(params: dict, wt_mm: float) -> tuple[dict, float]:
+    sol = kinetostatics.positions(params, [wt_mm])
+    return _frozen({k: v[0] for k, v in sol["points"].items()}), float(sol["shock_length_mm"][0])
+
+
+@lru_cache(maxsize=MAX_GEOMETRIES)
+def _feasibility_c(key) -> Feasibility:
+    return _feasibility(dict(key))
+
+
+@lru_cache(maxsize=MAX_GEOMETRIES)
+def _sag_c(key) -> float:
+    return _sag(dict(key))
+
+
+@lru_cache(maxsize=4 * MAX_GEOMETRIES)  # the start and full extension of each geometry, and a release point
+def _positions_c(key, wt_mm: float) -> tuple[dict, float]:
+    return _positions(dict(key), wt_mm)
+
+
+@lru_cache(maxsize=MAX_GEOMETRIES)
+def _links_c(key) -> dict:
+    return _link_properties(dict(key))
+
+
+# ------------------------------------------------------------ public
+
+def feasibility(params: dict) -> Feasibility:
+    """``kinetostatics.check(params)`` (a frozen dataclass)."""
+    return _cached(_feasibility, params, _feasibility_c)
+
+
+def sag_mm(params: dict) -> float:
+    """``kinetostatics.sag_mm(params)`` [mm]."""
+    return _cached(_sag, params, _sag_c)
+
+
+def positions_mm(params: dict, wt_mm: float) -> tuple[dict[str, np.ndarray], float]:
+    """Mechanism points at wheel travel ``wt_mm`` in frame millimetres (name -> read-only (2,)) and the shock length [mm]."""
+    points, length_mm = _cached(_positions, params, _positions_c, float(wt_mm))
+    return dict(points), length_mm
+
+
+def link_properties(params: dict) -> dict[str, Any]:
+    """``kinetostatics.masses.link_properties(params)``, a copy."""
+    key = _key(params)
+    return _link_properties(params) if key is None else copy.deepcopy(_links_c(key))
+
+
+def clear() -> None:
+    """Forget every cached geometry (tests)."""
+    for f in (_feasibility_c, _sag_c, _positions_c, _links_c):
+        f.cache_clear()
