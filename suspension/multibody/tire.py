@@ -105,7 +105,7 @@ def cam_envelope(x_m: np.ndarray, y_m: np.ndarray, xc: np.ndarray, a: float, b: 
 
 @lru_cache(maxsize=32)
 def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float, ls: float, dx: float):
-    """Effective height and slope on a uniform grid in X (cached per road).
+    """Effective height and slope on a uniform grid in X (cached per road): (X0, w, s, w array, s array).
 
     Their X-derivatives are not tabulated: the tire takes them as each cell's
     difference quotient, the exact derivative of the linear interpolation it uses
@@ -120,7 +120,10 @@ def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float
         wf, _ = cam_envelope(x_m, y_m, grid + 0.5 * ls, a, b, c)
         wr, _ = cam_envelope(x_m, y_m, grid - 0.5 * ls, a, b, c)
         w, s = 0.5 * (wf + wr), (wf - wr) / ls
-    return float(grid[0]), w.tolist(), s.tolist()  # Python floats: numpy scalars are ~10x slower per operation
+    w.flags.writeable = s.flags.writeable = False  # shared by every tire on this road
+    # Lists of Python floats for the solver's scalar law (numpy scalars are ~10x slower per
+    # operation), arrays for the vectorised post-processing: both once per road.
+    return float(grid[0]), w.tolist(), s.tolist(), w, s
 
 
 # ------------------------------------------------------------ force law
@@ -139,11 +142,11 @@ class TireForce:
         self.k = p["vertical.stiffness_N_per_m"]
         self.c = p["vertical.damping_N_s_per_m"] if damping_on else 0.0
         dx = p["contact.table_step_mm"] / 1000.0
-        self.x_lo, self.w, self.s = _tables(
+        self.x_lo, self.w, self.s, w_np, s_np = _tables(
             tuple(road.x_m.tolist()), tuple(road.y_m.tolist()), p["contact.model"], p["contact.cam_a_m"],
             p["contact.cam_b_m"], p["contact.cam_exponent"], p["contact.cam_spacing_m"], dx)
         self.inv_dx, self.n = 1.0 / dx, len(self.w)
-        self._tables_np = (np.array(self.w), np.array(self.s))
+        self._tables_np = (w_np, s_np)
         self.fz0 = p["magic_formula.Fz0_N"]
         self.kx_load_max = KX_LOAD_MAX_FZ0 * self.fz0
         self.pcx1, self.pdx1 = p["magic_formula.pcx1"], p["magic_formula.pdx1"]
