@@ -116,7 +116,6 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
                   loop_markers=mech["loop"])
     model.parts_mass_kg = sum(b["mass"] for n, b in pl.bodies.items() if n != "frame")
     m_frame_marker = pl.marker("frame", pts["O"])
-    wheel_marker = mbs.AddMarker(eii.MarkerNodeRigid(nodeNumber=model.node("wheel")))
     if bench:
         load_N = sc["static_load_N"]
         frame_force = load_N - model.parts_mass_kg * gravity
@@ -126,7 +125,7 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
         model.frame_mass_kg = frame_force / G_M_PER_S2
         mbs.SetObjectParameter(pl.bodies["frame"]["object"], "mass", model.frame_mass_kg)
         mbs.AddLoad(eii.LoadForceVector(markerNumber=m_frame_marker, loadVector=[0.0, -frame_force, 0.0]))
-        _add_tire(model, wheel_marker)
+        _add_tire(model)
     else:
         model.axle_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=pl.marker("wheel", pts["B"]),
                                                           loadVector=[0.0, 0.0, 0.0]))
@@ -136,18 +135,21 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
     return model
 
 
-def _add_tire(model: Model, wheel_marker: int) -> None:
+def _add_tire(model: Model) -> None:
     spec, sc, mbs = model.spec, model.spec["scenario"], model.mbs
     road = build_road(road_section(sc), where="scenario.road")
     model.tire = TireForce(spec["tire"], road, speed_m_per_s=sc["speed_kmh"] / 3.6, x_ref_m=model.points_m["B"][0],
                            damping_on=sc.get("model.tire_damping_enabled", True),
                            slip_on=sc.get("model.slip_enabled", True))
-    m_ground = mbs.AddMarker(eii.MarkerBodyRigid(bodyNumber=model.planar.ground, localPosition=[0.0, 0.0, 0.0]))
-    uf = model.tire.user_function()
+    wheel = model.planar.bodies["wheel"]
+    uf = model.tire.user_function(float(wheel["com"][0]), float(wheel["com"][1]))
     model.keep.append(uf)
-    model.sensors["tire_object"] = mbs.AddObject(eii.ObjectConnectorRigidBodySpringDamper(
-        markerNumbers=[m_ground, wheel_marker], stiffness=np.zeros((6, 6)), damping=np.zeros((6, 6)),
-        springForceTorqueUserFunction=uf))
+    # A force on the wheel node's coordinates: the implicit solver differentiates it
+    # numerically like a connector, at a third of a connector's call cost.
+    zero = np.zeros((3, 3))
+    model.sensors["tire_object"] = mbs.AddObject(eii.ObjectGenericODE2(
+        nodeNumbers=[wheel["node"]], massMatrix=zero, stiffnessMatrix=zero, dampingMatrix=zero,
+        forceUserFunction=uf))
 
 
 def _sensor(mbs, **kw):

@@ -1,7 +1,7 @@
 """Rear tire: radial spring-damper over an enveloping contact, Magic Formula Fx.
 
 Pure Python and numpy (no Exudyn): the force law here is wrapped into an
-Exudyn connector user function by ``suspension.multibody.model``.
+Exudyn force user function (on the wheel node) by ``suspension.multibody.model``.
 
 Contact (2D tandem-cam enveloping model, Schmeitz 2004, as in PAC2002): two
 elliptical cams (|x|/a)^c + (|z|/b)^c = 1, spaced ``ls``, slide over the road;
@@ -227,13 +227,19 @@ class TireForce:
         """Spin rate wz [rad/s] (negative = rolling forward) for zero slip."""
         return -v_x / (self.r0 - rho / 3.0)
 
-    def user_function(self):
-        """The connector user function (its 6-vector acts negatively on the wheel)."""
+    def user_function(self, x0_m: float, y0_m: float):
+        """The force user function of an ``ObjectGenericODE2`` on the wheel's planar node.
+
+        Exudyn passes the node's displacements q = (x, y, phi) from its reference
+        position (``x0_m``, ``y0_m``) and their rates; the returned (Fx, Fy, Mz) act on
+        the wheel. Two short lists cross from C++ per call instead of a connector's
+        twelve arguments (two 6x6 and two 3x3 matrices): ~3x cheaper a call.
+        """
         law = self._law
 
-        def uf(mbs, t, itemNumber, displacement, rotation, velocity, angularVelocity, *_):
-            fx, fy, mz, _, _ = law(t, displacement[0], displacement[1], velocity[0], velocity[1], angularVelocity[2])
-            return [-fx, -fy, 0.0, 0.0, 0.0, -mz]
+        def uf(mbs, t, itemNumber, q, q_t):
+            fx, fy, mz, _, _ = law(t, x0_m + q[0], y0_m + q[1], q_t[0], q_t[1], q_t[2])
+            return [fx, fy, mz]
 
         return uf
 
