@@ -12,9 +12,12 @@ from .schema import Field, raise_if, suggest, validate
 
 SOLVER_SCHEMA = {
     "step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=4e-3,
-                    doc="largest time step anywhere (caps every other step setting)"),
+                    doc="largest time step once the first obstacle is near (caps bump_step_s)"),
     "bump_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=1e-3,
                          doc="time step while the tire passes an obstacle and its response rings down"),
+    "rest_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=0.01,
+                         doc="time step before the first obstacle, where the bench rests in its static "
+                             "equilibrium and nothing changes (not capped by step_s)"),
     "event_tail_s": Field(float, "s", low=0.0, high=2.0, required=False, default=0.06,
                           doc="how long the fine step continues after the tire leaves an obstacle"),
     "sample_hz": Field(float, "Hz", low=1000.0, high=100000.0, required=False, default=1000.0,

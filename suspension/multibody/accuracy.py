@@ -24,6 +24,7 @@ def finer(solver: dict, factor: float = 10.0) -> dict:
     out = dict(solver)
     out["step_s"] = solver["step_s"] / factor
     out["bump_step_s"] = solver["bump_step_s"] / factor
+    out["rest_step_s"] = solver["rest_step_s"] / factor
     return out
 
 

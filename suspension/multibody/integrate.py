@@ -4,7 +4,10 @@ Generalized-alpha error on force and acceleration peaks is set by how finely
 the contact event is resolved; on the flat between bumps the response is
 smooth and a coarse step is exact enough. So the run is split into segments:
 ``bump_step_s`` while the tire's cams can touch an obstacle (plus a ring-down
-tail), ``step_s`` elsewhere. One solver is initialised once and stepped
+tail), ``step_s`` between and after the obstacles, and ``rest_step_s`` before the
+first one: there the bench rolls on the flat road in the static equilibrium it
+started from, so no step size changes the solution (a Leyni run spends 0.78 s of
+its 2.8 s there). One solver is initialised once and stepped
 through the segments, so sensor histories and the integrator state carry over.
 """
 from __future__ import annotations
@@ -87,23 +90,26 @@ def _cam_reach_m(tire: dict, road: dict) -> float:
     return 0.5 * tire["contact.cam_spacing_m"] + u
 
 
-def segments(windows, end_s: float, step_s: float, fine_s: float, sample_s: float) -> list[tuple[float, float]]:
+def segments(windows, end_s: float, step_s: float, fine_s: float, sample_s: float,
+             rest_s: float | None = None) -> list[tuple[float, float]]:
     """[(segment end time, step)] covering [0, end_s].
 
     Segment ends lie on the output sample grid and the fine step divides the
     sample period, so on obstacles every output sample is a solver step: a
     sharp peak is then read from the solution, not from an interpolation.
+    ``rest_s`` (default ``step_s``) is the step before the first window.
     """
     def steps_per_period(h):  # a step that divides (h < period) or is a multiple of the period
         return sample_s / math.ceil(sample_s / h - 1e-9) if h < sample_s else sample_s * math.floor(h / sample_s + 1e-9)
 
     coarse, fine = steps_per_period(step_s), steps_per_period(min(fine_s, step_s))
+    rest = coarse if rest_s is None else steps_per_period(rest_s)
     marks, t = [], 0.0
     for t0, t1 in windows:
         t0 = max(t, math.floor(t0 / sample_s) * sample_s)
         t1 = min(end_s, math.ceil(t1 / sample_s) * sample_s)
         if t0 > t:
-            marks.append((t0, coarse))
+            marks.append((t0, rest if t == 0.0 else coarse))
         if t1 > t0:
             marks.append((t1, fine))
             t = t1

@@ -129,7 +129,7 @@ def _bench(spec: RunSpec) -> dict:
     _set_rolling_spin(model)
     end_s = sc["duration_s"]
     plan = segments(event_windows_s(sc, tire_p, solver, end_s), end_s, solver["step_s"], solver["bump_step_s"],
-                    1.0 / solver["sample_hz"])
+                    1.0 / solver["sample_hz"], rest_s=solver["rest_step_s"])
     stats = run_segments(mbs, ss, plan)
     signals, static, checks, extremes = _signals(model, end_s, solver["sample_hz"])
     checks.update(stats, steps=int(sum(round((t1 - t0) / h) for (t0, _), (t1, h) in zip([(0.0, 0)] + plan, plan))),
