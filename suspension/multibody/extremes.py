@@ -49,6 +49,10 @@ class Dense:
         self.t = np.asarray(t_s, float)
         self.q, self.v, self.a = (np.asarray(v, float) for v in (pos_m, vel_m_per_s, acc_m_per_s2))
         self.w = np.asarray(omega_rad_per_s, float)
+        # One contiguous column per component: gathering rows of the (n, 2) arrays was
+        # the slowest part of the post-processing.
+        self._cols = [np.ascontiguousarray(c) for c in (self.q[:, 0], self.q[:, 1], self.v[:, 0], self.v[:, 1],
+                                                        self.a[:, 0], self.a[:, 1])]
 
     def interval(self, t):
         """Index i of the step interval [t_i, t_{i+1}] holding each time (clipped)."""
@@ -58,18 +62,24 @@ class Dense:
         """(x, y, vx, vy, ax, ay, wz) at times ``t`` (array), interpolated within steps."""
         t = np.atleast_1d(np.asarray(t, float))
         i = self.interval(t)
-        h = self.t[i + 1] - self.t[i]
-        s = ((t - self.t[i]) / h)[:, None]
-        hh = h[:, None]
+        j = i + 1
+        t0 = self.t[i]
+        hh = self.t[j] - t0
+        s = (t - t0) / hh
         s2, s3 = s * s, s * s * s
         h00, h10, h01, h11 = 2 * s3 - 3 * s2 + 1, s3 - 2 * s2 + s, -2 * s3 + 3 * s2, s3 - s2
         d00, d10, d01, d11 = 6 * s2 - 6 * s, 3 * s2 - 4 * s + 1, -6 * s2 + 6 * s, 3 * s2 - 2 * s
-        q0, q1, v0, v1, a0, a1 = self.q[i], self.q[i + 1], self.v[i], self.v[i + 1], self.a[i], self.a[i + 1]
-        q = h00 * q0 + h10 * hh * v0 + h01 * q1 + h11 * hh * v1
-        v = h00 * v0 + h10 * hh * a0 + h01 * v1 + h11 * hh * a1
-        a = (d00 * v0 + d01 * v1) / hh + d10 * a0 + d11 * a1
-        w = self.w[i] + s[:, 0] * (self.w[i + 1] - self.w[i])
-        return q[:, 0], q[:, 1], v[:, 0], v[:, 1], a[:, 0], a[:, 1], w
+        h10, h11 = h10 * hh, h11 * hh  # (h10 hh) v0 as in the Hermite form h10 h v0, same rounding per element
+        out = []
+        for k in range(2):  # x, then y
+            q, v, a = self._cols[k], self._cols[2 + k], self._cols[4 + k]
+            q0, q1, v0, v1, a0, a1 = q[i], q[j], v[i], v[j], a[i], a[j]
+            out.append((h00 * q0 + h10 * v0 + h01 * q1 + h11 * v1,
+                        h00 * v0 + h10 * a0 + h01 * v1 + h11 * a1,
+                        (d00 * v0 + d01 * v1) / hh + d10 * a0 + d11 * a1))
+        (x, vx, ax), (y, vy, ay) = out
+        w = self.w[i] + s * (self.w[j] - self.w[i])
+        return x, y, vx, vy, ax, ay, w
 
 
 def _refined_max(values_at, dense: Dense, t_candidates) -> float:
