@@ -1,12 +1,14 @@
 """Benchmark of the multibody bench (issue 4 item 9, issue 10 item 2).
 
-For each suspension: median wall time (and CPU time) of one ``leyni`` run at the
+For each suspension: median CPU time (and wall time) of one ``leyni`` run at the
 default solver settings, its metric errors against the accuracy reference (obstacle
-step 1e-4 s, output at 10 kHz: peak load, acceleration, height and rise, each
-lift-off edge), and, with ``--against DIR`` (a source tree of another commit, e.g.
-``git archive PARENT | tar -x -C DIR``), the time ratio to that tree measured in the
-same invocation: child processes alternate between the two trees so both see the
-same machine load.
+step 1e-4 s, output at 10 kHz: peak load, acceleration, height and rise), the same
+for ``leyni_sharp`` with each lift-off edge (``leyni`` keeps tire contact, so only
+the sharp bench can check lift-off), and, with ``--against DIR`` (a source tree of
+another commit, e.g. ``git archive PARENT | tar -x -C DIR``), the CPU-time ratio to
+that tree measured in the same invocation: child processes alternate between the
+two trees so both see the same machine load. The goals are judged on CPU time, the
+process's own: on a shared machine wall time measures the other jobs too.
 
     python bench/multibody.py [--repeat N] [--against DIR] [SUSPENSION ...]
     SUSPENSION_BENCH_AGAINST=DIR python bench/run.py multibody
@@ -75,14 +77,14 @@ def timings(names, repeat: int, against: Path | None) -> dict:
     return acc
 
 
-def accuracy(name: str) -> dict:
+def accuracy(name: str, scenario: str = "leyni") -> dict:
     from suspension.config.scenarios import load_scenario
     from suspension.config.templates import load_suspension
     from suspension.multibody.accuracy import metric_errors, reference_solver
     from suspension.multibody.simulate import simulate
     from suspension.config.runspec import resolve
 
-    spec = resolve(load_suspension(name), load_scenario("leyni"))
+    spec = resolve(load_suspension(name), load_scenario(scenario))
     result = simulate(spec)
     ref = simulate({**spec, "solver": reference_solver(spec["solver"])})
     return {**metric_errors(result, ref), "steps": result["checks"]["steps"],
@@ -99,25 +101,28 @@ def main(argv=None) -> int:
                          "(default $SUSPENSION_BENCH_AGAINST, which `bench/run.py multibody` passes through)")
     args = ap.parse_args(argv)
     t = timings(args.suspensions, args.repeat, args.against)
-    print(f"leyni run, default solver, median of {ROUNDS} x {args.repeat}; errors: metrics vs obstacle step 1e-4 s "
-          f"at 10 kHz")
-    print(f"{'suspension':<12}{'wall s':>8}{'cpu s':>8}{'ratio':>7}{'steps':>7}{'Fz %':>7}{'acc %':>7}"
-          f"{'y %':>7}{'rise %':>7}{'liftoff ms':>11}  {'rise mm':>8}{'acc max':>9}  goal")
+    print(f"leyni run, default solver, median of {ROUNDS} x {args.repeat} (ratio: CPU time against --against); "
+          f"errors: metrics vs obstacle step 1e-4 s at 10 kHz, on leyni and on leyni_sharp (lift-off edges)")
+    print(f"{'suspension':<12}{'cpu s':>8}{'wall s':>8}{'ratio':>7}{'steps':>7}{'Fz %':>7}{'acc %':>7}"
+          f"{'y %':>7}{'rise %':>7}{'sharp %':>8}{'liftoff ms':>11}  {'rise mm':>8}{'acc max':>9}  goal")
     ok = True
     for name in args.suspensions:
         wall = statistics.median(t["this"][name]["wall"])
         cpu = statistics.median(t["this"][name]["cpu"])
-        ratio = wall / statistics.median(t["against"][name]["wall"]) if args.against else float("nan")
-        e = accuracy(name)
-        good = (wall <= GOAL_S and e["worst_peak_rel"] <= GOAL_PEAK and e["liftoff_edge_s"] <= GOAL_LIFTOFF_S
+        ratio = cpu / statistics.median(t["against"][name]["cpu"]) if args.against else float("nan")
+        e, sharp = accuracy(name), accuracy(name, "leyni_sharp")
+        # leyni_sharp must lift off (leyni_sharp's 50 mm ramps throw the wheel), or its edges check nothing
+        good = (cpu <= GOAL_S and e["worst_peak_rel"] <= GOAL_PEAK and sharp["worst_peak_rel"] <= GOAL_PEAK
+                and sharp["liftoff_count"] > 0 and sharp["liftoff_edge_s"] <= GOAL_LIFTOFF_S
                 and not ratio > GOAL_RATIO)
         ok &= good
-        print(f"{name:<12}{wall:>8.3f}{cpu:>8.3f}{ratio:>7.2f}{e['steps']:>7d}{100 * e['tire_load_max_N_rel']:>7.3f}"
+        print(f"{name:<12}{cpu:>8.3f}{wall:>8.3f}{ratio:>7.2f}{e['steps']:>7d}{100 * e['tire_load_max_N_rel']:>7.3f}"
               f"{100 * e['wheel_acc_max_ms2_rel']:>7.3f}{100 * e['wheel_height_max_mm_rel']:>7.3f}"
-              f"{100 * e['wheel_rise_max_mm_rel']:>7.3f}{1000 * e['liftoff_edge_s']:>11.4f}  "
+              f"{100 * e['wheel_rise_max_mm_rel']:>7.3f}{100 * sharp['worst_peak_rel']:>8.3f}"
+              f"{1000 * sharp['liftoff_edge_s']:>11.4f}  "
               f"{e['wheel_rise_max_mm']:>8.2f}{e['wheel_acc_max_ms2']:>9.1f}  {'met' if good else 'MISSED'}")
-    print(f"goal: <= {GOAL_S} s a run, <= {GOAL_RATIO} x the --against tree, peaks within {100 * GOAL_PEAK:g} %, "
-          f"lift-off edges within {1000 * GOAL_LIFTOFF_S:g} ms")
+    print(f"goal: <= {GOAL_S} s CPU a run, <= {GOAL_RATIO} x the --against tree, peaks within {100 * GOAL_PEAK:g} % "
+          f"(leyni and leyni_sharp), leyni_sharp's lift-off edges within {1000 * GOAL_LIFTOFF_S:g} ms")
     return 0 if ok else 1
 
 
