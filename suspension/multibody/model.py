@@ -107,7 +107,9 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
              "frame_y": pl.hold("frame", 1, active=not bench)}
     mech = BUILDERS[spec["kind"]](pl, p, pts, weight=gravity > 0.0)
     # Sweep: the arm's angle is prescribed and its reaction read (see simulate.static_sweep).
-    holds["arm"] = pl.hold("swingarm", 2, active=not bench)
+    # Not on the bench: even an inactive constraint is evaluated at every residual.
+    if not bench:
+        holds["arm"] = pl.hold("swingarm", 2)
     l_ext = kinetostatic_cache.positions_mm(p, 0.0)[1] / 1000.0
     spring, damper = shock_coefficients(p, spec["damper_curve"], sc.get("model.damper_enabled", True) if bench else False,
                                         spec.get("damper_match_k", 1.0))
