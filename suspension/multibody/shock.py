@@ -6,7 +6,10 @@ compression s, mm) and the damper from the hinge sum of the curve it runs
 compression velocity (m/s). Evaluating the very same coefficients here keeps
 kinetostatics and multibody in agreement by construction. The law is compiled
 with ``exudyn.symbolic`` (20-40 % faster than a Python callback, identical
-results) -- so it may only use the operations that module converts: +, *, max.
+results to round-off) -- so it may only use the operations that module converts.
+Compiled, each hinge sum is a balanced tree of ``IfThenElse`` over its linear
+pieces: ``exudyn.symbolic`` evaluates only the branch taken, so a call costs
+log2(n) comparisons instead of n hinges (the shock was ~8 % of a Leyni run).
 """
 from __future__ import annotations
 
@@ -27,6 +30,30 @@ def _hinge(a, b, knots, changes, x, hinge_max):
     for k, c in zip(knots, changes):
         out = out + c * hinge_max(x - k, 0.0)
     return out
+
+
+def _pieces(a, b, knots, changes):
+    """The hinge sum as linear pieces: (sorted knots, [(a_j, b_j)]), piece j right of knot j - 1."""
+    order = sorted(range(len(knots)), key=lambda i: knots[i])
+    pieces = [(a, b)]
+    for i in order:
+        a, b = a - changes[i] * knots[i], b + changes[i]
+        pieces.append((a, b))
+    return [knots[i] for i in order], pieces
+
+
+def _symbolic_hinge(a, b, knots, changes, x):
+    """The hinge sum of ``x`` as a compiled binary search over its linear pieces."""
+    ks, pieces = _pieces(a, b, knots, changes)
+
+    def tree(lo, hi):
+        if lo == hi:
+            a_j, b_j = pieces[lo]
+            return esym.Real(a_j) + b_j * x
+        mid = (lo + hi + 1) // 2  # pieces[mid:] lie right of knot mid - 1
+        return esym.IfThenElse(x < esym.Real(ks[mid - 1]), tree(lo, mid - 1), tree(mid, hi))
+
+    return tree(0, len(pieces) - 1)
 
 
 def shock_coefficients(params: dict, curve: Mapping[str, Any], damper_on: bool = True, match_k: float = 1.0):
@@ -54,11 +81,8 @@ def add_shock(mbs, marker_lower, marker_upper, extended_length_m: float, spring,
     Exudyn's spring-damper force is positive in tension with deltaL = L - L0;
     with L0 the extended length, the compression is s = -1000 deltaL mm.
     """
-    def _esym_max(x, y):
-        return esym.max(x, esym.Real(y))
-
     def force(mbs, t, itemNumber, deltaL, deltaL_t, stiffness, damping, force):
-        return -shock_force_N(spring, damper, -1000.0 * deltaL, -deltaL_t, _esym_max)
+        return -(_symbolic_hinge(*spring, -1000.0 * deltaL) + _symbolic_hinge(*damper, -deltaL_t))
 
     handle = CreateSymbolicUserFunction(mbs, force, "springForceUserFunction",
                                         itemTypeName="ObjectConnectorSpringDamper")
