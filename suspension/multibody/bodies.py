@@ -28,8 +28,10 @@ class Planar:
                                                     initialVelocities=[0.0, 0.0, 0.0]))
         obj = self.mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=mass_kg, inertia=inertia_kg_m2))
         if weight and self.g != 0.0 and mass_kg > 0.0:
-            m_mass = self.mbs.AddMarker(eii.MarkerBodyMass(bodyNumber=obj))
-            self.mbs.AddLoad(eii.LoadMassProportional(markerNumber=m_mass, loadVector=[0.0, -self.g, 0.0]))
+            # The node is the centre of mass, so the weight is a force on its y coordinate alone;
+            # a coordinate load skips the mass-proportional load's per-residual Jacobian product.
+            m_y = self.mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=1))
+            self.mbs.AddLoad(eii.LoadCoordinate(markerNumber=m_y, load=-mass_kg * self.g))
         self.bodies[name] = {"node": node, "object": obj, "com": com, "mass": mass_kg, "inertia": inertia_kg_m2}
         return self.bodies[name]
 

@@ -117,7 +117,6 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
     model = Model(SC, mbs, pl, spec, frame_y_m, pts, l_ext, spring, damper, holds=holds, keep=[handle],
                   loop_markers=mech["loop"])
     model.parts_mass_kg = sum(b["mass"] for n, b in pl.bodies.items() if n != "frame")
-    m_frame_marker = pl.marker("frame", pts["O"])
     if bench:
         load_N = sc["static_load_N"]
         frame_force = load_N - model.parts_mass_kg * gravity
@@ -126,7 +125,9 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
                               f"{model.parts_mass_kg * gravity:.0f} N")
         model.frame_mass_kg = frame_force / G_M_PER_S2
         mbs.SetObjectParameter(pl.bodies["frame"]["object"], "mass", model.frame_mass_kg)
-        mbs.AddLoad(eii.LoadForceVector(markerNumber=m_frame_marker, loadVector=[0.0, -frame_force, 0.0]))
+        # The frame's node is at O, where its weight acts: a load on its y coordinate (the cheapest load).
+        m_frame_y = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=model.node("frame"), coordinate=1))
+        mbs.AddLoad(eii.LoadCoordinate(markerNumber=m_frame_y, load=-frame_force))
         _add_tire(model)
     else:
         model.axle_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=pl.marker("wheel", pts["B"]),
