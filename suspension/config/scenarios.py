@@ -88,23 +88,38 @@ class Scenario:
 
 def load_scenario(name_or_path: str, overrides: dict | None = None, override_where: str = "--set") -> Scenario:
     """Load and check a scenario; ``overrides`` are flat keys without the 'scenario.' prefix."""
+    return scenario_overrider(name_or_path, override_where)(overrides)
+
+
+def scenario_overrider(name_or_path: str, override_where: str = "--set"):
+    """The scenario file read and checked once: a function ``overrides -> Scenario``.
+
+    For a design that sets scenario keys at every point: each call checks only
+    the overridden keys, then the cross-checks of the whole (they depend on
+    the new values), with the same messages :func:`load_scenario` gives.
+    Reading and validating the file per point cost ~2 ms of a study's ~3 ms
+    planning per row.
+    """
     path = find(name_or_path, "scenarios")
     doc = load_yaml(path)
     flat, lines, file = flatten(doc), dict(doc.lines), str(path)
-    values, problems = validate(flat, SCENARIO_SCHEMA, file=file, lines=lines, ignore=("road.",))
-    overrides = dict(overrides or {})
-    values, found = apply_overrides(values, overrides, SCENARIO_SCHEMA, override_where, prefix="scenario.",
-                                    passthrough=("road.",))
-    raise_if(problems + found)  # the file's and the overrides' problems in one pass
+    checked, file_problems = validate(flat, SCENARIO_SCHEMA, file=file, lines=lines, ignore=("road.",))
 
-    def where(key):  # file/line of a key: the override if it came from one
-        if key in overrides:
-            return override_where, None, f"scenario.{key}"
-        return file, lines.get(key), key
+    def with_overrides(overrides: dict | None = None) -> Scenario:
+        overrides = dict(overrides or {})
+        values, found = apply_overrides(checked, overrides, SCENARIO_SCHEMA, override_where, prefix="scenario.",
+                                        passthrough=("road.",))
+        raise_if(file_problems + found)  # the file's and the overrides' problems in one pass
 
-    problems = _cross_checks(values, where)
-    raise_if(problems)
-    return Scenario(name=path.stem, kind=values["kind"], params=values, file=file, lines=lines)
+        def where(key):  # file/line of a key: the override if it came from one
+            if key in overrides:
+                return override_where, None, f"scenario.{key}"
+            return file, lines.get(key), key
+
+        raise_if(_cross_checks(values, where))
+        return Scenario(name=path.stem, kind=values["kind"], params=values, file=file, lines=lines)
+
+    return with_overrides
 
 
 def _cross_checks(v: dict, where) -> list[Problem]:

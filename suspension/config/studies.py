@@ -88,6 +88,8 @@ class Study:
     responses: list[str] = field(default_factory=list)
     problems: list[Problem] = field(default_factory=list)
     yaml_problems: list[Problem] = field(default_factory=list)
+    #: The scenario file read and checked once (see scenario_with).
+    _scenario_overrider: Any = field(default=None, init=False, repr=False, compare=False)
 
     def problem(self, message: str, key: str) -> None:
         self.problems.append(Problem(message, self.file, line_of(key, self.lines), key))
@@ -116,10 +118,23 @@ class Study:
         if head != "scenario":
             return None
         try:
-            load_scenario_with(self.scenario_name, {**self.scenario_overrides, rest: value}, self.file)
+            self.scenario_with({rest: value})
         except ConfigError as err:
             return "; ".join(p.message for p in err.problems)
         return None
+
+    def scenario_with(self, overrides: dict):
+        """The study's scenario with ``overrides`` on top of its own (flat keys, no 'scenario.').
+
+        The scenario file is read and checked once per study, then only the
+        overridden keys and the cross-checks per call: a design point costs
+        that, not a file parse (see ``config.scenarios.scenario_overrider``).
+        """
+        from .scenarios import scenario_overrider
+
+        if self._scenario_overrider is None:
+            self._scenario_overrider = scenario_overrider(self.scenario_name, self.file)
+        return self._scenario_overrider({**self.scenario_overrides, **overrides})
 
 
 def line_of(key: str, lines: dict[str, int]) -> int | None:

@@ -65,7 +65,6 @@ def iter_plan(study: Study, points, simulate: str | None = None):
     for a scenario or spec that cannot be resolved); ``replicate, road_seed``
     in a replicated design (see :func:`.replicates.planned`).
     """
-    from ..config.studies import load_scenario_with
     from ..config.runspec import resolve
 
     scenarios: dict = {}
@@ -83,9 +82,7 @@ def iter_plan(study: Study, points, simulate: str | None = None):
             resolved.clear()
         if scen_key not in scenarios:
             try:
-                scenarios[scen_key] = (load_scenario_with(study.scenario_name,
-                                                          {**study.scenario_overrides, **scen_over},
-                                                          study.file) if scen_over else study.scenario, "")
+                scenarios[scen_key] = (study.scenario_with(scen_over) if scen_over else study.scenario, "")
             except ConfigError as err:
                 scenarios[scen_key] = (None, str(err).replace("\n", "; "))
         scenario, scen_error = scenarios[scen_key]
