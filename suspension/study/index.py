@@ -170,15 +170,26 @@ class RunIndex:
             frame[m] = pd.to_numeric(frame[m], errors="coerce").astype(float)
         return frame
 
-    def unparsable(self) -> list[str]:
-        """run_ids whose stored record is not whole (metrics or static not a JSON object, bad status)."""
+    def unparsable(self, specs: bool = True) -> list[str]:
+        """run_ids whose stored record is not whole (metrics, static or wheel not a JSON object, bad status).
+
+        SQLite screens every row in C (``json_valid``: ~1 s per million rows,
+        so every ``run`` can afford it) and Python decides on the few it
+        flags (SQLite's JSON has no NaN, which ``static`` may hold).
+        ``specs`` also decompresses and parses every stored spec in Python
+        (~0.1 ms a row), which only ``rerun`` reads: ``gc --check`` does, ``run`` not.
+        """
+        objects = " AND ".join(f"CASE WHEN json_valid({c}) THEN json_type({c}) END IS 'object'"
+                               for c in ("metrics", "static", "wheel"))
+        marks = ",".join("?" * len(STATUSES))
+        sql = "SELECT run_id, status, metrics, static, spec, wheel FROM runs"
+        rows = self.db.execute(sql if specs else f"{sql} WHERE NOT (status IN ({marks}) AND {objects})",
+                               () if specs else STATUSES)
         bad = []
-        for run_id, status, metrics, static, spec, wheel in self.db.execute(
-                "SELECT run_id, status, metrics, static, spec, wheel FROM runs"):
+        for run_id, status, metrics, static, spec, wheel in rows:
             try:
-                ok = status in STATUSES and isinstance(json.loads(metrics), dict) \
-                    and isinstance(json.loads(static), dict) and isinstance(json.loads(wheel), dict)
-                if ok and spec is not None:
+                ok = status in STATUSES and all(isinstance(json.loads(t), dict) for t in (metrics, static, wheel))
+                if ok and specs and spec is not None:
                     json.loads(zlib.decompress(spec))
             except (ValueError, TypeError, zlib.error):
                 ok = False

@@ -246,8 +246,8 @@ class Store:
 
     # --- corruption -----------------------------------------------------------
     def check(self) -> list[str]:
-        """One line per unreadable record or part (nothing is changed)."""
-        return [line for line, _ in self._problems()]
+        """One line per unreadable record (its spec too) or part (nothing is changed)."""
+        return [line for line, _ in self._problems(specs=True)]
 
     def heal(self) -> list[str]:
         """Move every unreadable record aside into ``quarantine/``; its run is then simply missing.
@@ -258,13 +258,14 @@ class Store:
         (and keeps in :attr:`notes`) one line per record moved.
         """
         lines = []
-        for line, fix in self._problems():
+        for line, fix in self._problems(specs=False):
             fix()
             lines.append(line + " -> moved to quarantine/, will run again")
         self.notes += lines
         return lines
 
-    def _problems(self):
+    def _problems(self, specs: bool):
+        """(line, fix) per unreadable record or part; ``specs``: also decode every stored spec (slow)."""
         import pyarrow.parquet as pq
 
         out = []
@@ -285,7 +286,7 @@ class Store:
                 out.append((f"{self.index_path}: unreadable run index ({str(err)[:80]})", move_index))
                 return out
         if self.index_path.is_file():
-            for run_id in self.index.unparsable():
+            for run_id in self.index.unparsable(specs):
                 out.append((f"{self.index_path}: run {run_id}: unreadable record",
                             lambda r=run_id: self._quarantine_row(r)))
             for digest in self.index.bad_curves():

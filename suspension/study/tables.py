@@ -126,14 +126,16 @@ def _curves(store, frame, has_index: bool) -> None:
 
     schema = pa.schema([("run_id", pa.string()), ("point", pa.int64()), ("suspension", pa.string()),
                         ("wt_mm", pa.float64()), ("quantity", pa.string()), ("value", pa.float64())])
+    quantities = pa.array(list(QUANTITIES), pa.string())
     digests = store.index.curve_digests() if has_index else {}
     blocks: dict[str, tuple] = {}
     with store.dir.open_write("curves.parquet") as fh, pq.ParquetWriter(fh, schema) as writer:
         feasible = frame.loc[frame["status"] != "infeasible", list(_KEYS)]
         wrote = False
         for start in range(0, len(feasible), CHUNK_ROWS):
-            cols: dict[str, list] = {c: [] for c in COLUMNS}
-            for run_id, point, suspension in feasible.iloc[start:start + CHUNK_ROWS].itertuples(index=False):
+            part = feasible.iloc[start:start + CHUNK_ROWS]
+            rows, parts = [], []  # table rows with a curve; their (wt, quantity index, value) blocks
+            for i, run_id in enumerate(part["run_id"].tolist()):
                 digest = digests.get(run_id)
                 if digest is None:
                     continue
@@ -143,19 +145,20 @@ def _curves(store, frame, has_index: bool) -> None:
                     curve = store.index.curve_text(digest)
                     wt = np.asarray(curve["wt_mm"], dtype=float)
                     blocks[digest] = (np.tile(wt, len(QUANTITIES)),
-                                      np.repeat(np.array(QUANTITIES, dtype=object), wt.size),
+                                      np.repeat(np.arange(len(QUANTITIES), dtype=np.int32), wt.size),
                                       np.concatenate([np.asarray(curve[q], dtype=float) for q in QUANTITIES]))
-                wt, quantity, value = blocks[digest]
-                n = wt.size
-                cols["run_id"].append(np.full(n, run_id, dtype=object))
-                cols["point"].append(np.full(n, point, dtype=np.int64))
-                cols["suspension"].append(np.full(n, suspension, dtype=object))
-                cols["wt_mm"].append(wt)
-                cols["quantity"].append(quantity)
-                cols["value"].append(value)
-            if cols["run_id"]:
-                writer.write_table(pa.table({c: np.concatenate(cols[c]) for c in COLUMNS}, schema=schema))
-                wrote = True
+                rows.append(i)
+                parts.append(blocks[digest])
+            if not rows:
+                continue
+            # Each row's keys repeated over its block by Arrow's take (in C), not as Python strings.
+            take = pa.array(np.repeat(np.asarray(rows, dtype=np.int64), [p[0].size for p in parts]))
+            cols = {c: pa.array(part[c].to_numpy(), schema.field(c).type).take(take) for c in _KEYS}
+            cols["wt_mm"] = pa.array(np.concatenate([p[0] for p in parts]))
+            cols["quantity"] = quantities.take(pa.array(np.concatenate([p[1] for p in parts])))
+            cols["value"] = pa.array(np.concatenate([p[2] for p in parts]))
+            writer.write_table(pa.table({c: cols[c] for c in COLUMNS}, schema=schema))
+            wrote = True
         if not wrote:
             writer.write_table(schema.empty_table())
 
