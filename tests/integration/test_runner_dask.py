@@ -55,7 +55,8 @@ def test_local_cluster_faults(tmp_path):
     frame = run(tmp_path, FAULTS, "f", executor="dask", workers=2)
     assert dict(zip(frame["eccentric.spring.gas_force_N"], frame["status"])) == {
         84.5: "ok", 1.0: "failed", 2.0: "timeout", 3.0: "failed"}
-    assert frame.loc[3, "error"] == "worker died"
+    # The run dies in its Dask worker's child process, which the child pool reports with its exit code.
+    assert frame.loc[3, "error"] in ("worker died", "worker died (exit code 3)")
 
 
 def _spawn(args, env, log):

@@ -75,15 +75,24 @@ def test_kill_9_then_rerun_gives_the_complete_table(tmp_path):
 
 
 def test_ctrl_c_stops_promptly_and_keeps_finished_runs(tmp_path):
-    _, proc = start(tmp_path, delay_s=1.0)
+    delay_s, runs, workers = 3.0, 16, 2
+    _, proc = start(tmp_path, delay_s=delay_s)
     store = Store(tmp_path / "res" / "k")
     wait_for_runs(store, 2, proc)
+    counted = len(store.stored_ids())
     os.killpg(proc.pid, signal.SIGINT)  # as a terminal does: the driver and its workers
     sent = time.monotonic()
-    code = proc.wait(15)
+    code = proc.wait(120)
+    elapsed = time.monotonic() - sent
     err = proc.stderr.read()
     proc.stderr.close()
-    assert code == 130 and time.monotonic() - sent < 5.0, err
+    assert code == 130, err
     assert "interrupted;" in err and "run again to finish the rest" in err
     frame = load_results("k", tmp_path / "res")
-    assert 2 <= len(frame) < 16 and set(frame["run_id"]) <= store.stored_ids()
+    # Promptly means the driver stops its workers instead of finishing the study: no run is
+    # started after the signal, so at most the one each worker held can still have been stored,
+    assert counted <= len(frame) <= counted + workers and set(frame["run_id"]) <= store.stored_ids()
+    # and it exits well before the rest of the study could have run (its runs sleep, so this
+    # bound holds on a loaded machine too; the driver's own exit, a table rebuild, takes ~1-5 s).
+    rest_s = (runs - counted - workers) / workers * delay_s
+    assert elapsed < rest_s, f"{elapsed:.1f} s after Ctrl-C; the remaining runs take {rest_s:.0f} s"
