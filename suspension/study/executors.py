@@ -94,6 +94,26 @@ def _dask_task(task: Task) -> RunRecord:
     return next(iter(child.run_kept([task])))
 
 
+def _dask_warm(simulate: str | None = None) -> bool:
+    """Start this Dask worker's child process now (its fork server imports the model: seconds).
+
+    Run on every worker when the executor starts, so that no run's time (or
+    timeout) carries the start-up and all workers are ready at once.
+    """
+    import multiprocessing
+
+    if multiprocessing.current_process().daemon or "pool" in _DASK_CHILD:
+        return False
+    _DASK_CHILD["pool"] = ProcessPool(1)
+    _DASK_CHILD["pool"].start(simulate)
+    return True
+
+
+#: Tasks submitted ahead per Dask worker thread: enough that none waits for the next,
+#: few enough that a study of 10^6 runs is never held whole by the client or the scheduler.
+DASK_AHEAD = 4
+
+
 class Dask:
     """``dask.distributed``: a LocalCluster of ``workers`` processes, or ``scheduler``.
 
@@ -143,6 +163,10 @@ class Dask:
             if pending is not None and not self.scheduler:
                 self.workers = max(1, min(self.workers, pending))
             self._connect()
+            try:
+                self._client.run(_dask_warm, simulate)
+            except Exception:  # noqa: BLE001 -- a worker that cannot warm up reports it with its first run
+                pass
 
     def run(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
         from distributed import as_completed
@@ -152,10 +176,24 @@ class Dask:
         try:
             # Unique keys: a long-lived scheduler may still remember a run_id from another study.
             tag = uuid.uuid4().hex[:8]
-            futures = {self._client.submit(_dask_task, t, key=f"suspension-{t['run_id']}-{tag}", pure=False): t
-                       for t in tasks}
-            for future in as_completed(futures):
+            pending = iter(tasks)
+            futures: dict = {}
+            done = as_completed()
+
+            def submit() -> None:
+                task = next(pending, None)
+                if task is not None:
+                    future = self._client.submit(_dask_task, task, key=f"suspension-{task['run_id']}-{tag}",
+                                                 pure=False)
+                    futures[future] = task
+                    done.add(future)
+
+            threads = sum(self._client.nthreads().values()) or self.workers
+            for _ in range(DASK_AHEAD * threads):  # a window, refilled as runs finish
+                submit()
+            for future in done:
                 task = futures.pop(future)
+                submit()
                 yield self._record(future, task)
             finished = True
         finally:
