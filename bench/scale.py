@@ -44,10 +44,10 @@ execution: {{workers: 2}}
 DRIVER = """\
 import resource, sys, time
 from suspension.study.runner import run
-t0 = time.perf_counter()
+t0, c0 = time.perf_counter(), time.process_time()
 s = run(sys.argv[1], results_dir=sys.argv[2], executor="process", workers=2, _simulate="scale:instant")
 print("RESULT", time.perf_counter() - t0, s["runs_executed"], s["rows"],
-      resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, flush=True)
+      resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, time.process_time() - c0, flush=True)
 """
 _COUNTED = re.compile(r": (\d+)/(\d+) runs")
 
@@ -61,14 +61,25 @@ def _env() -> dict:
     return {**os.environ, "PYTHONPATH": os.pathsep.join([str(HERE), str(REPO), os.environ.get("PYTHONPATH", "")])}
 
 
-def _drive(study: Path, results: Path) -> tuple[float, int, int, float]:
+def _children_cpu_s() -> float:
+    import resource
+
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def _drive(study: Path, results: Path) -> tuple[float, int, int, float, float, float]:
+    """(wall s, runs executed, rows, driver peak RSS MB, driver CPU s of the run, CPU s of all processes)."""
+    before = _children_cpu_s()
     out = subprocess.run([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(),
                          capture_output=True, text=True, check=False)
     line = [ln for ln in out.stdout.splitlines() if ln.startswith("RESULT")]
     if out.returncode != 0 or not line:
         raise SystemExit(f"scale: driver failed ({out.returncode}): {out.stderr[-2000:]}")
-    wall, executed, rows, rss_mb = line[0].split()[1:]
-    return float(wall), int(executed), int(rows), float(rss_mb)
+    wall, executed, rows, rss_mb, cpu = line[0].split()[1:]
+    # The driver's process with every descendant it reaped (the workers, through the fork
+    # server) and its imports: an upper bound of the framework's CPU.
+    return float(wall), int(executed), int(rows), float(rss_mb), float(cpu), _children_cpu_s() - before
 
 
 def _prepass_s() -> float:
@@ -103,13 +114,17 @@ def _kill_and_resume(study: Path, results: Path, runs: int) -> str:
     store = Store(results / study.stem)
     stored = len(store.stored_ids())
     store.close()
-    wall, executed, rows, _ = _drive(study, results)
+    wall, executed, rows, *_ = _drive(study, results)
     table = pd.read_parquet(results / study.stem / "runs.parquet", columns=["run_id", "point", "suspension"])
     complete = len(table) == runs and not table.duplicated(["point", "suspension"]).any()
     verdict = "ok" if complete and stored >= counted and executed == runs - stored else "FAILED"
     return (f"killed after {counted} runs counted, {stored} stored (nothing counted lost: {stored >= counted}); "
             f"resumed {executed} runs in {wall:.1f} s; table {len(table)} rows, complete without duplicates: "
             f"{complete}  [{verdict}]")
+
+
+def _load() -> str:
+    return f"{os.getloadavg()[0]:.1f}"
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -125,13 +140,15 @@ def main(argv: list[str] | None = None) -> None:
         tmp = Path(tmp)
         study = tmp / "scale.yaml"
         study.write_text(STUDY.format(speeds=speeds, heights=heights))
-        wall, executed, rows, rss = _drive(study, tmp / "res")
-        print(f"  {rows} runs from scratch, process pool, 2 workers: {wall:.1f} s, "
-              f"{1000 * wall / max(1, executed):.2f} ms per run (goal <= 1 ms), driver peak RSS {rss:.0f} MB "
-              f"(goal <= 1024 MB)")
-        again, executed, _, rss2 = _drive(study, tmp / "res")
-        print(f"  cached re-run: {again:.1f} s, {executed} executed, driver peak RSS {rss2:.0f} MB (goal <= 10 s)")
-        print("  kill -9 mid-way, then run: " + _kill_and_resume(study, tmp / "kill", runs))
+        wall, executed, rows, rss, cpu, total = _drive(study, tmp / "res")
+        n = max(1, executed)
+        print(f"  {rows} runs from scratch, process pool, 2 workers (load {_load()}): {wall:.1f} s, "
+              f"{1000 * wall / n:.2f} ms per run (goal <= 1 ms); CPU per run: driver {1000 * cpu / n:.2f} ms, "
+              f"all processes {1000 * total / n:.2f} ms; driver peak RSS {rss:.0f} MB (goal <= 1024 MB)")
+        again, executed, _, rss2, cpu2, total2 = _drive(study, tmp / "res")
+        print(f"  cached re-run (load {_load()}): {again:.1f} s (driver CPU {cpu2:.1f} s, with start-up and "
+              f"imports {total2:.1f} s), {executed} executed, driver peak RSS {rss2:.0f} MB (goal <= 10 s)")
+        print(f"  kill -9 mid-way, then run (load {_load()}): " + _kill_and_resume(study, tmp / "kill", runs))
 
 
 if __name__ == "__main__":
