@@ -5,7 +5,7 @@ from run 20 on (the first runs fill caches and import lazily). Goal: <= 0.05 MB
 per run, so that a worker does not need recycling for its memory.
 
     python bench/memory.py [--runs 200] [--scenario leyni] [--suspension eccentric]
-    python bench/memory.py --pool [--runs 1000]   (2 pool workers, recycling off, then on)
+    python bench/memory.py --pool [--runs 1000] [--recycling off|on|both]   (2 pool workers)
 
 ``--pool`` runs a real study's runs on a 2-worker process pool, first with
 recycling off (goal: each worker grows <= 0.05 MB per run), then on (goal: no
@@ -95,12 +95,13 @@ def main(argv=None) -> None:
     parser.add_argument("--scenario", default="leyni")
     parser.add_argument("--suspension", default="eccentric")
     parser.add_argument("--pool", action="store_true", help="2 pool workers, recycling off then on")
+    parser.add_argument("--recycling", choices=("off", "on", "both"), default="both", help="with --pool")
     args = parser.parse_args(argv)
     if args.pool:
         import tempfile
 
         with tempfile.TemporaryDirectory() as tmp:
-            for recycle in (False, True):
+            for recycle in {"off": (False,), "on": (True,), "both": (False, True)}[args.recycling]:
                 print("\n".join(pool_memory(args.runs, recycle, Path(tmp))), flush=True)
         return
     t0 = time.perf_counter()

@@ -69,7 +69,7 @@ def _children_cpu_s() -> float:
 
 
 def _drive(study: Path, results: Path) -> tuple[float, int, int, float, float, float]:
-    """(wall s, runs executed, rows, driver peak RSS MB, driver CPU s of the run, CPU s of all processes)."""
+    """(wall s, runs executed, rows, driver peak RSS MB, driver CPU s of the run, of the whole process)."""
     before = _children_cpu_s()
     out = subprocess.run([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(),
                          capture_output=True, text=True, check=False)
@@ -77,8 +77,8 @@ def _drive(study: Path, results: Path) -> tuple[float, int, int, float, float, f
     if out.returncode != 0 or not line:
         raise SystemExit(f"scale: driver failed ({out.returncode}): {out.stderr[-2000:]}")
     wall, executed, rows, rss_mb, cpu = line[0].split()[1:]
-    # The driver's process with every descendant it reaped (the workers, through the fork
-    # server) and its imports: an upper bound of the framework's CPU.
+    # The driver process with its imports and start-up (its workers are children of the fork
+    # server, which is not reaped, so their CPU is not in this figure).
     return float(wall), int(executed), int(rows), float(rss_mb), float(cpu), _children_cpu_s() - before
 
 
@@ -144,7 +144,7 @@ def main(argv: list[str] | None = None) -> None:
         n = max(1, executed)
         print(f"  {rows} runs from scratch, process pool, 2 workers (load {_load()}): {wall:.1f} s, "
               f"{1000 * wall / n:.2f} ms per run (goal <= 1 ms); CPU per run: driver {1000 * cpu / n:.2f} ms, "
-              f"all processes {1000 * total / n:.2f} ms; driver peak RSS {rss:.0f} MB (goal <= 1024 MB)")
+              f"driver with its start-up {1000 * total / n:.2f} ms; driver peak RSS {rss:.0f} MB (goal <= 1024 MB)")
         again, executed, _, rss2, cpu2, total2 = _drive(study, tmp / "res")
         print(f"  cached re-run (load {_load()}): {again:.1f} s (driver CPU {cpu2:.1f} s, with start-up and "
               f"imports {total2:.1f} s), {executed} executed, driver peak RSS {rss2:.0f} MB (goal <= 10 s)")

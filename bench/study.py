@@ -71,7 +71,11 @@ def main(argv: list[str] | None = None) -> None:
     # Enough runs that starting the workers (spawn + Exudyn import, ~1 s) is amortised
     # as it is in real studies; the ratio is the executor's, not the start-up's.
     parser.add_argument("--runs", type=int, default=64)
+    parser.add_argument("--dask-only", type=int, metavar="ROUNDS", default=0,
+                        help="only item 3, ROUNDS times alternating (pool, dask), and the median ratio")
     args = parser.parse_args(argv or [])
+    if args.dask_only:
+        return _dask_rounds(args.runs, args.dask_only)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         path = _study(tmp, SWEEP.format(num=max(1, args.runs // 2)), "sweep")
@@ -110,6 +114,30 @@ def main(argv: list[str] | None = None) -> None:
         note = "" if summary["runs_executed"] == 0 else \
             f" [{summary['runs_executed']} runs re-executed: model code changed during the benchmark]"
         print(f"  re-run of a finished {summary['rows']}-row study: {again:.2f} s  (goal < 2 s){note}")
+
+
+def _dask_rounds(runs: int, rounds: int) -> None:
+    """Item 3 alone: the process pool and the LocalCluster alternately on one study, both warmed."""
+    import os
+    import statistics
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        path = _study(tmp, SWEEP.format(num=max(1, runs // 2)), "sweep")
+        warm = _study(tmp, SWEEP.format(num=1), "warm")
+        runner.run(warm, results_dir=tmp / "warm", executor="process", workers=1, stream=io.StringIO())
+        runner.run(warm, results_dir=tmp / "warm-dask", executor="dask", workers=2, stream=io.StringIO())
+        ratios = []
+        for i in range(rounds):
+            two = _timed(lambda: runner.run(path, results_dir=tmp / "p2", force=True, executor="process",
+                                            workers=2, stream=io.StringIO()))[0]
+            dask = _timed(lambda: runner.run(path, results_dir=tmp / "dask", force=True, executor="dask",
+                                             workers=2, stream=io.StringIO()))[0]
+            ratios.append(two / dask)
+            print(f"  round {i + 1}: process pool {two:.1f} s, dask LocalCluster {dask:.1f} s: {two / dask:.2f}x "
+                  f"(load {os.getloadavg()[0]:.1f})", flush=True)
+        print(f"  dask vs process pool, 2 workers, {runs} runs, median of {rounds}: "
+              f"{statistics.median(ratios):.2f}x  (goal >= 0.9x)")
 
 
 if __name__ == "__main__":

@@ -51,6 +51,15 @@ def _dumps(value) -> str:
     return json.dumps(value, default=_json_default, allow_nan=True)
 
 
+def encode_spec(spec: dict) -> bytes:
+    """A run spec as the index stores it: zlib-compressed JSON."""
+    return zlib.compress(_dumps(spec).encode(), 1)
+
+
+def decode_spec(blob: bytes) -> dict:
+    return json.loads(zlib.decompress(blob))
+
+
 def _finite(metrics: dict) -> dict:
     """Metrics as JSON that SQLite parses: non-finite floats as their text ("nan", "inf")."""
     out = {}
@@ -91,14 +100,17 @@ class RunIndex:
         self.db.close()
 
     # --- runs --------------------------------------------------------------
-    def put_many(self, items: list[tuple[dict, dict | None]], curves: Sequence[tuple[str, str, str]] = ()) -> None:
-        """Store ``(record, spec)`` pairs and ``(run_id, digest, text)`` curves in one transaction."""
+    def put_many(self, items: list, curves: Sequence[tuple[str, str, str]] = ()) -> None:
+        """Store ``(record, spec[, blob])`` and ``(run_id, digest, text)`` curves in one transaction.
+
+        ``blob``: the spec as :func:`encode_spec` made it, when the caller has it already.
+        """
         rows: list = []
         names: set[str] = set()
-        for record, spec in items:
+        for record, spec, *given in items:
             metrics = record.get("metrics") or {}
             names.update(metrics)
-            blob = zlib.compress(_dumps(spec).encode(), 1) if spec is not None else None
+            blob = given[0] if given and given[0] is not None else encode_spec(spec) if spec is not None else None
             rows.append((record["run_id"], record["status"], record.get("error") or "",
                          float(record.get("wall_s") or 0.0), record.get("timeout_s"), _dumps(_finite(metrics)),
                          _dumps(record.get("static") or {}), record.get("host"), record.get("pid"), blob,
@@ -126,7 +138,7 @@ class RunIndex:
         rec["metrics"] = {k: float(v) for k, v in json.loads(rec["metrics"]).items()}
         rec["static"] = json.loads(rec["static"])
         rec["wheel"] = {k: float(v) for k, v in json.loads(rec["wheel"]).items()}
-        rec["spec"] = json.loads(zlib.decompress(rec["spec"])) if rec["spec"] is not None else None
+        rec["spec"] = decode_spec(rec["spec"]) if rec["spec"] is not None else None
         return rec
 
     def raw_row(self, run_id: str) -> dict | None:

@@ -1,13 +1,16 @@
-"""A process pool that survives its workers: one task per worker at a time.
+"""A process pool that survives its workers: each worker runs its own queue of tasks, in order.
 
 ``concurrent.futures.ProcessPoolExecutor`` cannot kill one task (a timeout)
 and treats one dead worker as a broken pool (every pending run lost). Here
 each worker has its own pipe; the driver waits on the pipes and the process
 sentinels together, so a worker that exits, segfaults or overruns its
-``timeout_s`` costs exactly the run it held, and a fresh worker takes its
-place. Workers are started with ``spawn``: nothing of the driver (threads,
-open files, a half-built model) leaks into them, and the model is built in
-the worker from the plain spec it receives.
+``timeout_s`` costs exactly the run it was running, a fresh worker takes its
+place, and the tasks queued behind it go to the others. Runs of
+:data:`AHEAD_S` or more are sent one at a time; shorter ones a few ahead, so
+that a worker never idles waiting for a busy driver. Workers are forked from
+a fork server (a clean process that imported the model once), never from the
+driver: nothing of it (threads, open files, a half-built model) leaks into
+them, and the model is built in the worker from the plain spec it receives.
 """
 from __future__ import annotations
 

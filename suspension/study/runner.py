@@ -2,7 +2,7 @@
 
 The driver (this module) never builds a model. It streams the plan once,
 keeping the table's columns and spooling the rows to run to an anonymous
-temporary file, which the pool then pulls from, one spec per free worker, so
+temporary file, which the pool then pulls from as its workers need tasks, so
 no spec per row is held in memory; it commits records to
 the run index in small batches before counting them (see :class:`_Batch` and
 :mod:`.index`) and rebuilds the tables at the end, also after Ctrl-C, so an
@@ -22,7 +22,7 @@ from typing import Iterable
 from ..errors import UsageError
 from ..safe_io import check_name
 from ..folders import user_folder
-from . import code_version, design_check, executors, plan as plans, plan_cache, wheel_columns
+from . import code_version, design_check, executors, index as run_index, plan as plans, plan_cache, wheel_columns
 from .progress import Progress
 from .spool import Spool
 from .store import Store
@@ -132,7 +132,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                 seen.add(rid)
                 if needs(rid):
                     todo += 1
-                    spool.put({k: row[k] for k in ("run_id", "spec", "params", "status", "error")})
+                    spool.put(_spooled(row))
                 elif rid not in have_curves and stored[rid][0] != "infeasible":
                     _fill_curve(store, rid, row, solved)
         del seen, solved
@@ -147,7 +147,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         if todo:
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
             pool.start(simulate, todo)
-        inflight: dict = {}  # specs of the runs handed out and not yet back: a few per worker
+        inflight: dict = {}  # (spec, stored form) of the runs handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
         results = pool.run(tasks) if todo else iter(())
         for record in results:
@@ -155,7 +155,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                 refused = record["error"]
                 results.close()  # stops the executor; what finished is stored
                 break
-            batch.add(record, inflight.pop(record["run_id"], None))
+            batch.add(record, *inflight.pop(record["run_id"], (None, None)))
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -199,11 +199,12 @@ class _Batch:
         self.items: list = []
         self.last = time.monotonic()
 
-    def add(self, record: RunRecord, spec) -> None:
+    def add(self, record: RunRecord, spec, blob: bytes | None = None) -> None:
+        """Queue a record with its spec (and the spec's stored form, if already encoded)."""
         record.setdefault("timeout_s", self.limit)
         if record["status"] != "infeasible":  # the numbers at sag, kept with the run (.wheel_columns)
             record["wheel"] = self.wheel.of(spec)
-        self.items.append((record, spec))
+        self.items.append((record, spec, blob))
         if len(self.items) >= BATCH_RUNS or time.monotonic() - self.last >= BATCH_S:
             self.flush()
 
@@ -211,7 +212,7 @@ class _Batch:
         items, self.items = self.items, []
         self.store.write_many(items)
         self.last = time.monotonic()
-        for record, _ in items:
+        for record, *_ in items:
             self.counts[record["status"]] = self.counts.get(record["status"], 0) + 1
             self.progress.update(record["status"])
 
@@ -226,18 +227,34 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
     judged: dict = {}
     for row in spool:
         stub: Task = {"run_id": row["run_id"]}
+        blob = row["spec_blob"]
+        spec = run_index.decode_spec(blob) if blob is not None else None
         if row["status"]:
-            batch.add(base_record(stub, row["status"], row["error"]), row["spec"])
+            batch.add(base_record(stub, row["status"], row["error"]), spec, blob)
             continue
         if len(judged) > plans.PLAN_CACHE:
             judged.clear()
-        verdict = _feasibility(row["params"], row["run_id"], store, judged)
+        verdict = _feasibility(row["params"] or spec["params"], row["run_id"], store, judged)
         if verdict is not None:
-            batch.add(base_record(stub, "infeasible", verdict), row["spec"])
+            batch.add(base_record(stub, "infeasible", verdict), spec, blob)
             continue
-        inflight[row["run_id"]] = row["spec"]
-        yield {"run_id": row["run_id"], "spec": row["spec"], "expect": expect, "simulate": simulate,
+        inflight[row["run_id"]] = (spec, blob)
+        yield {"run_id": row["run_id"], "spec": spec, "expect": expect, "simulate": simulate,
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
+
+
+def _spooled(row: dict) -> dict:
+    """What pass 2 needs of a planned row, the spec already in the form the index stores.
+
+    The spec is encoded once, here (~0.2 ms): pass 2 decodes it for the
+    worker and the index stores these very bytes. The spec's JSON form is
+    the one ``rerun`` has always run from, equal to the planned spec (plain
+    data: no tuples, arrays or non-text keys). Its params are the row's.
+    """
+    spec = row["spec"]
+    return {"run_id": row["run_id"], "status": row["status"], "error": row["error"],
+            "spec_blob": run_index.encode_spec(spec) if spec is not None else None,
+            "params": row["params"] if spec is None else None}
 
 
 def _fill_curve(store, run_id: str, row: dict, solved: dict) -> None:

@@ -126,13 +126,15 @@ class Store:
             return {}
         return self.index.statuses()
 
-    def write_many(self, items: list[tuple[dict, dict | None]]) -> None:
-        """Store finished runs in one transaction: each ``(record, spec)``.
+    def write_many(self, items: list) -> None:
+        """Store finished runs in one transaction: each ``(record, spec)`` or ``(record, spec, blob)``.
+
+        ``blob``: the spec already encoded by :func:`.index.encode_spec` (or None).
 
         Signals and spectra go first to their own parts, so a stored record implies them.
         """
         batch = []
-        for record, spec in items:
+        for record, spec, *blob in items:
             record = dict(record)
             signals = record.pop("signals", None)
             if signals and "t_s" in signals:
@@ -141,7 +143,7 @@ class Store:
             if spectra is not None:
                 self.dir.write_bytes(f"{SPECTRA_DIR}/{record['run_id']}.parquet",
                                      spectra_form(record["run_id"], spectra))
-            batch.append((record, spec))
+            batch.append((record, spec, blob[0] if blob else None))
         if batch or self._curves:
             self.index.put_many(batch, self._curves)
             self._curves = []
