@@ -163,8 +163,9 @@ class Dask:
             if pending is not None and not self.scheduler:
                 self.workers = max(1, min(self.workers, pending))
             self._connect()
+            client: Any = self._client
             try:
-                self._client.run(_dask_warm, simulate)
+                client.run(_dask_warm, simulate)
             except Exception:  # noqa: BLE001 -- a worker that cannot warm up reports it with its first run
                 pass
 

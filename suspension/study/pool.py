@@ -236,11 +236,11 @@ class ProcessPool:
     def _collect(self, pending: "_Lazy"):
         busy = [s for s in self._slots if s.queue]
         now = time.monotonic()
-        deadlines = [s.started + s.task["timeout_s"] for s in busy if s.task.get("timeout_s") and s.ready]
+        deadlines = [s.started + s.queue[0][0]["timeout_s"] for s in busy if s.queue[0][0].get("timeout_s") and s.ready]
         wait_s = min([_POLL_S] + [max(0.0, d - now) for d in deadlines])
         ready = set(wait([s.conn for s in busy] + [s.proc.sentinel for s in busy], timeout=wait_s))
         for slot in busy:
-            records = []
+            records: list = []
             if slot.conn in ready or slot.proc.sentinel in ready:
                 try:
                     while slot.queue and slot.conn.poll():  # everything it has sent, not one per wake-up
@@ -258,7 +258,7 @@ class ProcessPool:
                                                       time.monotonic() - slot.started))
                     self._drop(slot, pending, skip_first=True)
             elif slot.overdue():
-                records.append(worker.timeout_record(slot.task))
+                records.append(worker.timeout_record(slot.queue[0][0]))
                 self._drop(slot, pending, skip_first=True)
             if slot in self._slots and self._worn(slot):
                 self._retire(slot, pending)

@@ -234,7 +234,8 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
             continue
         if len(judged) > plans.PLAN_CACHE:
             judged.clear()
-        verdict = _feasibility(row["params"] or spec["params"], row["run_id"], store, judged)
+        params = row["params"] if spec is None else spec["params"]
+        verdict = _feasibility(params, row["run_id"], store, judged)
         if verdict is not None:
             batch.add(base_record(stub, "infeasible", verdict), spec, blob)
             continue

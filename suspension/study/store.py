@@ -32,6 +32,7 @@ appear in the tables; :meth:`Store.gc` deletes them.
 from __future__ import annotations
 
 import fcntl
+import functools
 import hashlib
 import json
 import os
@@ -290,10 +291,10 @@ class Store:
         if self.index_path.is_file():
             for run_id in self.index.unparsable(specs):
                 out.append((f"{self.index_path}: run {run_id}: unreadable record",
-                            lambda r=run_id: self._quarantine_row(r)))
+                            functools.partial(self._quarantine_row, run_id)))
             for digest in self.index.bad_curves():
                 out.append((f"{self.index_path}: curves {digest[:12]}: unreadable",
-                            lambda d=digest: self.index.delete_curves([d])))
+                            functools.partial(self.index.delete_curves, [digest])))
         for folder, what in PARTS:
             for run_id in sorted(self._part_ids(folder)):
                 rel = f"{folder}/{run_id}.parquet"
@@ -301,7 +302,7 @@ class Store:
                     pq.read_metadata(self.dir.path(rel))
                 except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
                     out.append((f"{self.root / rel}: unreadable {what} ({type(err).__name__})",
-                                lambda r=rel: self.dir.move_aside(r, QUARANTINE)))
+                                functools.partial(self.dir.move_aside, rel, QUARANTINE)))
         return out
 
     def _quarantine_row(self, run_id: str) -> None:
