@@ -32,6 +32,7 @@ _EXPORTS = {
     "rerun": "suspension.api.studies", "report": "suspension.api.studies", "compare": "suspension.api.studies",
     "run_nightly": "suspension.api.studies", "accept_baselines": "suspension.api.studies",
     "Validation": "suspension.api.studies", "Night": "suspension.api.studies",
+    "export_trial": "suspension.api.optimisation",
     "open_results": "suspension.api.study_results", "Results": "suspension.api.study_results",
     "load_results": "suspension.results",
     "SuspensionError": "suspension.errors", "UsageError": "suspension.errors",
@@ -42,6 +43,7 @@ __all__ = sorted(_EXPORTS) + ["__version__"]
 
 if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ imports lazily
     from .api.kinematics import Check, check, curves, describe, fit, load_template
+    from .api.optimisation import export_trial
     from .api.simulation import Run, Runs, animate, simulate
     from .api.studies import (Night, Validation, accept_baselines, compare, gc, list_studies, report, rerun,
                               run_nightly, run_study, validate)

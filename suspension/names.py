@@ -89,6 +89,10 @@ RESULTS: dict[str, Quantity] = {
     "frame_mtvv_ms2": _m("Frame MTVV", "m/s²", "lower", rel=_F),
     # Kinetostatics on a 2 mm grid: differences below 0.01 %-points are interpolation.
     "kin_max_error_pct": _m("Max wheel-load error vs reference", "%", "lower", mm=0.01),
+    # The optimisation's pre-pass columns (study.optimize.prepass): the structural check's worst
+    # link over the travel and the kinetostatic sag as a share of the wheel travel.
+    "safety_factor_worst": Quantity("Worst link safety factor", "", "higher"),
+    "sag_travel_pct": Quantity("Static sag, share of wheel travel", "%"),
     # Wheel-referenced numbers at the kinetostatic sag (exact kinetostatics: no accuracy floor
     # beyond round-off, and no better direction: they are design choices, not merits).
     "lever_ratio_sag": Quantity("Lever ratio at sag"),

@@ -17,6 +17,8 @@ Kinetostatic curves       WL/WT per factor level, when curves.parquet exists
 Time series (Fig. 10/11)  chosen runs, when timeseries.parquet exists
 Tire contact              contact maps (ramp x speed), see analysis.contact_map
 Ride comfort (random roads)  replicated studies with frame comfort metrics (report_comfort.py)
+Optimisation              an optimize: study, instead of every section above but Study,
+                          Mechanism and the status counts (report_optimisation.py)
 
 A section that cannot be computed (an :class:`AnalysisError`: too few runs,
 lost Sobol blocks, ...) shows the reason instead of numbers. A response that
@@ -41,6 +43,7 @@ from .effects import curve_effects, failure_rates, interactions, level_label, ma
 from .factors import default_responses, factor_columns, is_numeric, varying
 from .pareto import default_sense, pareto
 from .report_comfort import comfort_section
+from .report_optimisation import optimisation_report
 from .sensitivity import sensitivity
 from .surface import fit_surface
 from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
@@ -341,6 +344,8 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     for old in out.glob("*.png"):  # stale figures of a previous report would mislead
         old.unlink()
     w = _Writer(out, runs, manifest, responses)
+    if optimisation_report(w, results_dir, curves, ts):  # an optimiser's trials are not a design: no DoE sections
+        return _publish(out, w.page)
     several = BY in runs.columns and runs[BY].nunique() > 1
     if series is None and ts is not None:
         series = stored_series(ts)
@@ -359,8 +364,13 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         w.timeseries_section(ts, timeseries_runs)
     contact_map.add_section(w.page, out, runs)
     comfort_section(w, results_dir)  # replicated random-road studies only
+    return _publish(out, w.page)
+
+
+def _publish(out: Path, page) -> str:
+    """Write ``out/index.html`` from a unique temporary, published with ``os.replace``."""
     path = out / "index.html"
     tmp = out / f".index.html.{os.getpid()}.{uuid.uuid4().hex}.tmp"
-    tmp.write_text(w.page.render(), encoding="utf-8")
+    tmp.write_text(page.render(), encoding="utf-8")
     os.replace(tmp, path)
     return str(path)

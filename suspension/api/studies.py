@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import io
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterable, TextIO
 
@@ -81,9 +81,13 @@ class Validation:
     known: int                  # rows whose outcome is known without simulating
     stored: int                 # distinct runs already in the results
     design: list[dict[str, Any]]  # the points as planned, by value
+    #: An optimisation's trial budget and problem, one line each (first: the summary); [] for a design.
+    budget: list[str] = field(default_factory=list)
 
     @property
     def line(self) -> str:
+        if self.budget:
+            return self.budget[0]
         reps = f"{self.replicates} replicates (road seeds) x " if self.replicates else ""
         known = f", {self.known} known infeasible or unresolvable" if self.known else ""
         return (f"{self.file}: valid; {self.method}, {len(self.points)} points x {reps}{len(self.suspensions)} "
@@ -106,6 +110,13 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
     from ..study.store import Store
 
     spec, points = design_check.load(str(study))
+    store = Store(user_folder("results", results) / spec.name)
+    if spec.optimize is not None:  # trials are asked as it runs, not planned: its budget instead
+        from ..study.optimize.budget import budget_lines
+
+        return Validation(file=str(spec.file), method="optimize", replicates=None, suspensions=list(spec.members),
+                          points=pd.DataFrame(), rows=0, runs=0, known=0, stored=0, design=[],
+                          budget=budget_lines(spec, store))
     rows = plan.plan(spec, points)
     ids = {r["run_id"] for r in rows}
     design = spec.design or {}
@@ -114,7 +125,7 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
         replicates=design.get("replicates"), suspensions=list(spec.members),
         points=pd.DataFrame(points, columns=list(dict.fromkeys(k for p in points for k in p))),
         rows=len(rows), runs=len(ids), known=len({r["run_id"] for r in rows if r["status"]}),
-        stored=len(ids & Store(user_folder("results", results) / spec.name).stored_ids()), design=points)
+        stored=len(ids & store.stored_ids()), design=points)
 
 
 def _state(root: Path, file: Path) -> str:

@@ -14,7 +14,7 @@ def run(args) -> int:
 
     v = validate(args.study, args.results)
     print(v.line)
-    for line in design_table(v.design):
+    for line in v.budget[1:] or design_table(v.design):
         print(line)
     return 0
 

@@ -22,17 +22,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .. import folders
-from ..errors import ConfigError, Problem, UsageError
+from ..errors import ConfigError, Problem
 from .responses import check_responses
 from .schema import Field, suggest, validate
+from .study_files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
+from .study_sections import parse_nightly, parse_tags
 from .suspension_schema import SCHEMAS
 from .references import FILE_KEYS, referenced_files
 from .templates import Template, is_file, load_suspension
 from .yamlio import flatten, load_yaml, without_echoes
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
-            "nightly", "responses")
+            "nightly", "responses", "optimize")
 #: Sensitivity-design options (study/salib_designs.py) and replicates (study/replicates.py) included.
 DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_order", "trajectories", "levels",
                "replicates")
@@ -81,6 +82,7 @@ class Study:
     scenario: Any = None
     solver: dict[str, Any] = field(default_factory=dict)
     design: dict | None = None
+    optimize: dict | None = None
     outputs: dict = field(default_factory=lambda: {"timeseries": False})
     execution: dict = field(default_factory=dict)
     tags: list[str] = field(default_factory=list)
@@ -146,33 +148,6 @@ def line_of(key: str, lines: dict[str, int]) -> int | None:
     return None
 
 
-def study_files() -> dict[str, Path]:
-    """``{name: file}`` of every study, sorted; ``./studies`` shadows a shipped study of the same name."""
-    files: dict[str, Path] = {}
-    for folder in reversed(folders.study_folders()):  # the first folder is applied last and wins
-        if folder.is_dir():
-            files.update({p.stem: p for p in sorted(folder.glob("*.yaml"))})
-    return dict(sorted(files.items()))
-
-
-def find_study(name_or_path: str) -> Path:
-    """A study file by path, or by name: ``./studies`` first, then the shipped studies."""
-    given = Path(name_or_path)
-    if is_file(given):
-        return given
-    search = folders.study_folders()
-    for folder in search:
-        path = folder / f"{name_or_path}.yaml"
-        if is_file(path):
-            return path
-    if len(name_or_path) > 200:
-        raise UsageError(f"{name_or_path[:40]}...: no such study file or study name (name of "
-                         f"{len(name_or_path)} characters)")
-    names = sorted({p.stem for d in search if d.is_dir() for p in d.glob("*.yaml")})
-    hint = suggest(name_or_path, names)
-    raise UsageError(f"{name_or_path}: no such study file or study name{hint} (studies: {', '.join(names)})")
-
-
 def solver_schema() -> dict[str, Field]:
     """Solver keys without their ``solver.`` prefix (from :data:`.solver.SOLVER_SCHEMA`)."""
     from .solver import SOLVER_SCHEMA
@@ -227,10 +202,11 @@ def parse_study(name_or_path: str) -> Study:
     study.solver = _flat_block(study, doc, "solver", None)
     study.outputs = _flat_block(study, doc, "outputs", OUTPUTS_SCHEMA)
     study.execution = _flat_block(study, doc, "execution", EXECUTION_SCHEMA)
-    _tags(study, doc.get("tags", []))
-    _nightly(study, doc.get("nightly"))
+    parse_tags(study, doc.get("tags", []))
+    parse_nightly(study, doc.get("nightly"))
     study.responses = check_responses(study, doc.get("responses"))
     _design(study, doc.get("design"))
+    study.optimize = doc.get("optimize")  # its schema: suspension.study.optimize.schema (design_check.load)
     return study
 
 
@@ -360,34 +336,6 @@ def _flat_block(study: Study, doc: dict, section: str, schema: dict | None) -> d
     out, problems = validate(flat, schema, file=study.file, lines=lines, prefix=f"{section}.")
     study.problems += problems
     return out
-
-
-def _tags(study: Study, value) -> None:
-    if not isinstance(value, list) or not all(isinstance(t, str) and t for t in value):
-        study.problem("must be a list of names", "tags")
-        return
-    study.tags = list(value)
-
-
-def _nightly(study: Study, value) -> None:
-    """The nightly gate's tolerances: ``{tolerances: {metric: '1%' | '0.5mm'}, default: '0.5%'}``."""
-    if value is None:
-        return
-    if not isinstance(value, dict):
-        study.problem("must be a mapping with tolerances and default", "nightly")
-        return
-    from ..metrics import METRIC_NAMES
-    from .tolerances import gate
-
-    for key in value:
-        if key not in ("tolerances", "default"):
-            study.problem(f"unknown key{suggest(key, ['tolerances', 'default'])}", f"nightly.{key}")
-    if not isinstance(value.get("tolerances", {}), dict):
-        study.problem("must be a mapping of metric to tolerance", "nightly.tolerances")
-        return
-    for key, message in gate(value, METRIC_NAMES)[1]:
-        study.problem(message, key)
-    study.nightly = dict(value)
 
 
 def _design(study: Study, value) -> None:

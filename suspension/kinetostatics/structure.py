@@ -235,3 +235,24 @@ def report(params: dict, *, load_factor: float = 1.0, step_mm: float = 1.0) -> t
                            "at_wt_mm": float(wt[i]), "force_at_sag_N": float(np.interp(sag, wt, mags[name])),
                            "sag_mm": sag})
     return link_rows, joint_rows
+
+
+def worst_safety_factor(params: dict, *, load_factor: float = 1.0, step_mm: float = 1.0) -> float:
+    """The smallest safety factor of any link over the travel (the ``safety_factor_worst`` column).
+
+    Parameters
+    ----------
+    params : dict
+        Flat suspension params (a resolved template).
+    load_factor : float, default 1.0
+        Multiplier on the kinetostatic wheel load, as in :func:`report`.
+    step_mm : float, default 1.0
+        WT grid step, mm; the default is ``suspension check``'s, so both agree.
+
+    Returns
+    -------
+    float
+        min over links and WT of yield / stress (or buckling load / compression), -.
+    """
+    jf = joint_forces(params, load_factor=load_factor, step_mm=step_mm)
+    return float(min(np.min(st["safety_factor"]) for st in link_stresses(params, jf).values()))

@@ -24,6 +24,12 @@ WITH_SAMPLES = design.SAMPLING_METHODS + ("saltelli",)
 def load(name_or_path: str) -> tuple[Study, list[dict]]:
     """Parse, check and expand a study: (study, design points). ConfigError lists all problems."""
     study = parse_study(name_or_path)
+    if study.optimize is not None:
+        from .optimize import schema
+
+        schema.parse(study)  # its problems join the file's; trials are asked, not planned
+        raise_problems(study)
+        return study, []
     points = _check_design(study)
     replicates.check(study)
     raise_problems(study)

@@ -58,7 +58,7 @@ def run_id(spec: dict, simulate: str | None = None) -> str:
     """Content hash of a run: spec, model code, Exudyn (and a non-default simulate).
 
     The hashed text is ``json.dumps({"exudyn", "model", ["simulate",] "spec":
-    canonical(spec)}, sort_keys=True, separators=(",", ":"))``, built from the
+    canonical(spec without "suspension")}, sort_keys=True, separators=(",", ":"))``, built from the
     JSON of each top-level spec entry, remembered by value (:func:`_entry_text`):
     the entries a plan repeats (damper curve, tire, params) are encoded once.
     """
@@ -67,7 +67,10 @@ def run_id(spec: dict, simulate: str | None = None) -> str:
         payload["simulate"] = simulate  # a test double's numbers never pose as the model's
     head = ",".join(f"{json.dumps(k)}:{json.dumps(payload[k], sort_keys=True, separators=(',', ':'))}"
                     for k in sorted(payload))
-    body = ",".join(f"{json.dumps(str(k))}:{_entry_text(v)}" for k, v in sorted(spec.items(), key=lambda kv: str(kv[0])))
+    # The suspension's name is a label: the same template saved under another name (an exported
+    # optimisation trial, a copied template) is the same simulation and keeps its run_id.
+    body = ",".join(f"{json.dumps(str(k))}:{_entry_text(v)}"
+                    for k, v in sorted(spec.items(), key=lambda kv: str(kv[0])) if k != "suspension")
     text = "{" + head + ',"spec":{' + body + "}}"
     return hashlib.sha256(text.encode()).hexdigest()[:20]
 

@@ -26,7 +26,8 @@ import zlib
 from typing import Sequence
 
 FILE = "index.sqlite"
-STATUSES = ("ok", "failed", "infeasible", "timeout")
+#: ``rejected``: an optimisation trial that breaks a cheap constraint (see .optimize.loop).
+STATUSES = ("ok", "failed", "infeasible", "timeout", "rejected")
 #: SQLite's own side files in WAL mode; checked like the index itself (no symlinks).
 SIDE_FILES = (FILE + "-wal", FILE + "-shm", FILE + "-journal")
 

@@ -71,6 +71,12 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
     if pool.note:
         print(f"{study.name}: {pool.note}", file=stream)
     with store.lock():
+        if study.optimize is not None:  # trials asked in batches, each an ordinary row (.optimize.loop)
+            from .optimize import loop
+
+            return loop.run_locked(study, pool, store, force=force, simulate=_simulate, stream=stream,
+                                   manifest=lambda s, started: _manifest(study, s, started, exec_name),
+                                   line=summary_line, now=_now)
         return _run_locked(study, points, pool, store, force, retry, _simulate, stream, exec_name, inputs)
 
 
@@ -332,8 +338,13 @@ def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | Non
     """Delete the stored runs of a study that its current design does not have (``_simulate``: see :func:`run`)."""
     study, points = design_check.load(str(study_ref)) if isinstance(study_ref, (str, Path)) else study_ref
     store = Store(user_folder("results", results_dir) / check_name(study.name))
-    keep = {r["run_id"] for r in plans.iter_plan(study, points, _simulate)}
     with store.lock():
+        if study.optimize is not None:
+            from .optimize import loop
+
+            keep = loop.kept_run_ids(study, store, _simulate)  # every trial of the stored history
+        else:
+            keep = {r["run_id"] for r in plans.iter_plan(study, points, _simulate)}
         deleted, freed = store.gc(keep)
         kept = len(keep & store.stored_ids())
     return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": kept}
@@ -373,7 +384,7 @@ def _feasibility(params: dict, run_id: str, store: Store, judged: dict) -> str |
 
 def summary_line(s: dict) -> str:
     c = s["status_counts"]
-    status = ", ".join(f"{c[k]} {k}" for k in ("ok", "failed", "infeasible", "timeout") if c.get(k))
+    status = ", ".join(f"{c[k]} {k}" for k in ("ok", "failed", "infeasible", "timeout", "rejected") if c.get(k))
     if s["runs_executed"] == 0 and not s["interrupted"]:
         work = f"nothing to execute, all {s['runs_total']} runs cached"
     else:

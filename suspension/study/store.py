@@ -16,6 +16,7 @@ Columns of ``runs.parquet``, in this order::
 
     run_id, point, suspension,
     replicate, road_seed          only when the design has ``replicates``
+    trial                         only in an optimisation (-1: the reference rows)
     <factors>                     named as in the study, file order
     <metrics>                     metrics.METRIC_NAMES, then any others the model returned
     kin_max_error_pct, <wheel>    RESULT_COLUMNS: responses computed by the driver (.kin_error,

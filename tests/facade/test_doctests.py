@@ -15,7 +15,8 @@ import io
 import pytest
 
 MODULES = ("suspension.api.simulation", "suspension.api.kinematics", "suspension.api.studies",
-           "suspension.api.study_results", "suspension.results", "suspension.config.runspec")
+           "suspension.api.optimisation", "suspension.api.study_results", "suspension.results",
+           "suspension.config.runspec")
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 

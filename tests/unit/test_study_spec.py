@@ -125,7 +125,8 @@ def test_run_id_is_the_hash_of_the_documented_payload():
     from suspension.study import code_version, identity as specs
 
     def plain(run_spec, simulate=None):
-        payload = {"spec": specs.canonical(run_spec), "model": code_version.model_version(),
+        named = {k: v for k, v in run_spec.items() if k != "suspension"}  # a label, not hashed
+        payload = {"spec": specs.canonical(named), "model": code_version.model_version(),
                    "exudyn": code_version.exudyn_version()}
         if simulate:
             payload["simulate"] = simulate
@@ -139,3 +140,6 @@ def test_run_id_is_the_hash_of_the_documented_payload():
         assert specs.run_id(case) == plain(case)
         assert specs.run_id(case, "m:f") == plain(case, "m:f")
     assert specs.run_id(cases[0]) == specs.run_id(cases[1]), "1 and 1.0 are the same value in a spec"
+    named = {**cases[0], "suspension": "eccentric"}
+    assert specs.run_id(named) == plain(named) == specs.run_id({**cases[0], "suspension": "trial_12"}), \
+        "an exported trial (another template name, the same values) keeps its run_id"

@@ -1,0 +1,77 @@
+"""A trial as a template: ``extends:`` the study member's template, its ``set:`` and the trial's values.
+
+The file loads with ``load_suspension`` like any template, so ``simulate``,
+``curves`` and ``check`` take it; resolved with the study's scenario and
+solver it gives the trial's run spec, hence its run_id (the suspension's name
+is not part of a run_id). Floats are written with their full repr (not the
+rounded one of ``config.writer``): a rounded value would be another design.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ...config.templates import shipped
+from ...config.yamlio import unflatten
+from ...errors import UsageError
+from ...safe_io import SafeDir
+from ..store import Store
+from . import loop, schema
+
+
+def _scalar(value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, int):
+        return str(value)
+    return json.dumps(str(value))  # a JSON string is valid double-quoted YAML
+
+
+def _emit(node: dict, indent: int, lines: list[str]) -> None:
+    for key, value in node.items():
+        if isinstance(value, dict):
+            lines.append(f"{' ' * indent}{key}:")
+            _emit(value, indent + 2, lines)
+        else:
+            lines.append(f"{' ' * indent}{key}: {_scalar(value)}")
+
+
+def trial_template(study, store: Store, number: int) -> tuple[str, str]:
+    """(YAML text, run_id) of trial ``number`` of ``study`` stored in ``store``."""
+    opt = schema.parse(study)
+    trials = {t["trial"]: t for t in loop.read_history(store).get("trials", [])}
+    if number not in trials:
+        have = f"0..{max(trials)}" if trials else "none stored"
+        raise UsageError(f"--trial: {study.name} has no trial {number} (trials: {have})")
+    run_id = trials[number]["run_id"]
+    record = store.read(run_id)
+    if record.get("spec") is None:
+        raise UsageError(f"--trial: trial {number} has no run spec ({record['status']}: {record['error']})")
+    params = record["spec"]["params"]
+    member = study.members[opt.member]
+    template = member.template
+    base = template.name if template.name in shipped("suspensions") else str(Path(template.file).resolve())
+    keys = list(member.overrides) + [v.partition(".")[2] for v in opt.variables
+                                     if v.partition(".")[2] not in member.overrides]
+    overrides = {k: params[k] for k in keys}
+    lines = [f"# Trial {number} of study {study.name} (run_id {run_id}, status {record['status']}).",
+             f"# {template.name} with the study's set: overrides and the trial's values; written by suspension export.",
+             f"extends: {_scalar(base)}"]
+    _emit(unflatten(overrides), 0, lines)
+    lines.append("sources:")
+    for k in keys:
+        what = "optimisation trial" if f"{opt.member}.{k}" in opt.variables else "study set: override"
+        lines.append(f"  {k}: {_scalar(f'{what}, {study.name} trial {number}')}")
+    return "\n".join(lines) + "\n", run_id
+
+
+def export(study, store: Store, number: int, out: str | Path) -> str:
+    """Write trial ``number`` to ``out``; returns its run_id."""
+    text, run_id = trial_template(study, store, number)
+    out = Path(out)
+    if out.is_symlink():
+        raise UsageError(f"--out {out}: is a symlink; give a plain file path")
+    SafeDir(out.parent).write_bytes(out.name, text.encode())  # a unique temporary, then os.replace
+    return run_id

@@ -1,0 +1,404 @@
+"""Run an optimisation study: ask a batch, pre-check it, run it, store it, tell it.
+
+Order of work, on every invocation (first, resumed or finished):
+
+1. the study's other suspensions (the reference) run once, as ordinary rows;
+2. batches of ``opt.batch`` trials are asked from a seeded Optuna study
+   (:mod:`.sampler`). A batch is one NSGA-II generation, or a fixed count
+   for TPE and random: never the worker count, so the same seed gives the
+   same trials with any number of workers;
+3. each trial is planned like a design point (its run spec and run_id). A
+   trial already stored (same run_id) is not run again, its stored record is
+   told; this is the resume: re-asking with the same seed and telling what
+   is stored replays the sampler exactly, up to where the last run stopped;
+4. the pre-pass (:mod:`.prepass`, on the workers) judges the geometry and the
+   cheap constraints; a geometry that cannot move is ``infeasible``, one that
+   breaks a cheap constraint ``rejected`` (with the broken constraints as its
+   error), neither costs an Exudyn run;
+5. the rest run through the study's executor; the records are committed to
+   the run index as they arrive, then the batch is told in trial order.
+
+The trial history (trial -> run_id, status, feasibility) is kept in
+``optimization.json`` beside ``runs.parquet``; a trial whose asked run_id
+differs from the stored one means the study changed (seed, variables,
+templates, code): the history is replaced from there on, and the line says so.
+"""
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import replace
+
+from ...errors import UsageError
+from .. import code_version, kin_error, plan, wheel_columns
+from ..worker import base_record
+from . import constraints as cons
+from . import prepass, sampler, schema
+from .front import Front
+from .progress import TrialProgress
+
+HISTORY = "optimization.json"
+#: Front members whose time series are kept for the report (the extremes and the knee).
+BEST = 3
+
+
+def read_history(store) -> dict:
+    try:
+        data = store.dir.read_bytes(HISTORY)
+        return json.loads(data) if data is not None else {}
+    except (OSError, ValueError, UsageError):
+        return {}
+
+
+def reference_rows(study, opt, simulate) -> list[dict]:
+    """Rows of the suspensions the variables do not address, run once (point and trial -1)."""
+    others = {n: m for n, m in study.members.items() if n != opt.member}
+    rows = plan.plan(replace(study, members=others), [{}], simulate)
+    for row in rows:
+        row.update(point=-1, trial=-1)
+    return rows
+
+
+def trial_row(design_study, values: dict, number: int, simulate) -> dict:
+    """The planned row of trial ``number`` with variable values ``values`` (study keys)."""
+    row = next(plan.iter_plan(design_study, [values], simulate))
+    row.update(point=number, trial=number)
+    return row
+
+
+class _Evaluator:
+    """Pre-pass, cached records and the executor, for one invocation."""
+
+    def __init__(self, study, opt, pool, store, force, simulate, progress):
+        self.study, self.opt, self.pool, self.store = study, opt, pool, store
+        self.force, self.simulate, self.progress = force, simulate, progress
+        self.timeseries = bool(study.outputs.get("timeseries"))
+        self.expect = code_version.versions()
+        self.reference_curve = kin_error.reference_curve(study)
+        self.limit = study.execution.get("timeout_s")
+        # Read once: what this invocation writes is added as it goes (a forced run starts empty).
+        self.stored: set[str] = set() if force else store.stored_ids()
+        self.counts: dict[str, int] = {}
+        self.cached = 0
+        self.started = False
+        self.wheel = wheel_columns.Cache()
+        # The process pool's run() stops its workers at the end: keep them from batch to batch.
+        self._run = getattr(pool, "run_kept", None) or pool.run
+
+    def _keep(self, items: list[tuple[dict, dict]]) -> None:
+        """Commit ``(record, row)`` pairs in one transaction, then count them."""
+        if not items:
+            return
+        self.store.write_many([({**r, "timeout_s": self.limit}, row["spec"]) for r, row in items])
+        for record, row in items:
+            self.stored.add(record["run_id"])
+            self.counts[record["status"]] = self.counts.get(record["status"], 0) + 1
+
+    def _prepass(self, rows: list[dict], local: bool) -> list[dict]:
+        """Pre-pass of ``rows``: here for the reference, on the workers for trials (in parallel)."""
+        if local or not rows:
+            out = [prepass.evaluate(r["params"], self.reference_curve) for r in rows]
+            for pre, row in zip(out, rows):
+                pre["wheel"] = self.wheel.of(row["spec"]) if pre["reason"] is None else {}
+            return out
+        tasks = [{"run_id": f"prepass-{i}-{r['run_id']}", "spec": {"params": r["params"], "run_spec": r["spec"],
+                                                                  "reference_curve": self.reference_curve},
+                  "expect": self.expect, "simulate": prepass.TARGET, "timeseries": True,
+                  "timeout_s": self.limit} for i, r in enumerate(rows)]
+        by_task = {record["run_id"]: prepass.from_record(record) for record in self._pool_run(tasks)}
+        return [by_task[t["run_id"]] for t in tasks]
+
+    def _pool_run(self, tasks: list[dict]):
+        if not self.started:
+            self.pool.start(self.simulate)
+            self.started = True
+        for record in self._run(tasks):
+            if record["status"] == "refused":
+                raise UsageError(record["error"])
+            yield record
+
+    def _stored(self, row: dict) -> dict:
+        """A stored record with its pre-pass values (kin error from its stored curve)."""
+        record = self.store.read(row["run_id"])
+        values = {c: record["metrics"].get(c, math.nan) for c in prepass.COLUMNS}
+        values["kin_max_error_pct"] = math.nan if row["params"].get("kind") == kin_error.REFERENCE_KIND else \
+            kin_error.max_error_pct(self.reference_curve, self.store.read_curves(row["run_id"]))
+        record["prepass"] = values
+        return record
+
+    def evaluate(self, rows: list[dict], reference: dict | None) -> list[dict]:
+        """Records of ``rows`` in order: stored ones read, the rest pre-checked and run."""
+        out: dict[int, dict] = {}
+        judge_these, decided, ready = [], [], []
+        cheap = [c for c in self.opt.constraints if cons.cheap(c)]
+        for i, row in enumerate(rows):
+            if row["run_id"] in self.stored:
+                record = self._stored(row)
+                if record["status"] == "rejected" and not cons.broken(cheap, record["prepass"], reference or {},
+                                                                      row["params"]):
+                    ready.append((i, record["prepass"], record["wheel"]))  # constraints loosened since: run it
+                    continue
+                out[i] = record
+                self.cached += 1
+            elif row["status"]:
+                out[i] = base_record({"run_id": row["run_id"]}, row["status"], row["error"])
+                decided.append((out[i], row))
+            else:
+                judge_these.append(i)
+        for i, pre in zip(judge_these, self._prepass([rows[i] for i in judge_these], reference is None)):
+            row, stub, values = rows[i], {"run_id": rows[i]["run_id"]}, pre["values"]
+            if pre["reason"] is not None:
+                status = "infeasible" if pre.get("status", "infeasible") == "infeasible" else "failed"
+                out[i] = {**base_record(stub, status, pre["reason"]), "prepass": values}
+                decided.append((out[i], row))
+                continue
+            self.store.write_curves(row["run_id"], pre["curve"])  # committed with the next write_many
+            broken = [] if reference is None else cons.broken(cheap, values, reference, row["params"])
+            if broken:
+                out[i] = {**base_record(stub, "rejected", "; ".join(broken)), "prepass": values,
+                          "metrics": {c: values[c] for c in prepass.COLUMNS}, "wheel": pre["wheel"]}
+                decided.append((out[i], row))
+                continue
+            ready.append((i, values, pre["wheel"]))
+        self._keep(decided)
+        pending: dict[str, list] = {}
+        tasks = []
+        for i, values, wheel in ready:
+            row = rows[i]
+            pending.setdefault(row["run_id"], []).append((i, values, wheel))
+            if len(pending[row["run_id"]]) == 1:  # two trials asking the same design run it once
+                tasks.append({"run_id": row["run_id"], "spec": row["spec"], "expect": self.expect,
+                              "simulate": self.simulate, "timeseries": self.timeseries, "timeout_s": self.limit})
+        for record in (self._pool_run(tasks) if tasks else ()):
+            users = pending[record["run_id"]]
+            first, values, wheel = users[0]
+            record["metrics"] = {**record["metrics"], **{c: values[c] for c in prepass.COLUMNS}}
+            record["wheel"] = wheel
+            # Committed as it arrives: a kill -9 loses at most the run in flight.
+            self._keep([(record, rows[first])])
+            record["prepass"] = values
+            for i, _, _ in users:
+                out[i] = record
+            self.progress.ran()
+        return [out[i] for i in range(len(rows))]
+
+
+def row_values(record: dict) -> dict:
+    """A record's column values: its metrics and its pre-pass values."""
+    return {**record.get("metrics", {}), **record.get("prepass", {})}
+
+
+def judge(opt, record: dict, reference: dict, params: dict) -> dict:
+    """What the sampler is told about one trial: state, objective values, violations, feasibility."""
+    status = record["status"]
+    values = row_values(record)
+    if status in ("failed", "timeout"):
+        return {"state": "fail", "objectives": None, "violations": None, "feasible": False}
+    geometry_ok = status != "infeasible"
+    violations = cons.violations(opt.constraints, values, reference, params, geometry_ok)
+    if status in ("rejected", "infeasible"):
+        # No multibody numbers: the worst value there is, so that only the violations rank it.
+        worst = [math.inf if d == "min" else -math.inf for _, d in opt.objectives]
+        return {"state": "complete", "objectives": worst, "violations": violations, "feasible": False}
+    objectives = [cons.value_of(q, values, reference) for q, _ in opt.objectives]
+    if any(math.isnan(v) for v in objectives):
+        return {"state": "fail", "objectives": None, "violations": None, "feasible": False}
+    return {"state": "complete", "objectives": objectives, "violations": violations,
+            "feasible": all(v <= 0 for v in violations)}
+
+
+def run_locked(study, pool, store, *, force, simulate, stream, manifest, line, now) -> dict:
+    """The runner's ``optimize:`` branch, under the study's lock: heal, :func:`run`, manifest, summary line.
+
+    ``manifest(summary, started)`` builds the manifest, ``line(summary)`` the
+    summary line and ``now()`` the time stamp, as for a design study (the runner's).
+    """
+    started = now()
+    for text in store.heal():
+        print(text, file=stream)
+    summary = run(study, pool, store, force=force, simulate=simulate, stream=stream)
+    store.write_manifest(manifest(summary, started))
+    summary["line"] = line(summary)
+    if summary.get("note"):
+        print(f"{study.name}: {summary['note']}", file=stream)
+    if summary["interrupted"]:
+        print(f"{study.name}: interrupted; {summary['trials']} trials told and stored, run again to continue",
+              file=stream)
+        raise KeyboardInterrupt
+    return summary
+
+
+def run(study, pool, store, *, force: bool = False, simulate: str | None = None, stream=None) -> dict:
+    """Run (or resume) the optimisation of ``study``; returns the runner's summary dict."""
+    opt = schema.parse(study)
+    t0 = time.monotonic()
+    history = read_history(store) if not force else {}
+    old = {t["trial"]: t["run_id"] for t in history.get("trials", [])}
+    progress = TrialProgress(opt.trials, study.name, stream)
+    ev = _Evaluator(study, opt, pool, store, force, simulate, progress)
+    ref_rows = reference_rows(study, opt, simulate)
+    design_study = replace(study, members={opt.member: study.members[opt.member]})
+    trials: list[dict] = []
+    trial_rows: list[dict] = []
+    interrupted, diverged = False, None
+    optuna_study = sampler.create(opt)
+    running_front = Front([d for _, d in opt.objectives])
+    try:
+        reference = _reference_values(ref_rows, ev.evaluate(ref_rows, None), study, opt)
+        done = 0
+        while done < opt.trials:
+            asked = [sampler.ask(optuna_study, opt) for _ in range(min(opt.batch, opt.trials - done))]
+            rows = [trial_row(design_study, values, done + k, simulate) for k, (_, values) in enumerate(asked)]
+            for row in rows:
+                if diverged is None and row["trial"] in old and old[row["trial"]] != row["run_id"]:
+                    diverged = row["trial"]
+            records = ev.evaluate(rows, reference)
+            for (trial, _), row, record in zip(asked, rows, records):
+                verdict = judge(opt, record, reference, row["params"])
+                if verdict["state"] == "fail":
+                    sampler.tell_failed(optuna_study, trial)
+                else:
+                    sampler.tell(optuna_study, trial, verdict["objectives"], verdict["violations"])
+                    if verdict["feasible"]:
+                        running_front.add(row["trial"], verdict["objectives"])
+                trials.append({"trial": row["trial"], "run_id": row["run_id"], "status": record["status"],
+                               "feasible": verdict["feasible"]})
+                trial_rows.append(_slim(row))
+            done += len(rows)
+            write_history(store, opt, ref_rows, trials, running_front.numbers, [])
+            progress.batch(done, sum(t["feasible"] for t in trials), len(running_front.numbers))
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        progress.close()
+    try:
+        front = sampler.front_numbers(optuna_study) if trials else []
+        best = best_of(front, optuna_study) if front else []
+        if best and not interrupted:
+            _keep_signals(ev, ref_rows + [trial_rows[n] for n in best])
+    finally:
+        pool.close(graceful=not interrupted)
+    write_history(store, opt, ref_rows, trials, front, best)
+    table = _compact(study, opt, store, ref_rows + trial_rows)
+    summary = _summary(study, ev, ref_rows, trials, table, interrupted, t0, front, store)
+    if diverged is not None:
+        summary["note"] = (f"trial {diverged} is not the stored one (the study, its templates or the code "
+                           f"changed): the trial history was replaced from there on")
+    return summary
+
+
+def _slim(row: dict) -> dict:
+    """What the tables and the best designs' re-run need of a planned row (not its params twice)."""
+    return {k: row[k] for k in ("run_id", "point", "trial", "suspension", "factors", "spec")}
+
+
+def _reference_values(ref_rows, ref_records, study, opt) -> dict:
+    """The reference row's column values (the one kin_error measures against, else the first)."""
+    ref_name = kin_error.reference_template(study).name
+    pick = 0
+    for i, row in enumerate(ref_rows):
+        if row["spec"] is not None and row["spec"].get("suspension") == ref_name:
+            pick = i
+    record = ref_records[pick] if ref_records else None
+    if record is None:
+        return {}
+    if opt.references and record["status"] != "ok":
+        raise UsageError(f"{study.name}: the reference suspension's run is {record['status']} "
+                         f"({record['error']}): delta_pct objectives and constraints need it")
+    return row_values(record)
+
+
+def best_of(front: list[int], optuna_study, count: int = BEST) -> list[int]:
+    """Up to ``count`` front members: best in each objective, then the knee (nearest the ideal point)."""
+    members = set(front)
+    frozen = {t.number: t for t in optuna_study.get_trials(deepcopy=False) if t.number in members}
+    signs = [1.0 if d.name == "MINIMIZE" else -1.0 for d in optuna_study.directions]
+    values = {n: [s * v for s, v in zip(signs, frozen[n].values)] for n in front}
+    picks = []
+    for j in range(len(signs)):
+        n = min(front, key=lambda k: (values[k][j], k))
+        if n not in picks:
+            picks.append(n)
+    lo = [min(v[j] for v in values.values()) for j in range(len(signs))]
+    hi = [max(v[j] for v in values.values()) for j in range(len(signs))]
+    span = [h - low or 1.0 for low, h in zip(lo, hi)]
+    knee = min(front, key=lambda k: (sum(((values[k][j] - lo[j]) / span[j]) ** 2 for j in range(len(signs))), k))
+    if knee not in picks:
+        picks.append(knee)
+    return picks[:count]
+
+
+def _keep_signals(ev: _Evaluator, rows: list[dict]) -> None:
+    """Run the reference and the best designs again for their time series, once (the report shows them)."""
+    have = ev.store.timeseries_ids()
+    todo = {r["run_id"]: r for r in rows if r["run_id"] not in have and r["spec"] is not None
+            and ev.store.read(r["run_id"])["status"] == "ok"}
+    if not todo:
+        return
+    tasks = [{"run_id": rid, "spec": r["spec"], "expect": ev.expect, "simulate": ev.simulate,
+              "timeseries": True, "timeout_s": ev.limit} for rid, r in todo.items()]
+    for record in ev._pool_run(tasks):
+        if record["status"] != "ok":
+            continue
+        stored = ev.store.read(record["run_id"])
+        spec = stored.pop("spec", None)
+        # The stored record stays as it was (metrics, pre-pass, wheel columns); only its signals are added.
+        ev.store.write({**stored, "signals": record.get("signals")}, spec)
+
+
+def write_history(store, opt, ref_rows, trials, front, best) -> None:
+    doc = {
+        "member": opt.member, "sampler": opt.sampler, "seed": opt.seed, "batch": opt.batch,
+        "trials_planned": opt.trials,
+        "variables": {k: list(v) for k, v in opt.variables.items()},
+        "objectives": [{"name": q.name, "column": q.column, "delta": q.delta, "direction": d}
+                       for q, d in opt.objectives],
+        "constraints": [c.text for c in opt.constraints],
+        "reference_run_ids": [r["run_id"] for r in ref_rows],
+        "front": front, "best": best, "trials": trials,
+    }
+    store.dir.write_bytes(HISTORY, json.dumps(doc).encode())
+
+
+def _compact(study, opt, store, rows: list[dict]):
+    by_id: dict = {}
+    for row in rows:
+        by_id.setdefault(row["run_id"], row)
+    store.flush()
+    reference = kin_error.reference_curve(study)
+    digests = store.index.curve_digests()
+    errors: dict = {}
+    per_digest: dict = {}
+    for rid, row in by_id.items():
+        digest = digests.get(rid)
+        if row["spec"] is None or row["spec"]["params"].get("kind") == kin_error.REFERENCE_KIND or digest is None:
+            errors[rid] = math.nan
+            continue
+        if digest not in per_digest:
+            per_digest[digest] = kin_error.max_error_pct(reference, store.index.curve_text(digest))
+        errors[rid] = per_digest[digest]
+    # timeseries.parquet always: the best designs' signals are kept for the report (_keep_signals).
+    return store.compact(rows, list(opt.variables), True, {kin_error.COLUMN: errors})
+
+
+def _summary(study, ev, ref_rows, trials, table, interrupted, t0, front, store) -> dict:
+    executed = sum(ev.counts.values())
+    statuses = ("ok", "failed", "infeasible", "timeout", "rejected")
+    return {
+        "study": study.name, "rows": len(table), "runs_total": len(ref_rows) + len(trials),
+        "runs_executed": executed, "runs_cached": ev.cached,
+        "runs_failed": ev.counts.get("failed", 0) + ev.counts.get("timeout", 0),
+        "status_counts": {s: int((table["status"] == s).sum()) for s in statuses},
+        "interrupted": interrupted, "wall_s": time.monotonic() - t0, "table": str(store.table_path),
+        "trials": len(trials), "feasible": sum(t["feasible"] for t in trials), "front": len(front),
+        "quarantined": list(store.notes),
+    }
+
+
+def kept_run_ids(study, store, simulate: str | None = None) -> set[str]:
+    """What ``gc`` keeps of an optimisation: the reference rows and every trial in the stored history."""
+    opt = schema.parse(study)
+    history = read_history(store)
+    return {r["run_id"] for r in reference_rows(study, opt, simulate)} | \
+        {t["run_id"] for t in history.get("trials", [])}

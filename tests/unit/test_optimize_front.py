@@ -1,0 +1,40 @@
+"""The running front (progress, history per batch) is Optuna's feasible front, and Δ % is one formula."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import optuna
+
+from suspension.study.optimize.constraints import delta_pct, violation
+from suspension.study.optimize.front import Front
+from suspension.study.optimize.schema import Constraint, Quantity
+
+
+def test_running_front_equals_optunas_best_trials():
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    rng = np.random.default_rng(4)
+    study = optuna.create_study(directions=["minimize", "maximize"])
+    front = Front(["min", "max"])
+    for n in range(300):
+        t = study.ask()
+        x = [float(v) for v in np.round(rng.random(2), 2)]  # rounded: ties and duplicates happen
+        c = float(rng.random() - 0.3)
+        t.set_constraint("c", c)
+        study.tell(t, x)
+        if c <= 0:
+            front.add(n, x)
+    assert front.numbers == sorted(t.number for t in study.best_trials)
+
+
+def test_delta_pct_and_relative_violations():
+    assert delta_pct(93.0, 100.0) == -7.0 and math.isnan(delta_pct(1.0, 0.0))
+    le = Constraint(Quantity("kin_max_error_pct"), "<=", 4.0)
+    ge = Constraint(Quantity("tire_load_min_N"), ">=", 270.0)
+    assert violation(le, {"kin_max_error_pct": 5.0}, {}, {}) == 0.25
+    assert violation(ge, {"tire_load_min_N": 297.0}, {}, {}) == -0.1
+    assert violation(ge, {}, {}, {}) == 0.0, "an unknown quantity is not counted"
+    rel = Constraint(Quantity("wheel_acc_max_ms2", delta=True), "<=", -5.0)
+    assert math.isclose(violation(rel, {"wheel_acc_max_ms2": 93.0}, {"wheel_acc_max_ms2": 100.0}, {}), -0.4)
+    stroke = Constraint(Quantity("shock_travel_max_mm"), "<=", "damper.stroke_mm")
+    assert violation(stroke, {"shock_travel_max_mm": 78.0 * 1.5}, {}, {"damper.stroke_mm": 78.0}) == 0.5
