@@ -106,7 +106,25 @@ def _freeze(value):
     return None
 
 
+def _scalar_text(v) -> str:
+    """``json.dumps(canonical(v))`` of one scalar, without building the canonical form."""
+    t = type(v)
+    if t is str:
+        return json.dumps(v)
+    if t is bool:
+        return "true" if v else "false"
+    if v is None:
+        return "null"
+    x = float(v)
+    return '"' + (repr(x) if math.isfinite(x) else str(x)) + '"'
+
+
 def _entry_text(value) -> str:
+    if type(value) is dict and len(value) > 32 and all(type(v) in _SCALAR_TYPES for v in value.values()):
+        # A large flat table (a suspension's params): in an optimisation it differs in every run,
+        # so remembering its text would only cost; written directly, in one pass (same text).
+        return "{" + ",".join(f"{json.dumps(str(k))}:{_scalar_text(v)}"
+                              for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))) + "}"
     key = _freeze(value)
     if key is not None:
         hit = _TEXTS.get(key)

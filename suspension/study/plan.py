@@ -50,7 +50,7 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
     return list(iter_plan(study, points, simulate))
 
 
-def iter_plan(study: Study, points, simulate: str | None = None):
+def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | None = None):
     """One row per (point, [replicate,] suspension), in point-major order, one at a time.
 
     A generator, so that a study of a million runs is planned without holding
@@ -63,13 +63,15 @@ def iter_plan(study: Study, points, simulate: str | None = None):
     ``status``/``error`` when the row's outcome is known without simulating
     (``infeasible`` for a combination the geometry checks reject, ``failed``
     for a scenario or spec that cannot be resolved); ``replicate, road_seed``
-    in a replicated design (see :func:`.replicates.planned`).
+    in a replicated design (see :func:`.replicates.planned`). ``memo``: the
+    damper curves and tires read so far (``config.runspec.resolve``), for a
+    caller that plans one point at a time (an optimisation's trials).
     """
     from ..config.runspec import resolve
 
     scenarios: dict = {}
     resolved: dict = {}
-    memo: dict = {}
+    memo = {} if memo is None else memo
     # damper.match: wheel copies the wheel damping of the study's reference at the same point.
     ref_name = next((n for n, m in study.members.items() if m.template.kind == "reference"), None)
     for index, point, road_over, extra in replicates.planned(study, points):

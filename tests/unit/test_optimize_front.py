@@ -38,3 +38,28 @@ def test_delta_pct_and_relative_violations():
     assert math.isclose(violation(rel, {"wheel_acc_max_ms2": 93.0}, {"wheel_acc_max_ms2": 100.0}, {}), -0.4)
     stroke = Constraint(Quantity("shock_travel_max_mm"), "<=", "damper.stroke_mm")
     assert violation(stroke, {"shock_travel_max_mm": 78.0 * 1.5}, {}, {"damper.stroke_mm": 78.0}) == 0.5
+
+
+def test_the_faster_nsga2_asks_what_optunas_stock_nsga2_asks():
+    """Parents looked up once per generation and a fixed search space change no asked value."""
+    from types import SimpleNamespace
+
+    from suspension.study.optimize import sampler
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    opt = SimpleNamespace(sampler="nsga2", population=8, seed=5, objectives=[(None, "min"), (None, "max")],
+                          variables={"m.b_mm": (0.0, 2.0), "m.a_mm": (-1.0, 1.0), "m.c_deg": (10.0, 20.0)})
+    ours = sampler.create(opt)
+    stock = optuna.create_study(directions=["minimize", "maximize"],
+                                sampler=optuna.samplers.NSGAIISampler(population_size=8, seed=5))
+    asked = {id(ours): [], id(stock): []}
+    for _ in range(6):  # six generations: parents chosen five times
+        for study in (ours, stock):
+            batch = [sampler.ask(study, opt) for _ in range(8)]
+            for trial, values in batch:
+                x = list(values.values())
+                trial.set_constraint("c000", x[0] - 1.5)  # some infeasible: constrained domination too
+                study.tell(trial, [x[1] ** 2 + x[2], -abs(x[0] - 1.0)])
+                asked[id(study)].append(x)
+    assert asked[id(ours)] == asked[id(stock)]
+    assert type(ours.sampler).__name__ != type(stock.sampler).__name__

@@ -136,6 +136,11 @@ def test_run_id_is_the_hash_of_the_documented_payload():
     cases = [{"params": {"a": 1, "b": 1.0, "c": True, "d": [1.0, 2.5]}, "z": None, "curve": [0.1, 0.2]},
              {"params": {"a": 1.0, "b": 1.0, "c": True, "d": [1.0, 2.5]}, "z": None, "curve": [0.1, 0.2]},
              {"nested": {"x": {"y": [1, "two", float("nan")]}}, "é": "ü"}]
+    # A large flat table (a suspension's params) takes the direct path: every scalar kind, keys out of order.
+    big = {f"k{i:02d}.x_mm": 0.1 * i for i in range(40)}
+    big.update({"z.kind": "eccentric", "a.flag": False, "b.count": 3, "c.none": None, "d.nan": float("nan"),
+                "e.inf": float("-inf"), "é.name": "ü", 7: 1e300, "f.tiny": 5e-324})
+    cases.append({"params": big, "scenario": {"speed_kmh": 30}})
     for case in cases * 2:  # the second time from the remembered texts
         assert specs.run_id(case) == plain(case)
         assert specs.run_id(case, "m:f") == plain(case, "m:f")

@@ -1,15 +1,12 @@
 # The paper's question with the loop closed: which eccentric geometry and spring (Table 1's
 # variables, CH DH DE EF FG omega, K and preload) give the lowest peak wheel acceleration and
-# wheel rise on the Leyni bench, with the reference's damper, while the wheel-load curve stays
+# wheel height above r0 on the contact-keeping Leyni bench (400 mm ramps), with the reference's damper, while the wheel-load curve stays
 # within the paper's 3.8 % of the reference's, every link keeps a safety factor of 3, the sag
 # stays between 30 and 60 % of the travel, the shock stays inside its stroke and the tire keeps
 # at least 270 N (a tenth of the static load) on the road.
 # Bounds a few % around Table 1: the wheel-load curve is that sensitive (a random sample of this
 # box meets the cheap constraints 1 time in 30; NSGA-II's constrained domination climbs towards
 # them, and a trial that breaks them is rejected by the kinetostatics, without a multibody run).
-# UNVERIFIED until the contact-keeping Leyni bench lands (branch physics_core): on today's bench
-# both suspensions lift off (tire_load_min_N = 0), so no simulated trial meets ">= 270"; switch the
-# second objective to wheel_height_above_r0_max_mm then.
 description: NSGA-II over Table 1's eccentric variables against the reference, reference damper, 3000 trials.
 suspensions: [reference, eccentric]
 scenario: leyni
@@ -23,7 +20,7 @@ optimize:
     eccentric.geometry.omega_deg: {low: 82.0, high: 88.0}
     eccentric.spring.rate_N_per_mm: {low: 87.0, high: 94.0}
     eccentric.spring.preload_mm: {low: 21.0, high: 27.0}
-  objectives: {wheel_acc_max_ms2: min, wheel_rise_max_mm: min}
+  objectives: {wheel_acc_max_ms2: min, wheel_height_above_r0_max_mm: min}
   constraints:
     kin_max_error_pct: "<= 3.8"
     safety_factor_worst: ">= 3"
@@ -34,5 +31,5 @@ optimize:
   seed: 1
   sampler: nsga2
   population: 50
-responses: [wheel_acc_max_ms2, wheel_rise_max_mm]
+responses: [wheel_acc_max_ms2, wheel_height_above_r0_max_mm]
 execution: {timeout_s: 120}

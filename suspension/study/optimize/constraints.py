@@ -14,7 +14,11 @@ from __future__ import annotations
 import math
 
 from ...delta import delta_pct
-from . import prepass
+
+#: Columns the pre-pass adds to an optimisation's rows (beside the metrics; see .prepass).
+COLUMNS = ("safety_factor_worst", "sag_travel_pct")
+#: Everything known before the multibody run: constraints on these reject a trial early.
+CHEAP = ("kin_max_error_pct", *COLUMNS)
 
 #: Violation told for a geometry that cannot move: worse than any design whose loop closes
 #: short of breaking a constraint by 100 times its bound.
@@ -45,7 +49,7 @@ def violation(constraint, values: dict, reference: dict, params: dict) -> float:
 
 def cheap(constraint) -> bool:
     """Known in the pre-pass (no Exudyn run needed)."""
-    return constraint.quantity.column in prepass.CHEAP
+    return constraint.quantity.column in CHEAP
 
 
 def broken(constraints, values: dict, reference: dict, params: dict) -> list[str]:
@@ -62,3 +66,9 @@ def violations(constraints, values: dict, reference: dict, params: dict, feasibl
     if not feasible:
         return [INFEASIBLE] * len(constraints)
     return [violation(c, values, reference, params) for c in constraints]
+
+
+def as_data(constraints, params: dict, reference: dict) -> list[dict]:
+    """Constraints as plain data for a worker (:func:`.prepass.task`): bounds resolved, Δ's reference value."""
+    return [{"column": c.quantity.column, "delta": c.quantity.delta, "op": c.op, "bound": bound_of(c, params),
+             "reference": float(reference.get(c.quantity.column, math.nan))} for c in constraints]

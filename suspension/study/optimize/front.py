@@ -1,9 +1,9 @@
-"""The feasible Pareto front, kept as trials are told (for progress and history after each batch).
+"""The feasible Pareto front, kept as trials are told (progress, history after each batch, the end).
 
 Optuna's ``best_trials`` deep-copies every trial on each call (about 2 s at
-3000 trials), too slow once per batch; the final front is still Optuna's
-(:func:`.sampler.front_numbers`), and both follow the same definition:
-a feasible trial no other feasible trial dominates (no worse in every
+3000 trials, 0.6 ms a trial even once at the end), so the front is kept here
+as trials are told, by Optuna's definition (a test holds the two equal): a
+feasible trial no other feasible trial dominates (no worse in every
 objective, better in one); equal values are both kept.
 """
 from __future__ import annotations
@@ -27,4 +27,10 @@ class Front:
 
     @property
     def numbers(self) -> list[int]:
-        return sorted(self._members)
+        """The front's trial numbers; with one objective only the first best (Optuna's ``best_trial``)."""
+        out = sorted(self._members)
+        return out[:1] if len(self._signs) == 1 else out
+
+    def minimised(self, number: int) -> tuple[float, ...]:
+        """A member's objective values, signed so that smaller is better in each."""
+        return self._members[number]

@@ -60,9 +60,9 @@ def reference_rows(study, opt, simulate) -> list[dict]:
     return rows
 
 
-def trial_row(design_study, values: dict, number: int, simulate) -> dict:
+def trial_row(design_study, values: dict, number: int, simulate, memo: dict | None = None) -> dict:
     """The planned row of trial ``number`` with variable values ``values`` (study keys)."""
-    row = next(plan.iter_plan(design_study, [values], simulate))
+    row = next(plan.iter_plan(design_study, [values], simulate, memo))
     row.update(point=number, trial=number)
     return row
 
@@ -95,15 +95,17 @@ class _Evaluator:
             self.stored.add(record["run_id"])
             self.counts[record["status"]] = self.counts.get(record["status"], 0) + 1
 
-    def _prepass(self, rows: list[dict], local: bool) -> list[dict]:
-        """Pre-pass of ``rows``: here for the reference, on the workers for trials (in parallel)."""
-        if local or not rows:
+    def _prepass(self, rows: list[dict], reference: dict | None) -> list[dict]:
+        """Pre-pass of ``rows``: here for the reference (``reference`` None), on the workers for trials."""
+        if reference is None or not rows:
             out = [prepass.evaluate(r["params"], self.reference_curve) for r in rows]
             for pre, row in zip(out, rows):
                 pre["wheel"] = self.wheel.of(row["spec"]) if pre["reason"] is None else {}
             return out
-        tasks = [{"run_id": f"prepass-{i}-{r['run_id']}", "spec": {"params": r["params"], "run_spec": r["spec"],
-                                                                  "reference_curve": self.reference_curve},
+        cheap = [c for c in self.opt.constraints if cons.cheap(c)]
+        tasks = [{"run_id": f"prepass-{i}-{r['run_id']}", "spec": {
+                     "params": r["params"], "run_spec": r["spec"], "reference_curve": self.reference_curve,
+                     "cheap": cons.as_data(cheap, r["params"], reference)},
                   "expect": self.expect, "simulate": prepass.TARGET, "timeseries": True,
                   "timeout_s": self.limit} for i, r in enumerate(rows)]
         by_task = {record["run_id"]: prepass.from_record(record) for record in self._pool_run(tasks)}
@@ -146,7 +148,7 @@ class _Evaluator:
                 decided.append((out[i], row))
             else:
                 judge_these.append(i)
-        for i, pre in zip(judge_these, self._prepass([rows[i] for i in judge_these], reference is None)):
+        for i, pre in zip(judge_these, self._prepass([rows[i] for i in judge_these], reference)):
             row, stub, values = rows[i], {"run_id": rows[i]["run_id"]}, pre["values"]
             if pre["reason"] is not None:
                 status = "infeasible" if pre.get("status", "infeasible") == "infeasible" else "failed"
@@ -244,12 +246,13 @@ def run(study, pool, store, *, force: bool = False, simulate: str | None = None,
     interrupted, diverged = False, None
     optuna_study = sampler.create(opt)
     running_front = Front([d for _, d in opt.objectives])
+    memo: dict = {}  # damper curve and tire files, read once for all trials
     try:
         reference = _reference_values(ref_rows, ev.evaluate(ref_rows, None), study, opt)
         done = 0
         while done < opt.trials:
             asked = [sampler.ask(optuna_study, opt) for _ in range(min(opt.batch, opt.trials - done))]
-            rows = [trial_row(design_study, values, done + k, simulate) for k, (_, values) in enumerate(asked)]
+            rows = [trial_row(design_study, values, done + k, simulate, memo) for k, (_, values) in enumerate(asked)]
             for row in rows:
                 if diverged is None and row["trial"] in old and old[row["trial"]] != row["run_id"]:
                     diverged = row["trial"]
@@ -273,8 +276,8 @@ def run(study, pool, store, *, force: bool = False, simulate: str | None = None,
     finally:
         progress.close()
     try:
-        front = sampler.front_numbers(optuna_study) if trials else []
-        best = best_of(front, optuna_study) if front else []
+        front = running_front.numbers
+        best = best_of(running_front)
         if best and not interrupted:
             _keep_signals(ev, ref_rows + [trial_rows[n] for n in best])
     finally:
@@ -309,21 +312,22 @@ def _reference_values(ref_rows, ref_records, study, opt) -> dict:
     return row_values(record)
 
 
-def best_of(front: list[int], optuna_study, count: int = BEST) -> list[int]:
+def best_of(front: Front, count: int = BEST) -> list[int]:
     """Up to ``count`` front members: best in each objective, then the knee (nearest the ideal point)."""
-    members = set(front)
-    frozen = {t.number: t for t in optuna_study.get_trials(deepcopy=False) if t.number in members}
-    signs = [1.0 if d.name == "MINIMIZE" else -1.0 for d in optuna_study.directions]
-    values = {n: [s * v for s, v in zip(signs, frozen[n].values)] for n in front}
-    picks = []
-    for j in range(len(signs)):
-        n = min(front, key=lambda k: (values[k][j], k))
+    numbers = front.numbers
+    if not numbers:
+        return []
+    values = {n: front.minimised(n) for n in numbers}
+    k = len(values[numbers[0]])
+    picks: list[int] = []
+    for j in range(k):
+        n = min(numbers, key=lambda m: (values[m][j], m))
         if n not in picks:
             picks.append(n)
-    lo = [min(v[j] for v in values.values()) for j in range(len(signs))]
-    hi = [max(v[j] for v in values.values()) for j in range(len(signs))]
+    lo = [min(v[j] for v in values.values()) for j in range(k)]
+    hi = [max(v[j] for v in values.values()) for j in range(k)]
     span = [h - low or 1.0 for low, h in zip(lo, hi)]
-    knee = min(front, key=lambda k: (sum(((values[k][j] - lo[j]) / span[j]) ** 2 for j in range(len(signs))), k))
+    knee = min(numbers, key=lambda m: (sum(((values[m][j] - lo[j]) / span[j]) ** 2 for j in range(k)), m))
     if knee not in picks:
         picks.append(knee)
     return picks[:count]

@@ -16,10 +16,7 @@ from ... import kinetostatics
 from ...kinetostatics.structure import worst_safety_factor
 from .. import curve_records as curves, kin_error
 
-#: Columns the pre-pass adds to an optimisation's rows (beside the metrics).
-COLUMNS = ("safety_factor_worst", "sag_travel_pct")
-#: Everything known before the multibody run: constraints on these reject a trial early.
-CHEAP = ("kin_max_error_pct", *COLUMNS)
+from .constraints import CHEAP, COLUMNS  # noqa: F401 -- the pre-pass's columns, named where judged
 
 
 def evaluate(params: dict, reference_curve: dict | None) -> dict:
@@ -62,19 +59,27 @@ TARGET = "suspension.study.optimize.prepass:task"
 def task(spec: dict) -> dict:
     """:func:`evaluate` in the shape of a simulate target, so that executors run it in parallel.
 
-    ``spec`` is ``{"params", "run_spec", "reference_curve"}``; the values come
-    back as metrics, the curve as signals (float arrays) and the run spec's
-    wheel-referenced columns (:mod:`..wheel_columns`, ~50 ms, so on the workers
-    rather than the driver) as static; an infeasible geometry as
-    :class:`InfeasibleError` (the worker's ``infeasible`` record).
+    ``spec`` is ``{"params", "run_spec", "reference_curve", "cheap"}``; the
+    values come back as metrics, the curve as signals (float arrays) and the
+    run spec's wheel-referenced columns (:mod:`..wheel_columns`) as static; an
+    infeasible geometry as :class:`InfeasibleError` (the worker's
+    ``infeasible`` record). The wheel columns cost ~45 ms, half the pre-pass:
+    they are computed here, on the workers, and only for a trial that meets
+    the cheap constraints ``cheap`` (:func:`.constraints.as_data`), the rest
+    being rejected without them.
     """
     from ...errors import InfeasibleError
     from ..wheel_columns import of_spec
+    from .constraints import broken
+    from .schema import Constraint, Quantity
 
     out = evaluate(spec["params"], spec["reference_curve"])
     if out["reason"] is not None:
         raise InfeasibleError(out["reason"])
-    wheel = of_spec(spec["run_spec"]) if spec.get("run_spec") is not None else {}
+    cheap = [(Constraint(Quantity(d["column"], d["delta"]), d["op"], float(d["bound"])), d["reference"])
+             for d in spec.get("cheap", ())]
+    rejected = any(broken([c], out["values"], {c.quantity.column: ref}, {}) for c, ref in cheap)
+    wheel = of_spec(spec["run_spec"]) if spec.get("run_spec") is not None and not rejected else {}
     return {"metrics": out["values"], "signals": out["curve"], "static": wheel}
 
 
@@ -83,6 +88,6 @@ def from_record(record: dict) -> dict:
     if record["status"] != "ok":
         return {"reason": record["error"] or record["status"], "curve": None,
                 "values": dict.fromkeys(CHEAP, math.nan), "status": record["status"], "wheel": {}}
-    curve = {k: [float(x) for x in v] for k, v in record["signals"].items()}
+    curve = {k: v.tolist() if hasattr(v, "tolist") else [float(x) for x in v] for k, v in record["signals"].items()}
     return {"reason": None, "curve": curve, "values": {c: record["metrics"].get(c, math.nan) for c in CHEAP},
             "wheel": dict(record["static"])}

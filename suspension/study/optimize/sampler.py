@@ -23,13 +23,53 @@ def create(opt):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         if opt.sampler == "nsga2":
-            sampler = optuna.samplers.NSGAIISampler(population_size=opt.population, seed=opt.seed)
+            space = {name: optuna.distributions.FloatDistribution(low, high)
+                     for name, (low, high) in sorted(opt.variables.items())}
+            sampler = _nsga2_class(optuna)(space, population_size=opt.population, seed=opt.seed)
         elif opt.sampler == "tpe":
             sampler = optuna.samplers.TPESampler(seed=opt.seed)
         else:
             sampler = optuna.samplers.RandomSampler(seed=opt.seed)
     directions = ["minimize" if d == "min" else "maximize" for _, d in opt.objectives]
     return optuna.create_study(directions=directions, sampler=sampler)
+
+
+def _nsga2_class(optuna):
+    """NSGA-II with two lookups of Optuna's done once instead of on every ask (same trials, same children).
+
+    - ``get_parent_population`` scans every trial of the study for the cached
+      parent ids on each call: 0.7 ms a trial at 3000 trials, the largest part
+      of Optuna's cost there. A generation's population never changes once
+      chosen (its ids are kept in the study too), so the list is kept here.
+    - ``infer_relative_search_space`` recomputes and deep-copies the
+      intersection of every trial's distributions (~0.4 ms). Every trial of
+      ours suggests the same floats, so it is the variables' distributions,
+      sorted by name as Optuna's intersection is.
+
+    A test asks both this and the stock sampler for several generations and
+    compares every value.
+    """
+    class CachedParentsNSGAII(optuna.samplers.NSGAIISampler):
+        def __init__(self, space, **kwargs):
+            super().__init__(**kwargs)
+            self._space = dict(space)
+            self._parents: dict = {}
+
+        def infer_relative_search_space(self, study, trial):
+            return dict(self._space)
+
+        def get_parent_population(self, study, generation):
+            key = (id(study), generation)
+            if key in self._parents:
+                return self._parents[key]
+            self._parents = {k: v for k, v in self._parents.items() if k[1] >= generation - 1}
+            population = super().get_parent_population(study, generation)
+            # Optuna's first call returns the selection's order, every later one the stored ids
+            # found by a scan of the study's trials, i.e. in trial order: so do we.
+            self._parents[key] = sorted(population, key=lambda t: t.number)
+            return population
+
+    return CachedParentsNSGAII
 
 
 def ask(study, opt) -> tuple:
@@ -51,15 +91,3 @@ def tell_failed(study, trial) -> None:
     import optuna
 
     study.tell(trial, state=optuna.trial.TrialState.FAIL)
-
-
-def front_numbers(study) -> list[int]:
-    """Trial numbers of the feasible Pareto front (Optuna's ``best_trials``)."""
-    if not study.get_trials(deepcopy=False):  # ``study.trials`` deep-copies every trial: seconds at 3000
-        return []
-    if len(study.directions) == 1:
-        try:
-            return [study.best_trial.number]
-        except ValueError:  # no feasible trial yet
-            return []
-    return sorted(t.number for t in study.best_trials)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 from ...config.responses import known_responses
 from ...config.schema import suggest
-from . import prepass
+from .constraints import COLUMNS as PREPASS_COLUMNS
 
 KEYS = ("variables", "objectives", "constraints", "trials", "seed", "sampler", "population", "batch")
 SAMPLERS = ("nsga2", "tpe", "random")
@@ -94,7 +94,7 @@ class Optimization:
 
 def columns() -> list[str]:
     """Result columns an objective or constraint may name."""
-    return [*known_responses(), *prepass.COLUMNS]
+    return [*known_responses(), *PREPASS_COLUMNS]
 
 
 def parse(study) -> Optimization | None:
