@@ -143,6 +143,7 @@ def _best_plot(curves, ts, chosen: dict, path) -> bool:
     if not panels:
         return False
     fig = Figure(figsize=(4.6 * len(panels), 3.8))
+    window = _first_bump(ts, next(iter(chosen))) if signals else None
     for i, panel in enumerate(panels):
         ax = fig.add_subplot(1, len(panels), i + 1)
         for run_id, label in chosen.items():
@@ -154,13 +155,41 @@ def _best_plot(curves, ts, chosen: dict, path) -> bool:
                 ax.set(xlabel="wheel travel WT [mm]", ylabel="wheel load WL [N]")
             else:
                 s = ts[(ts["run_id"] == run_id) & (ts["signal"] == panel)]
+                if window is not None:
+                    s = s[(s["t_s"] >= window[0]) & (s["t_s"] <= window[1])]
                 ax.plot(s["t_s"], s["value"], label=label, **style)
-                ax.set(xlabel="time [s]", ylabel={"wheel_y_mm": "wheel centre height [mm]",
-                                                  "wheel_ay_ms2": "wheel centre acceleration [m/s^2]"}[panel])
+                ax.set(xlabel="time [s]" + (" (the first bump)" if window is not None else ""),
+                       ylabel=names.label(panel))
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     return True
+
+
+def _first_bump(ts, run_id: str):
+    """(t0, t1) around the first bump of ``run_id``'s wheel acceleration, or None (the whole run)."""
+    s = ts[(ts["run_id"] == run_id) & (ts["signal"] == "wheel_ay_ms2")]
+    if s.empty:
+        return None
+    a = s["value"].abs().to_numpy()
+    t = s["t_s"].to_numpy()
+    hit = np.flatnonzero(a > 0.2 * a.max())
+    return None if hit.size == 0 else (float(t[hit[0]]) - 0.05, float(t[hit[0]]) + 0.2)
+
+
+def _study_section(w, history: dict) -> None:
+    """What was optimised: description, sampler and budget, the variables with their bounds, the goals."""
+    s = w.page.section("Study")
+    s.append(h.para(w.study.get("description") or "(no description in manifest.json)"))
+    s.append(h.para(f"Optimisation of {history['member']} with {history['sampler']} (seed {history['seed']}), "
+                    f"{history['trials_planned']} trials in batches of {history['batch']}."))
+    s.append(h.table(pd.DataFrame({"variable": [names.label(v) for v in history["variables"]],
+                                   "column": list(history["variables"]),
+                                   "low": [lo for lo, _ in history["variables"].values()],
+                                   "high": [hi for _, hi in history["variables"].values()]})))
+    s.append(h.para("Objectives: " + ", ".join(f"{o['direction']}imise {axis_label(o)}"
+                                               for o in history["objectives"])
+                    + ". Constraints: " + (", ".join(history["constraints"]) or "none") + "."))
 
 
 def optimisation_report(w, results_dir, curves, ts) -> bool:
@@ -173,9 +202,10 @@ def optimisation_report(w, results_dir, curves, ts) -> bool:
     from .report_mechanism import mechanism_section
 
     runs = w.runs
-    if read_history(results_dir) is None or "trial" not in runs.columns:
+    history = read_history(results_dir)
+    if history is None or "trial" not in runs.columns:
         return False
-    w.study_section()
+    _study_section(w, history)
     mechanism_section(w)
     s = w.page.section("Trials by status")
     s.append(h.table(pd.crosstab(runs["suspension"], runs["status"], margins=True, margins_name="all"),
@@ -220,14 +250,21 @@ def optimisation_section(page, out: Path, results_dir, runs: pd.DataFrame, curve
     trials = runs[runs["trial"] >= 0].drop_duplicates("trial").set_index("trial")
     if best:
         cols = list(history["variables"]) + [o["column"] for o in history["objectives"]]
-        table = trials.loc[best, [c for c in dict.fromkeys(cols) if c in trials.columns]].copy()
-        for o in history["objectives"]:
-            if o["delta"]:
-                table[o["name"]] = values.loc[best, o["name"]]
         ref = runs[runs["trial"] < 0]
+        shown = [c for c in dict.fromkeys(cols) if c in trials.columns]
+        table = trials.loc[best, shown].copy()
+        table.index = [f"trial {n}" for n in best]
+        if len(ref):
+            table.loc["reference"] = ref.iloc[0].reindex(shown)
+        for o in history["objectives"]:
+            ref_value = float(ref.iloc[0][o["column"]]) if len(ref) else math.nan
+            table[f"{names.name(o['column'])}, Δ % vs reference"] = [
+                delta_pct(float(x), ref_value) for x in table[o["column"]]]
+        table.columns = [names.label(c) if c in shown else c for c in table.columns]
+        table.index.name = "design"
         s.append(h.para("Best designs (best in each objective, then the knee of the front); "
                         "`suspension export NAME --trial N --out my.yaml` writes one as a template:", "note"))
-        s.append(h.table(table.reset_index()))
+        s.append(h.table(table.T, "{:.5g}", index=True))  # one column per design: long labels fit
         chosen = {r: "reference" for r in ref["run_id"].head(1)}
         chosen.update({trials.loc[n, "run_id"]: f"trial {n}" for n in best})
         if _best_plot(curves, ts, chosen, out / "optimisation_best.png"):

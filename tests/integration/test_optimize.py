@@ -21,7 +21,7 @@ from suspension import load_results
 from suspension.cli import main
 from suspension.config.templates import load_suspension
 from suspension.config.runspec import resolve
-from suspension.study import design_check, identity, runner
+from suspension.study import code_version, design_check, identity, runner, worker
 from suspension.study.optimize import loop
 from suspension.study.store import Store
 
@@ -158,6 +158,11 @@ def test_export_reproduces_the_trial_run_id(tmp_path, capsys):
     exported = resolve(load_suspension(str(out)), study.scenario, study.solver or None)
     assert identity.run_id(exported, zdt.TARGET) == row["run_id"]
     assert exported["params"]["masses.wheel_inertia_kg_m2"] == row["cand.masses.wheel_inertia_kg_m2"]
+    again = worker.execute({"run_id": row["run_id"], "spec": exported, "expect": code_version.versions(),
+                            "simulate": zdt.TARGET})  # simulating the export reproduces the trial's row
+    assert again["status"] == "ok"
+    for column in ("wheel_acc_max_ms2", "wheel_rise_max_mm", "tire_load_min_N", "shock_travel_max_mm"):
+        assert again["metrics"][column] == row[column], column
     assert main(["export", path, "--trial", "99", "--out", str(out), "--results", str(tmp_path / "res")]) == 2
     assert capsys.readouterr().err.strip().endswith("--trial: z has no trial 99 (trials: 0..9)")
 

@@ -6,7 +6,7 @@ from . import loop, schema
 
 def budget_lines(study, store) -> list[str]:
     """Lines: the budget (trials, batches, reference runs, stored trials), then one per variable and goal."""
-    opt = schema.parse(study)
+    opt = schema.require(study)
     stored = len(loop.read_history(store).get("trials", []))
     refs = len(study.members) - 1
     batches = -(-opt.trials // opt.batch)

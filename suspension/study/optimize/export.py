@@ -40,7 +40,7 @@ def _emit(node: dict, indent: int, lines: list[str]) -> None:
 
 def trial_template(study, store: Store, number: int) -> tuple[str, str]:
     """(YAML text, run_id) of trial ``number`` of ``study`` stored in ``store``."""
-    opt = schema.parse(study)
+    opt = schema.require(study)
     trials = {t["trial"]: t for t in loop.read_history(store).get("trials", [])}
     if number not in trials:
         have = f"0..{max(trials)}" if trials else "none stored"

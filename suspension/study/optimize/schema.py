@@ -136,6 +136,14 @@ def parse(study) -> Optimization | None:
                         population, population if sampler == "nsga2" else batch)
 
 
+def require(study) -> Optimization:
+    """The optimisation of a study that ``design_check.load`` accepted (its problems were raised there)."""
+    opt = parse(study)
+    if opt is None:
+        raise ValueError(f"{study.name}: not a valid optimisation study")  # a caller's bug: load() checks first
+    return opt
+
+
 def _int(study, value: dict, key: str, low: int, high: int, default):
     if key not in value:
         if default is None:
@@ -258,7 +266,11 @@ def _constraints(study, value, member: str | None) -> list:
             study.problem(f'must be "<= X", ">= X" or "LOW .. HIGH" (X a number or a template key), '
                           f"got {text!r}", key)
             continue
-        pairs = [(bound.group(1), bound.group(2))] if bound else [(">=", between.group(1)), ("<=", between.group(2))]
+        if bound is not None:
+            pairs = [(bound.group(1), bound.group(2))]
+        else:
+            assert between is not None  # one of the two matched
+            pairs = [(">=", between.group(1)), ("<=", between.group(2))]
         limits = [_limit(study, b, member, key) for _, b in pairs]
         if any(lim is None for lim in limits) or q is None:
             continue
