@@ -22,21 +22,24 @@ import hashlib
 import json
 import os
 import sys
+import threading
 from pathlib import Path
 
 from . import code_version
 
 PLAN_FILE = "plan.parquet"
 
-_recording: list[set] = []
+_recording: list[tuple[int, set]] = []
 _hooked = False
 
 
 def _audit(event: str, args) -> None:
-    if event == "open" and _recording:
+    # Only the planning thread's reads: a Dask cluster or a progress thread in the
+    # same process opens files of its own, which are no input of the plan.
+    if event == "open" and _recording and _recording[-1][0] == threading.get_ident():
         path, mode = args[0], args[1]
         if isinstance(path, (str, bytes, os.PathLike)) and (mode is None or "r" in str(mode)):
-            _recording[-1].add(os.path.abspath(os.fsdecode(path)))
+            _recording[-1][1].add(os.path.abspath(os.fsdecode(path)))
 
 
 class Recorder:
@@ -50,8 +53,8 @@ class Recorder:
         if not _hooked:
             sys.addaudithook(_audit)
             _hooked = True
-        _recording.append(set())
-        return _recording[-1]
+        _recording.append((threading.get_ident(), set()))
+        return _recording[-1][1]
 
     def __exit__(self, *exc) -> None:
         _recording.pop()
@@ -94,7 +97,9 @@ def fingerprint(study, files: list[str], simulate: str | None) -> str:
 
 def is_input(path: str) -> bool:
     """Whether a recorded path counts as a plan input (not Python's own imports, not the store)."""
-    return not path.endswith((".py", ".pyc", ".so")) and "__pycache__" not in path and os.path.isfile(path)
+    # /proc and /sys are read for memory figures; their content changes by itself.
+    return (not path.endswith((".py", ".pyc", ".so")) and "__pycache__" not in path
+            and not path.startswith(("/proc/", "/sys/", "/dev/")) and os.path.isfile(path))
 
 
 def load(store, study, simulate):
