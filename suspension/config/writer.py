@@ -21,13 +21,14 @@ _PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_./-]*")
 _YAML_WORDS = {"true", "false", "yes", "no", "on", "off", "null", "y", "n"}
 
 
-def _scalar(value) -> str:
+def yaml_scalar(value, decimals: int | None = DECIMALS) -> str:
+    """One YAML scalar; floats rounded to ``decimals`` places (None: their full repr)."""
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, int):
         return str(value)
     if isinstance(value, float):
-        return repr(round(value, DECIMALS))
+        return repr(value if decimals is None else round(value, decimals))
     text = str(value)
     if _PLAIN.fullmatch(text) and text.lower() not in _YAML_WORDS:
         return text
@@ -35,14 +36,15 @@ def _scalar(value) -> str:
     return json.dumps(text, ensure_ascii=False)
 
 
-def _emit(node: dict, indent: int, lines: list[str]) -> None:
+def emit(node: dict, lines: list[str], indent: int = 0, decimals: int | None = DECIMALS) -> None:
+    """Append the nested mapping ``node`` to ``lines`` as block-style YAML."""
     pad = " " * indent
     for key, value in node.items():
         if isinstance(value, dict):
             lines.append(f"{pad}{key}:")
-            _emit(value, indent + 2, lines)
+            emit(value, lines, indent + 2, decimals)
         else:
-            lines.append(f"{pad}{key}: {_scalar(value)}")
+            lines.append(f"{pad}{key}: {yaml_scalar(value, decimals)}")
 
 
 def ordered_keys(params: dict) -> list[str]:
@@ -57,12 +59,12 @@ def template_yaml(params: dict, sources: dict, *, header: str = "", default_sour
     """YAML text of a complete template: values, then one source per key."""
     keys = ordered_keys(params)
     lines = [f"# {line}" if line else "#" for line in header.splitlines()]
-    _emit(unflatten({k: params[k] for k in keys}), 0, lines)
+    emit(unflatten({k: params[k] for k in keys}), lines)
     lines.append("sources:")
     for key in keys:
         if key in _TOP_LEVEL_FIRST:
             continue
-        lines.append(f"  {key}: {_scalar(str(sources.get(key, default_source)))}")
+        lines.append(f"  {key}: {yaml_scalar(str(sources.get(key, default_source)))}")
     return "\n".join(lines) + "\n"
 
 

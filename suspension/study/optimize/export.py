@@ -8,34 +8,15 @@ rounded one of ``config.writer``): a rounded value would be another design.
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from ...config.templates import shipped
+from ...config.writer import emit, yaml_scalar
 from ...config.yamlio import unflatten
 from ...errors import UsageError
 from ...safe_io import SafeDir
 from ..store import Store
 from . import loop, schema
-
-
-def _scalar(value) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        return repr(value)
-    if isinstance(value, int):
-        return str(value)
-    return json.dumps(str(value))  # a JSON string is valid double-quoted YAML
-
-
-def _emit(node: dict, indent: int, lines: list[str]) -> None:
-    for key, value in node.items():
-        if isinstance(value, dict):
-            lines.append(f"{' ' * indent}{key}:")
-            _emit(value, indent + 2, lines)
-        else:
-            lines.append(f"{' ' * indent}{key}: {_scalar(value)}")
 
 
 def trial_template(study, store: Store, number: int) -> tuple[str, str]:
@@ -58,12 +39,12 @@ def trial_template(study, store: Store, number: int) -> tuple[str, str]:
     overrides = {k: params[k] for k in keys}
     lines = [f"# Trial {number} of study {study.name} (run_id {run_id}, status {record['status']}).",
              f"# {template.name} with the study's set: overrides and the trial's values; written by suspension export.",
-             f"extends: {_scalar(base)}"]
-    _emit(unflatten(overrides), 0, lines)
+             f"extends: {yaml_scalar(base)}"]
+    emit(unflatten(overrides), lines, decimals=None)  # a rounded value would be another design
     lines.append("sources:")
     for k in keys:
         what = "optimisation trial" if f"{opt.member}.{k}" in opt.variables else "study set: override"
-        lines.append(f"  {k}: {_scalar(f'{what}, {study.name} trial {number}')}")
+        lines.append(f"  {k}: {yaml_scalar(f'{what}, {study.name} trial {number}')}")
     return "\n".join(lines) + "\n", run_id
 
 
