@@ -19,48 +19,18 @@ A spec is the plain dict of a scenario's ``road`` section, keys carrying units::
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from typing import Any
-from numbers import Integral, Real
 
 import numpy as np
 
-from suspension.errors import ConfigError, Problem
-
-#: Horizontal run of the step's riser: short enough to act as a step, long
-#: enough to keep the polyline a function of x.
-STEP_RISE_M = 0.001
+from suspension.road_spec import (  # noqa: F401  (the schema's names, re-exported for callers)
+    ISO8608_BAND_CYCLES_PER_M, ISO8608_GD_N0_M3, MAX_COUNTS, MAX_COURSE_M, MAX_ROAD_POINTS, ROAD_KINDS, STEP_RISE_M,
+    check_spec, course_length, obstacle_windows,
+)
 
 #: Sine roads are sampled at this many points per wavelength (error in height
 #: below 0.12 % of the amplitude).
 SINE_POINTS_PER_WAVELENGTH = 64
-
-#: ISO 8608 displacement PSD at n0 = 0.1 cycles/m, geometric mean of each class [m^3].
-ISO8608_GD_N0_M3 = {
-    "A": 16e-6, "B": 64e-6, "C": 256e-6, "D": 1024e-6,
-    "E": 4096e-6, "F": 16384e-6, "G": 65536e-6, "H": 262144e-6,
-}
-
-#: Spatial-frequency band of the random profile [cycles/m] (ISO 8608's range).
-ISO8608_BAND_CYCLES_PER_M = (0.011, 2.83)
-
-# For each kind: required keys, then optional keys with defaults.
-_REQUIRED: dict[str, tuple[str, ...]] = {
-    "flat": ("length_m",),
-    "bumps": ("height_mm", "top_mm", "spacing_m", "count", "run_in_m", "run_out_m"),
-    "step": ("height_mm", "run_in_m", "run_out_m"),
-    "sine": ("amplitude_mm", "wavelength_m", "cycles", "run_in_m", "run_out_m"),
-    "iso8608": ("class", "seed", "length_m", "run_in_m"),
-}
-_OPTIONAL: dict[str, dict[str, Any]] = {
-    # Filled from ramp_mm when not given (see _fill_ramps); None means "not given".
-    "bumps": {"ramp_mm": None, "ramp_up_mm": None, "ramp_down_mm": None},
-    "iso8608": {"dx_m": 0.01, "n0_cycles_per_m": 0.1, "waviness": 2.0, "fade_m": 2.0},
-}
-# Keys that may be zero (a bump with no flat top is a triangle); all others must be > 0.
-_MAY_BE_ZERO = {"top_mm"}
-ROAD_KINDS = tuple(sorted(_REQUIRED))
 
 
 @dataclass(frozen=True)
@@ -129,163 +99,9 @@ class Road:
         return range(start, stop)
 
 
-# ----------------------------------------------------------------- validation
-
-def _is_number(value) -> bool:
-    return isinstance(value, Real) and not isinstance(value, bool)
-
-
-def _check_spec(spec, where: str) -> dict:
-    """Validate a road spec; return it with defaults filled in and numbers as floats.
-
-    Collects every problem first so the user fixes the spec in one pass.
-    """
-    if not isinstance(spec, dict):
-        raise ConfigError([Problem(f"must be a mapping, got {type(spec).__name__}",
-                                   key=where)])
-    kind = spec.get("kind")
-    if not isinstance(kind, str) or kind not in _REQUIRED:
-        msg = (f"unknown road {kind!r}; expected one of {', '.join(ROAD_KINDS)}"
-               if "kind" in spec else f"missing; expected one of {', '.join(ROAD_KINDS)}")
-        raise ConfigError([Problem(msg, key=f"{where}.kind")])
-
-    problems = []
-    optional = _OPTIONAL.get(kind, {})
-    known = {"kind", *_REQUIRED[kind], *optional}
-    for key in spec:
-        if key not in known:
-            problems.append(Problem(
-                f"unknown key for a {kind} road; expected {', '.join(sorted(known - {'kind'}))}",
-                key=f"{where}.{key}"))
-    out: dict[str, Any] = {"kind": kind, **optional}
-    for key in _REQUIRED[kind]:
-        if key not in spec:
-            problems.append(Problem("missing", key=f"{where}.{key}"))
-    for key in (k for k in spec if k in known and k != "kind"):
-        value = spec[key]
-        bad = _check_value(key, value)
-        if bad:
-            problems.append(Problem(bad, key=f"{where}.{key}"))
-        else:
-            out[key] = value.upper() if key == "class" else (
-                int(value) if key in ("seed", "count") else float(value))
-    if kind == "bumps":
-        problems.extend(_fill_ramps(out, spec, where))
-    if not problems:
-        problems.extend(_check_consistency(out, where))
-    if problems:
-        raise ConfigError(problems)
-    return out
-
-
-def _check_value(key: str, value) -> str | None:
-    """Problem message for one key's value, or None if it is fine."""
-    if key == "class":
-        if not isinstance(value, str) or value.upper() not in ISO8608_GD_N0_M3:
-            return f"must be one of {', '.join(ISO8608_GD_N0_M3)}, got {value!r}"
-        return None
-    if not _is_number(value) or not math.isfinite(value):
-        return f"must be a number, got {value!r}"
-    if key in ("seed", "count") and not (isinstance(value, Integral) or float(value).is_integer()):
-        return f"must be an integer, got {value!r}"
-    if key == "seed":
-        return None if value >= 0 else f"must be >= 0, got {value!r}"
-    if key in _MAY_BE_ZERO:
-        return None if value >= 0 else f"must be >= 0, got {value!r}"
-    if value <= 0:
-        return f"must be > 0, got {value!r}"
-    if key == "cycles" and not float(2 * value).is_integer():
-        # A sine returns to y = 0 only after whole half cycles; anything else would
-        # leave a jump into the run-out.
-        return f"must be a multiple of 0.5, got {value!r}"
-    return None
-
-
-#: Upper bounds that keep a road's arrays (and the run's time steps) small:
-#: a road is checked before anything is built from it.
-MAX_COUNTS = {"count": 1000, "cycles": 1000}
-MAX_COURSE_M = 10_000.0
-MAX_ROAD_POINTS = 2_000_000
-
-
-def _fill_ramps(s: dict, spec: dict, where: str) -> list[Problem]:
-    """Each ramp from its own key or from ramp_mm (one factor for a symmetric bump)."""
-    problems = []
-    for key in ("ramp_up_mm", "ramp_down_mm"):
-        if key in spec:
-            continue  # its own value (or its own problem)
-        if "ramp_mm" not in spec:
-            problems.append(Problem("missing (or give ramp_mm for both ramps)", key=f"{where}.{key}"))
-        else:
-            s[key] = s["ramp_mm"]  # None when ramp_mm itself is bad: reported already
-    if "ramp_mm" in spec and "ramp_up_mm" in spec and "ramp_down_mm" in spec:
-        problems.append(Problem("has no effect: ramp_up_mm and ramp_down_mm are both given; drop one of the three",
-                                key=f"{where}.ramp_mm"))
-    if "ramp_mm" not in spec:
-        del s["ramp_mm"]
-    return problems
-
-
-def _check_consistency(s: dict, where: str) -> list[Problem]:
-    """Problems between keys (each key on its own is already valid)."""
-    problems = [Problem(f"must be <= {high}, got {s[key]!r}", key=f"{where}.{key}")
-                for key, high in MAX_COUNTS.items() if key in s and s[key] > high]
-    if problems:
-        return problems
-    length_m = _course_length(s)
-    if not length_m <= MAX_COURSE_M:
-        key = next((k for k in ("spacing_m", "length_m", "wavelength_m", "run_in_m", "run_out_m")
-                    if k in s and s[k] * s.get("count", s.get("cycles", 1)) >= length_m / 3), "length_m")
-        return [Problem(f"makes a course of {length_m:.4g} m; at most {MAX_COURSE_M:g} m", key=f"{where}.{key}")]
-    if s["kind"] == "iso8608" and s["length_m"] / s["dx_m"] > MAX_ROAD_POINTS:
-        return [Problem(f"gives {s['length_m'] / s['dx_m']:.3g} road points; at most {MAX_ROAD_POINTS}",
-                        key=f"{where}.dx_m")]
-    if s["kind"] == "bumps" and s["count"] > 1:
-        base_m = _bump_base_m(s)
-        if s["spacing_m"] <= base_m:
-            problems.append(Problem(
-                f"must exceed the bump base ramp_up + top + ramp_down = {base_m:g} m "
-                f"so that bumps do not overlap, got {s['spacing_m']!r}",
-                key=f"{where}.spacing_m"))
-    if s["kind"] == "iso8608":
-        if s["dx_m"] * 4 > s["length_m"]:
-            problems.append(Problem(f"must be <= length_m / 4, got {s['dx_m']!r}",
-                                    key=f"{where}.dx_m"))
-        if 1.0 / (2.0 * s["dx_m"]) <= ISO8608_BAND_CYCLES_PER_M[0]:
-            problems.append(Problem("Nyquist frequency below the ISO 8608 band",
-                                    key=f"{where}.dx_m"))
-    return problems
-
-
-def _bump_base_m(s: dict) -> float:
-    return (s["ramp_up_mm"] + s["top_mm"] + s["ramp_down_mm"]) / 1000.0
-
-
-# ------------------------------------------------------------------ geometry
-
-def _obstacle_windows(s: dict) -> list[tuple[float, float]]:
-    if s["kind"] == "bumps":
-        base_m = _bump_base_m(s)
-        starts = [s["run_in_m"] + i * s["spacing_m"] for i in range(s["count"])]
-        return [(x0, x0 + base_m) for x0 in starts]
-    if s["kind"] == "step":
-        return [(s["run_in_m"], s["run_in_m"] + STEP_RISE_M)]
-    if s["kind"] == "sine":
-        return [(s["run_in_m"], s["run_in_m"] + s["cycles"] * s["wavelength_m"])]
-    return []
-
-
-def _course_length(s: dict) -> float:
-    if s["kind"] == "flat":
-        return s["length_m"]
-    if s["kind"] == "iso8608":
-        return s["run_in_m"] + s["length_m"]
-    return _obstacle_windows(s)[-1][1] + s["run_out_m"]
-
-
 def course_length_m(spec: dict, *, where: str = "road") -> float:
     """Length of the whole course from x = 0 to its last vertex [m]."""
-    return float(_course_length(_check_spec(spec, where)))
+    return float(course_length(check_spec(spec, where)))
 
 
 def bump_windows_m(spec: dict, *, where: str = "road") -> list[tuple[float, float]]:
@@ -293,35 +109,35 @@ def bump_windows_m(spec: dict, *, where: str = "road") -> list[tuple[float, floa
 
     A sine road counts as one obstacle spanning all its cycles; a step spans its riser.
     """
-    return [(float(a), float(b)) for a, b in _obstacle_windows(_check_spec(spec, where))]
+    return [(float(a), float(b)) for a, b in obstacle_windows(check_spec(spec, where))]
 
 
 def _bumps_vertices(s: dict):
     h_m = s["height_mm"] / 1000.0
     up_m, top_m = s["ramp_up_mm"] / 1000.0, s["top_mm"] / 1000.0
     xs, ys = [0.0], [0.0]
-    for x0, x1 in _obstacle_windows(s):
+    for x0, x1 in obstacle_windows(s):
         corners_x = [x0, x0 + up_m, x0 + up_m + top_m, x1]
         corners_y = [0.0, h_m, h_m, 0.0]
         if top_m == 0.0:  # triangle: one apex, not two coincident vertices
             del corners_x[2], corners_y[2]
         xs += corners_x
         ys += corners_y
-    xs.append(_course_length(s))
+    xs.append(course_length(s))
     ys.append(0.0)
     return xs, ys
 
 
 def _step_vertices(s: dict):
     x0, h_m = s["run_in_m"], s["height_mm"] / 1000.0
-    return ([0.0, x0, x0 + STEP_RISE_M, _course_length(s)], [0.0, 0.0, h_m, h_m])
+    return ([0.0, x0, x0 + STEP_RISE_M, course_length(s)], [0.0, 0.0, h_m, h_m])
 
 
 def _sine_vertices(s: dict):
     n_seg = int(round(SINE_POINTS_PER_WAVELENGTH * s["cycles"]))
     phase = np.linspace(0.0, s["cycles"], n_seg + 1)  # in cycles
     xs = np.concatenate([[0.0], s["run_in_m"] + phase * s["wavelength_m"],
-                         [_course_length(s)]])
+                         [course_length(s)]])
     ys = np.concatenate([[0.0], s["amplitude_mm"] / 1000.0 * np.sin(2 * np.pi * phase),
                          [0.0]])
     ys[-2] = 0.0  # sin(k pi) is 1e-16, not 0: keep the join with the run-out exact
@@ -407,6 +223,6 @@ def build_road(spec: dict, *, where: str = "road") -> Road:
     ConfigError
         With one problem per bad key (unknown kind, missing key, bad value).
     """
-    s = _check_spec(spec, where)
+    s = check_spec(spec, where)
     xs, ys = _BUILDERS[s["kind"]](s)
     return Road(np.asarray(xs, dtype=float), np.asarray(ys, dtype=float))
