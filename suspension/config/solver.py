@@ -11,11 +11,16 @@ from ..errors import Problem
 from .schema import Field, raise_if, suggest, validate
 
 SOLVER_SCHEMA = {
-    "step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=4e-3,
+    # 8 ms between obstacles: the peaks are all on the obstacles, where bump_step_s holds, and
+    # the ring-down after them is resolved by the 60 ms tail. Against a run at 1e-4 s throughout
+    # every peak metric of leyni and leyni_sharp (both suspensions, 20-90 km/h) is as close as
+    # with 4 ms; RMS, DLC and Wk moved by < 0.15 points (README "Benchmarks"). A 30 ms tail
+    # would cost up to 0.8 points of DLC and Wk RMS.
+    "step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=8e-3,
                     doc="largest time step once the first obstacle is near (caps bump_step_s)"),
     "bump_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=1e-3,
                          doc="time step while the tire passes an obstacle and its response rings down"),
-    "rest_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=0.01,
+    "rest_step_s": Field(float, "s", low=1e-7, high=0.05, required=False, default=0.02,
                          doc="time step before the first obstacle, where the bench rests in its static "
                              "equilibrium and nothing changes (not capped by step_s)"),
     "event_tail_s": Field(float, "s", low=0.0, high=2.0, required=False, default=0.06,

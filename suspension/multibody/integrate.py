@@ -43,6 +43,12 @@ def settings(solver: dict, *, end_s: float = 1.0) -> "exu.SimulationSettings":
     ss.timeIntegration.generalizedAlpha.spectralRadius = solver["spectral_radius"]
     ss.timeIntegration.newton.relativeTolerance = solver["newton_rtol"]
     ss.timeIntegration.newton.absoluteTolerance = 1e-10
+    # Modified Newton keeps one Jacobian per segment; on an obstacle the shock's damping
+    # slope and the geometry change under it and a step took 2.8 iterations. Refreshing the
+    # Jacobian as soon as one iteration is not enough costs ~4 residuals and saves more
+    # (eccentric Leyni: 2300 -> ~1570 iterations for 9 -> ~70 Jacobians; the converged
+    # answer is the same to the Newton tolerance).
+    ss.timeIntegration.newton.maxModifiedNewtonIterations = 1
     # Statics: full Newton (modified Newton stalls at round-off on the stiff stops), to 1e-9 of the load.
     ss.staticSolver.newton.useModifiedNewton = False
     # A connector's analytic Jacobian uses its stiffness parameter, not the user function:
