@@ -27,8 +27,8 @@ FLOORS = (
     ("suspension.study", "suspension.results", "suspension.kinetostatic_table"),
     ("suspension.multibody",),
     ("suspension.config",),
-    ("suspension.kinetostatics", "suspension.road", "suspension.metrics", "suspension.spectra", "suspension.errors",
-     "suspension.folders", "suspension.safe_io", "suspension.names", "suspension.delta"),
+    ("suspension.kinetostatics", "suspension.road", "suspension.road_spec", "suspension.metrics",
+     "suspension.spectra", "suspension.errors", "suspension.folders", "suspension.safe_io", "suspension.names", "suspension.delta"),
 )
 
 
