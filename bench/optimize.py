@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import io
 import math
+import re
 import statistics
 import sys
 import tempfile
@@ -44,7 +45,7 @@ def stand_in(spec: dict) -> dict:
     """Multibody stand-in: ZDT1 on the normalised variables, tire load and shock travel inside their bounds."""
     x = _x(spec["params"])
     g = 1.0 + 9.0 * sum(x[1:]) / (len(x) - 1)
-    return {"metrics": {"wheel_acc_max_ms2": 100.0 + 50.0 * x[0], "wheel_rise_max_mm": 30.0 + 10.0 * g * (
+    return {"metrics": {"wheel_acc_max_ms2": 100.0 + 50.0 * x[0], "wheel_height_above_r0_max_mm": 30.0 + 10.0 * g * (
         1.0 - math.sqrt(x[0] / g)), "tire_load_min_N": 300.0 - 50.0 * x[1], "shock_travel_max_mm": 40.0},
         "signals": {}, "static": {}}
 
@@ -67,7 +68,11 @@ def per_trial_ms(sampler_name: str, trials: int) -> tuple[float, float]:
 
     with tempfile.TemporaryDirectory() as tmp:
         text = Path(schema.__file__).parents[2].joinpath("data", "studies", "eccentric_optimum.yaml").read_text()
-        text = text.replace("trials: 3000", f"trials: {trials}").replace("sampler: nsga2", f"sampler: {sampler_name}")
+        # Whatever count the shipped study has (6000 since its hypervolume needed them): the goal is per trial
+        # at ``trials``, and the optimiser's cost grows with the history.
+        text, count = re.subn(r"(?m)^  trials: \d+$", f"  trials: {trials}", text)
+        assert count == 1, "eccentric_optimum.yaml has no 'trials:' line under optimize"
+        text = text.replace("sampler: nsga2", f"sampler: {sampler_name}")
         # In this process: under a timeout the serial executor runs each task in a child process.
         text = text.replace("execution: {timeout_s: 120}", "")
         if sampler_name != "nsga2":
