@@ -119,12 +119,26 @@ def _scalar_text(v) -> str:
     return '"' + (repr(x) if math.isfinite(x) else str(x)) + '"'
 
 
+#: A large flat table's keys (as a tuple, in the table's order) -> its keys in text order with
+#: their ``"key":`` prefixes: the same ~60 names in every trial of an optimisation.
+_KEY_ORDERS: dict = {}
+
+
+def _key_order(keys: tuple) -> list:
+    hit = _KEY_ORDERS.get(keys)
+    if hit is None:
+        if len(_KEY_ORDERS) > 256:
+            _KEY_ORDERS.clear()
+        hit = _KEY_ORDERS[keys] = [(k, json.dumps(str(k)) + ":") for k in sorted(keys, key=str)]
+    return hit
+
+
 def _entry_text(value) -> str:
     if type(value) is dict and len(value) > 32 and all(type(v) in _SCALAR_TYPES for v in value.values()):
         # A large flat table (a suspension's params): in an optimisation it differs in every run,
-        # so remembering its text would only cost; written directly, in one pass (same text).
-        return "{" + ",".join(f"{json.dumps(str(k))}:{_scalar_text(v)}"
-                              for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))) + "}"
+        # so remembering its text would only cost; written directly, in one pass (same text), with
+        # its key order and key texts remembered (sorting and encoding them was half the cost).
+        return "{" + ",".join([prefix + _scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"
     key = _freeze(value)
     if key is not None:
         hit = _TEXTS.get(key)
