@@ -41,7 +41,7 @@ def test_delta_pct_and_relative_violations():
 
 
 def test_the_faster_nsga2_asks_what_optunas_stock_nsga2_asks():
-    """Parents looked up once per generation and a fixed search space change no asked value."""
+    """Parents looked up once per generation, a fixed search space and our tell change no asked value."""
     from types import SimpleNamespace
 
     from suspension.study.optimize import sampler
@@ -56,10 +56,21 @@ def test_the_faster_nsga2_asks_what_optunas_stock_nsga2_asks():
     for _ in range(6):  # six generations: parents chosen five times
         for study in (ours, stock):
             batch = [sampler.ask(study, opt) for _ in range(8)]
-            for trial, values in batch:
+            for k, (trial, values) in enumerate(batch):
                 x = list(values.values())
-                trial.set_constraint("c000", x[0] - 1.5)  # some infeasible: constrained domination too
-                study.tell(trial, [x[1] ** 2 + x[2], -abs(x[0] - 1.0)])
+                objectives = [x[1] ** 2 + x[2], -abs(x[0] - 1.0)]
+                if study is ours:  # our tell (no copy of the told trial), failures and infinities too
+                    if k == 3:
+                        sampler.tell_failed(study, trial)
+                    else:
+                        sampler.tell(study, trial, objectives if k != 5 else [math.inf, -math.inf], [x[0] - 1.5])
+                elif k == 3:
+                    study.tell(trial, state=optuna.trial.TrialState.FAIL)
+                else:
+                    trial.set_constraint("c000", x[0] - 1.5)  # some infeasible: constrained domination too
+                    study.tell(trial, objectives if k != 5 else [math.inf, -math.inf])
                 asked[id(study)].append(x)
     assert asked[id(ours)] == asked[id(stock)]
+    told = [[(t.state, t.values, t.constraints) for t in study.trials] for study in (ours, stock)]
+    assert told[0] == told[1]
     assert type(ours.sampler).__name__ != type(stock.sampler).__name__

@@ -83,11 +83,30 @@ def tell(study, trial, objectives: list[float], constraints: list[float]) -> Non
     """Tell a finished trial as COMPLETE: its objective values (inf for unknown, see loop) and violations."""
     for i, c in enumerate(constraints):
         trial.set_constraint(f"c{i:03d}", float(c))  # zero-padded: Optuna orders them by key
-    study.tell(trial, [float(v) for v in objectives])
+    _tell(study, trial, [float(v) for v in objectives], None)
 
 
 def tell_failed(study, trial) -> None:
     """Tell a trial whose run failed or timed out (NSGA-II and TPE leave such trials out)."""
     import optuna
 
-    study.tell(trial, state=optuna.trial.TrialState.FAIL)
+    _tell(study, trial, None, optuna.trial.TrialState.FAIL)
+
+
+def _tell(study, trial, values, state) -> None:
+    """``study.tell(trial, values, state)`` without the deep copy of the told trial it returns.
+
+    ``Study.tell`` is Optuna's ``_tell_with_warning`` (sampler's after_trial,
+    state and values stored) followed by ``copy.deepcopy`` of the finished
+    FrozenTrial for the caller, which we never read: the copy was 0.3-0.5 ms a
+    trial, the largest single item of our tell. No public call tells without
+    it, so the private function is used while it exists (Optuna 5.x, pinned in
+    setup.cfg), else the public one; the test of the faster NSGA-II compares
+    every asked value against the stock sampler told through ``Study.tell``.
+    """
+    try:
+        from optuna.study._tell import _tell_with_warning
+    except ImportError:  # a later Optuna moved it: the public call, with its copy
+        study.tell(trial, values, state=state)
+        return
+    _tell_with_warning(study=study, trial=trial, value_or_values=values, state=state, skip_if_finished=False)
