@@ -125,7 +125,8 @@ def _front_plot(values, feasible, front, ref_values, history, path) -> None:
     ax.scatter(x[~feas], y[~feas], s=6, color="0.8", label="infeasible trials")
     ax.scatter(x[feas], y[feas], s=6, color="tab:blue", alpha=0.5, label="feasible trials")
     f = values.loc[front].sort_values(o1["name"])
-    ax.plot(f[o1["name"]], f[o2["name"]], "o-", color="tab:red", ms=4, label="Pareto front")
+    # On top and larger: a front of near-equal designs is one dot in a corner of the cloud.
+    ax.plot(f[o1["name"]], f[o2["name"]], "o-", color="tab:red", ms=6, zorder=3, label="Pareto front")
     ax.plot([ref_values[o1["name"]]], [ref_values[o2["name"]]], "*", color="k", ms=14, label="reference")
     ax.set(xlabel=axis_label(o1), ylabel=axis_label(o2))
     ax.legend(fontsize=8)
@@ -146,8 +147,9 @@ def _best_plot(curves, ts, chosen: dict, path) -> bool:
     window = _first_bump(ts, next(iter(chosen))) if signals else None
     for i, panel in enumerate(panels):
         ax = fig.add_subplot(1, len(panels), i + 1)
-        for run_id, label in chosen.items():
-            style = dict(color="k", lw=2) if label == "reference" else dict(lw=1)
+        for k, (run_id, label) in enumerate(chosen.items()):
+            # Dashes of their own: best designs near one another would hide under the last one drawn.
+            style = dict(color="k", lw=2) if label == "reference" else dict(lw=1.4, ls=("-", "--", ":", "-.")[k % 4])
             if panel == "curve":
                 c = curves[(curves["run_id"] == run_id) & (curves["quantity"] == "wheel_load_N")]
                 c = c.drop_duplicates("wt_mm")
@@ -232,9 +234,13 @@ def optimisation_section(page, out: Path, results_dir, runs: pd.DataFrame, curve
     feasible = pd.Series({t["trial"]: bool(t["feasible"]) for t in history["trials"]}, dtype=bool)
     front, best = history.get("front", []), history.get("best", [])
     done = len(values)
+    # NSGA-II asks a good design again and again: the front counts trials, say how many designs they are.
+    by_trial = {t["trial"]: t["run_id"] for t in history["trials"]}
+    designs = len({by_trial.get(n, n) for n in front})
     s.append(h.para(f"{done} of {history['trials_planned']} trials ({history['sampler']}, seed {history['seed']}, "
                     f"batches of {history['batch']}) of {history['member']}; {int(feasible.sum())} feasible "
-                    f"({100.0 * feasible.mean() if len(feasible) else 0:.0f} %), front of {len(front)}. "
+                    f"({100.0 * feasible.mean() if len(feasible) else 0:.0f} %), front of {len(front)} trials "
+                    f"({designs} distinct design{'s' if designs != 1 else ''}). "
                     f"Constraints: {', '.join(history['constraints']) or 'none'}."))
     directions = [o["direction"] for o in history["objectives"]]
     hv = hypervolume_history(values, feasible, directions, ref_values) if len(directions) == 2 else None

@@ -11,6 +11,7 @@ from __future__ import annotations
 import io
 import json
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -224,6 +225,7 @@ def test_report_has_the_optimisation_section(tmp_path):
     page = write_report(tmp_path / "res" / "z")
     text = open(page).read()
     assert "<h2>Optimisation</h2>" in text and "Main effects" not in text
+    assert re.search(r"front of \d+ trials \(\d+ distinct designs?\)", text), "the front says how many designs"
     for png in ("optimisation_history.png", "optimisation_front.png", "optimisation_best.png"):
         assert (tmp_path / "res" / "z" / "report" / png).stat().st_size > 1000
     # two points and the box corner: 1x1 box minus the part neither dominates
