@@ -9,7 +9,7 @@
 # Bounds a few % around Table 1: the wheel-load curve is that sensitive (a random sample of this
 # box meets the cheap constraints 1 time in 30; NSGA-II's constrained domination climbs towards
 # them, and a trial that breaks them is rejected by the kinetostatics, without a multibody run).
-description: As eccentric_optimum, with the damper's force scale free (damper.scale 0.7-1.5), 3000 trials.
+description: As eccentric_optimum, with the damper's force scale free (damper.scale 0.7-1.5), 6000 trials.
 suspensions: [reference, eccentric]
 scenario: leyni
 optimize:
@@ -30,7 +30,7 @@ optimize:
     sag_travel_pct: "30 .. 60"
     shock_travel_max_mm: "<= damper.stroke_mm"
     tire_load_min_N: ">= 270"
-  trials: 3000
+  trials: 6000
   seed: 1
   sampler: nsga2
   population: 50
