@@ -74,3 +74,23 @@ def test_the_faster_nsga2_asks_what_optunas_stock_nsga2_asks():
     told = [[(t.state, t.values, t.constraints) for t in study.trials] for study in (ours, stock)]
     assert told[0] == told[1]
     assert type(ours.sampler).__name__ != type(stock.sampler).__name__
+
+
+def test_history_written_batch_by_batch_is_the_json_of_the_whole_document():
+    """Trials encoded once (write_history's ``encoded``) give the bytes of json.dumps of the document."""
+    import json
+    from types import SimpleNamespace
+
+    from suspension.study.optimize import loop
+
+    written = {}
+    store = SimpleNamespace(dir=SimpleNamespace(write_bytes=lambda name, data: written.update({name: data})))
+    opt = SimpleNamespace(member="m", sampler="nsga2", seed=1, batch=2, trials=5, variables={"a.x_mm": (0.0, 1.0)},
+                          objectives=[], constraints=[])
+    trials = [{"trial": i, "run_id": f"r{i}", "status": "ok", "feasible": bool(i % 2)} for i in range(5)]
+    encoded: list = []
+    for done in (0, 2, 5):  # no trials yet, a batch, the rest
+        loop.write_history(store, opt, [{"run_id": "ref"}], trials[:done], [1], [3], encoded)
+        doc = json.loads(written[loop.HISTORY])
+        assert doc["trials"] == trials[:done] and doc["front"] == [1] and doc["reference_run_ids"] == ["ref"]
+        assert written[loop.HISTORY] == json.dumps(doc).encode()
