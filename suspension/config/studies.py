@@ -26,6 +26,7 @@ from ..errors import ConfigError, Problem
 from .responses import check_responses
 from .schema import Field, suggest, validate
 from .study_files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
+from .study_scenario import NOT_FACTORS, load_scenario_with, scenario_keys
 from .study_sections import parse_nightly, parse_tags
 from .suspension_schema import SCHEMAS
 from .references import FILE_KEYS, referenced_files
@@ -53,8 +54,6 @@ EXECUTION_SCHEMA = {
     "timeout_s": Field(float, "s", low=0.0, low_open=True, required=False, doc="wall-time limit of one run"),
     "executor": Field(str, choices=("serial", "process", "dask"), required=False, doc="default executor"),
 }
-#: Keys a factor may not vary: they change what a template *is*, not a value in it.
-NOT_FACTORS = ("kind", "description")
 
 
 @dataclass
@@ -155,23 +154,8 @@ def solver_schema() -> dict[str, Field]:
     return {_solver_key(k): f for k, f in SOLVER_SCHEMA.items()}
 
 
-def scenario_keys(study: Study) -> list[str]:
-    """Keys a scenario factor may address: the scenario schema and the road of this scenario."""
-    from .scenarios import SCENARIO_SCHEMA
-
-    road = [k for k in getattr(study.scenario, "params", {}) if k.startswith("road.")]
-    return [k for k in SCENARIO_SCHEMA if k not in NOT_FACTORS] + road
-
-
 def _solver_key(key: str) -> str:
     return key[len("solver."):] if key.startswith("solver.") else key
-
-
-def load_scenario_with(name: str, overrides: dict, where: str):
-    """``load_scenario`` with overrides, called the way its signature allows."""
-    from .scenarios import load_scenario
-
-    return load_scenario(name, overrides or None, override_where=where)
 
 
 def parse_study(name_or_path: str) -> Study:
