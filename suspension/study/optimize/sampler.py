@@ -100,9 +100,10 @@ def _tell(study, trial, values, state) -> None:
     state and values stored) followed by ``copy.deepcopy`` of the finished
     FrozenTrial for the caller, which we never read: the copy was 0.3-0.5 ms a
     trial, the largest single item of our tell. No public call tells without
-    it, so the private function is used while it exists (Optuna 5.x, pinned in
-    setup.cfg), else the public one; the test of the faster NSGA-II compares
-    every asked value against the stock sampler told through ``Study.tell``.
+    it, so the private function is used while it exists (it does in Optuna 5.x;
+    setup.cfg allows 5 and 6), else the public one; the test of the faster
+    NSGA-II compares every asked and told value against the stock sampler told
+    through ``Study.tell``, so a changed signature fails there, not silently.
     """
     try:
         from optuna.study._tell import _tell_with_warning
