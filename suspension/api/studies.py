@@ -174,7 +174,7 @@ def gc(study: str | Path, results: str | Path | None = None) -> dict[str, Any]:
     0
     """
     from ..folders import user_folder
-    from ..study.runner import gc as collect
+    from ..study.maintenance import gc as collect
 
     return collect(str(study), results_dir=user_folder("results", results))
 

@@ -13,7 +13,7 @@ def add_arguments(p) -> None:
 
 def run(args) -> int:
     from ..folders import user_folder
-    from ..study.runner import check, gc
+    from ..study.maintenance import check, gc
 
     if args.check:
         problems = check(args.name, results_dir=user_folder("results", args.results))

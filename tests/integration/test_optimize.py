@@ -22,7 +22,7 @@ from suspension import load_results
 from suspension.cli import main
 from suspension.config.templates import load_suspension
 from suspension.config.runspec import resolve
-from suspension.study import code_version, design_check, identity, runner, worker
+from suspension.study import code_version, design_check, identity, maintenance, runner, worker
 from suspension.study.optimize import loop
 from suspension.study.store import Store
 
@@ -88,7 +88,7 @@ def test_a_finished_optimisation_reruns_nothing_and_gc_keeps_every_trial(tmp_pat
     store = Store(tmp_path / "res" / "z")
     stray = {"run_id": "0" * 20, "status": "ok", "error": "", "wall_s": 0.0, "metrics": {}}
     store.write(stray, None)
-    out = runner.gc(path, results_dir=tmp_path / "res", _simulate=zdt.TARGET)
+    out = maintenance.gc(path, results_dir=tmp_path / "res", _simulate=zdt.TARGET)
     assert out["deleted"] == 1 and "0" * 20 not in store.stored_ids()
     assert out["kept"] == len(set(load_results("z", tmp_path / "res")["run_id"]))
 

@@ -11,7 +11,7 @@ import test_runner_support as fake
 from suspension import load_results
 from suspension.cli import main
 from suspension.errors import UsageError
-from suspension.study import code_version, runner
+from suspension.study import code_version, maintenance, runner
 from suspension.study.store import Store
 
 FAULTS = """\
@@ -90,7 +90,7 @@ def test_rerun_edit_force_and_gc(tmp_path):
     frame = load_results("s", res)
     assert sorted(set(frame["scenario.speed_kmh"])) == [45, 60] and len(frame) == 4
     assert len(Store(res / "s").stored_ids()) == 6, "removed points stay cached on disk"
-    assert runner.gc(path, results_dir=res, _simulate=fake.TARGET)["deleted"] == 2
+    assert maintenance.gc(path, results_dir=res, _simulate=fake.TARGET)["deleted"] == 2
     assert run(path, res, force=True)["runs_executed"] == 4
 
 

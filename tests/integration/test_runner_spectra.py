@@ -15,7 +15,7 @@ import pytest
 
 from suspension.errors import UsageError
 from suspension.spectra import WHEEL_HOP_BAND_HZ, peak_hz
-from suspension.study import runner
+from suspension.study import maintenance, runner
 
 TARGET = "test_runner_spectra:simulate"
 STUDY = """\
@@ -72,7 +72,7 @@ def test_a_truncated_spectra_part_is_listed_moved_aside_and_its_run_repeated(tmp
     before = pd.read_parquet(root / "spectra.parquet")
     victim = sorted((root / "spectra").iterdir())[0]
     victim.write_bytes(victim.read_bytes()[:40])
-    [line] = runner.check(str(path), results_dir=tmp_path / "res")
+    [line] = maintenance.check(str(path), results_dir=tmp_path / "res")
     assert line.startswith(str(victim)) and "unreadable spectra" in line
     summary = run(path, tmp_path / "res")
     assert summary["runs_executed"] == 1, "only the run of the bad part runs again"
@@ -80,14 +80,14 @@ def test_a_truncated_spectra_part_is_listed_moved_aside_and_its_run_repeated(tmp
     [moved] = (root / "quarantine").iterdir()
     assert moved.name.startswith(f"spectra_{victim.name}") and moved.stat().st_size == 40
     pd.testing.assert_frame_equal(pd.read_parquet(root / "spectra.parquet"), before)
-    assert runner.check(str(path), results_dir=tmp_path / "res") == []
+    assert maintenance.check(str(path), results_dir=tmp_path / "res") == []
 
 
 def test_gc_deletes_the_spectra_parts_of_runs_the_design_dropped(tmp_path):
     path, root = _store_with_spectra(tmp_path)
     path.write_text(STUDY.replace("[30, 45]", "[30]"))
     kept = set(pd.read_parquet(root / "runs.parquet").query("`scenario.speed_kmh` == 30")["run_id"])
-    result = runner.gc(str(path), results_dir=tmp_path / "res", _simulate=TARGET)
+    result = maintenance.gc(str(path), results_dir=tmp_path / "res", _simulate=TARGET)
     assert result["deleted"] == 2 and result["kept"] == 2
     assert {p.stem for p in (root / "spectra").iterdir()} == kept
 
@@ -110,7 +110,7 @@ def test_spectra_are_written_only_inside_their_folder(tmp_path):
     shutil.move(root / "spectra", elsewhere)
     os.symlink(elsewhere, root / "spectra")
     with pytest.raises(UsageError, match="spectra is a symlink"):
-        runner.gc(str(path), results_dir=tmp_path / "res", _simulate=TARGET)
+        maintenance.gc(str(path), results_dir=tmp_path / "res", _simulate=TARGET)
     with pytest.raises(UsageError, match="spectra is a symlink"):
         run(path, tmp_path / "res")
     assert len(list(elsewhere.iterdir())) == 4, "nothing deleted through the link"

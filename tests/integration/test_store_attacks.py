@@ -11,7 +11,7 @@ from suspension import load_results
 from suspension.cli import main
 from suspension.errors import UsageError
 from suspension.nightly import baseline, night
-from suspension.study import runner
+from suspension.study import maintenance, runner
 
 STUDY = """\
 suspensions: [eccentric]
@@ -63,7 +63,7 @@ def test_symlinked_subfolders_are_refused_and_gc_deletes_nothing_through_them(tm
     os.symlink(elsewhere, folder / "timeseries")
     os.symlink(elsewhere, folder / "runs")  # where the old store kept its fragments
     with pytest.raises(UsageError, match="timeseries is a symlink"):
-        runner.gc(str(study), results_dir=tmp_path / "res", _simulate=fake.TARGET)
+        maintenance.gc(str(study), results_dir=tmp_path / "res", _simulate=fake.TARGET)
     with pytest.raises(UsageError, match="timeseries is a symlink"):
         run(study, tmp_path / "res", force=True)
     assert all(p.read_text() == "someone else's" for p in bystanders.values())

@@ -8,7 +8,7 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.cli import main
-from suspension.study import runner
+from suspension.study import maintenance, runner
 from suspension.study.store import Store
 
 STUDY = """\
@@ -70,7 +70,7 @@ def test_a_damaged_record_and_a_damaged_curve_are_healed(tmp_path):
         db.execute("UPDATE runs SET metrics = '{\"sag_mm\": 9' WHERE run_id = ?", (before.loc[1, "run_id"],))
         db.execute("UPDATE curve_texts SET curve = '{\"wt_mm\": [0, 2'")
     db.close()
-    assert len(runner.check(str(path), results_dir=tmp_path / "res")) == 2
+    assert len(maintenance.check(str(path), results_dir=tmp_path / "res")) == 2
     summary, _ = run(path, tmp_path / "res")
     assert summary["runs_executed"] == 1, "the damaged record runs again, the others stay cached"
     after = load_results("h", tmp_path / "res")
@@ -84,7 +84,7 @@ def test_an_unreadable_index_is_moved_aside_and_the_study_runs_again(tmp_path):
     index = tmp_path / "res" / "h" / "index.sqlite"
     data = index.read_bytes()
     index.write_bytes(data[:100] + b"\xff" * 4000 + data[4100:])
-    lines = runner.check(str(path), results_dir=tmp_path / "res")
+    lines = maintenance.check(str(path), results_dir=tmp_path / "res")
     assert len(lines) == 1 and "unreadable run index" in lines[0]
     summary, err = run(path, tmp_path / "res")
     assert summary["runs_executed"] == 3 and "index.sqlite: unreadable run index" in err
