@@ -10,8 +10,12 @@ shipping specs to the workers, storing records, building the tables.
 Each step runs the driver in a fresh process, which reports its own peak RSS:
 
 1. the kinetostatic pre-pass of the one geometry, timed alone;
-2. the study from scratch: wall, framework cost per run (wall / runs), driver peak RSS
-   (goals: <= 1 ms per run, <= 1 GB);
+2. the study from scratch: wall, framework cost per run, driver peak RSS (goals: <= 1 ms
+   per run, <= 1 GB). Framework cost per run = max(driver CPU per run, workers' CPU per run /
+   2 workers): CPU, not wall, because on a shared machine the wall time also counts the
+   neighbours; the busier side, because driver and workers run in parallel, so with a core
+   each and a no-cost simulate the wall time per run is bounded by the slower of the two.
+   The workers' CPU excludes the fork server's (it forks each worker);
 3. a cached re-run of the finished study (goal <= 10 s);
 4. the study killed with -9 mid-way, then run again: every run progress had counted
    before the kill is stored, and the final table is complete, without duplicates.
@@ -52,9 +56,28 @@ print("RESULT", time.perf_counter() - t0, s["runs_executed"], s["rows"],
 _COUNTED = re.compile(r": (\d+)/(\d+) runs")
 
 
+_BORN: dict = {}
+
+
 def instant(run_spec: dict) -> dict:
-    """Stand-in for simulate: a metric from the spec, no model (only the framework is timed)."""
-    return {"metrics": {"wheel_rise_max_mm": run_spec["scenario"]["road.height_mm"]}, "signals": {}, "static": {}}
+    """Stand-in for simulate: a metric from the spec, no model (only the framework is timed).
+
+    It also reports the worker's CPU time so far (its own cost is ~1 us): the
+    largest value per worker process, summed over processes, is the
+    workers' CPU, start-up included (a forked worker's clock starts at 0).
+    """
+    pid = os.getpid()
+    return {"metrics": {"wheel_rise_max_mm": run_spec["scenario"]["road.height_mm"],
+                        "worker_cpu_s": time.process_time(), "worker_pid": float(pid),
+                        "worker_born": _BORN.setdefault(pid, time.time())}, "signals": {}, "static": {}}
+
+
+def _workers_cpu_s(results: Path) -> float:
+    """The workers' CPU (s): per worker process (pid, birth), its last reported CPU time."""
+    import pandas as pd
+
+    t = pd.read_parquet(results / "scale" / "runs.parquet", columns=["worker_pid", "worker_born", "worker_cpu_s"])
+    return float(t.groupby(["worker_pid", "worker_born"])["worker_cpu_s"].max().sum())
 
 
 def _env() -> dict:
@@ -142,8 +165,15 @@ def main(argv: list[str] | None = None) -> None:
         study.write_text(STUDY.format(speeds=speeds, heights=heights))
         wall, executed, rows, rss, cpu, total = _drive(study, tmp / "res")
         n = max(1, executed)
-        print(f"  {rows} runs from scratch, process pool, 2 workers (load {_load()}): {wall:.1f} s, "
-              f"{1000 * wall / n:.2f} ms per run (goal <= 1 ms); CPU per run: driver {1000 * cpu / n:.2f} ms, "
+        workers = _workers_cpu_s(tmp / "res")
+        # Framework cost per run: the CPU the framework spends per run on the busier side, the
+        # driver (one process) or a worker (the workers' CPU shared by 2): with a core per
+        # process and a simulate that costs nothing, the wall time per run is bounded by it.
+        # CPU, not wall: on a shared machine the wall time also counts the neighbours.
+        cost = max(cpu / n, workers / n / 2)
+        print(f"  {rows} runs from scratch, process pool, 2 workers (load {_load()}): {wall:.1f} s wall, "
+              f"{1000 * wall / n:.2f} ms per run; framework cost {1000 * cost:.2f} ms per run (goal <= 1 ms) = "
+              f"max(driver CPU {1000 * cpu / n:.2f} ms, workers' CPU {1000 * workers / n:.2f} ms / 2 workers); "
               f"driver with its start-up {1000 * total / n:.2f} ms; driver peak RSS {rss:.0f} MB (goal <= 1024 MB)")
         again, executed, _, rss2, cpu2, total2 = _drive(study, tmp / "res")
         print(f"  cached re-run (load {_load()}): {again:.1f} s (driver CPU {cpu2:.1f} s, with start-up and "

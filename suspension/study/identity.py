@@ -11,7 +11,7 @@ import hashlib
 import json
 import math
 
-from . import code_version
+from . import code_version, spec_codec
 from .worker import DEFAULT_SIMULATE
 
 
@@ -20,12 +20,18 @@ _FLOAT_LISTS: dict = {}
 _FLAT_DICTS: dict = {}
 
 
+def _negative_zero(values) -> bool:
+    """Whether a -0.0 is among ``values`` (equal to 0.0 as a key, yet another text)."""
+    return 0.0 in values and any(type(v) is float and math.copysign(1.0, v) < 0 for v in [v for v in values if v == 0.0])
+
+
 def canonical(value):
     """JSON-able form in which equal values are equal text (30 and 30.0 alike)."""
     if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
         value = value.tolist()
     if isinstance(value, dict):
-        if all(isinstance(v, (str, int, float, bool)) or v is None for v in value.values()):
+        if all(isinstance(v, (str, int, float, bool)) or v is None for v in value.values()) \
+                and not _negative_zero(tuple(value.values())):  # -0.0 == 0.0 as a key, yet another text
             # Flat tables (tire, scenario, params) repeat from spec to spec: remember their form,
             # keyed with each value's type so that 1, 1.0 and True stay apart.
             key = tuple((str(k), type(v), v) for k, v in value.items())
@@ -38,7 +44,7 @@ def canonical(value):
             return dict(hit)
         return {str(k): canonical(v) for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))}
     if isinstance(value, (list, tuple)):
-        if all(type(v) is float for v in value):  # curves and tables: the bulk of a spec
+        if all(type(v) is float for v in value) and not _negative_zero(value):  # curves: the bulk of a spec
             key = tuple(value)
             hit = _FLOAT_LISTS.get(key)
             if hit is None:
@@ -54,6 +60,20 @@ def canonical(value):
     raise TypeError(f"run spec holds a {type(value).__name__}, which is not plain data")
 
 
+_HEADS: dict = {}
+_NAMES: dict = {}
+
+
+def _name_text(name) -> str:
+    """``json.dumps(str(name)) + ":"``, remembered (a spec has the same ten names in every run)."""
+    text = _NAMES.get((type(name), name))
+    if text is None:
+        if len(_NAMES) > 4096:
+            _NAMES.clear()
+        text = _NAMES[(type(name), name)] = json.dumps(str(name)) + ":"
+    return text
+
+
 def run_id(spec: dict, simulate: str | None = None) -> str:
     """Content hash of a run: spec, model code, Exudyn (and a non-default simulate).
 
@@ -65,11 +85,16 @@ def run_id(spec: dict, simulate: str | None = None) -> str:
     payload = {"exudyn": code_version.exudyn_version(), "model": code_version.model_version()}
     if simulate and simulate != DEFAULT_SIMULATE:
         payload["simulate"] = simulate  # a test double's numbers never pose as the model's
-    head = ",".join(f"{json.dumps(k)}:{json.dumps(payload[k], sort_keys=True, separators=(',', ':'))}"
-                    for k in sorted(payload))
+    key = tuple(payload.values())
+    head = _HEADS.get(key)
+    if head is None:
+        if len(_HEADS) > 64:
+            _HEADS.clear()
+        head = _HEADS[key] = ",".join(f"{json.dumps(k)}:{json.dumps(payload[k], sort_keys=True, separators=(',', ':'))}"
+                                      for k in sorted(payload))
     # The suspension's name is a label: the same template saved under another name (an exported
     # optimisation trial, a copied template) is the same simulation and keeps its run_id.
-    body = ",".join(f"{json.dumps(str(k))}:{_entry_text(v)}"
+    body = ",".join(_name_text(k) + _entry_text(v)
                     for k, v in sorted(spec.items(), key=lambda kv: str(kv[0])) if k != "suspension")
     text = "{" + head + ',"spec":{' + body + "}}"
     return hashlib.sha256(text.encode()).hexdigest()[:20]
@@ -88,6 +113,8 @@ def _freeze(value):
         for k, v in value.items():
             t = type(v)
             if t in _SCALAR_TYPES:
+                if t is float and v == 0.0 and math.copysign(1.0, v) < 0:
+                    return None  # equal to 0.0 as a key, yet another text: never remembered
                 items.append((k, t, v))
             else:
                 f = _freeze(v)
@@ -98,10 +125,12 @@ def _freeze(value):
     if isinstance(value, (list, tuple)):
         types = {type(v) for v in value}
         if types <= _SCALAR_TYPES:
+            if _negative_zero(value):
+                return None
             return ("l", tuple(types), tuple((type(v), v) for v in value) if len(types) > 1 else tuple(value))
         items = tuple(_freeze(v) for v in value)
         return None if any(i is None for i in items) else ("n", items)
-    if type(value) in _SCALAR_TYPES:
+    if type(value) in _SCALAR_TYPES and not (type(value) is float and value == 0.0 and math.copysign(1.0, value) < 0):
         return (type(value), value)
     return None
 
@@ -134,17 +163,21 @@ def _key_order(keys: tuple) -> list:
 
 
 def _entry_text(value) -> str:
-    if type(value) is dict and len(value) > 32 and all(type(v) in _SCALAR_TYPES for v in value.values()):
-        # A large flat table (a suspension's params): in an optimisation it differs in every run,
-        # so remembering its text would only cost; written directly, in one pass (same text), with
-        # its key order and key texts remembered (sorting and encoding them was half the cost).
-        return "{" + ",".join([prefix + _scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"
-    key = _freeze(value)
+    # Remembered by a typed key of the value (spec_codec.value_key, built mostly in C: a sweep
+    # repeats the suspension's params, tire, damper curve and solver in every run), else by
+    # its frozen form; a value with neither (or with a -0.0) is written afresh.
+    fast = spec_codec.value_key(value)
+    key = ("fast", fast) if fast is not None else _freeze(value)
     if key is not None:
         hit = _TEXTS.get(key)
         if hit is not None:
             return hit
-    text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"))
+    if type(value) is dict and len(value) > 32 and all(type(v) in _SCALAR_TYPES for v in value.values()):
+        # A large flat table (an optimisation's params, new in every run): written directly, in one pass,
+        # with its key order and key texts remembered (sorting and encoding them was half the cost).
+        text = "{" + ",".join([prefix + _scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"
+    else:
+        text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"))
     if key is not None:
         if len(_TEXTS) > 4096:
             _TEXTS.clear()

@@ -141,6 +141,13 @@ def test_run_id_is_the_hash_of_the_documented_payload():
     big.update({"z.kind": "eccentric", "a.flag": False, "b.count": 3, "c.none": None, "d.nan": float("nan"),
                 "e.inf": float("-inf"), "é.name": "ü", 7: 1e300, "f.tiny": 5e-324})
     cases.append({"params": big, "scenario": {"speed_kmh": 30}})
+    # Remembered by value, a large table must still tell apart what equal keys conflate: -0.0 and 0.0,
+    # 1 and True (the params of a sweep are remembered, see identity._entry_text).
+    for a, b in ((0.0, -0.0), (1, True)):
+        first, second = {"params": {**big, "g.x": a}}, {"params": {**big, "g.x": b}}
+        for case in (first, second) * 2:
+            assert specs.run_id(case) == plain(case)
+        assert specs.run_id(first) != specs.run_id(second)
     for case in cases * 2:  # the second time from the remembered texts
         assert specs.run_id(case) == plain(case)
         assert specs.run_id(case, "m:f") == plain(case, "m:f")
