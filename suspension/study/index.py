@@ -14,7 +14,8 @@ survive the death of the process (kill -9), though not a power loss. The
 runner commits a batch before it counts the batch's runs in its progress, so
 every counted run is in the store after a kill.
 
-The spec of each run is kept (zlib-compressed JSON) for ``rerun``; tables are
+The spec of each run is kept for ``rerun`` (.spec_codec: the entries a sweep
+shares, such as the suspension's params, once in ``spec_parts``); tables are
 never built from it.
 """
 from __future__ import annotations
@@ -24,6 +25,8 @@ import math
 import sqlite3
 import zlib
 from typing import Sequence
+
+from . import spec_codec
 
 FILE = "index.sqlite"
 #: ``rejected``: an optimisation trial that breaks a cheap constraint (see .optimize.loop).
@@ -41,6 +44,7 @@ CREATE TABLE IF NOT EXISTS curve_texts (digest TEXT PRIMARY KEY, curve TEXT NOT 
 CREATE TABLE IF NOT EXISTS run_curves (run_id TEXT PRIMARY KEY, digest TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS metric_names (name TEXT PRIMARY KEY);
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS spec_parts (digest TEXT PRIMARY KEY, text TEXT NOT NULL);
 """
 
 
@@ -48,17 +52,7 @@ class CorruptIndex(Exception):
     """The index file cannot be read as an SQLite database."""
 
 
-def _dumps(value) -> str:
-    return json.dumps(value, default=_json_default, allow_nan=True)
-
-
-def encode_spec(spec: dict) -> bytes:
-    """A run spec as the index stores it: zlib-compressed JSON."""
-    return zlib.compress(_dumps(spec).encode(), 1)
-
-
-def decode_spec(blob: bytes) -> dict:
-    return json.loads(zlib.decompress(blob))
+_dumps = spec_codec.dumps
 
 
 def _finite(metrics: dict) -> dict:
@@ -73,10 +67,7 @@ def _finite(metrics: dict) -> dict:
     return out
 
 
-def _json_default(value):
-    if hasattr(value, "tolist"):
-        return value.tolist()
-    raise TypeError(f"not JSON-serialisable: {type(value).__name__}")
+_json_default = spec_codec.json_default
 
 
 class RunIndex:
@@ -84,6 +75,7 @@ class RunIndex:
 
     def __init__(self, path):
         self.path = path
+        self._part_texts: dict[str, str] = {}  # parts are content-addressed: a remembered text never goes stale
         try:
             self.db = sqlite3.connect(str(path), isolation_level=None, timeout=30)
             self.db.execute("PRAGMA journal_mode=WAL")
@@ -101,17 +93,22 @@ class RunIndex:
         self.db.close()
 
     # --- runs --------------------------------------------------------------
-    def put_many(self, items: list, curves: Sequence[tuple[str, str, str]] = ()) -> None:
-        """Store ``(record, spec[, blob])`` and ``(run_id, digest, text)`` curves in one transaction.
+    def put_many(self, items: list, curves: Sequence[tuple[str, str, str]] = (), parts: dict | None = None) -> None:
+        """Store ``(record, spec[, blob])``, ``(run_id, digest, text)`` curves and spec parts in one transaction.
 
-        ``blob``: the spec as :func:`encode_spec` made it, when the caller has it already.
+        ``blob``: the spec's stored form (``spec_codec.split``), when the caller has it
+        already; its parts are then in ``parts`` ({digest: text}) or stored before.
         """
         rows: list = []
         names: set[str] = set()
+        parts = dict(parts or {})
         for record, spec, *given in items:
             metrics = record.get("metrics") or {}
             names.update(metrics)
-            blob = given[0] if given and given[0] is not None else encode_spec(spec) if spec is not None else None
+            blob = given[0] if given and given[0] is not None else None
+            if blob is None and spec is not None:
+                blob, own = spec_codec.split(spec)
+                parts.update(own)
             rows.append((record["run_id"], record["status"], record.get("error") or "",
                          float(record.get("wall_s") or 0.0), record.get("timeout_s"), _dumps(_finite(metrics)),
                          _dumps(record.get("static") or {}), record.get("host"), record.get("pid"), blob,
@@ -122,7 +119,37 @@ class RunIndex:
             self.db.executemany("INSERT OR IGNORE INTO metric_names VALUES (?)", [(n,) for n in names])
             self.db.executemany("INSERT OR IGNORE INTO curve_texts VALUES (?, ?)", {(d, t) for _, d, t in curves})
             self.db.executemany("INSERT OR REPLACE INTO run_curves VALUES (?, ?)", [(r, d) for r, d, _ in curves])
+            self.db.executemany("INSERT OR IGNORE INTO spec_parts VALUES (?, ?)", parts.items())
             self._bump()
+
+    def part_text(self, digest: str) -> str:
+        """The text of one stored spec part (KeyError if it is not stored)."""
+        text = self._part_texts.get(digest)
+        if text is None:
+            row = self.db.execute("SELECT text FROM spec_parts WHERE digest = ?", (digest,)).fetchone()
+            if row is None:
+                raise KeyError(digest)
+            if len(self._part_texts) > 256:  # bounded: an optimisation has new params in every run
+                self._part_texts.clear()
+            text = self._part_texts[digest] = row[0]
+        return text
+
+    def spec_of(self, blob: bytes) -> dict:
+        """A stored spec as the planned dict (KeyError if a part is lost, ValueError if unreadable)."""
+        return spec_codec.decode(spec_codec.wire(blob, self.part_text))
+
+    def delete_orphan_parts(self) -> None:
+        """Forget spec parts no stored run refers to (after :meth:`delete`)."""
+        used = set()
+        for (blob,) in self.db.execute("SELECT spec FROM runs WHERE spec IS NOT NULL"):
+            try:
+                used.update(spec_codec.part_digests(blob).values())
+            except ValueError:
+                pass  # an unreadable record keeps nothing; check and heal report it
+        stored = {d for (d,) in self.db.execute("SELECT digest FROM spec_parts")}
+        with self.db:
+            self.db.execute("BEGIN")
+            self.db.executemany("DELETE FROM spec_parts WHERE digest = ?", [(d,) for d in stored - used])
 
     def ids(self) -> set[str]:
         return {r for (r,) in self.db.execute("SELECT run_id FROM runs")}
@@ -139,7 +166,7 @@ class RunIndex:
         rec["metrics"] = {k: float(v) for k, v in json.loads(rec["metrics"]).items()}
         rec["static"] = json.loads(rec["static"])
         rec["wheel"] = {k: float(v) for k, v in json.loads(rec["wheel"]).items()}
-        rec["spec"] = decode_spec(rec["spec"]) if rec["spec"] is not None else None
+        rec["spec"] = self.spec_of(rec["spec"]) if rec["spec"] is not None else None
         return rec
 
     def raw_row(self, run_id: str) -> dict | None:
@@ -203,8 +230,8 @@ class RunIndex:
             try:
                 ok = status in STATUSES and all(isinstance(json.loads(t), dict) for t in (metrics, static, wheel))
                 if ok and specs and spec is not None:
-                    json.loads(zlib.decompress(spec))
-            except (ValueError, TypeError, zlib.error):
+                    self.spec_of(spec)
+            except (ValueError, TypeError, KeyError, zlib.error):
                 ok = False
             if not ok:
                 bad.append(run_id)

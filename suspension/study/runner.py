@@ -22,7 +22,7 @@ from typing import Iterable
 from ..errors import UsageError
 from ..safe_io import check_name
 from ..folders import user_folder
-from . import code_version, design_check, executors, index as run_index, plan as plans, plan_cache, wheel_columns
+from . import code_version, design_check, executors, plan as plans, plan_cache, prepass, spec_codec, wheel_columns
 from .progress import Progress
 from .spool import Spool
 from .store import Store
@@ -128,6 +128,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     if plan is None:
         plan, seen = PlanColumns(factors), set()
         solved: dict = {}
+        geometries, wheel = prepass.Geometries(), wheel_columns.Cache()
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
@@ -138,22 +139,22 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                 seen.add(rid)
                 if needs(rid):
                     todo += 1
-                    spool.put(_spooled(row))
+                    spool.put(_spooled(row, store, geometries, wheel))
                 elif rid not in have_curves and stored[rid][0] != "infeasible":
-                    _fill_curve(store, rid, row, solved)
-        del seen, solved
+                    prepass.fill_curve(store, rid, row, solved)
+        del seen, solved, geometries, wheel
         if inputs is not None:
             plan_fp = plan_cache.save(store, study, simulate, plan, inputs | files)
     del stored
     progress = Progress(todo, study.name, stream)
     counts = {"ok": 0, "failed": 0, "infeasible": 0, "timeout": 0}
-    batch = _Batch(store, progress, counts, limit, wheel_columns.Cache())
+    batch = _Batch(store, progress, counts, limit)
     interrupted, refused = False, None
     try:
         if todo:
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
             pool.start(simulate, todo)
-        inflight: dict = {}  # (spec, stored form) of the runs handed out and not yet back: a few per worker
+        inflight: dict = {}  # (stored spec, wheel) of the runs handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
         results = pool.run(tasks) if todo else iter(())
         for record in results:
@@ -161,7 +162,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                 refused = record["error"]
                 results.close()  # stops the executor; what finished is stored
                 break
-            batch.add(record, *inflight.pop(record["run_id"], (None, None)))
+            batch.add(record, *inflight.pop(record["run_id"], (None, {})))
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -200,17 +201,17 @@ class _Batch:
     run shown as finished survives a kill -9 of the driver.
     """
 
-    def __init__(self, store, progress, counts, limit, wheel):
-        self.store, self.progress, self.counts, self.limit, self.wheel = store, progress, counts, limit, wheel
+    def __init__(self, store, progress, counts, limit):
+        self.store, self.progress, self.counts, self.limit = store, progress, counts, limit
         self.items: list = []
         self.last = time.monotonic()
 
-    def add(self, record: RunRecord, spec, blob: bytes | None = None) -> None:
-        """Queue a record with its spec (and the spec's stored form, if already encoded)."""
+    def add(self, record: RunRecord, blob: bytes | None, wheel: dict) -> None:
+        """Queue a record with its spec as stored (.spec_codec) and its wheel columns (.wheel_columns)."""
         record.setdefault("timeout_s", self.limit)
-        if record["status"] != "infeasible":  # the numbers at sag, kept with the run (.wheel_columns)
-            record["wheel"] = self.wheel.of(spec)
-        self.items.append((record, spec, blob))
+        if record["status"] != "infeasible":  # the numbers at sag, kept with the run
+            record["wheel"] = wheel
+        self.items.append((record, None, blob))
         if len(self.items) >= BATCH_RUNS or time.monotonic() - self.last >= BATCH_S:
             self.flush()
 
@@ -233,48 +234,43 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
     judged: dict = {}
     for row in spool:
         stub: Task = {"run_id": row["run_id"]}
-        blob = row["spec_blob"]
-        spec = run_index.decode_spec(blob) if blob is not None else None
+        blob, wheel = row["spec_blob"], row["wheel"]
         if row["status"]:
-            batch.add(base_record(stub, row["status"], row["error"]), spec, blob)
+            batch.add(base_record(stub, row["status"], row["error"]), blob, wheel)
             continue
         if len(judged) > plans.PLAN_CACHE:
             judged.clear()
-        params = row["params"] if spec is None else spec["params"]
-        verdict = _feasibility(params, row["run_id"], store, judged)
+        verdict = prepass.judge(row, store, judged)
         if verdict is not None:
-            batch.add(base_record(stub, "infeasible", verdict), spec, blob)
+            batch.add(base_record(stub, "infeasible", verdict), blob, wheel)
             continue
-        inflight[row["run_id"]] = (spec, blob)
-        yield {"run_id": row["run_id"], "spec": spec, "expect": expect, "simulate": simulate,
+        inflight[row["run_id"]] = (blob, wheel)
+        # The spec's JSON text, from its stored form: the worker decodes it (the driver would spend ~0.1 ms a run).
+        yield {"run_id": row["run_id"], "spec_blob": spec_codec.wire(blob, store.part_text), "expect": expect,
+               "simulate": simulate,
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
 
-def _spooled(row: dict) -> dict:
-    """What pass 2 needs of a planned row, the spec already in the form the index stores.
+def _spooled(row: dict, store: Store, geometries: prepass.Geometries, wheel: wheel_columns.Cache) -> dict:
+    """What pass 2 needs of a planned row: the spec in the form the index stores, geometry and wheel columns.
 
-    The spec is encoded once, here (~0.2 ms): pass 2 decodes it for the
-    worker and the index stores these very bytes. The spec's JSON form is
-    the one ``rerun`` has always run from, equal to the planned spec (plain
-    data: no tuples, arrays or non-text keys). Its params are the row's.
+    The spec is split once, here (.spec_codec): its parts go to the store
+    (committed before any record that refers to them), the index stores the
+    rest as it is, and the worker is sent the JSON text both make, so pass 2
+    never decodes a spec. The
+    geometry is named by a short digest (:class:`.prepass.Geometries`), so that pass 2
+    judges each geometry once without the params; the wheel columns are
+    computed here, once per distinct suspension (.wheel_columns).
     """
     spec = row["spec"]
-    return {"run_id": row["run_id"], "status": row["status"], "error": row["error"],
-            "spec_blob": run_index.encode_spec(spec) if spec is not None else None,
-            "params": row["params"] if spec is None else None}
-
-
-def _fill_curve(store, run_id: str, row: dict, solved: dict) -> None:
-    from . import curve_records
-
-    params = curve_records.params_of(row)
-    key = curve_records.geometry_key(params)
-    if key not in solved:
-        if len(solved) > plans.PLAN_CACHE:
-            solved.clear()
-        solved[key] = curve_records.solve_curves(params)
-    if solved[key] is not None:
-        store.write_curves(run_id, solved[key])
+    params = row["params"] if spec is None else spec["params"]
+    blob = None
+    if spec is not None:
+        blob, parts = spec_codec.split(spec)
+        store.write_parts(parts)
+    return {"run_id": row["run_id"], "status": row["status"], "error": row["error"], "spec_blob": blob,
+            "geometry": geometries.key(params), "params": params if geometries.new else None,
+            "wheel": wheel.of(spec)}
 
 
 def _tables(study, store: Store, plan, factors, outputs: tuple[bool, bool], plan_fp: str | None):
@@ -332,30 +328,6 @@ def _kin_errors(study, store: Store, plan, reference) -> dict:
             per_digest[digest] = kin_error.max_error_pct(reference, store.index.curve_text(digest))
         out[rid] = per_digest[digest]
     return out
-
-
-def _feasibility(params: dict, run_id: str, store: Store, judged: dict) -> str | None:
-    """The kinetostatic pre-pass: why the geometry cannot move over its travel, or None.
-
-    Judged on the curves' grid, so that a feasible run's curves are stored from
-    the same solve instead of a second one after the runs; ``judged`` keeps
-    each suspension's verdict for this invocation, because a sweep over speed
-    or road asks the same question of one geometry many times.
-    """
-    from .. import kinetostatics
-    from . import curve_records
-
-    key = curve_records.geometry_key(params)
-    if key not in judged:
-        verdict, sol = kinetostatics.check_with_curves(params, step_mm=curve_records.STEP_MM)
-        curve = curve_records.curve_of(sol) if verdict.feasible else None
-        reason = None if verdict.feasible else \
-            verdict.reason + (f" at WT {verdict.wt_mm:.1f} mm" if verdict.wt_mm is not None else "")
-        judged[key] = (reason, curve)
-    reason, curve = judged[key]
-    if reason is None and curve is not None:
-        store.write_curves(run_id, curve)
-    return reason
 
 
 def summary_line(s: dict) -> str:

@@ -3,15 +3,14 @@ from __future__ import annotations
 
 import pickle
 import tempfile
-import zlib
 
 
 class Spool:
     """The rows to run, written once by the first pass and read back by the second.
 
     An anonymous temporary file (no name, so nothing to follow or collide
-    with), each row pickled and compressed: the plan is resolved once, and
-    its specs live on disk (~1.5 kB a row), not in memory.
+    with), each row pickled: the plan is resolved once, and its specs live on
+    disk (~1.5 kB a row, the spec already compressed as the index stores it), not in memory.
     """
 
     def __init__(self):
@@ -20,7 +19,7 @@ class Spool:
     def put(self, row: dict) -> None:
         if self._fh is None:
             self._fh = tempfile.TemporaryFile()
-        data = zlib.compress(pickle.dumps(row, protocol=pickle.HIGHEST_PROTOCOL), 1)
+        data = pickle.dumps(row, protocol=pickle.HIGHEST_PROTOCOL)
         self._fh.write(len(data).to_bytes(4, "little") + data)
 
     def __iter__(self):
@@ -32,7 +31,7 @@ class Spool:
             head = self._fh.read(4)
             if len(head) < 4:
                 return
-            yield pickle.loads(zlib.decompress(self._fh.read(int.from_bytes(head, "little"))))
+            yield pickle.loads(self._fh.read(int.from_bytes(head, "little")))
 
     def close(self) -> None:
         if self._fh is not None:

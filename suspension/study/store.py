@@ -42,7 +42,7 @@ from pathlib import Path
 
 from ..errors import UsageError
 from ..safe_io import SafeDir, check_name
-from . import index as run_index
+from . import index as run_index, spec_codec
 
 from .index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
 from .tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
@@ -71,6 +71,7 @@ class Store:
         self._index: run_index.RunIndex | None = None
         self._curve_text: tuple[int, str, str] | None = None
         self._curves: list[tuple[str, str, str]] = []
+        self._parts: dict[str, str] = {}  # spec parts staged by write_parts, committed with the next batch
         #: One line per record moved aside by :meth:`heal` (the runner prints them).
         self.notes: list[str] = []
 
@@ -131,7 +132,8 @@ class Store:
     def write_many(self, items: list) -> None:
         """Store finished runs in one transaction: each ``(record, spec)`` or ``(record, spec, blob)``.
 
-        ``blob``: the spec already encoded by :func:`.index.encode_spec` (or None).
+        ``blob``: the spec's stored form (:func:`.spec_codec.split`, or None); its parts
+        were given to :meth:`write_parts` (they are committed first, or in this transaction).
 
         Signals and spectra go first to their own parts, so a stored record implies them.
         """
@@ -146,9 +148,23 @@ class Store:
                 self.dir.write_bytes(f"{SPECTRA_DIR}/{record['run_id']}.parquet",
                                      spectra_form(record["run_id"], spectra))
             batch.append((record, spec, blob[0] if blob else None))
-        if batch or self._curves:
-            self.index.put_many(batch, self._curves)
-            self._curves = []
+        if batch or self._curves or self._parts:
+            self.index.put_many(batch, self._curves, self._parts)
+            self._curves, self._parts = [], {}
+
+    def write_parts(self, parts: dict[str, str]) -> None:
+        """Stage spec parts ``{digest: text}``: committed with the next :meth:`write_many` (or :meth:`flush`).
+
+        So a record never refers to a part a kill could lose. At most 256 wait in memory.
+        """
+        self._parts.update(parts)
+        if len(self._parts) >= 256:
+            self.flush()
+
+    def part_text(self, digest: str) -> str:
+        """A spec part's text, staged or stored (KeyError if neither)."""
+        text = self._parts.get(digest)
+        return text if text is not None else self.index.part_text(digest)
 
     def write(self, record: dict, spec: dict | None) -> None:
         """Store one finished run (see :meth:`write_many`)."""
@@ -182,10 +198,10 @@ class Store:
         self._curves.append((run_id, digest, text))
 
     def flush(self) -> None:
-        """Commit curves written since the last :meth:`write_many`."""
-        if self._curves:
-            self.index.put_many([], self._curves)
-            self._curves = []
+        """Commit curves and spec parts written since the last :meth:`write_many`."""
+        if self._curves or self._parts:
+            self.index.put_many([], self._curves, self._parts)
+            self._curves, self._parts = [], {}
 
     def read_curves(self, run_id: str) -> dict | None:
         self.flush()
@@ -219,7 +235,7 @@ class Store:
 
     # --- manifest and clean-up --------------------------------------------
     def write_manifest(self, manifest: dict) -> None:
-        self.dir.write_bytes("manifest.json", json.dumps(manifest, indent=2, default=run_index._json_default).encode())
+        self.dir.write_bytes("manifest.json", json.dumps(manifest, indent=2, default=spec_codec.json_default).encode())
 
     def manifest(self) -> dict | None:
         try:
@@ -244,6 +260,7 @@ class Store:
         if gone:
             before = os.path.getsize(self.index_path)
             self.index.delete(gone)
+            self.index.delete_orphan_parts()
             self.index.db.execute("VACUUM")
             freed += max(0, before - os.path.getsize(self.index_path))
         return len(gone | parts), freed

@@ -34,8 +34,18 @@ class Cache:
     def of(self, spec: dict | None) -> dict:
         if spec is None:
             return {}
-        key = json.dumps([spec["params"], spec["damper_curve"], spec.get("damper_match_k", 1.0),
-                          spec["tire"].get("vertical.stiffness_N_per_m")], sort_keys=True, default=str)
+        curve = spec["damper_curve"]
+        try:
+            # By value, built in C (~10 us; the JSON text of the params cost ~0.1 ms a run).
+            # Equal keys may conflate 1 with 1.0 or -0.0 with 0.0: the same wheel numbers.
+            key: object = (tuple(spec["params"].items()), tuple(curve["velocity_m_per_s"]), tuple(curve["force_N"]),
+                           spec.get("damper_match_k", 1.0), spec["tire"].get("vertical.stiffness_N_per_m"))
+            hash(key)
+        except TypeError:  # an unhashable value somewhere: the JSON text, as before
+            key = json.dumps([spec["params"], curve, spec.get("damper_match_k", 1.0),
+                              spec["tire"].get("vertical.stiffness_N_per_m")], sort_keys=True, default=str)
         if key not in self._done:
+            if len(self._done) > 4096:  # bounded: an optimisation has a new suspension in every trial
+                self._done.clear()
             self._done[key] = of_spec(spec)
         return self._done[key]

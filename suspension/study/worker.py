@@ -24,7 +24,7 @@ import numpy as np
 from ..config.runspec import RunSpec
 from ..spectra import acceleration_psd
 
-from . import code_version
+from . import code_version, spec_codec
 
 #: The production simulate; tests pass another importable target (see runner.run).
 DEFAULT_SIMULATE = "suspension.multibody.simulate:simulate"
@@ -42,7 +42,8 @@ class _TaskRequired(TypedDict):
 class Task(_TaskRequired, total=False):
     """What an executor ships to a worker: one run, by value."""
 
-    spec: RunSpec
+    spec: RunSpec                   # or, instead:
+    spec_blob: bytes                # the spec as .spec_codec encodes it (decoded here, not by the driver)
     expect: dict[str, str]          # code_version.versions() of the driver
     simulate: str | None            # "module:function"; None = the model
     timeseries: bool
@@ -109,7 +110,7 @@ def execute(task: Task) -> RunRecord:
     start = time.perf_counter()
     try:
         simulate = load_callable(task.get("simulate") or DEFAULT_SIMULATE)
-        out = simulate(task["spec"])
+        out = simulate(task["spec"] if "spec" in task else spec_codec.decode(task["spec_blob"]))
     except InfeasibleError as err:
         return base_record(task, "infeasible", err.reason, time.perf_counter() - start)
     except Exception as err:  # a run's failure is data, not a crash of the study

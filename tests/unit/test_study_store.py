@@ -112,3 +112,57 @@ def test_wheel_numbers_come_from_the_record(tmp_path):
     assert frame.loc[0, "body_freq_hz"] == 1.3 and frame.loc[0, "damper_match_k"] == 1.08
     assert frame.loc[0, "kin_max_error_pct"] == 2.0
     assert math.isnan(frame.loc[1, "body_freq_hz"]) and math.isnan(frame.loc[0, "wheel_hop_freq_hz"])
+
+
+def _spec(height_mm: float, tire_rate: float = 2.0e5) -> dict:
+    params = {f"p{i:02d}.x_mm": 0.5 * i for i in range(40)}
+    params.update({"flag": True, "count": 3, "zero": 0.0, "name": "ü"})
+    return {"suspension": "eccentric", "kind": "eccentric", "params": params,
+            "damper_curve": {"velocity_m_per_s": [0.0, 0.5, 1.0], "force_N": [0.0, 400.0, 900.0]},
+            "tire": {"vertical.stiffness_N_per_m": tire_rate, "model": "point", **{f"t{i}.x_m": 0.1 * i for i in range(12)}},
+            "scenario": {"speed_kmh": 30, "road.height_mm": height_mm, "nan": float("nan")}}
+
+
+def test_spec_parts_are_stored_once_and_read_back_equal(tmp_path):
+    """A sweep's shared entries (params, tire, ...) are stored once; every spec reads back as planned."""
+    import json
+    import zlib
+
+    from suspension.study import spec_codec
+
+    store = Store(tmp_path / "x")
+    specs = {f"r{i}": _spec(10.0 + i) for i in range(5)}
+    specs["neg"] = {**_spec(10.0), "params": {**_spec(10.0)["params"], "zero": -0.0}}  # another text than 0.0
+    specs["int"] = _spec(10.0, tire_rate=200000)  # 200000 and 2e5 are other texts, other parts
+    for rid, spec in specs.items():
+        store.write(record(rid), spec)
+    for rid, spec in specs.items():
+        back = store.read(rid)["spec"]
+        assert json.dumps(back, sort_keys=True) == json.dumps(spec, sort_keys=True)
+        blob = spec_codec.split(spec)[0]
+        assert json.dumps(spec_codec.decode(spec_codec.wire(blob, store.part_text)), sort_keys=True) \
+            == json.dumps(spec, sort_keys=True), "what a worker is sent decodes to the planned spec"
+    n_parts = store.index.db.execute("SELECT count(*) FROM spec_parts").fetchone()[0]
+    # params and tire shared (the damper curve is short: kept in each record); one more params (-0.0), one more
+    # tire (the int rate).
+    assert n_parts == 2 + 1 + 1
+    # A record written before parts existed (zlib-compressed JSON) still reads.
+    old = zlib.compress(json.dumps(_spec(1.0)).encode(), 1)
+    store.index.db.execute("UPDATE runs SET spec = ? WHERE run_id = 'r0'", (old,))
+    assert store.read("r0")["spec"] == json.loads(json.dumps(_spec(1.0)))
+    assert store.check() == []
+    # A lost part makes its records unreadable, and check says which.
+    digest = spec_codec.part_digests(spec_codec.split(specs["neg"])[0])["params"]
+    store.index.db.execute("DELETE FROM spec_parts WHERE digest = ?", (digest,))
+    store.close()
+    assert [line.split(": ")[1] for line in Store(tmp_path / "x").check()] == ["run neg"]
+
+
+def test_gc_deletes_the_parts_no_run_refers_to(tmp_path):
+    store = Store(tmp_path / "x")
+    store.write(record("a"), _spec(10.0))
+    store.write(record("b"), _spec(10.0, tire_rate=1.0e5))
+    assert store.index.db.execute("SELECT count(*) FROM spec_parts").fetchone()[0] == 3  # params, 2 tires
+    store.gc({"a"})
+    assert store.index.db.execute("SELECT count(*) FROM spec_parts").fetchone()[0] == 2
+    assert store.read("a")["spec"]["tire"]["vertical.stiffness_N_per_m"] == 2.0e5

@@ -1,0 +1,145 @@
+"""A run spec as bytes: what the run index stores and what a worker is sent.
+
+Two forms, both JSON of the planned spec (plain data: no tuples, arrays or
+non-text keys, so the decoded spec equals the planned one):
+
+- sent to a worker: the spec's JSON text (:func:`wire`), decoded by the worker
+  (:func:`decode`), never by the driver;
+- stored in the index: :func:`split`, ``b"P"``, a JSON header naming the
+  *parts* (the entries of :data:`SHARED` of :data:`PART_CHARS` or more) by the
+  digest of their text, a newline, and the JSON object of the other entries. The index keeps each part's text once (a sweep shares one
+  suspension's params, ~2 kB, across all its runs), so a run's record is
+  ~0.6 kB instead of ~1.5 kB compressed; encoding costs a lookup of texts
+  remembered by value instead of JSON and zlib of the whole spec (~0.25 ms).
+
+Index records written before parts existed are zlib-compressed JSON (first
+byte ``x``); :func:`decode` reads them too.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import zlib
+
+#: Entries stored as parts when their JSON text is at least PART_CHARS long: the
+#: suspension and its equipment, which a sweep over the scenario or the solver
+#: repeats in every run (the scenario, which differs, stays in the record).
+SHARED, PART_CHARS = frozenset({"params", "damper_curve", "tire", "solver"}), 160
+_TEXTS: dict = {}
+
+
+def json_default(value):
+    """Arrays (anything with ``tolist``) as lists; anything else is not plain data."""
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    raise TypeError(f"not JSON-serialisable: {type(value).__name__}")
+
+
+def dumps(value) -> str:
+    return json.dumps(value, default=json_default, allow_nan=True)
+
+
+_SCALARS = frozenset({str, int, float, bool, type(None)})
+
+
+def _negative_zero(values: tuple) -> bool:
+    """Whether a -0.0 is among ``values`` (equal to 0.0 as a key, yet another text)."""
+    if 0.0 not in values:
+        return False
+    return any(type(v) is float and math.copysign(1.0, v) < 0 for v in [v for v in values if v == 0.0])
+
+
+def value_key(value):
+    """A typed by-value key (1, 1.0 and True stay apart) of an entry, or None when it is not remembered.
+
+    Scalars; flat tables of scalars (a suspension's params, a tire, the solver);
+    tables of lists of scalars (a damper curve). None for anything else and when
+    a -0.0 is present (equal to 0.0 as a key, yet another text).
+    """
+    t = type(value)
+    if t in _SCALARS:
+        return None if t is float and value == 0.0 and math.copysign(1.0, value) < 0 else (t, value)
+    if t is not dict:
+        return None
+    values = tuple(value.values())
+    types = tuple(map(type, values))
+    if _SCALARS.issuperset(types):
+        return None if _negative_zero(values) else (tuple(value.items()), types)
+    if len(values) > 8 or not all(v is list for v in types):
+        return None
+    lists = tuple(tuple(v) for v in values)
+    if any(not _SCALARS.issuperset(map(type, v)) or _negative_zero(v) for v in lists):
+        return None
+    return (tuple(value), lists, tuple(tuple(map(type, v)) for v in lists))
+
+
+def _text(value, shared: bool) -> tuple[str, str | None]:
+    """(JSON text, digest if a part) of one spec entry, remembered by value."""
+    key = value_key(value)
+    if key is not None:
+        key = (shared, key)
+    hit = _TEXTS.get(key) if key is not None else None
+    if hit is None:
+        text = dumps(value)
+        hit = (text, hashlib.sha256(text.encode()).hexdigest()[:32] if shared and len(text) >= PART_CHARS else None)
+        if key is not None:
+            if len(_TEXTS) > 1024:
+                _TEXTS.clear()
+            _TEXTS[key] = hit
+    return hit
+
+
+_NAMES: dict = {}
+
+
+def _name(name) -> str:
+    text = _NAMES.get(name)
+    if text is None:
+        text = _NAMES[name] = json.dumps(name) + ":"
+    return text
+
+
+def split(spec: dict) -> tuple[bytes, dict[str, str]]:
+    """The stored form of a spec and its parts ``{digest: text}``."""
+    inline, refs, parts = [], {}, {}
+    for name, value in spec.items():
+        text, digest = _text(value, name in SHARED)
+        if digest is None:
+            inline.append(_name(name) + text)
+        else:
+            refs[name] = digest
+            parts[digest] = text
+    return ("P" + json.dumps(refs) + "\n{" + ",".join(inline) + "}").encode(), parts
+
+
+def part_digests(blob: bytes) -> dict[str, str]:
+    """``{entry: digest}`` of the parts a stored spec refers to ({} for the older, whole form)."""
+    if not blob.startswith(b"P"):
+        return {}
+    return json.loads(blob[1:blob.index(b"\n")])
+
+
+def wire(blob: bytes, part_text) -> bytes:
+    """The spec's JSON text from its stored form; ``part_text(digest)`` gives a part's text (KeyError if lost)."""
+    if not blob.startswith(b"P"):
+        return json.dumps(decode(blob)).encode()
+    cut = blob.index(b"\n")
+    refs = json.loads(blob[1:cut])
+    inline = blob[cut + 1:].decode()
+    entries = [_name(name) + part_text(digest) for name, digest in refs.items()]
+    if inline != "{}":
+        entries.insert(0, inline[1:-1])
+    return ("{" + ",".join(entries) + "}").encode()
+
+
+def decode(blob: bytes) -> dict:
+    """A spec from its JSON text (:func:`wire`) or from the older stored form (zlib)."""
+    if blob.startswith(b"{"):
+        return json.loads(blob)
+    return json.loads(zlib.decompress(blob))
+
+
+def encode(spec: dict) -> bytes:
+    """The spec's JSON text, as a worker is sent it (entries' texts remembered, see :func:`split`)."""
+    return ("{" + ",".join(_name(name) + _text(value, False)[0] for name, value in spec.items()) + "}").encode()
