@@ -171,10 +171,12 @@ def main(argv: list[str] | None = None) -> None:
         # process and a simulate that costs nothing, the wall time per run is bounded by it.
         # CPU, not wall: on a shared machine the wall time also counts the neighbours.
         cost = max(cpu / n, workers / n / 2)
+        index_kb = sum(f.stat().st_size for f in (tmp / "res" / "scale").glob("index.sqlite*")) / 1024 / max(1, rows)
         print(f"  {rows} runs from scratch, process pool, 2 workers (load {_load()}): {wall:.1f} s wall, "
               f"{1000 * wall / n:.2f} ms per run; framework cost {1000 * cost:.2f} ms per run (goal <= 1 ms) = "
               f"max(driver CPU {1000 * cpu / n:.2f} ms, workers' CPU {1000 * workers / n:.2f} ms / 2 workers); "
-              f"driver with its start-up {1000 * total / n:.2f} ms; driver peak RSS {rss:.0f} MB (goal <= 1024 MB)")
+              f"driver with its start-up {1000 * total / n:.2f} ms; driver peak RSS {rss:.0f} MB (goal <= 1024 MB); "
+              f"run index {index_kb:.2f} kB per run")
         again, executed, _, rss2, cpu2, total2 = _drive(study, tmp / "res")
         print(f"  cached re-run (load {_load()}): {again:.1f} s (driver CPU {cpu2:.1f} s, with start-up and "
               f"imports {total2:.1f} s), {executed} executed, driver peak RSS {rss2:.0f} MB (goal <= 10 s)")

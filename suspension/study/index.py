@@ -7,7 +7,11 @@ geometry stores one curve, not one per run). Why SQLite rather than a JSON fragm
 (``bench/scale.py``, 20 000 records): writing a fragment (mkstemp, write,
 rename) cost ~1.1 ms per run and re-reading all of them 10.6 s; an SQLite
 insert ~0.6 ms (autocommit; far less batched) and reading all back 2.9 s,
-one file instead of 10^6 in one folder, and ~350 bytes per record.
+one file instead of 10^6 in one folder. Size: ~2.2 kB per record of the
+``scale`` bench (its wheel columns ~0.5 kB, its scenario ~0.5 kB, the rest of
+its spec ~0.3 kB, metrics; pages are not full), down from ~4.2 kB when every
+record held its whole spec compressed (~1.5 kB), which made a record
+slightly more than half a 4 kB page.
 
 Durability: WAL with ``synchronous=NORMAL`` makes a committed transaction
 survive the death of the process (kill -9), though not a power loss. The
