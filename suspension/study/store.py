@@ -171,7 +171,11 @@ class Store:
         self.write_many([(record, spec)])
 
     def read(self, run_id: str) -> dict:
-        rec = self.index.get(run_id) if (self._index is not None or self.index_path.is_file()) else None
+        try:
+            rec = self.index.get(run_id) if (self._index is not None or self.index_path.is_file()) else None
+        except (KeyError, ValueError):  # a lost spec part or an unreadable spec (gc --check lists them)
+            raise UsageError(f"{self.root}: run {run_id}: its stored spec is unreadable; "
+                             f"`suspension gc --check` lists such records") from None
         if rec is None:
             raise UsageError(f"{self.root}: no stored run with run_id {run_id!r}")
         return rec

@@ -156,6 +156,8 @@ def test_spec_parts_are_stored_once_and_read_back_equal(tmp_path):
     store.index.db.execute("DELETE FROM spec_parts WHERE digest = ?", (digest,))
     store.close()
     assert [line.split(": ")[1] for line in Store(tmp_path / "x").check()] == ["run neg"]
+    with pytest.raises(UsageError, match="run neg: its stored spec is unreadable"):
+        Store(tmp_path / "x").read("neg")
 
 
 def test_gc_deletes_the_parts_no_run_refers_to(tmp_path):
