@@ -144,7 +144,7 @@ class RunIndex:
 
     def delete_orphan_parts(self) -> None:
         """Forget spec parts no stored run refers to (after :meth:`delete`)."""
-        used = set()
+        used: set[str] = set()
         for (blob,) in self.db.execute("SELECT spec FROM runs WHERE spec IS NOT NULL"):
             try:
                 used.update(spec_codec.part_digests(blob).values())

@@ -12,6 +12,7 @@ without a static sag gets NaN.
 from __future__ import annotations
 
 import json
+from typing import Any
 
 from ..kinetostatics.wheel_referenced import COLUMNS, wheel_quantities
 
@@ -29,7 +30,7 @@ class Cache:
     """:func:`of_spec` once per distinct (params, damper curve, k, tire rate) within one invocation."""
 
     def __init__(self):
-        self._done: dict[str, dict] = {}
+        self._done: dict[Any, dict] = {}
 
     def of(self, spec: dict | None) -> dict:
         if spec is None:
@@ -38,7 +39,7 @@ class Cache:
         try:
             # By value, built in C (~10 us; the JSON text of the params cost ~0.1 ms a run).
             # Equal keys may conflate 1 with 1.0 or -0.0 with 0.0: the same wheel numbers.
-            key: object = (tuple(spec["params"].items()), tuple(curve["velocity_m_per_s"]), tuple(curve["force_N"]),
+            key: Any = (tuple(spec["params"].items()), tuple(curve["velocity_m_per_s"]), tuple(curve["force_N"]),
                            spec.get("damper_match_k", 1.0), spec["tire"].get("vertical.stiffness_N_per_m"))
             hash(key)
         except TypeError:  # an unhashable value somewhere: the JSON text, as before
