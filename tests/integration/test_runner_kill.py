@@ -25,7 +25,10 @@ design:
 execution: {workers: 2}
 """
 DRIVER = """\
-import sys
+import signal, sys
+# A terminal's Ctrl-C, whatever started the tests: a shell's background job (`make test &`,
+# nohup) starts its children with SIGINT ignored, and Python then keeps it ignored.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 from suspension.study.runner import run
 try:
     run(sys.argv[1], results_dir=sys.argv[2], _simulate="test_runner_support:simulate")
