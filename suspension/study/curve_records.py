@@ -102,6 +102,22 @@ def solve_curves(params: dict) -> dict | None:
         return None
 
 
+def judged_curve(params: dict) -> tuple[str | None, dict | None]:
+    """The kinetostatic verdict on the curves' grid: (why it cannot move over its travel, or None; curve).
+
+    One solve gives both, so a feasible geometry's curves come from the solve that
+    judged it. The curve is None when infeasible, and also when a feasible
+    solution is not finite (:func:`curve_of`); callers decide what that means.
+    """
+    from .. import kinetostatics
+
+    verdict, sol = kinetostatics.check_with_curves(params, step_mm=STEP_MM)
+    if not verdict.feasible:
+        at = f" at WT {verdict.wt_mm:.1f} mm" if verdict.wt_mm is not None else ""
+        return verdict.reason + at, None
+    return None, curve_of(sol)
+
+
 def curve_of(sol: KinematicSolution | None) -> dict | None:
     """The stored form of a kinetostatic solution (float lists), or None if not finite."""
     if sol is None:

@@ -20,18 +20,13 @@ _FLOAT_LISTS: dict = {}
 _FLAT_DICTS: dict = {}
 
 
-def _negative_zero(values) -> bool:
-    """Whether a -0.0 is among ``values`` (equal to 0.0 as a key, yet another text)."""
-    return 0.0 in values and any(type(v) is float and math.copysign(1.0, v) < 0 for v in [v for v in values if v == 0.0])
-
-
 def canonical(value):
     """JSON-able form in which equal values are equal text (30 and 30.0 alike)."""
     if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
         value = value.tolist()
     if isinstance(value, dict):
         if all(isinstance(v, (str, int, float, bool)) or v is None for v in value.values()) \
-                and not _negative_zero(tuple(value.values())):  # -0.0 == 0.0 as a key, yet another text
+                and not spec_codec.negative_zero(tuple(value.values())):  # -0.0 == 0.0 as a key, yet another text
             # Flat tables (tire, scenario, params) repeat from spec to spec: remember their form,
             # keyed with each value's type so that 1, 1.0 and True stay apart.
             key = tuple((str(k), type(v), v) for k, v in value.items())
@@ -44,7 +39,7 @@ def canonical(value):
             return dict(hit)
         return {str(k): canonical(v) for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))}
     if isinstance(value, (list, tuple)):
-        if all(type(v) is float for v in value) and not _negative_zero(value):  # curves: the bulk of a spec
+        if all(type(v) is float for v in value) and not spec_codec.negative_zero(value):  # curves: the bulk of a spec
             key = tuple(value)
             hit = _FLOAT_LISTS.get(key)
             if hit is None:
@@ -125,7 +120,7 @@ def _freeze(value):
     if isinstance(value, (list, tuple)):
         types = {type(v) for v in value}
         if types <= _SCALAR_TYPES:
-            if _negative_zero(value):
+            if spec_codec.negative_zero(value):
                 return None
             return ("l", tuple(types), tuple((type(v), v) for v in value) if len(types) > 1 else tuple(value))
         items = tuple(_freeze(v) for v in value)

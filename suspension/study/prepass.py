@@ -62,17 +62,11 @@ def judge(row: dict, store: Store, judged: dict) -> str | None:
     its params when its geometry is new (:class:`Geometries`); one whose
     verdict was forgotten since (``judged`` is bounded) has them from its spec.
     """
-    from .. import kinetostatics
-
     key, run_id = row["geometry"], row["run_id"]
     if key not in judged:
         params = row["params"] if row["params"] is not None else \
             spec_codec.decode(spec_codec.wire(row["spec_blob"], store.part_text))["params"]
-        verdict, sol = kinetostatics.check_with_curves(params, step_mm=curve_records.STEP_MM)
-        curve = curve_records.curve_of(sol) if verdict.feasible else None
-        reason = None if verdict.feasible else \
-            verdict.reason + (f" at WT {verdict.wt_mm:.1f} mm" if verdict.wt_mm is not None else "")
-        judged[key] = (reason, curve)
+        judged[key] = curve_records.judged_curve(params)
     reason, curve = judged[key]
     if reason is None and curve is not None:
         store.write_curves(run_id, curve)

@@ -43,7 +43,7 @@ def dumps(value) -> str:
 _SCALARS = frozenset({str, int, float, bool, type(None)})
 
 
-def _negative_zero(values: tuple) -> bool:
+def negative_zero(values) -> bool:
     """Whether a -0.0 is among ``values`` (equal to 0.0 as a key, yet another text)."""
     if 0.0 not in values:
         return False
@@ -65,11 +65,11 @@ def value_key(value):
     values = tuple(value.values())
     types = tuple(map(type, values))
     if _SCALARS.issuperset(types):
-        return None if _negative_zero(values) else (tuple(value.items()), types)
+        return None if negative_zero(values) else (tuple(value.items()), types)
     if len(values) > 8 or not all(v is list for v in types):
         return None
     lists = tuple(tuple(v) for v in values)
-    if any(not _SCALARS.issuperset(map(type, v)) or _negative_zero(v) for v in lists):
+    if any(not _SCALARS.issuperset(map(type, v)) or negative_zero(v) for v in lists):
         return None
     return (tuple(value), lists, tuple(tuple(map(type, v)) for v in lists))
 

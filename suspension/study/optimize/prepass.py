@@ -37,14 +37,10 @@ def evaluate(params: dict, reference_curve: dict | None) -> dict:
         NaN for a reference-kind suspension), ``sag_travel_pct`` (static sag in
         % of the wheel travel) and ``safety_factor_worst`` (-), all NaN when infeasible.
     """
-    verdict, sol = kinetostatics.check_with_curves(params, step_mm=curves.STEP_MM)
+    reason, curve = curves.judged_curve(params)
     values = dict.fromkeys(CHEAP, math.nan)
-    curve = curves.curve_of(sol) if verdict.feasible else None
-    if not verdict.feasible or curve is None:
-        reason = verdict.reason if not verdict.feasible else "curves not finite"
-        if verdict.wt_mm is not None:
-            reason += f" at WT {verdict.wt_mm:.1f} mm"
-        return {"reason": reason, "curve": None, "values": values}
+    if reason is not None or curve is None:
+        return {"reason": reason or "curves not finite", "curve": None, "values": values}
     if params.get("kind") != kin_error.REFERENCE_KIND:
         values["kin_max_error_pct"] = kin_error.max_error_pct(reference_curve, curve)
     values["sag_travel_pct"] = 100.0 * kinetostatics.sag_mm(params) / float(params["travel.wheel_travel_mm"])
