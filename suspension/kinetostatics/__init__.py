@@ -83,32 +83,42 @@ def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0) -> KinematicSolutio
 def sag_mm(params: dict, *, tol_rel: float = 1e-12) -> float:
     """Static sag: WT where the wheel load equals the suspension's static share.
 
-    A coarse solve brackets it; Newton steps on the exact wheel rate refine it
-    inside the bracket (bisection if a step would leave it). A few solves
+    0 when the preload alone carries the load, NaN when the full travel does
+    not. See :func:`sag_and_rate`.
+    """
+    return sag_and_rate(params, tol_rel=tol_rel)[0]
+
+
+def sag_and_rate(params: dict, *, tol_rel: float = 1e-12) -> tuple[float, float]:
+    """Static sag [mm] and the wheel rate there [N/mm] (NaN where the sag is 0 or NaN).
+
+    A coarse solve brackets the sag; Newton steps on the exact wheel rate refine
+    it inside the bracket (bisection if a step would leave it). A few solves
     instead of the dozen a bracketing root finder needs: the multibody model
-    asks for the sag before every run. 0 when the preload alone carries the
-    load, NaN when the full travel does not.
+    asks for the sag before every run, and its preload for the rate, which the
+    last Newton step computed anyway.
     """
     target = statics.suspension_static_load_N(params)
     coarse = solve(params, step_mm=5.0)
     wt, f = coarse["wt_mm"], coarse["wheel_load_N"] - target
     if f[0] >= 0.0:
-        return 0.0
+        return 0.0, float("nan")
     if f[-1] < 0.0:
-        return float("nan")
+        return float("nan"), float("nan")
     i = int(np.argmax(f >= 0.0))
     lo, hi = float(wt[i - 1]), float(wt[i])
     w = lo - f[i - 1] * (hi - lo) / (f[i] - f[i - 1])
+    rate = float("nan")
     for _ in range(50):
         here = solve(params, [w])
         g = float(here["wheel_load_N"][0]) - target
+        rate = float(here["wheel_rate_N_per_mm"][0])
         if abs(g) <= tol_rel * target:
             break
         lo, hi = (w, hi) if g < 0.0 else (lo, w)
-        rate = float(here["wheel_rate_N_per_mm"][0])
         step = w - g / rate if rate > 0.0 else 0.5 * (lo + hi)
         w = step if lo < step < hi else 0.5 * (lo + hi)
-    return float(w)
+    return float(w), rate
 
 
 def check(params: dict, step_mm: float = 1.0) -> Feasibility:

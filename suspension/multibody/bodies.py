@@ -35,6 +35,34 @@ class Planar:
         self.bodies[name] = {"node": node, "object": obj, "com": com, "mass": mass_kg, "inertia": inertia_kg_m2}
         return self.bodies[name]
 
+    def fixed(self, name: str, origin_m):
+        """A part held still: a ground object at ``origin_m`` (no coordinates, no constraints).
+
+        Cheaper than a body held by three coordinate constraints: on the Leyni bench
+        the held frame cost 15 % of the solver's instructions (its node, three
+        constraints, a system three rows wider for every factorisation).
+        """
+        origin = np.asarray(origin_m, float)
+        obj = self.mbs.AddObject(eii.ObjectGround(referencePosition=[origin[0], origin[1], 0.0]))
+        self.bodies[name] = {"node": None, "object": obj, "com": origin, "mass": 0.0, "inertia": 0.0}
+        return self.bodies[name]
+
+    def move_fixed(self, name: str, dy_m: float) -> None:
+        """Lift a :meth:`fixed` part and every body by ``dy_m``, in the initial configuration.
+
+        The joints stay closed (everything moves together), so a static solve from
+        here starts next to its answer.
+        """
+        part = self.bodies[name]
+        part["com"] = part["com"] + np.array([0.0, dy_m])
+        self.mbs.SetObjectParameter(part["object"], "referencePosition", [part["com"][0], part["com"][1], 0.0])
+        sd, initial = self.mbs.systemData, exu.ConfigurationType.Initial
+        q = sd.GetODE2Coordinates(configuration=initial)
+        for body in self.bodies.values():
+            if body["node"] is not None:
+                q[self.mbs.GetNodeODE2Index(body["node"]) + 1] += dy_m
+        sd.SetODE2Coordinates(q, configuration=initial)
+
     def local(self, name: str, point_m):
         return (np.asarray(point_m, float) - self.bodies[name]["com"]).tolist() + [0.0]
 

@@ -56,8 +56,8 @@ def _feasibility(params: dict) -> Feasibility:
     return kinetostatics.check(params)
 
 
-def _sag(params: dict) -> float:
-    return float(kinetostatics.sag_mm(params))
+def _sag(params: dict) -> tuple[float, float]:
+    return kinetostatics.sag_and_rate(params)
 
 
 def _positions(params: dict, wt_mm: float) -> tuple[dict, float]:
@@ -71,7 +71,7 @@ def _feasibility_c(key) -> Feasibility:
 
 
 @lru_cache(maxsize=MAX_GEOMETRIES)
-def _sag_c(key) -> float:
+def _sag_c(key) -> tuple[float, float]:
     return _sag(dict(key))
 
 
@@ -94,7 +94,12 @@ def feasibility(params: dict) -> Feasibility:
 
 def sag_mm(params: dict) -> float:
     """``kinetostatics.sag_mm(params)`` [mm]."""
-    return _cached(_sag, params, _sag_c)
+    return _cached(_sag, params, _sag_c)[0]
+
+
+def wheel_rate_at_sag_N_per_mm(params: dict) -> float:
+    """The kinetostatic wheel rate at :func:`sag_mm` [N/mm]; NaN where the sag is 0 or NaN."""
+    return _cached(_sag, params, _sag_c)[1]
 
 
 def positions_mm(params: dict, wt_mm: float) -> tuple[dict[str, np.ndarray], float]:

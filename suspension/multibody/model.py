@@ -1,15 +1,15 @@
 """Assemble one suspension on its bench as an Exudyn system (SI units, world frame).
 
 World: x forward, y up, the flat road at y = 0; the frame's swing-arm pivot O
-starts at height ``frame_y_m``. The frame body can only move vertically (its
-x and rotation are held); on the bench its height is held after the static
-preload, in the quarter vehicle it is free. The bench stands still in x and
-the road moves under the wheel at the scenario speed: the same relative
-motion, without a growing coordinate.
-
-The frame's weight is a constant force: static load less the parts' weight
-(gravity on), so the static tire load is the scenario's static load exactly;
-in the quarter vehicle the frame's mass is that force over g.
+starts at height ``frame_y_m``. On the bench (and in the static sweep) the
+frame is held still, a ground object: the static preload lifts it to the
+height at which the tire carries the scenario's static load
+(``simulate._preload``). In the quarter vehicle it is a body that moves only
+vertically (its x and rotation held), whose weight is a constant force: the
+static load less the parts' weight (gravity on), so its static tire load is
+the static load too, and its mass is that force over g. The bench stands
+still in x and the road moves under the wheel at the scenario speed: the same
+relative motion, without a growing coordinate.
 """
 from __future__ import annotations
 
@@ -102,9 +102,14 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
     mbs = SC.AddSystem()
     pl = Planar(mbs, gravity)
     pts = world_points(p, wt0_mm, frame_y_m)
-    pl.body("frame", pts["O"], 1.0, 1.0, weight=False)  # mass set below once the parts are known
-    holds = {"frame_x": pl.hold("frame", 0), "frame_phi": pl.hold("frame", 2),
-             "frame_y": pl.hold("frame", 1, active=not bench)}
+    # The frame is held on the bench and in the sweep; only the quarter vehicle's moves.
+    free_frame = bench and sc["kind"] == "quarter_vehicle"
+    if free_frame:
+        pl.body("frame", pts["O"], 1.0, 1.0, weight=False)  # mass set below once the parts are known
+        holds = {"frame_x": pl.hold("frame", 0), "frame_phi": pl.hold("frame", 2)}
+    else:
+        pl.fixed("frame", pts["O"])
+        holds = {}
     mech = BUILDERS[spec["kind"]](pl, p, pts, weight=gravity > 0.0)
     # Sweep: the arm's angle is prescribed and its reaction read (see simulate.static_sweep).
     # Not on the bench: even an inactive constraint is evaluated at every residual.
@@ -124,10 +129,11 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
             raise ConfigError(f"scenario.static_load_N: {load_N:g} N does not exceed the parts' own weight "
                               f"{model.parts_mass_kg * gravity:.0f} N")
         model.frame_mass_kg = frame_force / G_M_PER_S2
-        mbs.SetObjectParameter(pl.bodies["frame"]["object"], "mass", model.frame_mass_kg)
-        # The frame's node is at O, where its weight acts: a load on its y coordinate (the cheapest load).
-        m_frame_y = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=model.node("frame"), coordinate=1))
-        mbs.AddLoad(eii.LoadCoordinate(markerNumber=m_frame_y, load=-frame_force))
+        if free_frame:
+            mbs.SetObjectParameter(pl.bodies["frame"]["object"], "mass", model.frame_mass_kg)
+            # The frame's node is at O, where its weight acts: a load on its y coordinate (the cheapest load).
+            m_frame_y = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=model.node("frame"), coordinate=1))
+            mbs.AddLoad(eii.LoadCoordinate(markerNumber=m_frame_y, load=-frame_force))
         _add_tire(model)
     else:
         model.axle_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=pl.marker("wheel", pts["B"]),
@@ -168,8 +174,9 @@ def _add_sensors(model: Model, o_shock: int) -> None:
     s["wheel_vel"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Velocity)
     s["wheel_acc"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Acceleration)
     s["wheel_omega"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.AngularVelocity)
-    s["frame_pos"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Position)
-    s["frame_acc"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Acceleration)
+    if frame is not None:  # a held frame has neither
+        s["frame_pos"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Position)
+        s["frame_acc"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Acceleration)
     s["shock_length"] = _sensor(mbs, objectNumber=o_shock, outputVariableType=OVT.Distance)
     s["loop"] = [(_sensor(mbs, markerNumber=a, outputVariableType=OVT.Position),
                   _sensor(mbs, markerNumber=b, outputVariableType=OVT.Position)) for a, b in model.loop_markers]
@@ -177,4 +184,4 @@ def _add_sensors(model: Model, o_shock: int) -> None:
         s["energy"] = {name: (_sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.Position),
                               _sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.Velocity),
                               _sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.AngularVelocity))
-                       for name, b in model.planar.bodies.items()}
+                       for name, b in model.planar.bodies.items() if b["node"] is not None}  # a held frame does no work

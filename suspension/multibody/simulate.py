@@ -114,16 +114,15 @@ def _bench(spec: RunSpec) -> dict:
     frame_y = tire_p["radius_m"] - load / tire_p["vertical.stiffness_N_per_m"] - b_y_m
     model = build(spec, wt0_mm=wt0, frame_y_m=frame_y)
     ss = settings(solver)
-    _solve_static(model, ss)
-    frame_dy = model.mbs.GetNodeOutput(model.node("frame"), OVT.Displacement)[1]
+    if model.node("frame") is None:
+        _preload(model, ss, load)
+    else:  # the quarter vehicle's frame settles on its own
+        _solve_static(model, ss)
+        model.frame_y_m = frame_y + model.mbs.GetNodeOutput(model.node("frame"), OVT.Displacement)[1]
     if sc.get("release.wt_mm") is not None:
-        model = _released(spec, sc["release.wt_mm"], frame_y + frame_dy)
-        frame_dy = 0.0
+        model = _released(spec, sc["release.wt_mm"], model.frame_y_m)
     mbs, tire = model.mbs, model.tire
     assert tire is not None  # a bench model always has its tire (only the static sweep has none)
-    if sc["kind"] != "quarter_vehicle":
-        mbs.SetObjectParameter(model.holds["frame_y"], "offset", float(frame_dy))
-        mbs.SetObjectParameter(model.holds["frame_y"], "activeConnector", True)
     mbs.SetObjectParameter(model.holds["spin"], "activeConnector", False)
     tire.moving, tire.slip_on = True, tire.slip_on_config
     _set_rolling_spin(model)
@@ -137,6 +136,60 @@ def _bench(spec: RunSpec) -> dict:
     metrics = compute_metrics(signals, static=static, scenario_kind=sc["kind"], extremes=extremes)
     return {"metrics": metrics, "signals": signals, "static": static, "checks": checks,
             "extremes": extremes}
+
+
+#: The preload's target: the static tire load to this fraction of the scenario's load. The
+#: static solves scatter the load by ~2e-8 of itself (their tolerance is on the residual),
+#: so a tighter target would chase round-off.
+_PRELOAD_RTOL = 1e-7
+_PRELOAD_MAX_SOLVES = 40
+#: Largest frame move of one preload step before the answer is bracketed [m]: each solve
+#: then starts near its equilibrium, also where the wheel tops out or the tire lets go.
+_PRELOAD_STEP_M = 0.02
+
+
+def _preload(model, ss, load_N: float) -> None:
+    """Static equilibrium with the frame held at the height where the tire carries ``load_N``.
+
+    The tire load falls as the frame is lifted, at the series rate of tire and
+    suspension: Newton on the frame height, with the kinetostatic wheel rate at
+    the sag (where the model starts) for the first step and secants after it,
+    bisection once the answer is bracketed and a secant would leave the bracket
+    (the rate jumps where the wheel tops out or the tire lets go). Each solve
+    starts from the last equilibrium lifted with the frame, so it takes two or
+    three iterations. A free frame finds the same equilibrium in one solve, but
+    costs three coordinates and three constraints at every step of the run after it.
+    """
+    wheel, tire = model.node("wheel"), model.tire
+    wheel_rate = 1000.0 * kinetostatic_cache.wheel_rate_at_sag_N_per_mm(model.spec["params"])
+    # Where the sag is 0 (topped out) the tire's own rate is the right one.
+    rate = -tire.k * wheel_rate / (tire.k + wheel_rate) if wheel_rate > 0.0 else -tire.k
+    low = high = last = None  # (frame height, load error) below / above the answer; the last solve
+    error = math.nan
+    for _ in range(_PRELOAD_MAX_SOLVES):
+        _solve_static(model, ss)
+        h = model.frame_y_m
+        x, y = model.mbs.GetNodeOutput(wheel, OVT.Position)[:2]
+        error = tire.force(0.0, x, y, 0.0, 0.0, 0.0)[1] - load_N
+        if abs(error) <= _PRELOAD_RTOL * load_N:
+            return
+        if error > 0.0:
+            low = (h, error)
+        else:
+            high = (h, error)
+        if last is not None and abs(h - last[0]) > 1e-9 and error != last[1]:  # a secant over round-off is noise
+            rate = (error - last[1]) / (h - last[0])
+        last = (h, error)
+        target = h - error / rate if rate < 0.0 else math.nan
+        if low is not None and high is not None:
+            if not low[0] < target < high[0]:
+                target = 0.5 * (low[0] + high[0])
+        elif not abs(target - h) <= _PRELOAD_STEP_M:
+            target = h + math.copysign(_PRELOAD_STEP_M, error)
+        model.planar.move_fixed("frame", target - h)
+        model.frame_y_m = target
+    raise SolverFailure(f"static preload: tire load {load_N + error:.6g} N after {_PRELOAD_MAX_SOLVES} solves, "
+                        f"wanted {load_N:.6g} N")
 
 
 def _released(spec: RunSpec, wt_mm: float, frame_y_m: float):
@@ -171,7 +224,7 @@ def _signals(model, end_s: float, sample_hz: float):
     t = np.arange(0.0, end_s + 0.5 / sample_hz, 1.0 / sample_hz)
     t = t[t <= end_s + 1e-12]
     pos, vel, acc = _history(model, "wheel_pos"), _history(model, "wheel_vel"), _history(model, "wheel_acc")
-    omega, frame_acc = _history(model, "wheel_omega"), _history(model, "frame_acc")
+    omega = _history(model, "wheel_omega")
     shock = _history(model, "shock_length")
     ts = pos[:, 0]
 
@@ -190,9 +243,9 @@ def _signals(model, end_s: float, sample_hz: float):
         "tire_fz_N": forces[:, 1],
         "tire_fx_N": forces[:, 0],
         "shock_length_mm": 1000.0 * at(shock, 1),
-        "frame_ay_ms2": at(frame_acc, 2),
+        "frame_ay_ms2": at(_history(model, "frame_acc"), 2) if "frame_acc" in model.sensors else np.zeros(t.size),
     }
-    frame_y0 = _history(model, "frame_pos")[0, 2]
+    frame_y0 = model.frame_y_m
     static = {
         "sag_mm": float(1000.0 * (y[0] - frame_y0) - p["travel.wo_extended_mm"]),
         "shock_length_extended_mm": 1000.0 * model.extended_length_m,

@@ -69,6 +69,33 @@ def test_eccentric_loop_stays_closed(leyni):
     assert leyni["eccentric"]["checks"]["loop_gap_max_m"] < 1e-6
 
 
+@pytest.mark.parametrize("name", BOTH)
+@pytest.mark.parametrize("load_N", [None, 1500.0, 4000.0])
+def test_held_frame_preload_finds_the_free_frame_equilibrium(name, load_N):
+    """The bench holds its frame still and lifts it until the tire carries the load; the
+    quarter vehicle's frame is a free body that settles there in one static solve. Both
+    are the same equilibrium: sag within 1e-4 mm (the static solves' tolerance, not a
+    modelling allowance), tire load within 1e-6. 1500 N tops the eccentric out (its
+    preload carries more), 4000 N is far below the start: the preload's steps must cross
+    the wheel's kinks without losing the tire.
+    """
+    over = {"road.count": 1, "duration_s": 0.02} | ({} if load_N is None else {"static_load_N": load_N})
+    bench, free = run(name, "leyni", over)["static"], run(name, "quarter_vehicle", over)["static"]
+    assert bench["sag_mm"] == pytest.approx(free["sag_mm"], abs=1e-4)
+    assert bench["tire_fz_static_N"] == pytest.approx(free["tire_fz_static_N"], rel=1e-6)
+    if load_N is not None:
+        assert bench["tire_fz_static_N"] == pytest.approx(load_N, rel=1e-6)
+
+
+def test_preload_that_cannot_settle_is_a_solver_failure(monkeypatch):
+    """One solve is never enough from the kinetostatic start: the run fails with a reason, no hang."""
+    import suspension.multibody.simulate as simulate_module
+
+    monkeypatch.setattr(simulate_module, "_PRELOAD_MAX_SOLVES", 1)
+    with pytest.raises(simulate_module.SolverFailure, match=r"static preload: tire load .* after 1 solves, wanted"):
+        run("reference", "leyni", {"road.count": 1, "duration_s": 0.02})
+
+
 def test_quarter_vehicle_has_ride_metrics():
     res = run("reference", "quarter_vehicle", {"road.count": 1, "road.run_out_m": 3.0})
     m = res["metrics"]
