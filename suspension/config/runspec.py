@@ -58,6 +58,34 @@ def resolve(template: Template, scenario: Scenario, solver: Mapping[str, Any] | 
     plan of many points reads and checks each once; the spec is the same with
     or without it.
     """
+    memo = {} if memo is None else memo
+    kit = resolve_kit(template, scenario.tire_overrides, solver, match_reference=match_reference, memo=memo)
+    return in_scenario(kit, scenario)
+
+
+def resolve_kit(template: Template, tire_overrides: Mapping[str, Any], solver: Mapping[str, Any] | None = None, *,
+                match_reference: dict | None = None, memo: dict | None = None) -> dict:
+    """The part of a run spec that no scenario key but the tire overrides changes: every entry
+    but ``scenario_name`` and ``scenario`` (see :func:`resolve`, which is
+    ``in_scenario(resolve_kit(...), scenario)``).
+
+    A sweep over speeds and roads resolves it once per suspension and shares
+    it (by reference) among its runs' specs.
+
+    Parameters
+    ----------
+    template : Template
+        The suspension, overrides applied.
+    tire_overrides : mapping
+        The scenario's ``tire.*`` keys without the prefix (``Scenario.tire_overrides``).
+    solver, match_reference, memo
+        As for :func:`resolve`.
+
+    Returns
+    -------
+    dict
+        ``suspension, kind, params, damper_curve, damper_match_k, tire_name, tire, solver``.
+    """
     p = dict(template.params)
     match_k = damper_match_k(p, match_reference)
     memo = {} if memo is None else memo
@@ -65,14 +93,10 @@ def resolve(template: Template, scenario: Scenario, solver: Mapping[str, Any] | 
     if ckey not in memo:
         memo[ckey] = load_damper_curve(p["damper.curve"], near=template.file)
     curve = memo[ckey]
-    tkey = ("tire", p["tire"], repr(sorted(scenario.tire_overrides.items())), template.file)
+    tkey = ("tire", p["tire"], repr(sorted(tire_overrides.items())), template.file)
     if tkey not in memo:
-        memo[tkey] = load_tire(p["tire"], scenario.tire_overrides, near=template.file)
+        memo[tkey] = load_tire(p["tire"], tire_overrides, near=template.file)
     tire_name, tire = memo[tkey]
-    tire = dict(tire)
-    scen = dict(scenario.params)
-    if "static_load_N" not in scen:
-        scen["static_load_N"] = statics.rear_static_load_N(p)  # paper Eq. 2
     return {
         "suspension": template.name,
         "kind": template.kind,
@@ -80,11 +104,27 @@ def resolve(template: Template, scenario: Scenario, solver: Mapping[str, Any] | 
         "damper_curve": {"velocity_m_per_s": list(curve["velocity_m_per_s"]), "force_N": list(curve["force_N"])},
         "damper_match_k": match_k,
         "tire_name": tire_name,
-        "tire": tire,
-        "scenario_name": scenario.name,
-        "scenario": scen,
+        "tire": dict(tire),
         "solver": solver_settings(solver),
     }
+
+
+#: The run spec's entries in the order :func:`resolve` has always written them (the stored form keeps it).
+SPEC_ORDER = ("suspension", "kind", "params", "damper_curve", "damper_match_k", "tire_name", "tire",
+              "scenario_name", "scenario", "solver")
+
+
+def in_scenario(kit: dict, scenario: Scenario) -> RunSpec:
+    """The run spec of a :func:`resolve_kit` in ``scenario``: the kit's entries (the same objects) and the scenario's.
+
+    The scenario's ``static_load_N`` is the kit's rear static load (paper Eq. 2)
+    unless the scenario sets its own.
+    """
+    scen = dict(scenario.params)
+    if "static_load_N" not in scen:
+        scen["static_load_N"] = statics.rear_static_load_N(kit["params"])  # paper Eq. 2
+    entries = {**kit, "scenario_name": scenario.name, "scenario": scen}
+    return {k: entries[k] for k in SPEC_ORDER}  # type: ignore[return-value]
 
 
 #: Resolved k by (params, reference params): a study plans one suspension at many

@@ -8,6 +8,7 @@ whose problems are reported here with the scenario's file and line.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -104,6 +105,7 @@ def scenario_overrider(name_or_path: str, override_where: str = "--set"):
     doc = load_yaml(path)
     flat, lines, file = flatten(doc), dict(doc.lines), str(path)
     checked, file_problems = validate(flat, SCENARIO_SCHEMA, file=file, lines=lines, ignore=("road.",))
+    courses: dict = {}  # a sweep of speeds repeats each road: its checked length and obstacles, once
 
     def with_overrides(overrides: dict | None = None) -> Scenario:
         overrides = dict(overrides or {})
@@ -116,13 +118,39 @@ def scenario_overrider(name_or_path: str, override_where: str = "--set"):
                 return override_where, None, f"scenario.{key}"
             return file, lines.get(key), key
 
-        raise_if(_cross_checks(values, where))
+        raise_if(_cross_checks(values, where, courses))
         return Scenario(name=path.stem, kind=values["kind"], params=values, file=file, lines=lines)
 
     return with_overrides
 
 
-def _cross_checks(v: dict, where) -> list[Problem]:
+#: Roads whose course was checked, remembered per scenario file (a sweep has a few hundred at most in a row).
+_COURSES = 256
+_PLAIN = frozenset({str, int, float, bool, type(None)})
+
+
+def _course(road: dict, courses: dict | None) -> tuple[float, list]:
+    """(course length m, obstacle windows m) of a road, checked (ConfigError), remembered in ``courses``.
+
+    Remembered by a typed key of plain values only (1, 1.0 and True stay
+    apart); never with a -0.0 (equal to 0.0 as a key), nor what fails.
+    """
+    key = None
+    if courses is not None and all(type(x) in _PLAIN and not (type(x) is float and math.copysign(1.0, x) < 0 and x == 0.0)
+                                   for x in road.values()):
+        key = tuple((k, type(x), x) for k, x in road.items())
+        hit = courses.get(key)
+        if hit is not None:
+            return hit[0], list(hit[1])
+    length_m, windows = course_length_m(road), bump_windows_m(road)
+    if key is not None:
+        if len(courses) >= _COURSES:
+            courses.clear()
+        courses[key] = (length_m, tuple(windows))
+    return length_m, windows
+
+
+def _cross_checks(v: dict, where, courses: dict | None = None) -> list[Problem]:
     kind = v["kind"]
     road = road_section(v)
     if kind == "static_sweep":
@@ -137,8 +165,7 @@ def _cross_checks(v: dict, where) -> list[Problem]:
     if not road:
         return [Problem("missing section (the bench needs a road)", *where("road"))]
     try:
-        length_m = course_length_m(road)
-        windows = bump_windows_m(road)
+        length_m, windows = _course(road, courses)
     except ConfigError as err:
         for p in err.problems:  # road problems come with key 'road.<key>'
             problems.append(Problem(p.message, *where(p.key)))

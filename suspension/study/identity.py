@@ -69,13 +69,19 @@ def _name_text(name) -> str:
     return text
 
 
-def run_id(spec: dict, simulate: str | None = None) -> str:
+def run_id(spec: dict, simulate: str | None = None, known: dict | None = None) -> str:
     """Content hash of a run: spec, model code, Exudyn (and a non-default simulate).
 
     The hashed text is ``json.dumps({"exudyn", "model", ["simulate",] "spec":
     canonical(spec without "suspension")}, sort_keys=True, separators=(",", ":"))``, built from the
     JSON of each top-level spec entry, remembered by value (:func:`_entry_text`):
     the entries a plan repeats (damper curve, tire, params) are encoded once.
+
+    ``known``: :func:`entry_texts` of entries shared by many specs (a plan's
+    suspension kit, ``config.runspec.resolve_kit``); an entry's text is taken
+    from it only when the spec holds that very object (``is``), so a spec
+    with another value for the entry is encoded afresh. The id is the same
+    with or without it.
     """
     payload = {"exudyn": code_version.exudyn_version(), "model": code_version.model_version()}
     if simulate and simulate != DEFAULT_SIMULATE:
@@ -89,10 +95,33 @@ def run_id(spec: dict, simulate: str | None = None) -> str:
                                       for k in sorted(payload))
     # The suspension's name is a label: the same template saved under another name (an exported
     # optimisation trial, a copied template) is the same simulation and keeps its run_id.
-    body = ",".join(_name_text(k) + _entry_text(v)
-                    for k, v in sorted(spec.items(), key=lambda kv: str(kv[0])) if k != "suspension")
+    known = known or {}
+    texts = []
+    for k in _text_order(tuple(spec)):
+        v = spec[k]
+        hit = known.get(k)
+        texts.append(_name_text(k) + (hit[1] if hit is not None and hit[0] is v else _entry_text(v)))
+    body = ",".join(texts)
     text = "{" + head + ',"spec":{' + body + "}}"
     return hashlib.sha256(text.encode()).hexdigest()[:20]
+
+
+_ORDERS: dict = {}
+
+
+def _text_order(keys: tuple) -> list:
+    """A spec's entry names in the hashed text's order (by their text), without the label "suspension"."""
+    hit = _ORDERS.get(keys)
+    if hit is None:
+        if len(_ORDERS) > 64:
+            _ORDERS.clear()
+        hit = _ORDERS[keys] = [k for k in sorted(keys, key=str) if k != "suspension"]
+    return hit
+
+
+def entry_texts(entries: dict) -> dict:
+    """``{name: (value, text)}`` of spec entries, for :func:`run_id`'s ``known``: encoded once, used by reference."""
+    return {k: (v, _entry_text(v)) for k, v in entries.items()}
 
 
 _TEXTS: dict = {}
@@ -167,9 +196,11 @@ def _entry_text(value) -> str:
         hit = _TEXTS.get(key)
         if hit is not None:
             return hit
-    if type(value) is dict and len(value) > 32 and all(type(v) in _SCALAR_TYPES for v in value.values()):
-        # A large flat table (an optimisation's params, new in every run): written directly, in one pass,
-        # with its key order and key texts remembered (sorting and encoding them was half the cost).
+    if type(value) is dict and all(type(v) in _SCALAR_TYPES for v in value.values()) \
+            and all(type(k) is str for k in value):
+        # A flat table (a sweep's scenario, an optimisation's params: new in every run): written directly,
+        # in one pass, with its key order and key texts remembered (sorting and encoding them was half the
+        # cost). Text keys only: canonical() merges keys whose str() is equal (1 and "1"), this path would not.
         text = "{" + ",".join([prefix + _scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"
     else:
         text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"))

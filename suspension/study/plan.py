@@ -15,7 +15,7 @@ from ..config.studies import Study
 from ..config.suspension_schema import cross_checks
 from ..errors import ConfigError, InfeasibleError
 from . import replicates
-from .identity import canonical, run_id
+from .identity import canonical, entry_texts, run_id
 
 
 def _split(study: Study, point: dict) -> tuple[dict, dict, dict]:
@@ -63,14 +63,15 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
     ``status``/``error`` when the row's outcome is known without simulating
     (``infeasible`` for a combination the geometry checks reject, ``failed``
     for a scenario or spec that cannot be resolved); ``replicate, road_seed``
-    in a replicated design (see :func:`.replicates.planned`). ``memo``: the
+    in a replicated design (see :func:`.replicates.planned`); ``kit``: the
+    spec's entries that rows of one suspension share (``config.runspec.resolve_kit``,
+    the same objects as in ``spec``; None when unresolved). ``memo``: the
     damper curves and tires read so far (``config.runspec.resolve``), for a
     caller that plans one point at a time (an optimisation's trials).
     """
-    from ..config.runspec import resolve
-
     scenarios: dict = {}
     resolved: dict = {}
+    kits: dict = {}
     memo = {} if memo is None else memo
     # damper.match: wheel copies the wheel damping of the study's reference at the same point.
     ref_name = next((n for n, m in study.members.items() if m.template.kind == "reference"), None)
@@ -78,10 +79,9 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
         members, scen_over, solver_over = _split(study, point)
         scen_over.update(road_over)
         scen_key = _key(scen_over)
-        if len(scenarios) > PLAN_CACHE:
-            scenarios.clear()
-        if len(resolved) > PLAN_CACHE:
-            resolved.clear()
+        for cache in (scenarios, resolved, kits):
+            if len(cache) > PLAN_CACHE:
+                cache.clear()
         if scen_key not in scenarios:
             try:
                 scenarios[scen_key] = (study.scenario_with(scen_over) if scen_over else study.scenario, "")
@@ -91,35 +91,70 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
         solver = {**study.solver, **solver_over}
         ref_params = None if ref_name is None else {**study.members[ref_name].template.params, **members[ref_name]}
         for name, member in study.members.items():
-            key: tuple = (name, _key(members[name]), scen_key, _key(solver))
+            # The suspension's part of the key: what its kit (config.runspec.resolve_kit) is made of.
+            own: tuple = (name, _key(members[name]), _key(solver))
             if {**member.template.params, **members[name]}.get("damper.match") == "wheel" and ref_name:
-                key += (_key(members[ref_name]),)
+                own += (_key(members[ref_name]),)
+            key = own + (scen_key,)
             if key not in resolved:
-                resolved[key] = _resolve(member, members[name], scenario, scen_error, solver,
-                                         functools.partial(resolve, memo=memo), simulate, ref_params)
+                resolved[key] = _resolve(member, members[name], scenario, scen_error, solver, simulate, ref_params,
+                                         _Kits(kits, own, memo))
             row = dict(resolved[key])
             row.update(point=index, suspension=name, factors=point, **extra)
             yield row
 
 
-def _resolve(member, overrides, scenario, scen_error, solver, resolve, simulate, match_reference) -> dict:
+class _Kits:
+    """The suspension kits of one plan (``config.runspec.resolve_kit``), each resolved and encoded once.
+
+    A sweep over scenario keys changes only a spec's ``scenario``: its kit
+    (params, damper curve, tire, solver: ~0.2 ms to resolve and encode) is
+    shared, by reference, by every spec of that suspension and tire, and its
+    entries' run_id texts are computed once (``identity.entry_texts``). Keyed
+    by the suspension's own key (name, overrides, solver, and the reference's
+    overrides for ``damper.match: wheel``) and the scenario's tire overrides,
+    which is everything ``resolve_kit`` reads.
+    """
+
+    def __init__(self, cache: dict, own: tuple, memo: dict):
+        self.cache, self.own, self.memo = cache, own, memo
+
+    def get(self, template, scenario, solver, match_reference):
+        """(kit, its texts, None, "") or (None, None, status, error) when it cannot be resolved."""
+        from ..config.runspec import resolve_kit
+
+        tires = scenario.tire_overrides
+        key = self.own + (repr(sorted(tires.items())),)
+        hit = self.cache.get(key)
+        if hit is None:
+            try:
+                kit = resolve_kit(template, tires, solver or None, match_reference=match_reference, memo=self.memo)
+                hit = (kit, entry_texts(kit), None, "")
+            except InfeasibleError as err:
+                hit = (None, None, "infeasible", err.reason)
+            except ConfigError as err:
+                hit = (None, None, "failed", str(err).replace("\n", "; "))
+            self.cache[key] = hit
+        return hit
+
+
+def _resolve(member, overrides, scenario, scen_error, solver, simulate, match_reference, kits: _Kits) -> dict:
+    from ..config.runspec import in_scenario
+
     params = {**member.template.params, **overrides}
-    status, error, spec = None, "", None
+    status, error, spec, kit, known = None, "", None, None, None
     clash = cross_checks(params)
     if scen_error:
         status, error = "failed", scen_error
     else:
-        try:
-            spec = resolve(replace(member.template, params=params), scenario, solver or None,
-                           match_reference=match_reference)
-        except InfeasibleError as err:
-            status, error = "infeasible", err.reason
-        except ConfigError as err:
-            status, error = "failed", str(err).replace("\n", "; ")
+        kit, known, status, error = kits.get(replace(member.template, params=params), scenario, solver,
+                                             match_reference)
+        if kit is not None:
+            spec = in_scenario(kit, scenario)
     if clash and status is None:
         status, error = "infeasible", "; ".join(f"{k} {m}" for k, m in clash)
     # Unresolvable rows still get a stable id, from what would have defined them.
     identity = spec if spec is not None else {"template": member.template.name, "params": params,
                                               "scenario": getattr(scenario, "params", None), "solver": solver}
-    return {"run_id": run_id(identity, simulate), "spec": spec, "params": params,
-            "status": status, "error": error}
+    return {"run_id": run_id(identity, simulate, known), "spec": spec, "params": params,
+            "status": status, "error": error, "kit": kit}

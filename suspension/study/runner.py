@@ -128,7 +128,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     if plan is None:
         plan, seen = PlanColumns(factors), set()
         solved: dict = {}
-        geometries, wheel = prepass.Geometries(), wheel_columns.Cache()
+        geometries, wheel, kits = prepass.Geometries(), wheel_columns.Cache(), {}
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
@@ -139,10 +139,10 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                 seen.add(rid)
                 if needs(rid):
                     todo += 1
-                    spool.put(_spooled(row, store, geometries, wheel))
+                    spool.put(_spooled(row, store, geometries, wheel, kits))
                 elif rid not in have_curves and stored[rid][0] != "infeasible":
                     prepass.fill_curve(store, rid, row, solved)
-        del seen, solved, geometries, wheel
+        del seen, solved, geometries, wheel, kits
         if inputs is not None:
             plan_fp = plan_cache.save(store, study, simulate, plan, inputs | files)
     del stored
@@ -251,7 +251,8 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
 
-def _spooled(row: dict, store: Store, geometries: prepass.Geometries, wheel: wheel_columns.Cache) -> dict:
+def _spooled(row: dict, store: Store, geometries: prepass.Geometries, wheel: wheel_columns.Cache,
+             kits: dict) -> dict:
     """What pass 2 needs of a planned row: the spec in the form the index stores, geometry and wheel columns.
 
     The spec is split once, here (.spec_codec): its parts go to the store
@@ -260,13 +261,23 @@ def _spooled(row: dict, store: Store, geometries: prepass.Geometries, wheel: whe
     never decodes a spec. The
     geometry is named by a short digest (:class:`.prepass.Geometries`), so that pass 2
     judges each geometry once without the params; the wheel columns are
-    computed here, once per distinct suspension (.wheel_columns).
+    computed here, once per distinct suspension (.wheel_columns). ``kits``: the
+    stored texts of the plan's suspension kits (the row's ``kit``), by the kit
+    object (kept alive in the entry, so its id is not reused while remembered).
     """
     spec = row["spec"]
     params = row["params"] if spec is None else spec["params"]
     blob = None
     if spec is not None:
-        blob, parts = spec_codec.split(spec)
+        kit, known = row.get("kit"), None
+        if kit is not None:
+            hit = kits.get(id(kit))
+            if hit is None or hit[0] is not kit:
+                if len(kits) > plans.PLAN_CACHE:
+                    kits.clear()
+                hit = kits[id(kit)] = (kit, spec_codec.entry_texts(kit))
+            known = hit[1]
+        blob, parts = spec_codec.split(spec, known)
         store.write_parts(parts)
     return {"run_id": row["run_id"], "status": row["status"], "error": row["error"], "spec_blob": blob,
             "geometry": geometries.key(params), "params": params if geometries.new else None,

@@ -100,11 +100,23 @@ def _name(name) -> str:
     return text
 
 
-def split(spec: dict) -> tuple[bytes, dict[str, str]]:
-    """The stored form of a spec and its parts ``{digest: text}``."""
+def entry_texts(entries: dict) -> dict:
+    """``{name: (value, (text, digest))}`` of spec entries, for :func:`split`'s ``known``."""
+    return {name: (value, _text(value, name in SHARED)) for name, value in entries.items()}
+
+
+def split(spec: dict, known: dict | None = None) -> tuple[bytes, dict[str, str]]:
+    """The stored form of a spec and its parts ``{digest: text}``.
+
+    ``known``: :func:`entry_texts` of entries many specs share (a plan's
+    suspension kit), used for an entry only when the spec holds that very
+    object (``is``); the result is the same with or without it.
+    """
     inline, refs, parts = [], {}, {}
+    known = known or {}
     for name, value in spec.items():
-        text, digest = _text(value, name in SHARED)
+        hit = known.get(name)
+        text, digest = hit[1] if hit is not None and hit[0] is value else _text(value, name in SHARED)
         if digest is None:
             inline.append(_name(name) + text)
         else:
