@@ -97,10 +97,10 @@ def run_id(spec: dict, simulate: str | None = None, known: dict | None = None) -
     # optimisation trial, a copied template) is the same simulation and keeps its run_id.
     known = known or {}
     texts = []
-    for k in _text_order(tuple(spec)):
+    for k, name in _text_order(tuple(spec)):
         v = spec[k]
         hit = known.get(k)
-        texts.append(_name_text(k) + (hit[1] if hit is not None and hit[0] is v else _entry_text(v)))
+        texts.append(name + (hit[1] if hit is not None and hit[0] is v else _entry_text(v)))
     body = ",".join(texts)
     text = "{" + head + ',"spec":{' + body + "}}"
     return hashlib.sha256(text.encode()).hexdigest()[:20]
@@ -110,12 +110,12 @@ _ORDERS: dict = {}
 
 
 def _text_order(keys: tuple) -> list:
-    """A spec's entry names in the hashed text's order (by their text), without the label "suspension"."""
+    """(name, its ``"name":`` text) of a spec's entries in the hashed text's order, without the label "suspension"."""
     hit = _ORDERS.get(keys)
     if hit is None:
         if len(_ORDERS) > 64:
             _ORDERS.clear()
-        hit = _ORDERS[keys] = [k for k in sorted(keys, key=str) if k != "suspension"]
+        hit = _ORDERS[keys] = [(k, _name_text(k)) for k in sorted(keys, key=str) if k != "suspension"]
     return hit
 
 
@@ -159,7 +159,7 @@ def _freeze(value):
     return None
 
 
-def _scalar_text(v) -> str:
+def scalar_text(v) -> str:
     """``json.dumps(canonical(v))`` of one scalar, without building the canonical form."""
     t = type(v)
     if t is str:
@@ -201,7 +201,7 @@ def _entry_text(value) -> str:
         # A flat table (a sweep's scenario, an optimisation's params: new in every run): written directly,
         # in one pass, with its key order and key texts remembered (sorting and encoding them was half the
         # cost). Text keys only: canonical() merges keys whose str() is equal (1 and "1"), this path would not.
-        text = "{" + ",".join([prefix + _scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"
+        text = "{" + ",".join([prefix + scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"
     else:
         text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"))
     if key is not None:

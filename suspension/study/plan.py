@@ -15,7 +15,7 @@ from ..config.studies import Study
 from ..config.suspension_schema import cross_checks
 from ..errors import ConfigError, InfeasibleError
 from . import replicates
-from .identity import canonical, entry_texts, run_id
+from .identity import canonical, entry_texts, run_id, scalar_text
 
 
 def _split(study: Study, point: dict) -> tuple[dict, dict, dict]:
@@ -36,8 +36,15 @@ def _split(study: Study, point: dict) -> tuple[dict, dict, dict]:
     return members, scenario, solver
 
 
+_SCALARS = frozenset({str, int, float, bool, type(None)})
+
+
 def _key(d: dict) -> tuple:
-    return tuple(sorted((k, json.dumps(canonical(v))) for k, v in d.items()))
+    """Overrides as a key in which equal values are equal (30 and 30.0 alike, as in the run_id)."""
+    if not d:
+        return ()
+    return tuple(sorted((k, scalar_text(v) if type(v) in _SCALARS else json.dumps(canonical(v)))
+                        for k, v in d.items()))
 
 
 #: Resolved scenarios and specs remembered while planning: enough for every
@@ -84,10 +91,11 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
                 cache.clear()
         if scen_key not in scenarios:
             try:
-                scenarios[scen_key] = (study.scenario_with(scen_over) if scen_over else study.scenario, "")
+                scen = study.scenario_with(scen_over) if scen_over else study.scenario
+                scenarios[scen_key] = (scen, "", None if scen is None else repr(sorted(scen.tire_overrides.items())))
             except ConfigError as err:
-                scenarios[scen_key] = (None, str(err).replace("\n", "; "))
-        scenario, scen_error = scenarios[scen_key]
+                scenarios[scen_key] = (None, str(err).replace("\n", "; "), None)
+        scenario, scen_error, tires = scenarios[scen_key]
         solver = {**study.solver, **solver_over}
         ref_params = None if ref_name is None else {**study.members[ref_name].template.params, **members[ref_name]}
         for name, member in study.members.items():
@@ -98,7 +106,7 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
             key = own + (scen_key,)
             if key not in resolved:
                 resolved[key] = _resolve(member, members[name], scenario, scen_error, solver, simulate, ref_params,
-                                         _Kits(kits, own, memo))
+                                         _Kits(kits, own + (tires,), memo))
             row = dict(resolved[key])
             row.update(point=index, suspension=name, factors=point, **extra)
             yield row
@@ -116,25 +124,24 @@ class _Kits:
     which is everything ``resolve_kit`` reads.
     """
 
-    def __init__(self, cache: dict, own: tuple, memo: dict):
-        self.cache, self.own, self.memo = cache, own, memo
+    def __init__(self, cache: dict, key: tuple, memo: dict):
+        self.cache, self.key, self.memo = cache, key, memo
 
     def get(self, template, scenario, solver, match_reference):
         """(kit, its texts, None, "") or (None, None, status, error) when it cannot be resolved."""
         from ..config.runspec import resolve_kit
 
-        tires = scenario.tire_overrides
-        key = self.own + (repr(sorted(tires.items())),)
-        hit = self.cache.get(key)
+        hit = self.cache.get(self.key)
         if hit is None:
             try:
-                kit = resolve_kit(template, tires, solver or None, match_reference=match_reference, memo=self.memo)
+                kit = resolve_kit(template, scenario.tire_overrides, solver or None, match_reference=match_reference,
+                                  memo=self.memo)
                 hit = (kit, entry_texts(kit), None, "")
             except InfeasibleError as err:
                 hit = (None, None, "infeasible", err.reason)
             except ConfigError as err:
                 hit = (None, None, "failed", str(err).replace("\n", "; "))
-            self.cache[key] = hit
+            self.cache[self.key] = hit
         return hit
 
 

@@ -232,6 +232,7 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
     timeseries, spectra = outputs
     expect = code_version.versions()
     judged: dict = {}
+    wired: dict = {}  # the joined parts' text by the stored header (spec_codec.wire)
     for row in spool:
         stub: Task = {"run_id": row["run_id"]}
         blob, wheel = row["spec_blob"], row["wheel"]
@@ -246,7 +247,7 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
             continue
         inflight[row["run_id"]] = (blob, wheel)
         # The spec's JSON text, from its stored form: the worker decodes it (the driver would spend ~0.1 ms a run).
-        yield {"run_id": row["run_id"], "spec_blob": spec_codec.wire(blob, store.part_text), "expect": expect,
+        yield {"run_id": row["run_id"], "spec_blob": spec_codec.wire(blob, store.part_text, wired), "expect": expect,
                "simulate": simulate,
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
@@ -265,19 +266,28 @@ def _spooled(row: dict, store: Store, geometries: prepass.Geometries, wheel: whe
     stored texts of the plan's suspension kits (the row's ``kit``), by the kit
     object (kept alive in the entry, so its id is not reused while remembered).
     """
-    spec = row["spec"]
+    spec, kit = row["spec"], row.get("kit")
     params = row["params"] if spec is None else spec["params"]
     blob = None
-    if spec is not None:
-        kit, known = row.get("kit"), None
-        if kit is not None:
-            hit = kits.get(id(kit))
-            if hit is None or hit[0] is not kit:
-                if len(kits) > plans.PLAN_CACHE:
-                    kits.clear()
-                hit = kits[id(kit)] = (kit, spec_codec.entry_texts(kit))
-            known = hit[1]
+    if kit is not None and spec is not None:
+        # The kit's texts, geometry name and wheel columns: its params, curve and tire are the spec's.
+        hit = kits.get(id(kit))
+        if hit is None or hit[0] is not kit:
+            if len(kits) > plans.PLAN_CACHE:
+                kits.clear()
+            name = geometries.key(params)
+            hit = kits[id(kit)] = (kit, spec_codec.entry_texts(kit), name, params if geometries.new else None,
+                                   wheel.of(spec))
+            first = True
+        else:
+            first = False
+        _, known, geometry, new_params, wheel_cols = hit
         blob, parts = spec_codec.split(spec, known)
+        store.write_parts(parts)
+        return {"run_id": row["run_id"], "status": row["status"], "error": row["error"], "spec_blob": blob,
+                "geometry": geometry, "params": new_params if first else None, "wheel": wheel_cols}
+    if spec is not None:
+        blob, parts = spec_codec.split(spec)
         store.write_parts(parts)
     return {"run_id": row["run_id"], "status": row["status"], "error": row["error"], "spec_blob": blob,
             "geometry": geometries.key(params), "params": params if geometries.new else None,

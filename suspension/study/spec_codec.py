@@ -116,7 +116,12 @@ def split(spec: dict, known: dict | None = None) -> tuple[bytes, dict[str, str]]
     known = known or {}
     for name, value in spec.items():
         hit = known.get(name)
-        text, digest = hit[1] if hit is not None and hit[0] is value else _text(value, name in SHARED)
+        if hit is not None and hit[0] is value:
+            text, digest = hit[1]
+        elif type(value) is dict and name not in SHARED:
+            text, digest = dumps(value), None  # the scenario: new in every run, not worth remembering
+        else:
+            text, digest = _text(value, name in SHARED)
         if digest is None:
             inline.append(_name(name) + text)
         else:
@@ -132,17 +137,30 @@ def part_digests(blob: bytes) -> dict[str, str]:
     return json.loads(blob[1:blob.index(b"\n")])
 
 
-def wire(blob: bytes, part_text) -> bytes:
-    """The spec's JSON text from its stored form; ``part_text(digest)`` gives a part's text (KeyError if lost)."""
+def wire(blob: bytes, part_text, memo: dict | None = None) -> bytes:
+    """The spec's JSON text from its stored form; ``part_text(digest)`` gives a part's text (KeyError if lost).
+
+    ``memo``: a dict the caller keeps while wiring many specs (bounded here):
+    the joined text of the parts, by the stored header that names them by
+    digest (a sweep's specs share one), so each set is looked up and joined once.
+    """
     if not blob.startswith(b"P"):
         return json.dumps(decode(blob)).encode()
     cut = blob.index(b"\n")
-    refs = json.loads(blob[1:cut])
-    inline = blob[cut + 1:].decode()
-    entries = [_name(name) + part_text(digest) for name, digest in refs.items()]
-    if inline != "{}":
-        entries.insert(0, inline[1:-1])
-    return ("{" + ",".join(entries) + "}").encode()
+    header = blob[1:cut]
+    joined = memo.get(header) if memo is not None else None
+    if joined is None:
+        joined = ",".join(_name(name) + part_text(digest) for name, digest in json.loads(header).items()).encode()
+        if memo is not None:
+            if len(memo) > 256:
+                memo.clear()
+            memo[header] = joined
+    inline = blob[cut + 1:]
+    if inline == b"{}":
+        return b"{" + joined + b"}"
+    if not joined:
+        return inline
+    return inline[:-1] + b"," + joined + b"}"
 
 
 def decode(blob: bytes) -> dict:
