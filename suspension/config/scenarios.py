@@ -136,9 +136,11 @@ def _course(road: dict, courses: dict | None) -> tuple[float, list]:
     apart); never with a -0.0 (equal to 0.0 as a key), nor what fails.
     """
     key = None
-    if courses is not None and all(type(x) in _PLAIN and not (type(x) is float and math.copysign(1.0, x) < 0 and x == 0.0)
-                                   for x in road.values()):
-        key = tuple((k, type(x), x) for k, x in road.items())
+    values = tuple(road.values())
+    types = tuple(map(type, values))
+    if courses is not None and _PLAIN.issuperset(types) \
+            and not (0.0 in values and any(type(x) is float and math.copysign(1.0, x) < 0 for x in values if x == 0.0)):
+        key = (tuple(road), values, types)
         hit = courses.get(key)
         if hit is not None:
             return hit[0], list(hit[1])

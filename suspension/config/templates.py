@@ -132,7 +132,6 @@ def apply_overrides(values, overrides, schema, where, lines=None, prefix="", pas
     """
     out, lines = dict(values), lines or {}
     problems = []
-    known = list(schema) + [k for k in values if k.startswith(passthrough)] if passthrough else list(schema)
     for key, value in overrides.items():
         if key == "kind":  # another kind is another template: its schema, its model
             problems.append(Problem("cannot be overridden: use a template of the kind you want", where,
@@ -142,6 +141,8 @@ def apply_overrides(values, overrides, schema, where, lines=None, prefix="", pas
             out[key] = value
             continue
         if key not in schema:
+            # The names a suggestion may come from, only when one is needed (a scenario sweep calls this per point).
+            known = list(schema) + [k for k in values if k.startswith(passthrough)] if passthrough else list(schema)
             problems.append(Problem(f"unknown parameter{suggest(key, known)}", where, lines.get(key),
                                     prefix + key))
             continue

@@ -159,17 +159,22 @@ def _freeze(value):
     return None
 
 
+_str_text = json.encoder.encode_basestring_ascii  # what json.dumps does with a str (ensure_ascii), in C
+
+
 def scalar_text(v) -> str:
     """``json.dumps(canonical(v))`` of one scalar, without building the canonical form."""
     t = type(v)
+    if t is float:
+        return '"' + repr(v) + '"'  # repr is str for every float, inf and nan included
     if t is str:
-        return json.dumps(v)
+        return _str_text(v)
     if t is bool:
         return "true" if v else "false"
     if v is None:
         return "null"
     x = float(v)
-    return '"' + (repr(x) if math.isfinite(x) else str(x)) + '"'
+    return '"' + repr(x) + '"'
 
 
 #: A large flat table's keys (as a tuple, in the table's order) -> its keys in text order with
@@ -186,26 +191,43 @@ def _key_order(keys: tuple) -> list:
     return hit
 
 
+_STR = frozenset({str})
+#: A flat table up to this many entries is written afresh (~5 us), never remembered: a
+#: sweep's scenario is new in every run, and a key for the cache cost as much as the text.
+_SMALL_FLAT = 32
+
+
 def _entry_text(value) -> str:
     # Remembered by a typed key of the value (spec_codec.value_key, built mostly in C: a sweep
     # repeats the suspension's params, tire, damper curve and solver in every run), else by
     # its frozen form; a value with neither (or with a -0.0) is written afresh.
+    flat = type(value) is dict and _SCALAR_TYPES.issuperset(map(type, value.values())) \
+        and _STR.issuperset(map(type, value))
+    if flat and len(value) <= _SMALL_FLAT:
+        return _flat_text(value)
     fast = spec_codec.value_key(value)
     key = ("fast", fast) if fast is not None else _freeze(value)
     if key is not None:
         hit = _TEXTS.get(key)
         if hit is not None:
             return hit
-    if type(value) is dict and all(type(v) in _SCALAR_TYPES for v in value.values()) \
-            and all(type(k) is str for k in value):
-        # A flat table (a sweep's scenario, an optimisation's params: new in every run): written directly,
-        # in one pass, with its key order and key texts remembered (sorting and encoding them was half the
-        # cost). Text keys only: canonical() merges keys whose str() is equal (1 and "1"), this path would not.
-        text = "{" + ",".join([prefix + scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"
-    else:
-        text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"))
+    text = _flat_text(value) if flat else _ENCODER.encode(canonical(value))
     if key is not None:
         if len(_TEXTS) > 4096:
             _TEXTS.clear()
         _TEXTS[key] = text
     return text
+
+
+#: json.dumps(..., sort_keys=True, separators=(",", ":")), built once instead of per call.
+_ENCODER = json.JSONEncoder(sort_keys=True, separators=(",", ":"))
+
+
+def _flat_text(value: dict) -> str:
+    """The canonical text of a flat table of scalars with text keys, written directly in one pass.
+
+    Its key order and key texts are remembered (sorting and encoding them was
+    half the cost). Text keys only: canonical() merges keys whose str() is
+    equal (1 and "1"), this would not.
+    """
+    return "{" + ",".join([prefix + scalar_text(value[k]) for k, prefix in _key_order(tuple(value))]) + "}"

@@ -36,8 +36,12 @@ def json_default(value):
     raise TypeError(f"not JSON-serialisable: {type(value).__name__}")
 
 
+#: json.dumps(value, default=json_default, allow_nan=True), built once instead of per call.
+_ENCODER = json.JSONEncoder(default=json_default, allow_nan=True)
+
+
 def dumps(value) -> str:
-    return json.dumps(value, default=json_default, allow_nan=True)
+    return _ENCODER.encode(value)
 
 
 _SCALARS = frozenset({str, int, float, bool, type(None)})
