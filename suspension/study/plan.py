@@ -101,7 +101,7 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
         for name, member in study.members.items():
             # The suspension's part of the key: what its kit (config.runspec.resolve_kit) is made of.
             own: tuple = (name, _key(members[name]), _key(solver))
-            if {**member.template.params, **members[name]}.get("damper.match") == "wheel" and ref_name:
+            if members[name].get("damper.match", member.template.params.get("damper.match")) == "wheel" and ref_name:
                 own += (_key(members[ref_name]),)
             key = own + (scen_key,)
             if key not in resolved:
@@ -127,20 +127,23 @@ class _Kits:
     def __init__(self, cache: dict, key: tuple, memo: dict):
         self.cache, self.key, self.memo = cache, key, memo
 
-    def get(self, template, scenario, solver, match_reference):
-        """(kit, its texts, None, "") or (None, None, status, error) when it cannot be resolved."""
+    def get(self, member, overrides, scenario, solver, match_reference):
+        """(kit, its texts, params, clashes, None, "") or (None, None, params, clashes, status, error)
+        when it cannot be resolved; ``params``: the member's with ``overrides``, ``clashes``: their cross-checks."""
         from ..config.runspec import resolve_kit
 
         hit = self.cache.get(self.key)
         if hit is None:
+            params = {**member.template.params, **overrides}
+            clash = cross_checks(params)
             try:
-                kit = resolve_kit(template, scenario.tire_overrides, solver or None, match_reference=match_reference,
-                                  memo=self.memo)
-                hit = (kit, entry_texts(kit), None, "")
+                kit = resolve_kit(replace(member.template, params=params), scenario.tire_overrides, solver or None,
+                                  match_reference=match_reference, memo=self.memo)
+                hit = (kit, entry_texts(kit), params, clash, None, "")
             except InfeasibleError as err:
-                hit = (None, None, "infeasible", err.reason)
+                hit = (None, None, params, clash, "infeasible", err.reason)
             except ConfigError as err:
-                hit = (None, None, "failed", str(err).replace("\n", "; "))
+                hit = (None, None, params, clash, "failed", str(err).replace("\n", "; "))
             self.cache[self.key] = hit
         return hit
 
@@ -148,14 +151,13 @@ class _Kits:
 def _resolve(member, overrides, scenario, scen_error, solver, simulate, match_reference, kits: _Kits) -> dict:
     from ..config.runspec import in_scenario
 
-    params = {**member.template.params, **overrides}
-    status, error, spec, kit, known = None, "", None, None, None
-    clash = cross_checks(params)
+    spec, kit, known = None, None, None
     if scen_error:
+        params = {**member.template.params, **overrides}
+        clash = cross_checks(params)
         status, error = "failed", scen_error
     else:
-        kit, known, status, error = kits.get(replace(member.template, params=params), scenario, solver,
-                                             match_reference)
+        kit, known, params, clash, status, error = kits.get(member, overrides, scenario, solver, match_reference)
         if kit is not None:
             spec = in_scenario(kit, scenario)
     if clash and status is None:
