@@ -94,7 +94,9 @@ def _children_cpu_s() -> float:
 def _drive(study: Path, results: Path) -> tuple[float, int, int, float, float, float]:
     """(wall s, runs executed, rows, driver peak RSS MB, driver CPU s of the run, of the whole process)."""
     before = _children_cpu_s()
-    out = subprocess.run([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(),
+    # cwd=REPO: ``python -c`` puts the working directory first on sys.path, so run from elsewhere it
+    # would time whichever ``suspension`` that directory holds, not this tree's.
+    out = subprocess.run([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(), cwd=REPO,
                          capture_output=True, text=True, check=False)
     line = [ln for ln in out.stdout.splitlines() if ln.startswith("RESULT")]
     if out.returncode != 0 or not line:
@@ -119,7 +121,7 @@ def _prepass_s() -> float:
 def _kill_and_resume(study: Path, results: Path, runs: int) -> str:
     import pandas as pd
 
-    proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(),
+    proc = subprocess.Popen([sys.executable, "-c", DRIVER, str(study), str(results)], env=_env(), cwd=REPO,
                             stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True, start_new_session=True)
     counted = 0
     for line in proc.stderr:  # plain progress lines: every 10 % or 10 s

@@ -63,7 +63,7 @@ def resolve(template: Template, scenario: Scenario, solver: Mapping[str, Any] | 
     return in_scenario(kit, scenario)
 
 
-def resolve_kit(template: Template, tire_overrides: Mapping[str, Any], solver: Mapping[str, Any] | None = None, *,
+def resolve_kit(template: Template, tire_overrides: dict[str, Any], solver: Mapping[str, Any] | None = None, *,
                 match_reference: dict | None = None, memo: dict | None = None) -> dict:
     """The part of a run spec that no scenario key but the tire overrides changes: every entry
     but ``scenario_name`` and ``scenario`` (see :func:`resolve`, which is

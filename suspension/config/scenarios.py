@@ -145,7 +145,7 @@ def _course(road: dict, courses: dict | None) -> tuple[float, list]:
         if hit is not None:
             return hit[0], list(hit[1])
     length_m, windows = course_length_m(road), bump_windows_m(road)
-    if key is not None:
+    if key is not None and courses is not None:
         if len(courses) >= _COURSES:
             courses.clear()
         courses[key] = (length_m, tuple(windows))

@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from typing import Any, Mapping
 
 from . import code_version, spec_codec
 from .worker import DEFAULT_SIMULATE
@@ -69,7 +70,7 @@ def _name_text(name) -> str:
     return text
 
 
-def run_id(spec: dict, simulate: str | None = None, known: dict | None = None) -> str:
+def run_id(spec: Mapping[str, Any], simulate: str | None = None, known: dict | None = None) -> str:
     """Content hash of a run: spec, model code, Exudyn (and a non-default simulate).
 
     The hashed text is ``json.dumps({"exudyn", "model", ["simulate",] "spec":

@@ -128,7 +128,8 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     if plan is None:
         plan, seen = PlanColumns(factors), set()
         solved: dict = {}
-        geometries, wheel, kits = prepass.Geometries(), wheel_columns.Cache(), {}
+        geometries, wheel = prepass.Geometries(), wheel_columns.Cache()
+        kits: dict = {}  # each kit's stored texts, geometry and wheel columns (_spooled)
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
