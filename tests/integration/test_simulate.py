@@ -96,6 +96,45 @@ def test_preload_that_cannot_settle_is_a_solver_failure(monkeypatch):
         run("reference", "leyni", {"road.count": 1, "duration_s": 0.02})
 
 
+def test_a_singular_system_fails_its_solve_with_the_project_settings():
+    """A singular system must fail its solve, not return an answer, with the linear solver
+    integrate.settings picks (Eigen's dense LU, 1-4 % fewer instructions, does not report
+    one itself): a free body under a load (statics) and a coordinate held twice (dynamics)."""
+    import exudyn as exu
+    import exudyn.itemInterface as eii
+    from suspension.multibody.integrate import quiet, settings
+
+    quiet()
+    spec = resolve(load_suspension("reference"), load_scenario("leyni"))
+
+    def body_under_load(double_hold: bool):
+        sc = exu.SystemContainer()
+        mbs = sc.AddSystem()
+        ground = mbs.AddNode(eii.NodePointGround())
+        node = mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=[0.0, 0.0, 0.0]))
+        mbs.AddObject(eii.ObjectRigidBody2D(nodeNumber=node, mass=1.0, inertia=1.0))
+        m_ground = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
+        m_y = mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=node, coordinate=1))
+        for _ in range(2 if double_hold else 0):
+            mbs.AddObject(eii.ObjectConnectorCoordinate(markerNumbers=[m_ground, m_y]))
+        mbs.AddLoad(eii.LoadCoordinate(markerNumber=m_y, load=-1.0))
+        mbs.Assemble()
+        return sc, mbs
+
+    def fails(solve) -> bool:  # False or an Exudyn error: both become a failed run in simulate
+        try:
+            return not solve(ss)
+        except exu.ExudynError:
+            return True
+
+    ss = settings(spec["solver"], end_s=0.01)
+    ss.timeIntegration.numberOfSteps = 10
+    free_sc, free = body_under_load(double_hold=False)
+    held_sc, held = body_under_load(double_hold=True)
+    assert fails(free.SolveStatic)
+    assert fails(held.SolveDynamic)
+
+
 def test_quarter_vehicle_has_ride_metrics():
     res = run("reference", "quarter_vehicle", {"road.count": 1, "road.run_out_m": 3.0})
     m = res["metrics"]
