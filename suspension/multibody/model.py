@@ -57,6 +57,11 @@ class Model:
     def node(self, name):
         return self.planar.bodies[name]["node"]
 
+    def lift_frame(self, dy_m: float) -> None:
+        """Lift a held frame, and every body with it, by ``dy_m`` (the static preload's step)."""
+        self.planar.move_fixed("frame", dy_m)
+        self.frame_y_m += dy_m
+
 
 def world_points(params: dict, wt_mm: float, frame_y_m: float) -> dict:
     """Kinetostatic points at ``wt_mm`` in world metres (pivot O at height ``frame_y_m``)."""
@@ -174,8 +179,7 @@ def _add_sensors(model: Model, o_shock: int) -> None:
     s["wheel_vel"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Velocity)
     s["wheel_acc"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Acceleration)
     s["wheel_omega"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.AngularVelocity)
-    if frame is not None:  # a held frame has neither
-        s["frame_pos"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Position)
+    if frame is not None:  # the quarter vehicle's; a held frame does not accelerate
         s["frame_acc"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Acceleration)
     s["shock_length"] = _sensor(mbs, objectNumber=o_shock, outputVariableType=OVT.Distance)
     s["loop"] = [(_sensor(mbs, markerNumber=a, outputVariableType=OVT.Position),

@@ -186,8 +186,7 @@ def _preload(model, ss, load_N: float) -> None:
                 target = 0.5 * (low[0] + high[0])
         elif not abs(target - h) <= _PRELOAD_STEP_M:
             target = h + math.copysign(_PRELOAD_STEP_M, error)
-        model.planar.move_fixed("frame", target - h)
-        model.frame_y_m = target
+        model.lift_frame(target - h)
     raise SolverFailure(f"static preload: tire load {load_N + error:.6g} N after {_PRELOAD_MAX_SOLVES} solves, "
                         f"wanted {load_N:.6g} N")
 

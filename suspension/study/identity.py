@@ -57,17 +57,6 @@ def canonical(value):
 
 
 _HEADS: dict = {}
-_NAMES: dict = {}
-
-
-def _name_text(name) -> str:
-    """``json.dumps(str(name)) + ":"``, remembered (a spec has the same ten names in every run)."""
-    text = _NAMES.get((type(name), name))
-    if text is None:
-        if len(_NAMES) > 4096:
-            _NAMES.clear()
-        text = _NAMES[(type(name), name)] = json.dumps(str(name)) + ":"
-    return text
 
 
 def run_id(spec: Mapping[str, Any], simulate: str | None = None, known: dict | None = None) -> str:
@@ -98,26 +87,15 @@ def run_id(spec: Mapping[str, Any], simulate: str | None = None, known: dict | N
     # optimisation trial, a copied template) is the same simulation and keeps its run_id.
     known = known or {}
     texts = []
-    for k, name in _text_order(tuple(spec)):
+    for k, name in _key_order(tuple(spec)):
+        if k == "suspension":
+            continue
         v = spec[k]
         hit = known.get(k)
         texts.append(name + (hit[1] if hit is not None and hit[0] is v else _entry_text(v)))
     body = ",".join(texts)
     text = "{" + head + ',"spec":{' + body + "}}"
     return hashlib.sha256(text.encode()).hexdigest()[:20]
-
-
-_ORDERS: dict = {}
-
-
-def _text_order(keys: tuple) -> list:
-    """(name, its ``"name":`` text) of a spec's entries in the hashed text's order, without the label "suspension"."""
-    hit = _ORDERS.get(keys)
-    if hit is None:
-        if len(_ORDERS) > 64:
-            _ORDERS.clear()
-        hit = _ORDERS[keys] = [(k, _name_text(k)) for k in sorted(keys, key=str) if k != "suspension"]
-    return hit
 
 
 def entry_texts(entries: dict) -> dict:
@@ -138,7 +116,7 @@ def _freeze(value):
         for k, v in value.items():
             t = type(v)
             if t in _SCALAR_TYPES:
-                if t is float and v == 0.0 and math.copysign(1.0, v) < 0:
+                if spec_codec.is_negative_zero(v):
                     return None  # equal to 0.0 as a key, yet another text: never remembered
                 items.append((k, t, v))
             else:
@@ -155,7 +133,7 @@ def _freeze(value):
             return ("l", tuple(types), tuple((type(v), v) for v in value) if len(types) > 1 else tuple(value))
         items = tuple(_freeze(v) for v in value)
         return None if any(i is None for i in items) else ("n", items)
-    if type(value) in _SCALAR_TYPES and not (type(value) is float and value == 0.0 and math.copysign(1.0, value) < 0):
+    if type(value) in _SCALAR_TYPES and not spec_codec.is_negative_zero(value):
         return (type(value), value)
     return None
 
@@ -178,8 +156,8 @@ def scalar_text(v) -> str:
     return '"' + repr(x) + '"'
 
 
-#: A large flat table's keys (as a tuple, in the table's order) -> its keys in text order with
-#: their ``"key":`` prefixes: the same ~60 names in every trial of an optimisation.
+#: A table's keys (as a tuple, in the table's order) -> its keys in text order with their
+#: ``"key":`` prefixes: a spec's ten names, and the same ~60 params in every trial of an optimisation.
 _KEY_ORDERS: dict = {}
 
 

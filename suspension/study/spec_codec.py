@@ -47,11 +47,16 @@ def dumps(value) -> str:
 _SCALARS = frozenset({str, int, float, bool, type(None)})
 
 
+def is_negative_zero(value) -> bool:
+    """Whether ``value`` is the float -0.0 (equal to 0.0 as a key, yet another text)."""
+    return type(value) is float and value == 0.0 and math.copysign(1.0, value) < 0
+
+
 def negative_zero(values) -> bool:
-    """Whether a -0.0 is among ``values`` (equal to 0.0 as a key, yet another text)."""
+    """Whether a -0.0 is among ``values``."""
     if 0.0 not in values:
         return False
-    return any(type(v) is float and math.copysign(1.0, v) < 0 for v in [v for v in values if v == 0.0])
+    return any(is_negative_zero(v) for v in values)
 
 
 def value_key(value):
@@ -63,7 +68,7 @@ def value_key(value):
     """
     t = type(value)
     if t in _SCALARS:
-        return None if t is float and value == 0.0 and math.copysign(1.0, value) < 0 else (t, value)
+        return None if is_negative_zero(value) else (t, value)
     if t is not dict:
         return None
     values = tuple(value.values())
