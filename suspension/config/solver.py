@@ -24,7 +24,15 @@ SOLVER_SCHEMA = {
                          doc="time step before the first obstacle, where the bench rests in its static "
                              "equilibrium and nothing changes (not capped by step_s)"),
     "event_tail_s": Field(float, "s", low=0.0, high=2.0, required=False, default=0.06,
-                          doc="how long the fine step continues after the tire leaves an obstacle"),
+                          doc="how long the response rings down at tail_step_s after the tire leaves an obstacle"),
+    # 3 ms in the ring-down tail: there the wheel hops freely (14 Hz, ~24 steps a period) and no
+    # obstacle is touched. Against a run 8x finer everywhere (leyni, leyni_sharp, quarter_vehicle;
+    # 20-70 km/h; both suspensions) every peak metric is unchanged, DLC and RMS stay within
+    # 0.55 % (0.53 % with the 1 ms tail) and lift-off edges within 0.15 ms (a landing can fall in
+    # the tail; bisection finds it between steps); 160 steps fewer a run (883 -> 723 on leyni).
+    "tail_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=3e-3,
+                         doc="time step in the ring-down tail after each obstacle "
+                             "(event_tail_s; between bump_step_s and step_s)"),
     "sample_hz": Field(float, "Hz", low=1000.0, high=100000.0, required=False, default=1000.0,
                        doc="sampling rate of the output signals"),
     "newton_rtol": Field(float, "", low=1e-12, high=1e-3, required=False, default=1e-4,

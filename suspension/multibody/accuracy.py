@@ -25,6 +25,7 @@ def finer(solver: dict, factor: float = 10.0) -> dict:
     out["step_s"] = solver["step_s"] / factor
     out["bump_step_s"] = solver["bump_step_s"] / factor
     out["rest_step_s"] = solver["rest_step_s"] / factor
+    out["tail_step_s"] = solver["tail_step_s"] / factor
     return out
 
 
@@ -35,8 +36,12 @@ PEAK_METRICS = ("tire_load_max_N", "wheel_acc_max_ms2", "wheel_height_max_mm", "
 
 
 def reference_solver(solver: dict) -> dict:
-    """Solver settings of the accuracy reference: obstacle step 1e-4 s, output at 10 kHz."""
+    """Solver settings of the accuracy reference: obstacle step and its tail 1e-4 s, output at 10 kHz.
+
+    The tail is refined too: a lift-off on a sharp bump ends by landing there.
+    """
     return {**solver, "bump_step_s": min(REFERENCE_BUMP_STEP_S, solver["bump_step_s"]),
+            "tail_step_s": min(REFERENCE_BUMP_STEP_S, solver["tail_step_s"]),
             "sample_hz": REFERENCE_SAMPLE_HZ}
 
 

@@ -3,11 +3,13 @@
 Generalized-alpha error on force and acceleration peaks is set by how finely
 the contact event is resolved; on the flat between bumps the response is
 smooth and a coarse step is exact enough. So the run is split into segments:
-``bump_step_s`` while the tire's cams can touch an obstacle (plus a ring-down
-tail), ``step_s`` between and after the obstacles, and ``rest_step_s`` before the
-first one: there the bench rolls on the flat road in the static equilibrium it
-started from, so no step size changes the solution (a Leyni run spends 0.78 s of
-its 2.8 s there). One solver is initialised once and stepped
+``bump_step_s`` while the tire's cams can touch an obstacle, ``tail_step_s`` in
+the ring-down tail after it (``event_tail_s``: the free wheel-hop oscillation, no
+contact event, where a lift-off ends by landing between steps and its edge is
+found by root-finding), ``step_s`` between and after the obstacles, and
+``rest_step_s`` before the first one: there the bench rolls on the flat road in the
+static equilibrium it started from, so no step size changes the solution (a Leyni
+run spends 0.78 s of its 2.8 s there). One solver is initialised once and stepped
 through the segments, so sensor histories and the integrator state carry over.
 """
 from __future__ import annotations
@@ -61,12 +63,18 @@ def settings(solver: dict, *, end_s: float = 1.0) -> "exu.SimulationSettings":
     return ss
 
 
-def event_windows_s(scenario: dict, tire: dict, solver: dict, end_s: float) -> list[tuple[float, float]]:
-    """Time intervals in which the step is refined, merged and clipped to [0, end_s]."""
+def event_spans_s(scenario: dict, tire: dict, solver: dict, end_s: float) -> list[tuple[float, float, float]]:
+    """(start, end of contact, end of tail) of each refined interval, merged and clipped to [0, end_s].
+
+    Contact runs from when the tire's cams can first touch an obstacle to when
+    they have left it; the tail (``event_tail_s``) follows. Where an obstacle starts
+    inside the previous one's tail, the two merge and the step stays fine from the
+    first contact to the last.
+    """
     speed = scenario["speed_kmh"] / 3.6
     tail = solver["event_tail_s"]
     if scenario.get("release.wt_mm") is not None:
-        return [(0.0, end_s)]  # released from rest: the whole run is one event
+        return [(0.0, end_s, end_s)]  # released from rest: the whole run is one event
     if speed <= 0.0:
         return []
     road = road_section(scenario)
@@ -77,12 +85,18 @@ def event_windows_s(scenario: dict, tire: dict, solver: dict, end_s: float) -> l
     out: list[Any] = []
     for x0, x1 in windows:
         t0 = max(0.0, (x0 - reach) / speed - 0.005)
-        t1 = min(end_s, (x1 + reach) / speed + tail)
-        if out and t0 <= out[-1][1]:
-            out[-1] = (out[-1][0], max(out[-1][1], t1))
+        t_contact = min(end_s, (x1 + reach) / speed)
+        t1 = min(end_s, t_contact + tail)
+        if out and t0 <= out[-1][2]:
+            out[-1] = (out[-1][0], max(out[-1][1], t_contact), max(out[-1][2], t1))
         elif t1 > t0:
-            out.append((t0, t1))
+            out.append((t0, max(t0, t_contact), t1))
     return out
+
+
+def event_windows_s(scenario: dict, tire: dict, solver: dict, end_s: float) -> list[tuple[float, float]]:
+    """Time intervals in which the step is refined (contact and tail), merged and clipped to [0, end_s]."""
+    return [(t0, t1) for t0, _, t1 in event_spans_s(scenario, tire, solver, end_s)]
 
 
 def _cam_reach_m(tire: dict, road: dict) -> float:
@@ -96,31 +110,48 @@ def _cam_reach_m(tire: dict, road: dict) -> float:
     return 0.5 * tire["contact.cam_spacing_m"] + u
 
 
-def segments(windows, end_s: float, step_s: float, fine_s: float, sample_s: float,
-             rest_s: float | None = None) -> list[tuple[float, float]]:
+def segments(spans, end_s: float, step_s: float, fine_s: float, sample_s: float,
+             rest_s: float | None = None, tail_s: float | None = None) -> list[tuple[float, float]]:
     """[(segment end time, step)] covering [0, end_s].
 
-    Segment ends lie on the output sample grid and the fine step divides the
-    sample period, so on obstacles every output sample is a solver step: a
-    sharp peak is then read from the solution, not from an interpolation.
-    ``rest_s`` (default ``step_s``) is the step before the first window.
+    ``spans`` are :func:`event_spans_s` triples: the step is ``fine_s`` from each
+    start to the end of contact and ``tail_s`` (default ``fine_s``; never above
+    ``step_s`` nor below ``fine_s``) through the tail. Segment ends lie on the output
+    sample grid and the fine step divides the sample period, so on obstacles every
+    output sample is a solver step: a sharp peak is then read from the solution,
+    not from an interpolation. ``rest_s`` (default ``step_s``) is the step before
+    the first span.
     """
     def steps_per_period(h):  # a step that divides (h < period) or is a multiple of the period
         return sample_s / math.ceil(sample_s / h - 1e-9) if h < sample_s else sample_s * math.floor(h / sample_s + 1e-9)
 
+    def on_grid(t):
+        return min(end_s, math.ceil(t / sample_s) * sample_s)
+
     coarse, fine = steps_per_period(step_s), steps_per_period(min(fine_s, step_s))
     rest = coarse if rest_s is None else steps_per_period(rest_s)
-    marks, t = [], 0.0
-    for t0, t1 in windows:
+    tail = fine if tail_s is None else max(fine, steps_per_period(min(tail_s, step_s)))
+    marks: list[tuple[float, float]] = []
+
+    def mark(t_end, h):  # one segment per step size: a tail at the fine step extends the contact
+        if marks and marks[-1][1] == h:
+            marks[-1] = (t_end, h)
+        else:
+            marks.append((t_end, h))
+
+    t = 0.0
+    for t0, t_contact, t1 in spans:
         t0 = max(t, math.floor(t0 / sample_s) * sample_s)
-        t1 = min(end_s, math.ceil(t1 / sample_s) * sample_s)
+        t_contact, t1 = on_grid(t_contact), on_grid(t1)
         if t0 > t:
-            marks.append((t0, rest if t == 0.0 else coarse))
-        if t1 > t0:
-            marks.append((t1, fine))
-            t = t1
+            mark(t0, rest if t == 0.0 else coarse)
+        if t_contact > t0:
+            mark(t_contact, fine)
+        if t1 > max(t0, t_contact):
+            mark(t1, tail)
+        t = max(t, t0, t_contact, t1)
     if t < end_s:
-        marks.append((end_s, coarse))
+        mark(end_s, coarse)
     out, start = [], 0.0
     for t_end, h in marks:
         if t_end - start > 1e-12:

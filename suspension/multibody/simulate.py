@@ -19,7 +19,7 @@ from ..kinetostatics import shock_law
 from ..metrics import compute_metrics
 from . import kinetostatic_cache
 from .extremes import Dense, refine
-from .integrate import SolverFailure, event_windows_s, quiet, run_segments, segments, settings, unique_history
+from .integrate import SolverFailure, event_spans_s, quiet, run_segments, segments, settings, unique_history
 from .model import G_M_PER_S2, OVT, build, freeing_systems
 
 INITIAL = exu.ConfigurationType.Initial
@@ -127,8 +127,8 @@ def _bench(spec: RunSpec) -> dict:
     tire.moving, tire.slip_on = True, tire.slip_on_config
     _set_rolling_spin(model)
     end_s = sc["duration_s"]
-    plan = segments(event_windows_s(sc, tire_p, solver, end_s), end_s, solver["step_s"], solver["bump_step_s"],
-                    1.0 / solver["sample_hz"], rest_s=solver["rest_step_s"])
+    plan = segments(event_spans_s(sc, tire_p, solver, end_s), end_s, solver["step_s"], solver["bump_step_s"],
+                    1.0 / solver["sample_hz"], rest_s=solver["rest_step_s"], tail_s=solver["tail_step_s"])
     stats = run_segments(mbs, ss, plan)
     signals, static, checks, extremes = _signals(model, end_s, solver["sample_hz"])
     checks.update(stats, steps=int(sum(round((t1 - t0) / h) for (t0, _), (t1, h) in zip([(0.0, 0)] + plan, plan))),
