@@ -35,6 +35,21 @@ class Planar:
         self.bodies[name] = {"node": node, "object": obj, "com": com, "mass": mass_kg, "inertia": inertia_kg_m2}
         return self.bodies[name]
 
+    def spin(self, name: str, point_m, inertia_kg_m2: float):
+        """A part that only turns about ``point_m`` of another body: one coordinate, its angle.
+
+        For the wheel: its centre is carried by the swing arm (its mass is part of the
+        arm's, see ``linkages``), so only its spin is a coordinate of its own. Exactly
+        the kinetic energy of a wheel body hinged at the axle, without the body's two
+        translations and the hinge's two constraints.
+        """
+        node = self.mbs.AddNode(eii.Node1D(referenceCoordinates=[0.0], initialCoordinates=[0.0],
+                                           initialVelocities=[0.0]))
+        obj = self.mbs.AddObject(eii.ObjectRotationalMass1D(nodeNumber=node, inertia=inertia_kg_m2))
+        self.bodies[name] = {"node": node, "object": obj, "com": np.asarray(point_m, float), "mass": 0.0,
+                             "inertia": inertia_kg_m2, "spin": True}
+        return self.bodies[name]
+
     def fixed(self, name: str, origin_m):
         """A part held still: a ground object at ``origin_m`` (no coordinates, no constraints).
 
@@ -59,7 +74,7 @@ class Planar:
         sd, initial = self.mbs.systemData, exu.ConfigurationType.Initial
         q = sd.GetODE2Coordinates(configuration=initial)
         for body in self.bodies.values():
-            if body["node"] is not None:
+            if body["node"] is not None and not body.get("spin"):  # an angle does not move with the frame
                 q[self.mbs.GetNodeODE2Index(body["node"]) + 1] += dy_m
         sd.SetODE2Coordinates(q, configuration=initial)
 
@@ -86,7 +101,7 @@ class Planar:
         return m0, m1
 
     def hold(self, name: str, coordinate: int, offset: float = 0.0, active: bool = True):
-        """Constrain one coordinate of a body's node to ``offset`` (its displacement)."""
+        """Constrain one coordinate of a body's (or a spin's) node to ``offset`` (its displacement)."""
         m_ground = self.mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.ground_node, coordinate=0))
         m_body = self.mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.bodies[name]["node"],
                                                              coordinate=coordinate))

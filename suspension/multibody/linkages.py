@@ -1,7 +1,7 @@
 """The two mechanisms (paper Fig. 3) as planar bodies and joints on a frame body.
 
 Both share the swing arm (hinged on the frame at the pivot O), the wheel
-(hinged on the arm at the axle B, free to spin) and a two-body damper whose
+(its centre carried by the arm at the axle B, free to spin) and a two-body damper whose
 lower body is hinged on the arm at C and whose upper body slides along the
 line of the lower one (prismatic pair, rotation locked). The reference's upper
 body is hinged on the frame at A; the eccentric's at G on the eccentric EFG,
@@ -43,12 +43,26 @@ def _link_body(pl: Planar, name: str, props: dict, pts: dict, weight: bool, mass
             weight=weight)
 
 
+def _arm_with_wheel(arm: dict, pts: dict, wheel_kg: float):
+    """(centre of mass [m], mass [kg], inertia about it [kg m^2]) of the arm carrying the wheel's mass at B.
+
+    A wheel hinged frictionless at B has the kinetic energy of a point mass at B
+    riding on the arm plus its own spin: so the arm takes the wheel's mass (and
+    its weight) at B, and the spin alone stays a coordinate (``Planar.spin``).
+    """
+    cg, b = _carried_cg_m(arm, pts), pts["B"]
+    m_arm = arm["mass_kg"]
+    mass = m_arm + wheel_kg
+    com = (m_arm * cg + wheel_kg * b) / mass
+    inertia = arm["inertia_kg_m2"] + m_arm * float(np.sum((cg - com) ** 2)) + wheel_kg * float(np.sum((b - com) ** 2))
+    return com, mass, inertia
+
+
 def _common(pl: Planar, p: dict, pts: dict, weight: bool, links: dict):
-    o, b = pts["O"], pts["B"]
-    _link_body(pl, "swingarm", links["swingarm"], pts, weight)
-    pl.body("wheel", b, p["masses.wheel_kg"], p["masses.wheel_inertia_kg_m2"], weight=weight)
-    pl.revolute("frame", "swingarm", o)
-    pl.revolute("swingarm", "wheel", b)
+    com, mass, inertia = _arm_with_wheel(links["swingarm"], pts, p["masses.wheel_kg"])
+    pl.body("swingarm", com, mass, inertia, weight=weight)
+    pl.spin("wheel", pts["B"], p["masses.wheel_inertia_kg_m2"])
+    pl.revolute("frame", "swingarm", pts["O"])
 
 
 def reference(pl: Planar, p: dict, pts: dict, weight: bool) -> dict:

@@ -57,6 +57,16 @@ class Model:
     def node(self, name):
         return self.planar.bodies[name]["node"]
 
+    def axle_local_m(self) -> list:
+        """The axle B in the swing arm's body coordinates (the wheel's centre rides there)."""
+        return self.planar.local("swingarm", self.points_m["B"])
+
+    def axle_position_m(self, configuration=exu.ConfigurationType.Current):
+        """(x, y) of the wheel centre B [m]."""
+        arm = self.planar.bodies["swingarm"]["object"]
+        return self.mbs.GetObjectOutputBody(arm, OVT.Position, localPosition=self.axle_local_m(),
+                                            configuration=configuration)[:2]
+
     def lift_frame(self, dy_m: float) -> None:
         """Lift a held frame, and every body with it, by ``dy_m`` (the static preload's step)."""
         self.planar.move_fixed("frame", dy_m)
@@ -141,9 +151,9 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
             mbs.AddLoad(eii.LoadCoordinate(markerNumber=m_frame_y, load=-frame_force))
         _add_tire(model)
     else:
-        model.axle_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=pl.marker("wheel", pts["B"]),
+        model.axle_load = mbs.AddLoad(eii.LoadForceVector(markerNumber=pl.marker("swingarm", pts["B"]),
                                                           loadVector=[0.0, 0.0, 0.0]))
-    holds["spin"] = pl.hold("wheel", 2)  # statics: the spin is singular, lock it (released for dynamics)
+    holds["spin"] = pl.hold("wheel", 0)  # statics: the spin is singular, lock it (released for dynamics)
     _add_sensors(model, o_shock)
     mbs.Assemble()
     return model
@@ -155,30 +165,30 @@ def _add_tire(model: Model) -> None:
     model.tire = TireForce(spec["tire"], road, speed_m_per_s=sc["speed_kmh"] / 3.6, x_ref_m=model.points_m["B"][0],
                            damping_on=sc.get("model.tire_damping_enabled", True),
                            slip_on=sc.get("model.slip_enabled", True))
-    wheel = model.planar.bodies["wheel"]
-    uf = model.tire.user_function(float(wheel["com"][0]), float(wheel["com"][1]))
+    arm, wheel = model.planar.bodies["swingarm"], model.planar.bodies["wheel"]
+    uf = model.tire.user_function(arm["com"], model.axle_local_m()[:2])
     model.keep.append(uf)
-    # A force on the wheel node's coordinates: the implicit solver differentiates it
+    # A force on the arm's and the spin's coordinates: the implicit solver differentiates it
     # numerically like a connector, at a third of a connector's call cost.
-    zero = np.zeros((3, 3))
+    zero = np.zeros((4, 4))
     model.sensors["tire_object"] = mbs.AddObject(eii.ObjectGenericODE2(
-        nodeNumbers=[wheel["node"]], massMatrix=zero, stiffnessMatrix=zero, dampingMatrix=zero,
+        nodeNumbers=[arm["node"], wheel["node"]], massMatrix=zero, stiffnessMatrix=zero, dampingMatrix=zero,
         forceUserFunction=uf))
 
 
 def _sensor(mbs, **kw):
-    return mbs.AddSensor(eii.SensorNode(storeInternal=True, writeToFile=False, **kw)) if "nodeNumber" in kw else \
-        mbs.AddSensor(eii.SensorMarker(storeInternal=True, writeToFile=False, **kw)) if "markerNumber" in kw else \
-        mbs.AddSensor(eii.SensorObject(storeInternal=True, writeToFile=False, **kw))
+    kind = (eii.SensorBody if "bodyNumber" in kw else eii.SensorNode if "nodeNumber" in kw else
+            eii.SensorMarker if "markerNumber" in kw else eii.SensorObject)
+    return mbs.AddSensor(kind(storeInternal=True, writeToFile=False, **kw))
 
 
 def _add_sensors(model: Model, o_shock: int) -> None:
     mbs, s = model.mbs, model.sensors
-    wheel, frame = model.node("wheel"), model.node("frame")
-    s["wheel_pos"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Position)
-    s["wheel_vel"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Velocity)
-    s["wheel_acc"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.Acceleration)
-    s["wheel_omega"] = _sensor(mbs, nodeNumber=wheel, outputVariableType=OVT.AngularVelocity)
+    arm, axle, frame = model.planar.bodies["swingarm"]["object"], model.axle_local_m(), model.node("frame")
+    s["wheel_pos"] = _sensor(mbs, bodyNumber=arm, localPosition=axle, outputVariableType=OVT.Position)
+    s["wheel_vel"] = _sensor(mbs, bodyNumber=arm, localPosition=axle, outputVariableType=OVT.Velocity)
+    s["wheel_acc"] = _sensor(mbs, bodyNumber=arm, localPosition=axle, outputVariableType=OVT.Acceleration)
+    s["wheel_spin"] = _sensor(mbs, nodeNumber=model.node("wheel"), outputVariableType=OVT.Coordinates_t)
     if frame is not None:  # the quarter vehicle's; a held frame does not accelerate
         s["frame_acc"] = _sensor(mbs, nodeNumber=frame, outputVariableType=OVT.Acceleration)
     s["shock_length"] = _sensor(mbs, objectNumber=o_shock, outputVariableType=OVT.Distance)
@@ -188,4 +198,5 @@ def _add_sensors(model: Model, o_shock: int) -> None:
         s["energy"] = {name: (_sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.Position),
                               _sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.Velocity),
                               _sensor(mbs, nodeNumber=b["node"], outputVariableType=OVT.AngularVelocity))
-                       for name, b in model.planar.bodies.items() if b["node"] is not None}  # a held frame does no work
+                       for name, b in model.planar.bodies.items()
+                       if b["node"] is not None and not b.get("spin")}  # a held frame does no work; the spin: wheel_spin

@@ -160,7 +160,7 @@ def _preload(model, ss, load_N: float) -> None:
     three iterations. A free frame finds the same equilibrium in one solve, but
     costs three coordinates and three constraints at every step of the run after it.
     """
-    wheel, tire = model.node("wheel"), model.tire
+    tire = model.tire
     wheel_rate = 1000.0 * kinetostatic_cache.wheel_rate_at_sag_N_per_mm(model.spec["params"])
     # Where the sag is 0 (topped out) the tire's own rate is the right one.
     rate = -tire.k * wheel_rate / (tire.k + wheel_rate) if wheel_rate > 0.0 else -tire.k
@@ -169,7 +169,7 @@ def _preload(model, ss, load_N: float) -> None:
     for _ in range(_PRELOAD_MAX_SOLVES):
         _solve_static(model, ss)
         h = model.frame_y_m
-        x, y = model.mbs.GetNodeOutput(wheel, OVT.Position)[:2]
+        x, y = model.axle_position_m()
         error = tire.force(0.0, x, y, 0.0, 0.0, 0.0)[1] - load_N
         if abs(error) <= _PRELOAD_RTOL * load_N:
             return
@@ -204,11 +204,11 @@ def _set_rolling_spin(model) -> None:
     mbs, tire = model.mbs, model.tire
     if tire.speed == 0.0:
         return
-    y = mbs.GetNodeOutput(model.node("wheel"), OVT.Position, configuration=INITIAL)[1]
+    y = model.axle_position_m(INITIAL)[1]
     w, s = tire.road_at(tire.x_start)[:2]
     rho = max(tire.r0 - (y - w) / math.sqrt(1.0 + s * s), 0.0)
     v = mbs.systemData.GetODE2Coordinates_t(configuration=INITIAL)
-    v[mbs.GetNodeODE2Index(model.node("wheel")) + 2] = tire.rolling_spin(rho, tire.speed)
+    v[mbs.GetNodeODE2Index(model.node("wheel"))] = tire.rolling_spin(rho, tire.speed)
     mbs.systemData.SetODE2Coordinates_t(v, configuration=INITIAL)
 
 
@@ -223,7 +223,7 @@ def _signals(model, end_s: float, sample_hz: float):
     t = np.arange(0.0, end_s + 0.5 / sample_hz, 1.0 / sample_hz)
     t = t[t <= end_s + 1e-12]
     pos, vel, acc = _history(model, "wheel_pos"), _history(model, "wheel_vel"), _history(model, "wheel_acc")
-    omega = _history(model, "wheel_omega")
+    spin = _history(model, "wheel_spin")
     shock = _history(model, "shock_length")
     ts = pos[:, 0]
 
@@ -232,7 +232,7 @@ def _signals(model, end_s: float, sample_hz: float):
 
     # The wheel between solver steps from its own step history (Hermite), so samples and
     # peaks do not depend on where the output grid falls.
-    dense = Dense(ts, pos[:, 1:3], vel[:, 1:3], acc[:, 1:3], np.interp(ts, omega[:, 0], omega[:, 3]))
+    dense = Dense(ts, pos[:, 1:3], vel[:, 1:3], acc[:, 1:3], np.interp(ts, spin[:, 0], spin[:, 1]))
     x, y, vx, vy, _, ay, wz = dense.state(t)
     forces = np.column_stack(tire.force_array(t, x, y, vx, vy, wz))
     signals = {
@@ -268,9 +268,9 @@ def _signals(model, end_s: float, sample_hz: float):
 
 
 def _energy(model, ts):
-    """Total mechanical energy at the solver steps: kinetic + weight + shock spring + tire."""
+    """Total mechanical energy at the solver steps: kinetic (bodies and the wheel's spin) + weight + shock spring + tire."""
     mbs, pl, tire = model.mbs, model.planar, model.tire
-    total = np.zeros(ts.size)
+    total = 0.5 * pl.bodies["wheel"]["inertia"] * _history(model, "wheel_spin")[:, 1] ** 2
     for name, (s_pos, s_vel, s_om) in model.sensors["energy"].items():
         body = pl.bodies[name]
         pos, vel, om = (unique_history(mbs.GetSensorStoredData(s)) for s in (s_pos, s_vel, s_om))

@@ -227,19 +227,28 @@ class TireForce:
         """Spin rate wz [rad/s] (negative = rolling forward) for zero slip."""
         return -v_x / (self.r0 - rho / 3.0)
 
-    def user_function(self, x0_m: float, y0_m: float):
-        """The force user function of an ``ObjectGenericODE2`` on the wheel's planar node.
+    def user_function(self, arm_com_m, axle_local_m):
+        """The force user function of an ``ObjectGenericODE2`` on the swing arm's node and the wheel's spin.
 
-        Exudyn passes the node's displacements q = (x, y, phi) from its reference
-        position (``x0_m``, ``y0_m``) and their rates; the returned (Fx, Fy, Mz) act on
-        the wheel. Two short lists cross from C++ per call instead of a connector's
-        twelve arguments (two 6x6 and two 3x3 matrices): ~3x cheaper a call.
+        The wheel's centre B rides on the arm (``linkages``): Exudyn passes the arm
+        node's displacements (x, y, phi) from its reference position ``arm_com_m``
+        (reference rotation 0) and the spin angle, q, and their rates q_t. B sits at
+        ``axle_local_m`` in the arm's body coordinates. The road force (Fx, Fy) acts at
+        B, so the arm gets it and its moment about the arm's centre of mass; the
+        rolling torque Mz acts on the spin. Two short lists cross from C++ per call
+        instead of a connector's twelve arguments (two 6x6 and two 3x3 matrices):
+        ~3x cheaper a call.
         """
         law = self._law
+        x0, y0 = float(arm_com_m[0]), float(arm_com_m[1])
+        ax, ay = float(axle_local_m[0]), float(axle_local_m[1])
+        cos, sin = math.cos, math.sin
 
         def uf(mbs, t, itemNumber, q, q_t):
-            fx, fy, mz, _, _ = law(t, x0_m + q[0], y0_m + q[1], q_t[0], q_t[1], q_t[2])
-            return [fx, fy, mz]
+            c, s, w = cos(q[2]), sin(q[2]), q_t[2]
+            bx, by = c * ax - s * ay, s * ax + c * ay  # B from the arm's centre of mass, world axes
+            fx, fy, mz, _, _ = law(t, x0 + q[0] + bx, y0 + q[1] + by, q_t[0] - w * by, q_t[1] + w * bx, q_t[3])
+            return [fx, fy, bx * fy - by * fx, mz]
 
         return uf
 

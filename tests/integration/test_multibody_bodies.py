@@ -29,3 +29,27 @@ def test_reference_shock_bodies_keep_their_distance_from_their_own_hinge():
     assert np.all(np.abs(upper - upper[0]) < 1e-9) and np.all(np.abs(lower - lower[0]) < 1e-9)
     assert upper[0] == pytest.approx(0.25 * model.extended_length_m, rel=1e-9)
     assert lower[0] == pytest.approx(0.25 * model.extended_length_m, rel=1e-9)
+
+
+@pytest.mark.parametrize("name", ["reference", "eccentric"])
+def test_arm_carries_the_wheel_mass_with_the_kinetic_energy_of_a_hinged_wheel(name):
+    """The arm body holds the wheel's mass at B; only the spin is the wheel's own coordinate.
+
+    Turning about O at omega, a wheel hinged at B (not spinning) has 1/2 m_w |B - O|^2 omega^2:
+    the combined body must have the arm's own kinetic energy plus that, and weigh as much as
+    both (1e-12: parallel-axis arithmetic, round-off only).
+    """
+    from suspension.multibody.kinetostatic_cache import link_properties
+
+    spec = resolve(load_suspension(name), load_scenario("leyni"))
+    frame_y_m = 0.3
+    model = build(spec, wt0_mm=0.0, frame_y_m=frame_y_m)  # full extension: where link_properties puts the arm
+    p, pts, arm = spec["params"], model.points_m, model.planar.bodies["swingarm"]
+    own = link_properties(p)["swingarm"]
+    cg = np.asarray(own["cg_mm"], float) / 1000.0 + np.array([0.0, frame_y_m])
+    o, b = pts["O"], pts["B"]
+    inertia_about_o = arm["inertia"] + arm["mass"] * np.sum((arm["com"] - o) ** 2)
+    separate = own["inertia_kg_m2"] + own["mass_kg"] * np.sum((cg - o) ** 2) + p["masses.wheel_kg"] * np.sum((b - o) ** 2)
+    assert inertia_about_o == pytest.approx(separate, rel=1e-12)
+    assert arm["mass"] == pytest.approx(own["mass_kg"] + p["masses.wheel_kg"], rel=1e-12)
+    assert model.planar.bodies["wheel"]["inertia"] == p["masses.wheel_inertia_kg_m2"]
