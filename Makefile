@@ -9,7 +9,7 @@ ARGS   ?=
 .PHONY: install test test-slow bench study report nightly
 install: $(STAMP)
 
-$(STAMP): setup.cfg pyproject.toml
+$(STAMP): setup.cfg pyproject.toml setup.py suspension/multibody/compiled_tire.c
 	test -x $(PY) || python3 -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
 	touch $(STAMP)

@@ -1,7 +1,10 @@
 """Rear tire: radial spring-damper over an enveloping contact, Magic Formula Fx.
 
-Pure Python and numpy (no Exudyn): the force law here is wrapped into an
-Exudyn force user function (on the wheel node) by ``suspension.multibody.model``.
+Python and numpy (no Exudyn): the force law here is wrapped into an Exudyn
+force user function (on the swing arm's node and the wheel's spin) by
+``suspension.multibody.model``. The solver's copy of the law is compiled
+(``compiled_tire.c``, the same arithmetic in the same order: bit-identical) where
+the package was built with a C compiler, else it is the Python law below.
 
 Contact (2D tandem-cam enveloping model, Schmeitz 2004, as in PAC2002): two
 elliptical cams (|x|/a)^c + (|z|/b)^c = 1, spaced ``ls``, slide over the road;
@@ -24,8 +27,15 @@ from __future__ import annotations
 
 import math
 from functools import lru_cache
+from types import ModuleType
 
 import numpy as np
+
+compiled_tire: ModuleType | None
+try:
+    from . import compiled_tire
+except ImportError:  # built without a C compiler (setup.py's extension is optional)
+    compiled_tire = None
 
 #: The slip stiffness Kx(Fz) = Fz (pkx1 + pkx2 dfz) exp(pkx3 dfz) is a fit over the
 #: loads its tire was measured at; with the shipped 180/55 set (pkx2 < 0) it turns
@@ -155,10 +165,33 @@ class TireForce:
         self.v_min = p["slip.min_speed_m_per_s"]
         self.speed, self.x_ref, self.x_start = float(speed_m_per_s), float(x_ref_m), float(x_start_m)
         self.slip_on_config = slip_on
+        self._compiled: list = []  # the solver's compiled laws, switched with moving and slip_on
         # Switched by the simulation: statics holds the road still and the slip force off.
         self.moving = False
         self.slip_on = False
         self._law = _scalar_law(self)
+
+    @property
+    def moving(self) -> bool:
+        """The road moves under the wheel at the bench speed (off in statics)."""
+        return self._moving
+
+    @moving.setter
+    def moving(self, on: bool) -> None:
+        self._moving = bool(on)
+        for law in self._compiled:
+            law.moving = self._moving
+
+    @property
+    def slip_on(self) -> bool:
+        """The Magic Formula's longitudinal force is on (off in statics)."""
+        return self._slip_on
+
+    @slip_on.setter
+    def slip_on(self, on: bool) -> None:
+        self._slip_on = bool(on)
+        for law in self._compiled:
+            law.slip_on = self._slip_on
 
     def road_at(self, X: float):
         """Effective height w [m], slope s [-], dw/dX [-] and ds/dX [1/m] at road position X.
@@ -227,7 +260,7 @@ class TireForce:
         """Spin rate wz [rad/s] (negative = rolling forward) for zero slip."""
         return -v_x / (self.r0 - rho / 3.0)
 
-    def user_function(self, arm_com_m, axle_local_m):
+    def user_function(self, arm_com_m, axle_local_m, *, python: bool = False):
         """The force user function of an ``ObjectGenericODE2`` on the swing arm's node and the wheel's spin.
 
         The wheel's centre B rides on the arm (``linkages``): Exudyn passes the arm
@@ -237,11 +270,19 @@ class TireForce:
         B, so the arm gets it and its moment about the arm's centre of mass; the
         rolling torque Mz acts on the spin. Two short lists cross from C++ per call
         instead of a connector's twelve arguments (two 6x6 and two 3x3 matrices):
-        ~3x cheaper a call.
+        ~3x cheaper a call. Compiled unless ``python`` (or the build had no compiler).
         """
-        law = self._law
         x0, y0 = float(arm_com_m[0]), float(arm_com_m[1])
         ax, ay = float(axle_local_m[0]), float(axle_local_m[1])
+        if compiled_tire is not None and not python:
+            law_c = compiled_tire.ArmTire(*self._tables_np, [
+                self.x_lo, self.inv_dx, self.r0, self.k, self.c, self.speed, self.x_ref, self.x_start, self.fz0,
+                self.kx_load_max, self.v_min, self.pcx1, self.pdx1, self.pkx1, self.pkx2, self.pkx3, self.pex1,
+                x0, y0, ax, ay])
+            law_c.moving, law_c.slip_on = self.moving, self.slip_on
+            self._compiled.append(law_c)
+            return law_c
+        law = self._law
         cos, sin = math.cos, math.sin
 
         def uf(mbs, t, itemNumber, q, q_t):

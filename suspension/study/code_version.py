@@ -32,7 +32,9 @@ PACKAGE = PACKAGE_DIR.name
 #: Where the worker's code starts: this module's worker and the production simulate.
 ROOTS = (f"{PACKAGE}.study.worker", f"{PACKAGE}.multibody.simulate")
 
-_SKIP_SUFFIXES = (".pyc", ".pyo")
+#: Not hashed: compiled artefacts, built from the hashed sources beside them (a machine's
+#: build differs byte for byte from another's, the results do not: test_compiled_tire).
+_SKIP_SUFFIXES = (".pyc", ".pyo", ".so", ".pyd")
 
 
 def _module_file(package_dir: Path, dotted: str) -> Path | None:
