@@ -44,7 +44,11 @@ except ImportError:  # a tree from before the move of runspec into config
     from suspension.runspec import resolve
 import suspension
 assert suspension.__file__.startswith(tree), suspension.__file__
-out = {}
+try:  # a tree from before the compiled tire law has none
+    from suspension.multibody.tire import compiled_tire
+except ImportError:
+    compiled_tire = None
+out = {"compiled_tire": compiled_tire is not None}
 for name in names:
     spec = resolve(load_suspension(name), load_scenario("leyni"))
     simulate(spec)  # warm-up: imports, road table cache
@@ -68,10 +72,12 @@ def _time_tree(tree: Path, names, repeat: int) -> dict:
 def timings(names, repeat: int, against: Path | None) -> dict:
     """{tree: {name: {"wall": [...], "cpu": [...]}}} over ROUNDS alternating rounds."""
     trees = {"this": ROOT, **({"against": against} if against else {})}
-    acc = {k: {n: {"wall": [], "cpu": []} for n in names} for k in trees}
+    acc: dict = {k: {n: {"wall": [], "cpu": []} for n in names} for k in trees}
     for _ in range(ROUNDS):
         for key, tree in trees.items():
-            for n, t in _time_tree(tree, names, repeat).items():
+            timed = _time_tree(tree, names, repeat)
+            acc[key]["compiled_tire"] = timed.pop("compiled_tire")
+            for n, t in timed.items():
                 acc[key][n]["wall"] += t["wall"]
                 acc[key][n]["cpu"] += t["cpu"]
     return acc
@@ -103,6 +109,9 @@ def main(argv=None) -> int:
     t = timings(args.suspensions, args.repeat, args.against)
     print(f"leyni run, default solver, median of {ROUNDS} x {args.repeat} (ratio: CPU time against --against); "
           f"errors: metrics vs obstacle step 1e-4 s at 10 kHz, on leyni and on leyni_sharp (lift-off edges)")
+    laws = {key: "compiled" if tree_t["compiled_tire"] else "Python" for key, tree_t in t.items()}
+    print("tire law: " + ", ".join(f"{key} tree {law}" for key, law in laws.items())
+          + ("  (this tree's extension is missing: `make install` builds it)" if laws["this"] == "Python" else ""))
     print(f"{'suspension':<12}{'cpu s':>8}{'wall s':>8}{'ratio':>7}{'steps':>7}{'Fz %':>7}{'acc %':>7}"
           f"{'y %':>7}{'rise %':>7}{'sharp %':>8}{'liftoff ms':>11}  {'rise mm':>8}{'acc max':>9}  goal")
     ok = True
