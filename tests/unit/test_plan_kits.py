@@ -34,9 +34,11 @@ design:
     scenario.tire.vertical.damping_N_s_per_m: [200.0, 250.0]
     solver.step_s: [0.0005, 0.001]
 """
-#: sha256 of the 128 run_ids (one a line, plan order) that main (a5d1d67, before kits) gave
-#: this study with the model and Exudyn versions below: the ids a finished study is cached under.
-MAIN_IDS_SHA256 = "0610a3b12ed58859cd370bfc59bf5ed0a11a11c5af3d721e56f1703f6f864cb7"
+#: sha256 of the 128 run_ids (one a line, plan order) this study gets with the model and Exudyn
+#: versions below: the ids a finished study is cached under. First main's (a5d1d67, before kits:
+#: 0610a3b1...); since 36cc69b every spec carries solver.tail_step_s, a new default, so every id
+#: changed once, checked against the plain definition by the next test.
+MAIN_IDS_SHA256 = "f4e022db1ec9d2051a00c48075492231c80038d9ddb0a1025e1cf5f7bd657a3c"
 
 
 def _plain_run_id(spec: dict, simulate=None) -> str:
