@@ -14,7 +14,7 @@
 #include <math.h>
 #include <string.h>
 
-/* The law's constants, in the order tire.py passes them (COMPILED_CONSTANTS there). */
+/* The law's constants, in the order TireForce.user_function (tire.py) passes them. */
 enum {
     C_X_LO, C_INV_DX, C_R0, C_K, C_C, C_SPEED, C_X_REF, C_X_START, C_FZ0, C_KX_LOAD_MAX, C_V_MIN,
     C_PCX1, C_PDX1, C_PKX1, C_PKX2, C_PKX3, C_PEX1, C_ARM_X0, C_ARM_Y0, C_AXLE_X, C_AXLE_Y, N_CONSTANTS
