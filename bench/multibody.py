@@ -4,7 +4,8 @@ For each suspension: median CPU time (and wall time) of one ``leyni`` run at the
 default solver settings, its metric errors against the accuracy reference (obstacle
 step 1e-4 s, output at 10 kHz: peak load, acceleration, height and rise), the same
 for ``leyni_sharp`` with each lift-off edge (``leyni`` keeps tire contact, so only
-the sharp bench can check lift-off), and, with ``--against DIR`` (a source tree of
+the sharp bench can check lift-off), the step error of the run-summed metrics
+(acceleration RMS, DLC) against a run 8x finer everywhere, and, with ``--against DIR`` (a source tree of
 another commit, e.g. ``git archive PARENT | tar -x -C DIR``), the CPU-time ratio to
 that tree measured in the same invocation: child processes alternate between the
 two trees so both see the same machine load. The goals are judged on CPU time, the
@@ -27,6 +28,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 GOAL_S, GOAL_PEAK, GOAL_LIFTOFF_S, GOAL_RATIO = 0.1, 0.003, 2e-4, 1.15
+#: Metrics summed over the whole run, whose step error the "rms %" column shows (no goal: reported).
+SUMMED_METRICS = ("wheel_acc_rms_ms2", "tire_load_dlc")
 ROUNDS = 3
 
 # Child: time `repeat` default leyni runs of each suspension with the code of one tree.
@@ -86,14 +89,17 @@ def timings(names, repeat: int, against: Path | None) -> dict:
 def accuracy(name: str, scenario: str = "leyni") -> dict:
     from suspension.config.scenarios import load_scenario
     from suspension.config.templates import load_suspension
-    from suspension.multibody.accuracy import metric_errors, reference_solver
+    from suspension.multibody.accuracy import finer, metric_errors, reference_solver
     from suspension.multibody.simulate import simulate
     from suspension.config.runspec import resolve
 
     spec = resolve(load_suspension(name), load_scenario(scenario))
     result = simulate(spec)
     ref = simulate({**spec, "solver": reference_solver(spec["solver"])})
-    return {**metric_errors(result, ref), "steps": result["checks"]["steps"],
+    # Run-summed metrics see every step, not only the obstacles': against a run 8x finer everywhere.
+    fine = simulate({**spec, "solver": {**finer(spec["solver"], 8.0), "sample_hz": 8.0 * spec["solver"]["sample_hz"]}})
+    summed_rel = max(abs(result["metrics"][m] / fine["metrics"][m] - 1.0) for m in SUMMED_METRICS)
+    return {**metric_errors(result, ref), "steps": result["checks"]["steps"], "summed_rel": summed_rel,
             "wheel_rise_max_mm": result["metrics"]["wheel_rise_max_mm"],
             "wheel_acc_max_ms2": result["metrics"]["wheel_acc_max_ms2"]}
 
@@ -113,7 +119,7 @@ def main(argv=None) -> int:
     print("tire law: " + ", ".join(f"{key} tree {law}" for key, law in laws.items())
           + ("  (this tree's extension is missing: `make install` builds it)" if laws["this"] == "Python" else ""))
     print(f"{'suspension':<12}{'cpu s':>8}{'wall s':>8}{'ratio':>7}{'steps':>7}{'Fz %':>7}{'acc %':>7}"
-          f"{'y %':>7}{'rise %':>7}{'sharp %':>8}{'liftoff ms':>11}  {'rise mm':>8}{'acc max':>9}  goal")
+          f"{'y %':>7}{'rise %':>7}{'sharp %':>8}{'liftoff ms':>11}{'rms %':>7}  {'rise mm':>8}{'acc max':>9}  goal")
     ok = True
     for name in args.suspensions:
         wall = statistics.median(t["this"][name]["wall"])
@@ -128,10 +134,12 @@ def main(argv=None) -> int:
         print(f"{name:<12}{cpu:>8.3f}{wall:>8.3f}{ratio:>7.2f}{e['steps']:>7d}{100 * e['tire_load_max_N_rel']:>7.3f}"
               f"{100 * e['wheel_acc_max_ms2_rel']:>7.3f}{100 * e['wheel_height_max_mm_rel']:>7.3f}"
               f"{100 * e['wheel_rise_max_mm_rel']:>7.3f}{100 * sharp['worst_peak_rel']:>8.3f}"
-              f"{1000 * sharp['liftoff_edge_s']:>11.4f}  "
+              f"{1000 * sharp['liftoff_edge_s']:>11.4f}{100 * max(e['summed_rel'], sharp['summed_rel']):>7.3f}  "
               f"{e['wheel_rise_max_mm']:>8.2f}{e['wheel_acc_max_ms2']:>9.1f}  {'met' if good else 'MISSED'}")
     print(f"goal: <= {GOAL_S} s CPU a run, <= {GOAL_RATIO} x the --against tree, peaks within {100 * GOAL_PEAK:g} % "
-          f"(leyni and leyni_sharp), leyni_sharp's lift-off edges within {1000 * GOAL_LIFTOFF_S:g} ms")
+          f"(leyni and leyni_sharp), leyni_sharp's lift-off edges within {1000 * GOAL_LIFTOFF_S:g} ms; "
+          f"rms %: worst of {', '.join(SUMMED_METRICS)} on both benches against a run 8x finer everywhere "
+          f"(reported, no goal)")
     return 0 if ok else 1
 
 
