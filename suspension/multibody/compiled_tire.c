@@ -6,13 +6,20 @@
  * tables are borrowed from tire.py's per-road cache (read-only numpy arrays), not copied.
  *
  * -ffp-contract=off (setup.py): no fused multiply-add, which would round differently
- * from Python's separate multiply and add.
+ * from Python's separate multiply and add. gcc may merge cos and sin of one angle into
+ * one sincos call; glibc's gives the same bits as its cos and sin (the tests check it).
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <structmember.h>
 #include <math.h>
 #include <string.h>
+
+/* sha256 (16 hex digits) of this file, passed by setup.py: tire.py compares it with the
+ * source beside the build and ignores a stale one. */
+#ifndef SOURCE_DIGEST
+#define SOURCE_DIGEST "unknown"
+#endif
 
 /* The law's constants, in the order TireForce.user_function (tire.py) passes them. */
 enum {
@@ -253,7 +260,8 @@ PyMODINIT_FUNC PyInit_compiled_tire(void)
         Py_DECREF(m);
         return NULL;
     }
-    if (PyModule_AddIntConstant(m, "N_CONSTANTS", N_CONSTANTS) < 0) {
+    if (PyModule_AddStringConstant(m, "SOURCE_DIGEST", SOURCE_DIGEST) < 0
+        || PyModule_AddIntConstant(m, "N_CONSTANTS", N_CONSTANTS) < 0) {
         Py_DECREF(m);
         return NULL;
     }

@@ -2,6 +2,7 @@
 from typing import Any, Sequence
 
 N_CONSTANTS: int
+SOURCE_DIGEST: str
 
 class ArmTire:
     moving: bool

@@ -25,8 +25,10 @@ Formula (Pacejka, pure longitudinal slip), proportional to the normal load.
 """
 from __future__ import annotations
 
+import hashlib
 import math
 from functools import lru_cache
+from pathlib import Path
 from types import ModuleType
 
 import numpy as np
@@ -35,6 +37,22 @@ compiled_tire: ModuleType | None
 try:
     from . import compiled_tire
 except ImportError:  # built without a C compiler (setup.py's extension is optional)
+    compiled_tire = None
+
+
+def is_current_build(module: ModuleType) -> bool:
+    """The extension was built from the C source beside it (the one the model version hashes).
+
+    A build left over from an edited source would run a law the run_id does not
+    describe; then the Python law runs until ``make install`` rebuilds.
+    """
+    source = Path(module.__file__ or "").with_name("compiled_tire.c")
+    if not source.is_file():  # an install without the source: nothing to compare
+        return True
+    return getattr(module, "SOURCE_DIGEST", None) == hashlib.sha256(source.read_bytes()).hexdigest()[:16]
+
+
+if compiled_tire is not None and not is_current_build(compiled_tire):
     compiled_tire = None
 
 #: The slip stiffness Kx(Fz) = Fz (pkx1 + pkx2 dfz) exp(pkx3 dfz) is a fit over the

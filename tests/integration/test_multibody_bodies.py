@@ -53,3 +53,26 @@ def test_arm_carries_the_wheel_mass_with_the_kinetic_energy_of_a_hinged_wheel(na
     assert inertia_about_o == pytest.approx(separate, rel=1e-12)
     assert arm["mass"] == pytest.approx(own["mass_kg"] + p["masses.wheel_kg"], rel=1e-12)
     assert model.planar.bodies["wheel"]["inertia"] == p["masses.wheel_inertia_kg_m2"]
+
+
+def test_lifting_the_held_frame_moves_the_bodies_not_the_wheels_spin():
+    """The static preload lifts frame and bodies together; the spin is an angle and stays 0.
+
+    Exact: a lift adds dy to each body's y coordinate and nothing else.
+    """
+    import exudyn as exu
+
+    spec = resolve(load_suspension("eccentric"), load_scenario("leyni"))
+    model = build(spec, wt0_mm=40.0, frame_y_m=0.3)
+    sd, initial = model.mbs.systemData, exu.ConfigurationType.Initial
+    before = np.array(sd.GetODE2Coordinates(configuration=initial))
+    model.lift_frame(0.01)
+    after = np.array(sd.GetODE2Coordinates(configuration=initial))
+    spin = model.mbs.GetNodeODE2Index(model.node("wheel"))
+    ys = [model.mbs.GetNodeODE2Index(b["node"]) + 1 for b in model.planar.bodies.values()
+          if b["node"] is not None and not b.get("spin")]
+    expected = before.copy()
+    expected[ys] += 0.01
+    assert after[spin] == before[spin] == 0.0
+    assert np.array_equal(after, expected)
+    assert model.frame_y_m == pytest.approx(0.31)

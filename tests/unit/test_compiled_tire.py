@@ -107,3 +107,27 @@ def test_a_run_is_the_same_without_the_compiled_law(monkeypatch):
     assert fast["metrics"].keys() == slow["metrics"].keys() and fast["checks"] == slow["checks"]
     for name, value in fast["metrics"].items():
         assert value == slow["metrics"][name] or (math.isnan(value) and math.isnan(slow["metrics"][name])), name
+
+
+@needs_build
+def test_a_stale_build_is_not_used():
+    """A build from another source (an edited law, no `make install` since) must not run under this source's hash."""
+    import types
+
+    assert tire_module.is_current_build(compiled)  # the one imported matches its source
+    stale = types.ModuleType("compiled_tire")
+    stale.__file__, stale.SOURCE_DIGEST = compiled.__file__, "0000000000000000"
+    assert not tire_module.is_current_build(stale)
+    stale.__dict__.pop("SOURCE_DIGEST")  # a build from before the digest existed
+    assert not tire_module.is_current_build(stale)
+
+
+@needs_build
+def test_the_table_ends_exactly():
+    """X exactly on the first grid point's left cell edge (f = -1) and on the last point (f = n - 1)."""
+    tire = _tire()
+    law_c = tire.user_function(ARM_COM_M, AXLE_LOCAL_M)
+    x_first = tire.x_lo - tire.x_start + tire.x_ref
+    for f in (-1.0, 0.0, float(tire.n - 2), float(tire.n - 1), float(tire.n)):
+        case = (0.0, x_first + f / tire.inv_dx, 0.30, 0.05, -0.2, -40.0)
+        assert law_c.law(*case) == tire.force(*case), f
