@@ -8,12 +8,12 @@ whose problems are reported here with the scenario's file and line.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import ConfigError, Problem
 from ..road import bump_windows_m, course_length_m, road_section
+from ..value_keys import value_key
 from .schema import Field, raise_if, validate
 from .templates import apply_overrides, find
 from .yamlio import flatten, load_yaml
@@ -126,21 +126,16 @@ def scenario_overrider(name_or_path: str, override_where: str = "--set"):
 
 #: Roads whose course was checked, remembered per scenario file (a sweep has a few hundred at most in a row).
 _COURSES = 256
-_PLAIN = frozenset({str, int, float, bool, type(None)})
 
 
 def _course(road: dict, courses: dict | None) -> tuple[float, list]:
     """(course length m, obstacle windows m) of a road, checked (ConfigError), remembered in ``courses``.
 
-    Remembered by a typed key of plain values only (1, 1.0 and True stay
-    apart); never with a -0.0 (equal to 0.0 as a key), nor what fails.
+    Remembered by the road's typed value (``value_keys.value_key``: 1, 1.0 and
+    True stay apart; never with a -0.0), and never what fails.
     """
-    key = None
-    values = tuple(road.values())
-    types = tuple(map(type, values))
-    if courses is not None and _PLAIN.issuperset(types) \
-            and not (0.0 in values and any(type(x) is float and math.copysign(1.0, x) < 0 for x in values if x == 0.0)):
-        key = (tuple(road), values, types)
+    key = value_key(road) if courses is not None else None
+    if key is not None and courses is not None:
         hit = courses.get(key)
         if hit is not None:
             return hit[0], list(hit[1])

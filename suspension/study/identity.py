@@ -12,7 +12,8 @@ import json
 import math
 from typing import Any, Mapping
 
-from . import code_version, spec_codec
+from ..value_keys import SCALAR_TYPES, is_negative_zero, negative_zero, value_key
+from . import code_version
 from .worker import DEFAULT_SIMULATE
 
 
@@ -27,7 +28,7 @@ def canonical(value):
         value = value.tolist()
     if isinstance(value, dict):
         if all(isinstance(v, (str, int, float, bool)) or v is None for v in value.values()) \
-                and not spec_codec.negative_zero(tuple(value.values())):  # -0.0 == 0.0 as a key, yet another text
+                and not negative_zero(tuple(value.values())):  # -0.0 == 0.0 as a key, yet another text
             # Flat tables (tire, scenario, params) repeat from spec to spec: remember their form,
             # keyed with each value's type so that 1, 1.0 and True stay apart.
             key = tuple((str(k), type(v), v) for k, v in value.items())
@@ -40,7 +41,7 @@ def canonical(value):
             return dict(hit)
         return {str(k): canonical(v) for k, v in sorted(value.items(), key=lambda kv: str(kv[0]))}
     if isinstance(value, (list, tuple)):
-        if all(type(v) is float for v in value) and not spec_codec.negative_zero(value):  # curves: the bulk of a spec
+        if all(type(v) is float for v in value) and not negative_zero(value):  # curves: the bulk of a spec
             key = tuple(value)
             hit = _FLOAT_LISTS.get(key)
             if hit is None:
@@ -106,17 +107,14 @@ def entry_texts(entries: dict) -> dict:
 _TEXTS: dict = {}
 
 
-_SCALAR_TYPES = frozenset({str, int, float, bool, type(None)})
-
-
 def _freeze(value):
     """A hashable, type-tagged copy of plain data (1, 1.0 and True stay apart), or None if not plain."""
     if isinstance(value, dict):
         items = []
         for k, v in value.items():
             t = type(v)
-            if t in _SCALAR_TYPES:
-                if spec_codec.is_negative_zero(v):
+            if t in SCALAR_TYPES:
+                if is_negative_zero(v):
                     return None  # equal to 0.0 as a key, yet another text: never remembered
                 items.append((k, t, v))
             else:
@@ -127,13 +125,13 @@ def _freeze(value):
         return ("d", tuple(items))
     if isinstance(value, (list, tuple)):
         types = {type(v) for v in value}
-        if types <= _SCALAR_TYPES:
-            if spec_codec.negative_zero(value):
+        if types <= SCALAR_TYPES:
+            if negative_zero(value):
                 return None
             return ("l", tuple(types), tuple((type(v), v) for v in value) if len(types) > 1 else tuple(value))
         items = tuple(_freeze(v) for v in value)
         return None if any(i is None for i in items) else ("n", items)
-    if type(value) in _SCALAR_TYPES and not spec_codec.is_negative_zero(value):
+    if type(value) in SCALAR_TYPES and not is_negative_zero(value):
         return (type(value), value)
     return None
 
@@ -177,14 +175,14 @@ _SMALL_FLAT = 32
 
 
 def _entry_text(value) -> str:
-    # Remembered by a typed key of the value (spec_codec.value_key, built mostly in C: a sweep
+    # Remembered by a typed key of the value (value_keys.value_key, built mostly in C: a sweep
     # repeats the suspension's params, tire, damper curve and solver in every run), else by
     # its frozen form; a value with neither (or with a -0.0) is written afresh.
-    flat = type(value) is dict and _SCALAR_TYPES.issuperset(map(type, value.values())) \
+    flat = type(value) is dict and SCALAR_TYPES.issuperset(map(type, value.values())) \
         and _STR.issuperset(map(type, value))
     if flat and len(value) <= _SMALL_FLAT:
         return _flat_text(value)
-    fast = spec_codec.value_key(value)
+    fast = value_key(value)
     key = ("fast", fast) if fast is not None else _freeze(value)
     if key is not None:
         hit = _TEXTS.get(key)

@@ -7,7 +7,6 @@ scenario) carries its status instead of a spec.
 """
 from __future__ import annotations
 
-import functools
 import json
 from dataclasses import replace
 
@@ -15,6 +14,7 @@ from ..config.studies import Study
 from ..config.suspension_schema import cross_checks
 from ..errors import ConfigError, InfeasibleError
 from . import replicates
+from ..value_keys import SCALAR_TYPES
 from .identity import canonical, entry_texts, run_id, scalar_text
 
 
@@ -36,14 +36,11 @@ def _split(study: Study, point: dict) -> tuple[dict, dict, dict]:
     return members, scenario, solver
 
 
-_SCALARS = frozenset({str, int, float, bool, type(None)})
-
-
 def _key(d: dict) -> tuple:
     """Overrides as a key in which equal values are equal (30 and 30.0 alike, as in the run_id)."""
     if not d:
         return ()
-    return tuple(sorted((k, scalar_text(v) if type(v) in _SCALARS else json.dumps(canonical(v)))
+    return tuple(sorted((k, scalar_text(v) if type(v) in SCALAR_TYPES else json.dumps(canonical(v)))
                         for k, v in d.items()))
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 
+from ..value_keys import value_key
 from . import curve_records, spec_codec
 from .plan import PLAN_CACHE
 from .store import Store
@@ -28,7 +29,7 @@ class Geometries:
         self.new = False
 
     def key(self, params: dict) -> str:
-        by_value = spec_codec.value_key(params)  # None for a -0.0 (equal to 0.0, yet another geometry's text)
+        by_value = value_key(params)  # None for a -0.0 (equal to 0.0, yet another geometry's text)
         name = self._names.get(by_value) if by_value is not None else None
         self.new = name is None
         if name is None:

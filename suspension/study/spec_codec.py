@@ -19,8 +19,9 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import zlib
+
+from ..value_keys import value_key
 
 #: Entries stored as parts when their JSON text is at least PART_CHARS long: the
 #: suspension and its equipment, which a sweep over the scenario or the solver
@@ -42,45 +43,6 @@ _ENCODER = json.JSONEncoder(default=json_default, allow_nan=True)
 
 def dumps(value) -> str:
     return _ENCODER.encode(value)
-
-
-_SCALARS = frozenset({str, int, float, bool, type(None)})
-
-
-def is_negative_zero(value) -> bool:
-    """Whether ``value`` is the float -0.0 (equal to 0.0 as a key, yet another text)."""
-    return type(value) is float and value == 0.0 and math.copysign(1.0, value) < 0
-
-
-def negative_zero(values) -> bool:
-    """Whether a -0.0 is among ``values``."""
-    if 0.0 not in values:
-        return False
-    return any(is_negative_zero(v) for v in values)
-
-
-def value_key(value):
-    """A typed by-value key (1, 1.0 and True stay apart) of an entry, or None when it is not remembered.
-
-    Scalars; flat tables of scalars (a suspension's params, a tire, the solver);
-    tables of lists of scalars (a damper curve). None for anything else and when
-    a -0.0 is present (equal to 0.0 as a key, yet another text).
-    """
-    t = type(value)
-    if t in _SCALARS:
-        return None if is_negative_zero(value) else (t, value)
-    if t is not dict:
-        return None
-    values = tuple(value.values())
-    types = tuple(map(type, values))
-    if _SCALARS.issuperset(types):
-        return None if negative_zero(values) else (tuple(value.items()), types)
-    if len(values) > 8 or not all(v is list for v in types):
-        return None
-    lists = tuple(tuple(v) for v in values)
-    if any(not _SCALARS.issuperset(map(type, v)) or negative_zero(v) for v in lists):
-        return None
-    return (tuple(value), lists, tuple(tuple(map(type, v)) for v in lists))
 
 
 def _text(value, shared: bool) -> tuple[str, str | None]:
