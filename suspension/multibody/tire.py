@@ -156,6 +156,24 @@ def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float
 
 # ------------------------------------------------------------ force law
 
+class _Switch:
+    """A flag of :class:`TireForce` that its compiled laws follow (each keeps its own copy, read per call)."""
+
+    def __init__(self, doc: str):
+        self.__doc__ = doc
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, tire, owner=None):
+        return self if tire is None else tire.__dict__[self.name]
+
+    def __set__(self, tire, on) -> None:
+        tire.__dict__[self.name] = bool(on)
+        for law in tire._compiled:
+            setattr(law, self.name, bool(on))
+
+
 class TireForce:
     """The tire's force on the wheel as a function of the wheel's planar state.
 
@@ -184,32 +202,13 @@ class TireForce:
         self.speed, self.x_ref, self.x_start = float(speed_m_per_s), float(x_ref_m), float(x_start_m)
         self.slip_on_config = slip_on
         self._compiled: list = []  # the solver's compiled laws, switched with moving and slip_on
-        # Switched by the simulation: statics holds the road still and the slip force off.
         self.moving = False
         self.slip_on = False
         self._law = _scalar_law(self)
 
-    @property
-    def moving(self) -> bool:
-        """The road moves under the wheel at the bench speed (off in statics)."""
-        return self._moving
-
-    @moving.setter
-    def moving(self, on: bool) -> None:
-        self._moving = bool(on)
-        for law in self._compiled:
-            law.moving = self._moving
-
-    @property
-    def slip_on(self) -> bool:
-        """The Magic Formula's longitudinal force is on (off in statics)."""
-        return self._slip_on
-
-    @slip_on.setter
-    def slip_on(self, on: bool) -> None:
-        self._slip_on = bool(on)
-        for law in self._compiled:
-            law.slip_on = self._slip_on
+    #: Switched by the simulation: statics holds the road still and the slip force off.
+    moving = _Switch("The road moves under the wheel at the bench speed (off in statics).")
+    slip_on = _Switch("The Magic Formula's longitudinal force is on (off in statics).")
 
     def road_at(self, X: float):
         """Effective height w [m], slope s [-], dw/dX [-] and ds/dX [1/m] at road position X.
