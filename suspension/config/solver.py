@@ -27,9 +27,10 @@ SOLVER_SCHEMA = {
                           doc="how long the response rings down at tail_step_s after the tire leaves an obstacle"),
     # 3 ms in the ring-down tail: there the wheel hops freely (14 Hz, ~24 steps a period) and no
     # obstacle is touched. Against a run 8x finer everywhere (leyni, leyni_sharp, quarter_vehicle;
-    # 20-70 km/h; both suspensions) every peak metric is unchanged, DLC and RMS stay within
-    # 0.55 % (0.53 % with the 1 ms tail) and lift-off edges within 0.15 ms (a landing can fall in
-    # the tail; bisection finds it between steps); 160 steps fewer a run (883 -> 723 on leyni).
+    # 20-70 km/h; both suspensions; `bench/run.py tail_step`) the peak errors move by at most
+    # 0.01 point, DLC and RMS stay within 0.54 % (as with the 1 ms tail) and lift-off edges within
+    # 0.15 ms (a landing can fall in the tail; bisection finds it between steps); 160 steps fewer
+    # a run (883 -> 723 on leyni).
     "tail_step_s": Field(float, "s", low=1e-7, high=0.01, required=False, default=3e-3,
                          doc="time step in the ring-down tail after each obstacle "
                              "(event_tail_s; between bump_step_s and step_s)"),
