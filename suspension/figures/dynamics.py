@@ -11,6 +11,8 @@ drawn from several threads or processes.
 """
 from __future__ import annotations
 
+from typing import Callable
+
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -18,7 +20,7 @@ from .. import names
 from ..road import bump_windows_m, build_road, road_section
 
 
-def _road(scenario: dict):
+def _road(scenario: dict) -> tuple[dict, list, Callable[[np.ndarray], np.ndarray] | None]:
     """(road section, bump windows [s], road height under the axle as a function of t [mm])."""
     road = road_section(scenario)
     speed = scenario["speed_kmh"] / 3.6
@@ -31,7 +33,11 @@ def _road(scenario: dict):
 
 
 def _panel(ax, signal: str, series: dict, scenario: dict | None, r0_mm: float | None) -> None:
-    road, bumps, height = _road(scenario) if scenario else ({}, [], None)
+    road: dict = {}
+    bumps: list = []
+    height: Callable[[np.ndarray], np.ndarray] | None = None
+    if scenario:
+        road, bumps, height = _road(scenario)
     for t0, t1 in bumps:
         ax.axvspan(t0, t1, color="0.92", lw=0)
     t_all = np.concatenate([np.asarray(sig["t_s"]) for _, sig in series.values()])

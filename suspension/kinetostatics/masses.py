@@ -52,9 +52,9 @@ def bar_properties(length_mm: float, sec: Section, density_kg_per_m3: float) -> 
 
 def combine(parts) -> tuple[float, np.ndarray, float]:
     """(mass, cg, inertia about cg) of rigidly joined parts [(m kg, cg mm, I kg m^2 about own cg)]."""
-    m = sum(p[0] for p in parts)
-    cg = sum(p[0] * np.asarray(p[1], float) for p in parts) / m
-    inertia = sum(p[2] + p[0] * float(np.sum((np.asarray(p[1]) - cg) ** 2)) * 1e-6 for p in parts)
+    m = float(sum(p[0] for p in parts))
+    cg = np.sum([p[0] * np.asarray(p[1], float) for p in parts], axis=0) / m
+    inertia = float(sum(p[2] + p[0] * float(np.sum((np.asarray(p[1]) - cg) ** 2)) * 1e-6 for p in parts))
     return m, cg, inertia
 
 

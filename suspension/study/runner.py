@@ -17,7 +17,7 @@ import socket
 import sys
 import time
 from pathlib import Path
-from typing import Iterable
+from typing import Generator, Iterable
 
 from ..errors import UsageError
 from ..safe_io import check_name
