@@ -80,6 +80,11 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
         return _run_locked(study, points, pool, store, force, retry, _simulate, stream, exec_name, inputs)
 
 
+def _no_records() -> Generator[RunRecord, None, None]:
+    """An empty record stream that, like the executors' streams, can be closed."""
+    yield from ()
+
+
 def _retry_set(retry) -> frozenset:
     wanted = frozenset(s.strip() for s in (retry.split(",") if isinstance(retry, str) else retry) if s.strip())
     bad = sorted(wanted - RETRYABLE)
@@ -157,7 +162,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
             pool.start(simulate, todo)
         inflight: dict = {}  # (stored spec, wheel) of the runs handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
-        results = pool.run(tasks) if todo else iter(())
+        results = pool.run(tasks) if todo else _no_records()
         for record in results:
             if record["status"] == "refused":
                 refused = record["error"]
