@@ -23,6 +23,7 @@ from multiprocessing.connection import wait
 from multiprocessing.reduction import ForkingPickler
 
 from . import worker
+from .main_guard import without_user_main
 from .worker import RunRecord, Task
 
 #: Longest the driver sleeps between checks; bounds how late a timeout is seen.
@@ -81,7 +82,8 @@ class _Slot:
     def __init__(self, ctx, preload: str | None):
         self.conn, child = ctx.Pipe(duplex=True)
         self.proc = ctx.Process(target=_serve, args=(child, preload), daemon=True)
-        self.proc.start()
+        with without_user_main():  # a user's script without a main guard is not run again in the worker
+            self.proc.start()
         child.close()  # so that the driver sees EOF when the worker dies
         self.ready = False
         self.queue: deque = deque()  # (task, pickled size): sent, not yet reported
