@@ -37,6 +37,7 @@ _EXPORTS = {
     "load_results": "suspension.results",
     "SuspensionError": "suspension.errors", "UsageError": "suspension.errors",
     "ConfigError": "suspension.errors", "InfeasibleError": "suspension.errors",
+    "RunsFailedWarning": "suspension.errors",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
@@ -48,7 +49,7 @@ if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ im
     from .api.studies import (Night, Validation, accept_baselines, compare, gc, list_studies, report, rerun,
                               run_nightly, run_study, validate)
     from .api.study_results import Results, open_results
-    from .errors import ConfigError, InfeasibleError, SuspensionError, UsageError
+    from .errors import ConfigError, InfeasibleError, RunsFailedWarning, SuspensionError, UsageError
     from .results import load_results
 
 

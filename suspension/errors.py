@@ -52,3 +52,12 @@ class InfeasibleError(SuspensionError):
         self.wt_mm = wt_mm
         at = f" at WT {wt_mm:.1f} mm" if wt_mm is not None else ""
         super().__init__(f"infeasible{at}: {reason}")
+
+
+class RunsFailedWarning(UserWarning):
+    """Some runs of a study failed or timed out (their rows are stored with that status).
+
+    The message is the lines ``suspension run`` prints before it exits 1: one
+    per status with its count and first error, then the command that runs
+    them again.
+    """

@@ -37,9 +37,21 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.studies import run_study
+    import warnings
 
-    results = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
-                        results=args.results, force=args.force, retry=args.retry, oversubscribe=args.oversubscribe)
+    from ..api.studies import next_steps, run_study
+    from ..errors import RunsFailedWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RunsFailedWarning)  # printed below as lines, not as a warning
+        results = run_study(args.study, executor=args.executor, workers=args.workers, scheduler=args.scheduler,
+                            results=args.results, force=args.force, retry=args.retry,
+                            oversubscribe=args.oversubscribe)
     print(results.summary["line"], file=sys.stderr)
+    for line in results.summary["failures"]:
+        print(line, file=sys.stderr)
+    if results.summary["failures"]:
+        return 1
+    for line in next_steps(args.study, results):
+        print(line, file=sys.stderr)
     return 0

@@ -15,6 +15,7 @@ from . import baseline
 from .compare import Finding, compare_rankings, compare_tables
 from ..config.tolerances import gate
 from ..study import code_version
+from ..study.failures import failure_lines
 
 
 @dataclass
@@ -26,12 +27,13 @@ class StudyNight:
     reused: int = 0
     findings: list[Finding] = field(default_factory=list)
     error: str = ""
+    failures: list[str] = field(default_factory=list)  # failed or timed-out runs (study.failures)
     has_baseline: bool = False
     baseline_commit: str | None = None
 
     @property
     def regressed(self) -> bool:
-        return bool(self.error) or any(f.regression for f in self.findings)
+        return bool(self.error) or bool(self.failures) or any(f.regression for f in self.findings)
 
 
 def tagged_studies(tag: str, only: list[str] | None = None) -> list[Path]:
@@ -93,6 +95,7 @@ def night(paths: list[Path], *, results_dir=None, executor=None, workers=None, s
             summary, table, _, study = run_study(path, results_dir=results_dir, executor=executor,
                                                  workers=workers, scheduler=scheduler, _simulate=_simulate)
             s.executed, s.reused = summary["runs_executed"], summary["runs_cached"]
+            s.failures = failure_lines(table, str(path))
             base = baseline.load(study.name, baselines_root)
             if base is not None:
                 s.has_baseline = True

@@ -48,6 +48,9 @@ def markdown(results: list[StudyNight], date: str, commits: str) -> str:
         if r.error:
             lines += [f"The study failed to run: `{r.error}`", ""]
             continue
+        if r.failures:
+            lines += ["Runs that failed (a regression whatever the baseline):", ""]
+            lines += [f"- `{line}`" for line in r.failures] + [""]
         if not r.has_baseline:
             lines += ["no baseline (accept one with `suspension nightly --accept " + r.name + "`)", ""]
             continue
@@ -70,6 +73,9 @@ def page(results: list[StudyNight], date: str, commits: str) -> str:
     for r in results:
         parts.append(f"<h2>{html.escape(r.name)}: {'REGRESSED' if r.regressed else 'ok'}</h2>")
         parts.append(f"<p>Runs executed: {r.executed}, reused: {r.reused}.</p>")
+        if r.failures:
+            parts.append("<p>Runs that failed (a regression whatever the baseline):</p><ul>"
+                         + "".join(f"<li><code>{html.escape(line)}</code></li>" for line in r.failures) + "</ul>")
         if r.error:
             parts.append(f"<p>The study failed to run: <code>{html.escape(r.error)}</code></p>")
         elif not r.has_baseline:

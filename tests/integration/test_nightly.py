@@ -125,3 +125,15 @@ def test_a_baseline_with_only_its_header_does_not_pass(house):
     runs.write_text(runs.read_text().splitlines()[0] + "\n")
     r, = _night(house)
     assert r.regressed and "baseline has no rows" in r.error  # was: "absent -> present", passed
+
+
+def test_failed_runs_are_a_regression_even_without_a_baseline(house):
+    # gas force 1.0 N makes the test double raise: that run's row is 'failed'
+    _edit(house["template"], "gas_force_N: 84.5", "gas_force_N: 1.0")
+    r, = _night(house)
+    assert not r.has_baseline and r.regressed
+    assert r.failures[0].startswith("tiny: 2 runs failed (first: ") and "injected failure" in r.failures[0]
+    assert r.failures[-1].endswith("--retry failed,timeout")
+    assert "Runs that failed" in summary.markdown([r], "2026-12-22", "abc..def")
+    again, = _night(house)  # cached failures are still failures
+    assert again.executed == 0 and again.regressed
