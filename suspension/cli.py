@@ -30,12 +30,18 @@ Exudyn multibody runs on the Leyni bench, with tidy result tables.
 EPILOG = """\
 examples:
   suspension curves reference eccentric --plot c.png    wheel load, lever ratio, mechanism
-  suspension simulate reference eccentric --scenario leyni --out out --plot
+  suspension simulate reference eccentric --out out --plot   (on the Leyni bench)
   suspension animate eccentric --scenario leyni --out e.gif
-  suspension run studies/leyni.yaml                     a study; results in results/leyni/
+  suspension run leyni                                  a study; results in results/leyni/
   suspension report leyni                               results/leyni/report/index.html
 
-Bad input is reported one line per problem (file, line, key) with exit code 2;
+exit codes:
+  0    done; for run, every row is ok, infeasible or rejected (fresh or cached)
+  1    run: some rows failed or timed out (it prints the --retry command that runs them again);
+       simulate, animate, rerun: the run failed; check, claim --check, gc --check, nightly: a
+       check found a problem (a safety factor, a stale README block, damage, a regression)
+  2    bad input, reported one line per problem (file, line, key)
+  130  interrupted (Ctrl-C); what finished is stored
 SUSPENSION_DEBUG=1 shows the traceback. 'suspension COMMAND --help' for a command's options.
 """
 
@@ -61,7 +67,8 @@ def _build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser, metavar="COMMAND",
                                title="commands")
     for name, module in COMMANDS.items():
-        module.add_arguments(sub.add_parser(name, help=module.HELP, description=module.HELP))
+        # argparse %-formats a help text (not a description): a "Δ %" must reach it as "%%".
+        module.add_arguments(sub.add_parser(name, help=module.HELP.replace("%", "%%"), description=module.HELP))
     return parser
 
 

@@ -3,8 +3,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pandas as pd
-
 from ..errors import UsageError
 
 HELP = ("joint forces, link stresses and safety factors over the travel, with link masses and inertias "
@@ -20,6 +18,8 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
+    import pandas as pd
+
     from ..api.kinematics import check
 
     if args.out and Path(args.out).suffix != ".csv":

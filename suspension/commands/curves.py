@@ -4,12 +4,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import numpy as np
-import pandas as pd
-
-from ..config.templates import load_suspension
 from ..errors import UsageError
-from ..kinetostatics.compare import wheel_load_error
 
 HELP = ("kinetostatic curves (positions, lever ratio, wheel load, wheel rate) of suspension templates, "
         "and their wheel-referenced rate, damping, frequencies and unsprung mass at sag")
@@ -24,7 +19,11 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
+    import pandas as pd
+
+    from ..config.templates import load_suspension
     from ..kinetostatic_table import curve_frame, summary, wheel_line, wheel_numbers
+    from ..kinetostatics.compare import wheel_load_error
 
     if not args.step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
@@ -90,6 +89,8 @@ def _mechanism_figure(templates, plot_path: str) -> None:
 
 
 def _common_grid(a, b, step_mm):
+    import numpy as np
+
     travel = min(a.params["travel.wheel_travel_mm"], b.params["travel.wheel_travel_mm"])
     n = int(round(travel / step_mm))
     return np.linspace(0.0, travel, max(n, 1) + 1)

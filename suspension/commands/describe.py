@@ -1,8 +1,6 @@
 """suspension describe: every key of a template with unit, range, value and source."""
 from __future__ import annotations
 
-from ..config.templates import load_suspension
-
 HELP = "list every key of a suspension, scenario or tire template with its unit, allowed range, value and source"
 KINDS = ("suspension", "scenario", "tire")
 
@@ -24,6 +22,8 @@ def run(args) -> int:
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r[:4], widths)) + "  " + r[4])
     if args.kind == "suspension":
+        from ..config.templates import load_suspension
+
         _wheel(load_suspension(args.name))
     return 0
 

@@ -4,15 +4,18 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ..config.templates import load_suspension
 from ..errors import UsageError
+
+#: The fit's objectives and default bounds, as kinetostatics.fit defines them (a test holds them
+#: equal): written here so that building the CLI's help does not import numpy and scipy.
+OBJECTIVES = ("max", "rms", "paper")
+DEFAULT_OBJECTIVE = "max"
+RELATIVE_SPAN = 0.30
 
 HELP = "fit the eccentric's dimensions (Table 1 variables) to the reference WL/WT curve; write a template"
 
 
 def add_arguments(p) -> None:
-    from ..kinetostatics.fit import DEFAULT_OBJECTIVE, OBJECTIVES, RELATIVE_SPAN
-
     p.add_argument("--reference", default="reference", metavar="NAME_OR_PATH",
                    help="curve to match (default reference)")
     p.add_argument("--start", default="eccentric", metavar="NAME_OR_PATH",
@@ -32,6 +35,7 @@ def add_arguments(p) -> None:
 
 def run(args) -> int:
     from ..api.kinematics import fit
+    from ..config.templates import load_suspension
     from ..kinetostatics import check
 
     if args.plot and Path(args.plot).suffix != ".png":

@@ -33,6 +33,7 @@ def run(args) -> int:
         state = "REGRESSED" if r.regressed else ("no baseline" if not r.has_baseline and not r.error else "ok")
         print(f"{r.name}: {state}; {r.executed} runs executed, {r.reused} reused"
               + (f"; {r.error}" if r.error else "")
+              + "".join(f"\n  {line}" for line in r.failures)
               + "".join(f"\n  {f.what} at {f.where}: {f.old} -> {f.new}" for f in r.findings if f.regression))
     print(f"summary: {path}", file=sys.stderr)
     return 1 if night.regressed else 0

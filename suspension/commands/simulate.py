@@ -4,16 +4,27 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from ..errors import UsageError
 
-HELP = "run suspension templates in a scenario (leyni, leyni_sharp, quarter_vehicle, static_sweep) and print the metrics"
+if TYPE_CHECKING:
+    import pandas as pd
+
+HELP = "run suspension templates in a scenario (default leyni) and print the metrics"
+
+
+def shipped_scenarios() -> list[str]:
+    """The scenario templates shipped with the package, by name (read from the folder, not parsed)."""
+    from ..folders import shipped
+
+    return sorted(p.stem for p in shipped("templates", "scenarios").glob("*.yaml"))
 
 
 def add_arguments(p) -> None:
     p.add_argument("suspensions", nargs="+", metavar="NAME_OR_PATH")
-    p.add_argument("--scenario", required=True, help="scenario template: a name under templates/scenarios/ or a path")
+    p.add_argument("--scenario", default="leyni",
+                   help="scenario template (default leyni): a path, or one of " + ", ".join(shipped_scenarios()))
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override <suspension>.<key>, scenario.<key> or solver.<key> (repeatable)")
     p.add_argument("--out", metavar="DIR", help="write DIR/metrics.csv and DIR/timeseries.parquet")
@@ -21,6 +32,8 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
+    import pandas as pd
+
     from ..api.simulation import Runs, simulate
     from ..config.runspec import parse_assignments
     from ..multibody.integrate import SolverFailure
@@ -68,7 +81,7 @@ def run(args) -> int:
     return 0
 
 
-def _print_comparison(table: pd.DataFrame) -> None:
+def _print_comparison(table: "pd.DataFrame") -> None:
     """Two or more suspensions: the metrics side by side with Δ %, as ``suspension compare`` prints them."""
     from ..analysis.compare import compare
     from .compare import print_comparison
