@@ -15,6 +15,7 @@ from typing import Any, Generator, Iterable, Protocol
 
 from ..errors import UsageError
 from . import worker
+from .main_guard import without_user_main
 from .pool import ProcessPool
 from .worker import RunRecord, Task
 
@@ -149,10 +150,14 @@ class Dask:
         cluster = Dask._local.get(self.workers)
         if cluster is None or cluster.status.name != "running":
             # Non-daemonic workers, so that each may start the child process its runs execute in.
+            # Its worker processes are spawned without the user's main module (see main_guard).
             with dask.config.set({"distributed.scheduler.allowed-failures": 0,
-                                  "distributed.worker.daemon": False}):
+                                  "distributed.worker.daemon": False}), without_user_main():
+                # The scheduler's HTTP server starts whatever the dashboard setting (None meant
+                # :8787, taken by any other cluster on the machine): a free loopback port instead.
                 cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                       dashboard_address=None, silence_logs=logging.ERROR)
+                                       host="127.0.0.1", dashboard_address="127.0.0.1:0",
+                                       silence_logs=logging.ERROR)
             Dask._local[self.workers] = cluster
             atexit.register(cluster.close)
         self._cluster = cluster
