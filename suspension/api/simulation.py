@@ -7,9 +7,10 @@ One call resolves the templates and the scenario, applies the overrides
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterator, Mapping
+from typing import TYPE_CHECKING, Any, Iterator, Mapping, TextIO
 
 from ..config.runspec import RunSpec
 
@@ -242,7 +243,7 @@ def simulate(*templates: str | Path, scenario: str | Path = "leyni",
 
 def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni",
             overrides: Mapping[str, Any] | None = None, *, slow_motion: bool = True,
-            where: str = "overrides") -> int:
+            where: str = "overrides", progress: TextIO | None = None) -> int:
     """Run one suspension and draw the run as a film (linkage, tire, road), slow motion on the bumps.
 
     Parameters
@@ -255,6 +256,8 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
         As for :func:`simulate`; a static sweep has no motion to draw.
     slow_motion : bool
         Slow down while the tire passes an obstacle (else about one frame per bump).
+    progress : file, optional
+        Where the run's start and a bar of frames written go; default stderr (drawing takes ~10-30 s).
 
     Returns
     -------
@@ -278,9 +281,11 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
     (name, spec), = resolve_specs((template,), scenario, overrides, where).items()
     if spec["scenario"]["kind"] == "static_sweep":
         raise UsageError(f"--scenario {scenario}: a static sweep has no motion to draw")
+    stream = sys.stderr if progress is None else progress
+    print(f"{name}: running {Path(str(scenario)).stem}, then drawing the frames", file=stream, flush=True)
     try:
         result = run_model(spec)
     except SolverFailure as err:
         raise SolverFailure(f"{name}: {err}") from err
     path.parent.mkdir(parents=True, exist_ok=True)
-    return animate_run(dict(spec), result["signals"], str(path), slow_motion=slow_motion)
+    return animate_run(dict(spec), result["signals"], str(path), slow_motion=slow_motion, progress=stream)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import shutil
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -131,7 +132,8 @@ def writer_for(path: str):
     raise UsageError(f"--out: must end in .gif or .mp4, got {path}")
 
 
-def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = True, dpi: int = 80) -> int:
+def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = True, dpi: int = 80,
+                progress=None) -> int:
     """Write the film of one run to ``path``; returns the number of frames.
 
     Parameters
@@ -144,6 +146,8 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
         ``.gif`` or ``.mp4``.
     slow_motion : bool
         Slow down inside bump passages (see module doc).
+    progress : file, optional
+        Where a bar of frames written / total goes (drawing takes ~10-30 s); None: none.
     """
     import matplotlib
 
@@ -187,7 +191,11 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
     corner = fig.text(0.02, 0.975, "", va="top", family="monospace", fontsize=9)
     windows = slow_windows_s(spec) if slow_motion else []
 
-    with writer.saving(fig, path, dpi=dpi):
+    from tqdm import tqdm
+
+    bar = tqdm(total=int(times.size), desc=f"{Path(path).name}: frames", unit="frame", file=progress,
+               disable=progress is None, mininterval=1.0)
+    with writer.saving(fig, path, dpi=dpi), bar:
         for i, t in enumerate(times):
             now = {k: v[i] for k, v in pts.items()}
             linkage.update(now)
@@ -204,5 +212,6 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
                             f"wheel centre {at['wheel_y_mm'][i]:6.1f} mm above the road\n"
                             f"wheel travel {at['wt_mm'][i]:6.1f} mm   tire load {at['tire_fz_N'][i] / 1000:5.2f} kN")
             writer.grab_frame()
+            bar.update()
     plt.close(fig)
     return int(times.size)
