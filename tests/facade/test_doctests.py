@@ -25,7 +25,9 @@ def _examples():
     for name in MODULES:
         for test in finder.find(importlib.import_module(name)):
             if test.examples:
-                yield pytest.param(test, id=test.name)
+                # The animate example renders a GIF frame by frame (10-20 s): run by make test-slow.
+                marks = [pytest.mark.slow] if test.name.endswith(".animate") else []
+                yield pytest.param(test, id=test.name, marks=marks)
 
 
 @pytest.fixture(scope="module")

@@ -102,6 +102,7 @@ def test_same_seed_same_rows_with_any_workers_and_executor(tmp_path, sampler, ex
     pd.testing.assert_frame_equal(rows("z", tmp_path / "a"), rows("z", tmp_path / "b"))
 
 
+@pytest.mark.slow  # a LocalCluster of 2 processes: 15-25 s; make test-slow and CI run it
 def test_dask_gives_the_process_pool_rows(tmp_path):
     pytest.importorskip("distributed")
     path = write(tmp_path, trials=20)

@@ -9,6 +9,7 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
 import test_runner_support as fake
 
 from suspension import load_results
@@ -56,7 +57,9 @@ def wait_for_runs(store: Store, count: int, proc, timeout_s: float = 60.0) -> No
 
 
 def test_kill_9_then_rerun_gives_the_complete_table(tmp_path):
-    path, proc = start(tmp_path, delay_s=0.5)
+    # 1 s a run: after the third is stored, the other 13 need ~6 s on 2 workers, far more than
+    # the poll's 50 ms before the kill, however loaded the machine (at 0.5 s it could be missed).
+    path, proc = start(tmp_path, delay_s=1.0)
     store = Store(tmp_path / "res" / "k")
     wait_for_runs(store, 3, proc)
     os.kill(proc.pid, signal.SIGKILL)
@@ -77,6 +80,7 @@ def test_kill_9_then_rerun_gives_the_complete_table(tmp_path):
     assert {i: store.read(i) for i in kept} == kept, "finished runs kept"
 
 
+@pytest.mark.slow  # its runs sleep 3 s each so that "promptly" can be told apart: 10-20 s
 def test_ctrl_c_stops_promptly_and_keeps_finished_runs(tmp_path):
     delay_s, runs, workers = 3.0, 16, 2
     _, proc = start(tmp_path, delay_s=delay_s)

@@ -29,7 +29,18 @@ def test_copy_has_the_installed_version(package_copy):
     assert code_version.digest(package_copy) == code_version.model_version()
 
 
-def test_every_reachable_module_changes_the_version(package_copy):
+#: make test edits every 4th module (and the ones named below); make test-slow edits all of them,
+#: each edit costing a digest of the whole package (~0.1 s).
+SAMPLE = [pytest.param(4, id="every-4th"), pytest.param(1, id="all", marks=pytest.mark.slow)]
+
+
+def _sample(paths, every: int, keep: tuple[str, ...], pkg: Path) -> list[Path]:
+    paths = sorted(paths)
+    return [p for i, p in enumerate(paths) if i % every == 0 or p.relative_to(pkg).as_posix() in keep]
+
+
+@pytest.mark.parametrize("every", SAMPLE)
+def test_every_reachable_module_changes_the_version(package_copy, every):
     before = code_version.digest(package_copy)
     reached = code_version.reachable(package_copy)
     rel = {p.relative_to(package_copy).as_posix() for p in reached}
@@ -37,19 +48,21 @@ def test_every_reachable_module_changes_the_version(package_copy):
     # (config/curves.py then; kinetostatics/shock_force.py and road.py now, found by the graph alone).
     assert "multibody/simulate.py" in rel and "study/worker.py" in rel and "metrics.py" in rel
     assert "kinetostatics/shock_force.py" in rel and "road.py" in rel
-    for path in reached:
+    named = ("multibody/simulate.py", "study/worker.py", "metrics.py", "kinetostatics/shock_force.py", "road.py")
+    for path in _sample(reached, every, named, package_copy):
         assert _edited(path, package_copy) != before, path
     assert code_version.digest(package_copy) == before
 
 
-def test_commands_and_analysis_do_not_change_the_version(package_copy):
+@pytest.mark.parametrize("every", SAMPLE)
+def test_commands_and_analysis_do_not_change_the_version(package_copy, every):
     before = code_version.digest(package_copy)
     rel = {p.relative_to(package_copy).as_posix() for p in code_version.files(package_copy)}
     assert not any(r.startswith(("commands/", "analysis/", "nightly/")) or r == "cli.py" for r in rel)
     others = [*package_copy.joinpath("commands").glob("*.py"), *package_copy.joinpath("analysis").glob("*.py"),
               package_copy / "cli.py"]
     assert len(others) > 5
-    for path in others:
+    for path in _sample(others, every, ("cli.py",), package_copy):
         assert _edited(path, package_copy) == before, path
 
 
