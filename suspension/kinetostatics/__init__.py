@@ -14,7 +14,6 @@ from . import eccentric, reference, statics
 from .feasibility import Feasibility, assess
 from .shock_force import HingeLaw, shock_law
 
-_SOLVERS = {"reference": reference.solve, "eccentric": eccentric.solve}
 POINTS = {"reference": ("B", "C", "A"), "eccentric": ("B", "C", "D", "E", "F", "G", "H")}
 
 
@@ -36,19 +35,40 @@ class KinematicSolution(TypedDict, total=False):
     wheel_rate_N_per_mm: np.ndarray
 
 
-def positions(params: dict, wt_mm) -> dict:
-    """Mechanism points, shock length and dl/dWO at each wheel travel (mm)."""
+#: WT half-step of the wheel rate's lever curvature in :func:`solve` (mm).
+_H_MM = 1e-3
+
+
+def travel_span_mm(params: dict) -> tuple[float, float]:
+    """The WT span a full-travel :func:`solve` follows the eccentric's branch over (mm).
+
+    Pass it as ``span_mm`` to solve a few WTs of a geometry known to close over
+    its travel (its sag, its start): they then share the full-travel solve's
+    coarse scan (``eccentric._coarse``) instead of scanning again, and a WT
+    is solved from the same coarse curve whoever asks.
+    """
+    return -_H_MM, float(params["travel.wheel_travel_mm"]) + _H_MM
+
+
+def positions(params: dict, wt_mm, span_mm: tuple[float, float] | None = None) -> dict:
+    """Mechanism points, shock length and dl/dWO at each wheel travel (mm).
+
+    ``span_mm``: the eccentric follows its branch over this WT span as well as
+    ``wt_mm``'s (see :func:`travel_span_mm`); the reference ignores it.
+    """
     wt = np.atleast_1d(np.asarray(wt_mm, dtype=float))
-    sol = _SOLVERS[params["kind"]](params, wt)
+    sol = eccentric.solve(params, wt, span_mm) if params["kind"] == "eccentric" else reference.solve(params, wt)
     sol["wt_mm"] = wt
     return sol
 
 
-def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0) -> KinematicSolution:
+def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0,
+          span_mm: tuple[float, float] | None = None) -> KinematicSolution:
     """Positions, lever ratio, shock force, wheel load and wheel rate over the travel.
 
     Returns a dict of equal-length arrays plus ``points`` (name -> (n, 2)) and
     ``extended_length_mm``. Raises InfeasibleError when the loop cannot close.
+    ``span_mm`` as in :func:`positions`.
     """
     travel = params["travel.wheel_travel_mm"]
     if wt_mm is None:
@@ -59,8 +79,8 @@ def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0) -> KinematicSolutio
     n = wt.size
     # One batched solve: the table, +-h beside it for the curvature of the lever
     # (a re-solve, so the rate does not depend on the table's grid), and WT = 0.
-    h = 1e-3
-    both = positions(params, np.concatenate([wt, wt + h, wt - h, [0.0]]))
+    h = _H_MM
+    both = positions(params, np.concatenate([wt, wt + h, wt - h, [0.0]]), span_mm)
     sol = {k: (v[:n] if isinstance(v, np.ndarray) else v) for k, v in both.items()}
     sol["points"] = {k: v[:n] for k, v in both["points"].items()}
     sol["wt_mm"] = wt
@@ -96,10 +116,13 @@ def sag_and_rate(params: dict, *, tol_rel: float = 1e-12) -> tuple[float, float]
     it inside the bracket (bisection if a step would leave it). A few solves
     instead of the dozen a bracketing root finder needs: the multibody model
     asks for the sag before every run, and its preload for the rate, which the
-    last Newton step computed anyway.
+    last Newton step computed anyway. Every solve follows the branch over the
+    full travel (:func:`travel_span_mm`), the coarse solve's span, so that the
+    eccentric scans once.
     """
     target = statics.suspension_static_load_N(params)
-    coarse = solve(params, step_mm=5.0)
+    span = travel_span_mm(params)
+    coarse = solve(params, step_mm=5.0, span_mm=span)
     wt, f = coarse["wt_mm"], coarse["wheel_load_N"] - target
     if f[0] >= 0.0:
         return 0.0, float("nan")
@@ -110,7 +133,7 @@ def sag_and_rate(params: dict, *, tol_rel: float = 1e-12) -> tuple[float, float]
     w = lo - f[i - 1] * (hi - lo) / (f[i] - f[i - 1])
     rate = float("nan")
     for _ in range(50):
-        here = solve(params, [w])
+        here = solve(params, [w], span_mm=span)
         g = float(here["wheel_load_N"][0]) - target
         rate = float(here["wheel_rate_N_per_mm"][0])
         if abs(g) <= tol_rel * target:
@@ -138,4 +161,4 @@ def check_with_curves(params: dict, step_mm: float = 1.0) -> tuple[Feasibility, 
     return assess(params, sol), sol
 
 
-__all__ = ["solve", "positions", "sag_mm", "check", "check_with_curves", "Feasibility", "HingeLaw", "shock_law", "POINTS", "statics"]
+__all__ = ["solve", "positions", "travel_span_mm", "sag_mm", "check", "check_with_curves", "Feasibility", "HingeLaw", "shock_law", "POINTS", "statics"]

@@ -20,6 +20,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .. import kinetostatics
+from ..kinetostatics import eccentric
 from ..kinetostatics.feasibility import Feasibility
 from ..kinetostatics.masses import link_properties as _link_properties
 
@@ -61,7 +62,11 @@ def _sag(params: dict) -> tuple[float, float]:
 
 
 def _positions(params: dict, wt_mm: float) -> tuple[dict, float]:
-    sol = kinetostatics.positions(params, [wt_mm])
+    # A geometry that closes over its travel is solved on the full travel's coarse curve,
+    # the one its feasibility check and sag scanned (one scan a geometry); one that does
+    # not on its own, as kinetostatics.positions would.
+    span = kinetostatics.travel_span_mm(params) if feasibility(params).feasible else None
+    sol = kinetostatics.positions(params, [wt_mm], span)
     return _frozen({k: v[0] for k, v in sol["points"].items()}), float(sol["shock_length_mm"][0])
 
 
@@ -118,3 +123,4 @@ def clear() -> None:
     """Forget every cached geometry (tests)."""
     for f in (_feasibility_c, _sag_c, _positions_c, _links_c):
         f.cache_clear()
+    eccentric.forget()
