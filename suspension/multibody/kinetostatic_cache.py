@@ -13,7 +13,6 @@ so no caller can change a cached entry. Parameters that cannot be hashed
 """
 from __future__ import annotations
 
-import copy
 from functools import lru_cache
 from typing import Any, Callable
 
@@ -23,18 +22,21 @@ from .. import kinetostatics
 from ..kinetostatics import eccentric
 from ..kinetostatics.feasibility import Feasibility
 from ..kinetostatics.masses import link_properties as _link_properties
+from ..value_keys import value_key
 
 #: Geometries kept per process (each entry is a few kB).
 MAX_GEOMETRIES = 256
 
 
 def _key(params: dict):
-    try:
-        key = tuple(sorted(params.items()))
-        hash(key)
-    except TypeError:
-        return None
-    return key
+    # By value and type, in the dict's order: the same params resolved twice come in the
+    # same order, and another order is only a miss. None (no caching) for a -0.0 or a
+    # value that is not a plain scalar.
+    return value_key(params)
+
+
+def _as_params(key) -> dict:
+    return dict(key[0])
 
 
 def _cached(compute: Callable, params: dict, cache: Callable, *extra):
@@ -72,22 +74,22 @@ def _positions(params: dict, wt_mm: float) -> tuple[dict, float]:
 
 @lru_cache(maxsize=MAX_GEOMETRIES)
 def _feasibility_c(key) -> Feasibility:
-    return _feasibility(dict(key))
+    return _feasibility(_as_params(key))
 
 
 @lru_cache(maxsize=MAX_GEOMETRIES)
 def _sag_c(key) -> tuple[float, float]:
-    return _sag(dict(key))
+    return _sag(_as_params(key))
 
 
 @lru_cache(maxsize=4 * MAX_GEOMETRIES)  # the start and full extension of each geometry, and a release point
 def _positions_c(key, wt_mm: float) -> tuple[dict, float]:
-    return _positions(dict(key), wt_mm)
+    return _positions(_as_params(key), wt_mm)
 
 
 @lru_cache(maxsize=MAX_GEOMETRIES)
 def _links_c(key) -> dict:
-    return _link_properties(dict(key))
+    return _link_properties(_as_params(key))
 
 
 # ------------------------------------------------------------ public
@@ -108,15 +110,26 @@ def wheel_rate_at_sag_N_per_mm(params: dict) -> float:
 
 
 def positions_mm(params: dict, wt_mm: float) -> tuple[dict[str, np.ndarray], float]:
-    """Mechanism points at wheel travel ``wt_mm`` in frame millimetres (name -> read-only (2,)) and the shock length [mm]."""
+    """Mechanism points at wheel travel ``wt_mm`` in frame millimetres (name -> read-only (2,)) and the shock length [mm].
+
+    ``kinetostatics.positions(params, [wt_mm], span)``, with the full travel's
+    span (``kinetostatics.travel_span_mm``) for a geometry that closes over it.
+    """
     points, length_mm = _cached(_positions, params, _positions_c, float(wt_mm))
     return dict(points), length_mm
 
 
 def link_properties(params: dict) -> dict[str, Any]:
-    """``kinetostatics.masses.link_properties(params)``, a copy."""
+    """``kinetostatics.masses.link_properties(params)``, a copy.
+
+    Copied level by level (link, its joints), not deep-copied: every value below
+    is a float, a str or a tuple, which no caller can change (a deep copy was
+    ~1 ms of every build).
+    """
     key = _key(params)
-    return _link_properties(params) if key is None else copy.deepcopy(_links_c(key))
+    if key is None:
+        return _link_properties(params)
+    return {name: {**link, "points_mm": dict(link["points_mm"])} for name, link in _links_c(key).items()}
 
 
 def clear() -> None:

@@ -25,7 +25,7 @@ def test_cached_answers_are_the_direct_ones(name):
         assert sag == kinetostatics.sag_mm(p)
         assert cache.feasibility(p) == kinetostatics.check(p)
         points, length = cache.positions_mm(p, sag)
-        direct = kinetostatics.positions(p, [sag])
+        direct = kinetostatics.positions(p, [sag], kinetostatics.travel_span_mm(p))  # a closing geometry's
         assert length == direct["shock_length_mm"][0]
         assert set(points) == set(direct["points"])
         for k, xy in points.items():
@@ -52,5 +52,9 @@ def test_cached_values_cannot_be_changed_by_a_caller():
     points["B"] = np.zeros(2)  # the dict is the caller's copy
     links = cache.link_properties(p)
     links["rod"]["mass_kg"] = -1.0
+    links["rod"]["points_mm"]["D"] = (0.0, 0.0)
+    links.pop("eccentric")
     assert cache.positions_mm(p, 30.0)[0]["B"][1] != 0.0
-    assert cache.link_properties(p)["rod"]["mass_kg"] > 0.0
+    again = cache.link_properties(p)
+    assert again["rod"]["mass_kg"] > 0.0 and again["rod"]["points_mm"]["D"] != (0.0, 0.0) and "eccentric" in again
+    assert again == link_properties(p)
