@@ -23,7 +23,7 @@ import pytest
 from suspension import kinetostatics
 from suspension.config.templates import load_suspension
 from suspension.errors import InfeasibleError
-from suspension.kinetostatics import eccentric
+from suspension.kinetostatics import eccentric, eccentric_loop, eccentric_scan
 from suspension.study import curve_records, design_check, plan
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -175,3 +175,26 @@ def test_remembered_failure_raises_the_same_error():
     with old_solver(), pytest.raises(InfeasibleError) as old:
         kinetostatics.solve(params)
     assert (old.value.reason, old.value.wt_mm) == (first.value.reason, first.value.wt_mm)
+
+
+def test_windowed_scan_gives_the_full_scans_roots_or_steps_aside():
+    """Over a box far wider than any study's: where the windowed scan answers, it is the scan's answer."""
+    base = load_suspension("eccentric").params
+    box = {"geometry.CH_mm": (50, 64), "geometry.DH_mm": (30, 42), "geometry.DE_mm": (245, 270),
+           "geometry.EF_mm": (35, 55), "geometry.FG_mm": (3, 16), "geometry.omega_deg": (60, 110)}
+    rng = np.random.default_rng(5)
+    rows = np.linspace(0.0, 170.001, 36)
+    answered = refused = 0
+    for _ in range(300):
+        loop = eccentric_loop.Loop({**base, **{k: float(rng.uniform(*b)) for k, b in box.items()}})
+        windowed = eccentric_scan.windowed_roots(loop, rows)
+        try:
+            scanned = eccentric_scan.scanned_roots(loop, rows, eccentric_loop.GRID)
+        except InfeasibleError:
+            assert windowed is None
+            refused += 1
+            continue
+        assert windowed is not None  # not a correctness requirement: the speed-up is used where the loop closes
+        assert np.abs(windowed - scanned).max() < 1e-12
+        answered += 1
+    assert answered > 50 and refused > 50
