@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import signal
 
 # ISO 2631-1 Wk (vertical) parameters: corner frequencies [Hz] and quality factors.
 _WK = {"f1": 0.4, "f2": 100.0, "f3": 12.5, "f4": 12.5, "q4": 0.63,
@@ -95,6 +94,8 @@ def wk_sos(fs_hz: float) -> np.ndarray:
     if not fs_hz > 2.0 * _WK["f2"]:
         raise ValueError(f"wk_sos: fs_hz must exceed {2 * _WK['f2']:g} Hz "
                          f"(twice the Wk band limit), got {fs_hz}")
+    from scipy import signal  # here, not at import: it brings scipy.stats (~1 s), and only comfort runs filter
+
     rows = []
     for b, a, f_warp in _wk_sections():
         # bilinear(fs=F) maps s = 2F (z-1)/(z+1); this F makes f_warp map onto itself.
@@ -115,6 +116,8 @@ def wk_filter(a, fs_hz: float) -> np.ndarray:
     fs_hz : float
         Sampling rate [Hz]; must exceed 200 Hz (the filter band ends at 100 Hz).
     """
+    from scipy import signal  # see wk_sos
+
     return signal.sosfilt(wk_sos(fs_hz), np.asarray(a, dtype=float))
 
 

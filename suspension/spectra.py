@@ -9,7 +9,6 @@ signals can be re-analysed without Exudyn.
 from __future__ import annotations
 
 import numpy as np
-from scipy import signal
 
 #: Signals with a spectrum, and the part each one belongs to.
 SPECTRUM_SIGNALS = {"frame_ay_ms2": "frame", "wheel_ay_ms2": "wheel"}
@@ -46,6 +45,8 @@ def acceleration_psd(signals: dict, *, segment_s: float = SEGMENT_S, f_max_hz: f
         [(m/s^2)^2/Hz, one-sided: its integral over f is the variance].
         Empty columns when the run has none of the signals.
     """
+    from scipy import signal  # here, not at import: it brings scipy.stats (~1 s a worker), and few studies ask
+
     t = np.asarray(signals["t_s"], dtype=float)
     if t.ndim != 1 or t.size < 16:
         raise ValueError(f"acceleration_psd: need a 1-D t_s with >= 16 samples, got shape {t.shape}")

@@ -10,6 +10,7 @@ from typing import TypedDict, cast
 import numpy as np
 
 from ..errors import InfeasibleError
+from ..value_keys import value_key
 from . import eccentric, reference, statics
 from .feasibility import Feasibility, assess
 from .shock_force import HingeLaw, shock_law
@@ -37,6 +38,9 @@ class KinematicSolution(TypedDict, total=False):
 
 #: WT half-step of the wheel rate's lever curvature in :func:`solve` (mm).
 _H_MM = 1e-3
+#: Sags remembered per process (:func:`sag_and_rate`).
+MEMO_SAGS = 1024
+_SAGS: dict = {}
 
 
 def travel_span_mm(params: dict) -> tuple[float, float]:
@@ -119,7 +123,23 @@ def sag_and_rate(params: dict, *, tol_rel: float = 1e-12) -> tuple[float, float]
     last Newton step computed anyway. Every solve follows the branch over the
     full travel (:func:`travel_span_mm`), the coarse solve's span, so that the
     eccentric scans once.
+
+    Remembered by value per process (the study pre-pass's wheel columns and
+    the run after it ask for the same sag, see ``study.worker_prepass``); a
+    remembered answer is what the same params computed.
     """
+    key = value_key(params)
+    if key is None:
+        return _sag_and_rate(params, tol_rel)
+    key = (key, tol_rel)
+    if key not in _SAGS:
+        if len(_SAGS) >= MEMO_SAGS:
+            _SAGS.clear()
+        _SAGS[key] = _sag_and_rate(params, tol_rel)
+    return _SAGS[key]
+
+
+def _sag_and_rate(params: dict, tol_rel: float) -> tuple[float, float]:
     target = statics.suspension_static_load_N(params)
     span = travel_span_mm(params)
     coarse = solve(params, step_mm=5.0, span_mm=span)
@@ -144,6 +164,12 @@ def sag_and_rate(params: dict, *, tol_rel: float = 1e-12) -> tuple[float, float]
     return float(w), rate
 
 
+def forget() -> None:
+    """Forget every remembered sag and coarse curve (tests, benchmarks of a first solve)."""
+    _SAGS.clear()
+    eccentric.forget()
+
+
 def check(params: dict, step_mm: float = 1.0) -> Feasibility:
     """Feasibility over the whole travel, never raising: the study pre-pass."""
     return check_with_curves(params, step_mm)[0]
@@ -161,4 +187,4 @@ def check_with_curves(params: dict, step_mm: float = 1.0) -> tuple[Feasibility, 
     return assess(params, sol), sol
 
 
-__all__ = ["solve", "positions", "travel_span_mm", "sag_mm", "check", "check_with_curves", "Feasibility", "HingeLaw", "shock_law", "POINTS", "statics"]
+__all__ = ["solve", "positions", "travel_span_mm", "forget", "sag_mm", "check", "check_with_curves", "Feasibility", "HingeLaw", "shock_law", "POINTS", "statics"]

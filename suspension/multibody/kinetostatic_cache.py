@@ -19,7 +19,6 @@ from typing import Any, Callable
 import numpy as np
 
 from .. import kinetostatics
-from ..kinetostatics import eccentric
 from ..kinetostatics.feasibility import Feasibility
 from ..kinetostatics.masses import link_properties as _link_properties
 from ..value_keys import value_key
@@ -136,4 +135,4 @@ def clear() -> None:
     """Forget every cached geometry (tests)."""
     for f in (_feasibility_c, _sag_c, _positions_c, _links_c):
         f.cache_clear()
-    eccentric.forget()
+    kinetostatics.forget()

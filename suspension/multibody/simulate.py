@@ -10,7 +10,6 @@ import math
 
 import numpy as np
 import exudyn as exu
-from scipy.optimize import brentq
 
 from .. import kinetostatics
 from ..config.runspec import RunSpec
@@ -55,6 +54,8 @@ def static_sweep(spec: RunSpec) -> dict:
     out-of-balance torque of shock force against axle load -- is driven to zero
     by a bracketing root finder over the travel.
     """
+    from scipy.optimize import brentq  # here, not at import: only this scenario needs it (~0.5 s a worker)
+
     p = spec["params"]
     travel = p["travel.wheel_travel_mm"]
     wt_start = 0.5 * travel  # built mid-travel, away from the kinetostatic answer

@@ -23,6 +23,7 @@ from ..errors import UsageError
 from ..safe_io import check_name
 from ..folders import user_folder
 from . import code_version, design_check, executors, plan as plans, plan_cache, prepass, spec_codec, wheel_columns
+from . import worker_prepass
 from .progress import Progress
 from .spool import Spool
 from .store import Store
@@ -128,8 +129,8 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     if plan is None:
         plan, seen = PlanColumns(factors), set()
         solved: dict = {}
-        geometries, wheel = prepass.Geometries(), wheel_columns.Cache()
-        kits: dict = {}  # each kit's stored texts, geometry and wheel columns (_spooled)
+        wheel = wheel_columns.Cache()
+        kits: dict = {}  # each kit's stored texts (_spooled)
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
@@ -140,10 +141,10 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                 seen.add(rid)
                 if needs(rid):
                     todo += 1
-                    spool.put(_spooled(row, store, geometries, wheel, kits))
+                    spool.put(_spooled(row, store, wheel, kits))
                 elif rid not in have_curves and stored[rid][0] != "infeasible":
                     prepass.fill_curve(store, rid, row, solved)
-        del seen, solved, geometries, wheel, kits
+        del seen, solved, wheel, kits
         if inputs is not None:
             plan_fp = plan_cache.save(store, study, simulate, plan, inputs | files)
     del stored
@@ -155,7 +156,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         if todo:
             # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
             pool.start(simulate, todo)
-        inflight: dict = {}  # (stored spec, wheel) of the runs handed out and not yet back: a few per worker
+        inflight: dict = {}  # the stored spec of each run handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
         results = pool.run(tasks) if todo else iter(())
         for record in results:
@@ -163,7 +164,8 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
                 refused = record["error"]
                 results.close()  # stops the executor; what finished is stored
                 break
-            batch.add(record, *inflight.pop(record["run_id"], (None, {})))
+            blob = inflight.pop(record["run_id"], None)
+            batch.add(record, blob, _prepass_outputs(record, blob, store))
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -229,70 +231,71 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
     """The second pass, over the spooled rows: tasks for the pool, decided rows stored on the way.
 
     ``outputs`` is ``(timeseries, spectra)``: what each worker sends back besides the metrics.
+    Each task judges its geometry on its worker before simulating it (``prepass``,
+    :mod:`.worker_prepass`): the pre-pass runs in parallel, and the progress counts it.
     """
     timeseries, spectra = outputs
     expect = code_version.versions()
-    judged: dict = {}
     wired: dict = {}  # the joined parts' text by the stored header (spec_codec.wire)
     for row in spool:
         stub: Task = {"run_id": row["run_id"]}
-        blob, wheel = row["spec_blob"], row["wheel"]
+        blob = row["spec_blob"]
         if row["status"]:
-            batch.add(base_record(stub, row["status"], row["error"]), blob, wheel)
+            batch.add(base_record(stub, row["status"], row["error"]), blob, row["wheel"])
             continue
-        if len(judged) > plans.PLAN_CACHE:
-            judged.clear()
-        verdict = prepass.judge(row, store, judged)
-        if verdict is not None:
-            batch.add(base_record(stub, "infeasible", verdict), blob, wheel)
-            continue
-        inflight[row["run_id"]] = (blob, wheel)
+        inflight[row["run_id"]] = blob
         # The spec's JSON text, from its stored form: the worker decodes it (the driver would spend ~0.1 ms a run).
         yield {"run_id": row["run_id"], "spec_blob": spec_codec.wire(blob, store.part_text, wired), "expect": expect,
-               "simulate": simulate,
+               "simulate": simulate, "prepass": True,
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
 
-def _spooled(row: dict, store: Store, geometries: prepass.Geometries, wheel: wheel_columns.Cache,
-             kits: dict) -> dict:
-    """What pass 2 needs of a planned row: the spec in the form the index stores, geometry and wheel columns.
+def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
+    """Store a returned run's curves; its wheel columns (for :meth:`_Batch.add`).
+
+    A worker sends both with every record it makes (:func:`.worker.execute`); a
+    record made without it (a timeout, a dead worker) gets them here, from its
+    spec, as the driver computed them before the pre-pass moved to the workers:
+    then an infeasible geometry makes the row infeasible, as it always did.
+    """
+    if "curve" not in record and record["status"] != "infeasible" and blob is not None:
+        pre = worker_prepass.run(spec_codec.decode(spec_codec.wire(blob, store.part_text)))
+        if pre["reason"] is not None:
+            record.update(status="infeasible", error=pre["reason"], wall_s=0.0)
+        record["curve"], record["wheel"] = pre["curve"], pre["wheel"]
+    curve = record.pop("curve", None)
+    if curve is not None:
+        store.write_curves(record["run_id"], curve)
+    return record.pop("wheel", {})
+
+
+def _spooled(row: dict, store: Store, wheel: wheel_columns.Cache, kits: dict) -> dict:
+    """What pass 2 needs of a planned row: the spec in the form the index stores, and a decided row's wheel columns.
 
     The spec is split once, here (.spec_codec): its parts go to the store
     (committed before any record that refers to them), the index stores the
     rest as it is, and the worker is sent the JSON text both make, so pass 2
-    never decodes a spec. The
-    geometry is named by a short digest (:class:`.prepass.Geometries`), so that pass 2
-    judges each geometry once without the params; the wheel columns are
-    computed here, once per distinct suspension (.wheel_columns). ``kits``: the
+    never decodes a spec. A row to run gets its geometry judged and its wheel
+    columns on its worker (:mod:`.worker_prepass`); a row decided here (a
+    ``status`` from the plan) gets its wheel columns here. ``kits``: the
     stored texts of the plan's suspension kits (the row's ``kit``), by the kit
     object (kept alive in the entry, so its id is not reused while remembered).
     """
     spec, kit = row["spec"], row.get("kit")
-    params = row["params"] if spec is None else spec["params"]
     blob = None
     if kit is not None and spec is not None:
-        # The kit's texts, geometry name and wheel columns: its params, curve and tire are the spec's.
         hit = kits.get(id(kit))
         if hit is None or hit[0] is not kit:
             if len(kits) > plans.PLAN_CACHE:
                 kits.clear()
-            name = geometries.key(params)
-            hit = kits[id(kit)] = (kit, spec_codec.entry_texts(kit), name, params if geometries.new else None,
-                                   wheel.of(spec))
-            first = True
-        else:
-            first = False
-        _, known, geometry, new_params, wheel_cols = hit
-        blob, parts = spec_codec.split(spec, known)
+            hit = kits[id(kit)] = (kit, spec_codec.entry_texts(kit))
+        blob, parts = spec_codec.split(spec, hit[1])
         store.write_parts(parts)
-        return {"run_id": row["run_id"], "status": row["status"], "error": row["error"], "spec_blob": blob,
-                "geometry": geometry, "params": new_params if first else None, "wheel": wheel_cols}
-    if spec is not None:
+    elif spec is not None:
         blob, parts = spec_codec.split(spec)
         store.write_parts(parts)
     return {"run_id": row["run_id"], "status": row["status"], "error": row["error"], "spec_blob": blob,
-            "geometry": geometries.key(params), "params": params if geometries.new else None,
-            "wheel": wheel.of(spec)}
+            "wheel": wheel.of(spec) if row["status"] else {}}
 
 
 def _tables(study, store: Store, plan, factors, outputs: tuple[bool, bool], plan_fp: str | None):

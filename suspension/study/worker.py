@@ -48,6 +48,7 @@ class Task(_TaskRequired, total=False):
     simulate: str | None            # "module:function"; None = the model
     timeseries: bool
     timeout_s: float | None
+    prepass: bool                   # judge the geometry first (.worker_prepass): a study's runs
 
 
 class _RecordRequired(TypedDict):
@@ -68,7 +69,8 @@ class RunRecord(_RecordRequired, total=False):
     spectra: dict[str, Any]         # f_hz and Welch PSDs of frame and wheel acceleration, when asked for
     spec: RunSpec                   # added by the store
     timeout_s: float | None         # the limit the run ran under (a timeout re-runs when it is raised)
-    wheel: dict[str, float]         # wheel-referenced columns at sag (study.wheel_columns), added by the driver
+    wheel: dict[str, float]         # wheel-referenced columns at sag (study.wheel_columns), from the pre-pass
+    curve: dict[str, Any] | None    # the kinetostatic curves (.curve_records), from the pre-pass
     _rss_mb: float                  # the worker's memory after the run (process pool), read by the pool
 
 
@@ -101,21 +103,39 @@ def base_record(task: Task, status: str, error: str = "", wall_s: float = 0.0) -
 
 
 def execute(task: Task) -> RunRecord:
-    """Run ``task`` and return its record; never raises for a run's own failure."""
+    """Run ``task`` and return its record; never raises for a run's own failure.
+
+    With ``task["prepass"]`` the geometry is judged first (:mod:`.worker_prepass`):
+    an infeasible one is a record without a simulation (``wall_s`` 0), and every
+    other record carries the pre-pass's ``curve`` and ``wheel`` columns.
+    """
     why = code_version.mismatch(task["expect"])
     if why:
         return base_record(task, "refused", f"{socket.gethostname()}: {why}")
     from ..errors import InfeasibleError
 
+    extra: dict = {}
+    try:
+        spec = task["spec"] if "spec" in task else spec_codec.decode(task["spec_blob"])
+        if task.get("prepass"):
+            from . import worker_prepass
+
+            pre = worker_prepass.run(spec)
+            if pre["reason"] is not None:
+                return base_record(task, "infeasible", pre["reason"])
+            extra = {"curve": pre["curve"], "wheel": pre["wheel"]}
+    except Exception as err:  # noqa: BLE001 -- as a run's failure below
+        return base_record(task, "failed", _error_text(err))
     start = time.perf_counter()
     try:
         simulate = load_callable(task.get("simulate") or DEFAULT_SIMULATE)
-        out = simulate(task["spec"] if "spec" in task else spec_codec.decode(task["spec_blob"]))
+        out = simulate(spec)
     except InfeasibleError as err:
-        return base_record(task, "infeasible", err.reason, time.perf_counter() - start)
+        return {**base_record(task, "infeasible", err.reason, time.perf_counter() - start), **extra}
     except Exception as err:  # a run's failure is data, not a crash of the study
-        return base_record(task, "failed", _error_text(err), time.perf_counter() - start)
+        return {**base_record(task, "failed", _error_text(err), time.perf_counter() - start), **extra}
     record = base_record(task, "ok", "", time.perf_counter() - start)
+    record.update(extra)
     record["metrics"] = {str(k): _plain_float(v) for k, v in (out.get("metrics") or {}).items()}
     record["static"] = {str(k): _plain_float(v) for k, v in (out.get("static") or {}).items()
                         if isinstance(v, (int, float, np.floating, np.integer))}

@@ -49,10 +49,12 @@ def old_solver():
     """kinetostatics with the 2026-12-22 eccentric solver in place of today's."""
     today = eccentric.solve
     eccentric.solve = lambda p, wt, span_mm=None: frozen.solve(p, wt)
+    kinetostatics.forget()  # no remembered sag of either solver crosses over
     try:
         yield
     finally:
         eccentric.solve = today
+        kinetostatics.forget()
 
 
 def _agree(params: dict, step_mm: float = 1.0) -> None:
@@ -154,10 +156,10 @@ def test_point_solves_on_the_travel_span_agree_with_their_own():
 
 def test_remembered_scan_is_the_computed_one():
     params = {**load_suspension("eccentric").params, "geometry.FG_mm": 8.71}
-    eccentric.forget()
+    kinetostatics.forget()
     first = kinetostatics.solve(params)
     again = kinetostatics.solve(params)  # from the memo
-    eccentric.forget()
+    kinetostatics.forget()
     fresh = kinetostatics.solve(params)
     for sol in (again, fresh):
         assert np.array_equal(sol["wheel_load_N"], first["wheel_load_N"])
@@ -166,7 +168,7 @@ def test_remembered_scan_is_the_computed_one():
 
 def test_remembered_failure_raises_the_same_error():
     params = {**load_suspension("eccentric").params, "geometry.DE_mm": 240.0}
-    eccentric.forget()
+    kinetostatics.forget()
     with pytest.raises(InfeasibleError) as first:
         kinetostatics.solve(params)
     with pytest.raises(InfeasibleError) as again:

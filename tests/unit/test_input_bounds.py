@@ -87,7 +87,7 @@ def _fake_model(monkeypatch):
     """The serial executor runs in this process: a stand-in simulate keeps these tests fast."""
     monkeypatch.setattr("suspension.study.worker.load_callable",
                         lambda target: lambda spec: {"metrics": {"sag_mm": 1.0}, "static": {}})
-    monkeypatch.setattr("suspension.study.prepass.judge", lambda *a, **k: None)
+    monkeypatch.setattr("suspension.study.worker_prepass.run", lambda spec: {"reason": None, "curve": None, "wheel": {}})
 
 
 def test_read_only_results_folder(tmp_path, capsys, monkeypatch):

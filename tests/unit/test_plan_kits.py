@@ -37,8 +37,11 @@ design:
 #: sha256 of the 128 run_ids (one a line, plan order) this study gets with the model and Exudyn
 #: versions below: the ids a finished study is cached under. First main's (a5d1d67, before kits:
 #: 0610a3b1...); since 36cc69b every spec carries solver.tail_step_s, a new default, so every id
-#: changed once, checked against the plain definition by the next test.
-MAIN_IDS_SHA256 = "f4e022db1ec9d2051a00c48075492231c80038d9ddb0a1025e1cf5f7bd657a3c"
+#: changed once, checked against the plain definition by the next test. Issue 24's eccentric
+#: solver (analytic slopes, not complex steps) moved the eccentric's sag and lever ratio in their
+#: last bits (~2e-15 relative), hence the damper.match: wheel factor of the 32 eccentric specs
+#: (1.0787430268294989 -> ...5013 at FG 8.8, 1.077730818305066 -> ...0684 at FG 9.4) and their ids.
+MAIN_IDS_SHA256 = "bc508474de4d02a75a7bd6452f898c69132388356ab9c04cfd0b0326a2b0ef9d"
 
 
 def _plain_run_id(spec: dict, simulate=None) -> str:

@@ -1,0 +1,54 @@
+"""The study pre-pass where the runs run: each task's geometry judged on its worker, before its simulation.
+
+A study's kinetostatic pre-pass (can the geometry move over its travel, its
+stored curves, its wheel-referenced columns) used to be a serial loop in the
+driver: ~25 ms a geometry, one core, before the first run finished. Here it
+is part of the task (``task["prepass"]``, :func:`.worker.execute`), so it runs
+in parallel wherever the executor puts the run, and the progress and its ETA
+count it. The verdict and the curve are :func:`.curve_records.judged_curve`'s
+and the wheel columns :func:`.wheel_columns.of_spec`'s, as the driver
+computed them: rows keep their statuses, reasons and numbers.
+
+Each worker process remembers its answers by value (a sweep over speed or
+road sends one geometry many times), bounded, and the kinetostatics below
+remembers its coarse scan and sag (``kinetostatics.eccentric``,
+``kinetostatics.sag_and_rate``), so the run that follows its check starts from
+the check's solve instead of its own.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+from ..value_keys import value_key
+from . import curve_records, wheel_columns
+
+#: Geometries remembered per worker process.
+MAX_GEOMETRIES = 4096
+
+_judged: dict = {}
+_wheel = wheel_columns.Cache()
+
+
+def judged(params: dict) -> tuple[str | None, dict | None]:
+    """:func:`.curve_records.judged_curve` of ``params``, remembered by value in this process."""
+    key = value_key(params)
+    if key is None:
+        return curve_records.judged_curve(params)
+    hit = _judged.get(key)
+    if hit is None:
+        if len(_judged) >= MAX_GEOMETRIES:
+            _judged.clear()
+        hit = _judged[key] = curve_records.judged_curve(params)
+    return hit
+
+
+def run(spec: dict) -> dict[str, Any]:
+    """The pre-pass of one run spec: ``reason`` (why it cannot move, or None), ``curve`` and ``wheel``.
+
+    ``curve`` is the stored form (None when infeasible or not finite) and
+    ``wheel`` the row's wheel-referenced columns ({} when infeasible).
+    """
+    reason, curve = judged(spec["params"])
+    if reason is not None:
+        return {"reason": reason, "curve": None, "wheel": {}}
+    return {"reason": None, "curve": curve, "wheel": _wheel.of(spec)}
