@@ -10,18 +10,32 @@ length for each wheel ordinate; everything else follows explicitly.
 Convention: E lies omega counter-clockwise from G about F (seen with x forward,
 y up). ``geometry.branch`` picks the assembly closure by the sign of the
 transmission: +1 when the rod's pull on E turns the eccentric counter-clockwise.
+
+How :func:`solve` finds psi (issue 24: ~1 ms a geometry instead of ~7 ms,
+the same answers): a scan of the rod-length residual over 721 angles at coarse
+wheel travels 5 mm apart brackets every closure, the branch's root is followed
+from full extension, and Newton refines every requested travel from the coarse
+curve. The residual, its psi-derivative and the lever's derivatives are written
+out by hand on plain float arrays (``eccentric_loop.Loop``) instead of the point
+dictionaries and complex steps of :func:`points`, which stay as the readable
+definition (and the loop margin's). The scan and the following are unchanged,
+so the verdict on a geometry is the one the 2026-12-22 solver gave
+(``tests/frozen_eccentric_scan.py`` holds that solver; the tests compare).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from ..errors import InfeasibleError
-from .swingarm import axle_mm, complex_step, cross, norm, rotate_with_arm
+from ..value_keys import negative_zero
+from .eccentric_loop import Loop, newton
+from .eccentric_scan import branch_roots
+from .swingarm import axle_mm, cross, norm, rotate_with_arm
 
-_NEWTON_TOL_RAD = 1e-13
 _COARSE_STEP_MM = 5.0
-_SCAN_POINTS = 721
-_MAX_JUMP_RAD = np.deg2rad(20.0)
+#: Coarse curves remembered per process (a few hundred bytes each; see :func:`_coarse`).
+MEMO_SPANS = 256
+_MEMO: dict = {}
 
 
 def points(p: dict, wo_mm, psi):
@@ -44,98 +58,120 @@ def closure(p, wo_mm, psi):
     return norm(pts["E"] - pts["D"]) - p["geometry.DE_mm"]
 
 
-def _length(p, wo_mm, psi):
-    """Shock length C-G, eye to eye."""
-    pts = points(p, wo_mm, psi)
-    return norm(pts["G"] - pts["C"])
-
-
 def sin_transmission(p, pts):
     """sin of the angle between the crank FE and the rod ED, signed."""
     return cross(pts["E"] - pts["F"], pts["D"] - pts["E"]) / (p["geometry.EF_mm"] * p["geometry.DE_mm"])
 
 
-def _branch_roots(p, wt_c, psi_grid):
-    """Closure roots on the template's branch at each coarse WT, followed in WT.
-
-    One vectorised evaluation of the residual over (WT, psi) brackets every
-    closure; among those with the branch's transmission sign we follow the one
-    nearest the previous WT's. Cheaper than sequential continuation and it
-    finds the extended assembly the same way as every other position.
-    """
-    wo = p["travel.wo_extended_mm"] + wt_c
-    res = closure(p, wo[:, None], psi_grid[None, :])
-    rows, k = np.nonzero(np.sign(res[:, :-1]) * np.sign(res[:, 1:]) < 0)
-    r0, r1 = res[rows, k], res[rows, k + 1]
-    cand = psi_grid[k] - r0 * (psi_grid[k + 1] - psi_grid[k]) / (r1 - r0)
-    branch = p["geometry.branch"]
-    on_branch = np.sign(sin_transmission(p, points(p, wo[rows], cand))) == branch
-    psi = np.empty(wt_c.size)
-    for i in range(wt_c.size):
-        here = cand[(rows == i) & on_branch]
-        if not here.size:
-            closes = np.any(rows == i)
-            reason = (f"no closure on assembly branch {branch:+d}" if closes and i == 0
-                      else "the eccentric loop does not close")
-            raise InfeasibleError(reason, float(wt_c[i]))
-        if i == 0:
-            psi[i] = here[0]
-            continue
-        gap = np.angle(np.exp(1j * (here - psi[i - 1])))
-        j = int(np.argmin(np.abs(gap)))
-        if abs(gap[j]) > _MAX_JUMP_RAD:
-            raise InfeasibleError("the loop passes a dead point (branch change)", float(wt_c[i]))
-        psi[i] = psi[i - 1] + gap[j]
-    return psi
-
-
-def _newton(p, wo, psi, iterations=30):
-    """Vectorised Newton on the closure; returns (psi, converged mask)."""
-    for _ in range(iterations):
-        r = closure(p, wo, psi)
-        dr = complex_step(lambda x: closure(p, wo, x), psi)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step = r / dr
-        step = np.where(np.isfinite(step), np.clip(step, -0.2, 0.2), 0.0)
-        psi = psi - step
-        if np.all(np.abs(step) < _NEWTON_TOL_RAD):
-            break
-    ok = np.abs(closure(p, wo, psi)) < 1e-9
-    return psi, ok & np.isfinite(psi)
-
-
-def solve(p: dict, wt_mm: np.ndarray) -> dict:
-    """Points, shock length C-G and dl/dWO over ``wt_mm`` (see kinetostatics.solve)."""
-    wt = np.asarray(wt_mm, dtype=float)
-    wo = p["travel.wo_extended_mm"] + wt
-    lo, hi = float(min(wt.min(), 0.0)), float(max(wt.max(), 0.0))
+def _coarse_rows(loop: Loop, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
+    """The branch's psi at coarse WTs from ``lo`` to ``hi`` (mm, lo <= 0 <= hi)."""
     # Coarse rows start at full extension so the branch is picked where the template defines it.
     up = np.linspace(0.0, hi, max(2, int(np.ceil(hi / _COARSE_STEP_MM)) + 1))
     down = np.linspace(0.0, lo, max(2, int(np.ceil(-lo / _COARSE_STEP_MM)) + 1))[1:] if lo < 0 else np.empty(0)
-    grid = np.linspace(-np.pi, np.pi, _SCAN_POINTS)
-    psi_up = _branch_roots(p, up, grid)
-    wt_c, psi_c = up, psi_up
-    if down.size:
-        psi_dn = _branch_roots(p, np.concatenate([[0.0], down]), grid)[1:]
-        wt_c, psi_c = np.concatenate([down[::-1], up]), np.concatenate([psi_dn[::-1], psi_up])
-    psi, ok = _newton(p, wo, np.interp(wt, wt_c, psi_c))
+    psi_up = branch_roots(loop, up)
+    if not down.size:
+        return up, psi_up
+    psi_dn = branch_roots(loop, np.concatenate([[0.0], down]), first=float(psi_up[0]))[1:]
+    return np.concatenate([down[::-1], up]), np.concatenate([psi_dn[::-1], psi_up])
+
+
+def _seeds(loop: Loop, lo: float, hi: float) -> tuple:
+    """Newton's start over the span: (coarse WT, psi there, dpsi/dWT there or None).
+
+    The coarse roots refined and their slopes (implicit function: dpsi/dWO =
+    -(dr/dWO) / (dr/dpsi)) make a cubic Hermite start that Newton finishes in
+    one or two steps instead of four or five from the bracketing's linear
+    interpolation; both converge to the same root. Where a coarse root does
+    not refine on the branch, the linear start of the scan is kept.
+    """
+    wt_c, psi_c = _coarse_rows(loop, lo, hi)
+    cx, cy, dcx, dcy = loop.c(loop.wo0 + wt_c)
+    psi_r, s, ok = newton(loop, cx, cy, psi_c)
+    if not (np.all(ok) and np.all(np.sign(loop.sin_transmission(s)) == loop.branch)):
+        return wt_c, psi_c, None
+    return wt_c, psi_r, -loop.d_residual_dwo(s, dcx, dcy) / s["slope"]
+
+
+def _start(seeds: tuple, wt: np.ndarray) -> np.ndarray:
+    wt_c, psi_c, slope = seeds
+    if slope is None:
+        return np.interp(wt, wt_c, psi_c)
+    j = np.clip(np.searchsorted(wt_c, wt) - 1, 0, wt_c.size - 2)
+    h = wt_c[j + 1] - wt_c[j]
+    t = np.divide(wt - wt_c[j], h, out=np.zeros_like(wt), where=h > 0)  # the span [0, 0] has two rows at 0
+    t2, t3 = t * t, t * t * t
+    return ((2 * t3 - 3 * t2 + 1) * psi_c[j] + (t3 - 2 * t2 + t) * h * slope[j]
+            + (3 * t2 - 2 * t3) * psi_c[j + 1] + (t3 - t2) * h * slope[j + 1])
+
+
+def _coarse(loop: Loop, lo: float, hi: float) -> tuple:
+    """:func:`_seeds`, remembered by value: the scan is most of a solve.
+
+    The feasibility check, the sag's solves, the stored curves and the run's
+    start positions of one geometry all ask for the same span (see
+    ``kinetostatics.travel_span_mm``), so they share one scan. An entry is what
+    the same numbers computed (the key holds every input of the scan), so a
+    remembered answer is the computed one, bit for bit; a closure that fails is
+    remembered too, as its error.
+    """
+    key = loop.key + (float(lo), float(hi))
+    if negative_zero(key):  # -0.0 equals 0.0 as a key, yet may round otherwise
+        return _seeds(loop, lo, hi)
+    hit = _MEMO.get(key)
+    if hit is None:
+        try:
+            hit = _seeds(loop, lo, hi)
+        except InfeasibleError as err:
+            hit = (None, err.reason, err.wt_mm)
+        else:
+            for a in hit:
+                if a is not None:
+                    a.flags.writeable = False
+        if len(_MEMO) >= MEMO_SPANS:
+            _MEMO.clear()
+        _MEMO[key] = hit
+    if hit[0] is None:
+        raise InfeasibleError(hit[1], hit[2])
+    return hit
+
+
+def forget() -> None:
+    """Forget every remembered coarse curve (tests, benchmarks of a first solve)."""
+    _MEMO.clear()
+
+
+def solve(p: dict, wt_mm: np.ndarray, span_mm: tuple[float, float] | None = None) -> dict:
+    """Points, shock length C-G and dl/dWO over ``wt_mm`` (see kinetostatics.solve).
+
+    The branch is followed on coarse rows from full extension over ``span_mm``
+    (widened to cover ``wt_mm``; default: ``wt_mm``'s own range).
+    """
+    loop = Loop(p)
+    wt = np.asarray(wt_mm, dtype=float)
+    wo = loop.wo0 + wt
+    lo, hi = span_mm if span_mm is not None else (0.0, 0.0)
+    seeds = _coarse(loop, float(min(wt.min(), lo, 0.0)), float(max(wt.max(), hi, 0.0)))
+    cx, cy, dcx, dcy = loop.c(wo)
+    psi, s, ok = newton(loop, cx, cy, _start(seeds, wt))
     if not np.all(ok):
         raise InfeasibleError("the eccentric loop does not close", float(wt[~ok][0]))
-    pts = points(p, wo, psi)
-    sin_mu = sin_transmission(p, pts)
-    if np.any(np.sign(sin_mu) != p["geometry.branch"]):
+    sin_mu = loop.sin_transmission(s)
+    if np.any(np.sign(sin_mu) != loop.branch):
         raise InfeasibleError("the loop passes a dead point (branch change)",
-                              float(wt[np.sign(sin_mu) != p["geometry.branch"]][0]))
-    d_dwo = complex_step(lambda w: closure(p, w, psi), wo)
-    d_dpsi = complex_step(lambda x: closure(p, wo, x), psi)
-    l_dwo = complex_step(lambda w: _length(p, w, psi), wo)
-    l_dpsi = complex_step(lambda x: _length(p, wo, x), psi)
-    pts["B"] = axle_mm(p["swingarm.length_mm"], wo)
+                              float(wt[np.sign(sin_mu) != loop.branch][0]))
+    ux, uy, length = s["ux"], s["uy"], s["length"]
+    l_dwo = -(ux * dcx + uy * dcy)
+    l_dpsi = ux * s["dgx"] + uy * s["dgy"]
+    c = np.stack([cx, cy], axis=-1)
+    f = np.array([loop.fx, loop.fy])
+    pts = {"C": c, "D": np.stack([s["dx"], s["dy"]], axis=-1), "E": np.stack([s["ex"], s["ey"]], axis=-1),
+           "F": np.broadcast_to(f, c.shape), "G": np.stack([s["gx"], s["gy"]], axis=-1),
+           "H": c + loop.ch * np.stack([ux, uy], axis=-1), "B": axle_mm(loop.arm, wo)}
     return {
         "wo_mm": wo,
         "points": pts,
         "psi_rad": psi,
-        "shock_length_mm": norm(pts["G"] - pts["C"]),
-        "dl_dwo": l_dwo - l_dpsi * d_dwo / d_dpsi,
+        "shock_length_mm": length,
+        "dl_dwo": l_dwo - l_dpsi * loop.d_residual_dwo(s, dcx, dcy) / s["slope"],
         "transmission_deg": np.rad2deg(np.arcsin(np.clip(np.abs(sin_mu), 0, 1))),
     }
