@@ -24,12 +24,15 @@ never built from it.
 """
 from __future__ import annotations
 
+import functools
 import json
 import math
+import os
 import sqlite3
 import zlib
 from typing import Sequence
 
+from ..errors import UsageError
 from . import spec_codec
 
 FILE = "index.sqlite"
@@ -52,8 +55,71 @@ CREATE TABLE IF NOT EXISTS spec_parts (digest TEXT PRIMARY KEY, text TEXT NOT NU
 """
 
 
+#: How long (s) opening the index, and the run's last commit, wait for another process's lock.
+LOCK_WAIT_S = 30.0
+#: How long a commit in the middle of a run waits before keeping its records for the next try.
+COMMIT_WAIT_S = 1.0
+#: The ``runs`` table's columns, in order: any other schema is damage (:meth:`RunIndex.damage`).
+RUN_COLUMNS = ("run_id", "status", "error", "wall_s", "timeout_s", "metrics", "static", "host", "pid", "spec",
+               "wheel")
+#: meta keys the store parses: a whole number, JSON texts (the others are fingerprints, compared as text).
+INTEGER_META = ("generation",)
+JSON_META = ("plan_inputs", "plan_factors")
+
+
 class CorruptIndex(Exception):
     """The index file cannot be read as an SQLite database."""
+
+
+class IndexLocked(UsageError):
+    """Another process holds a lock on the index: not damage, never quarantined (exit 2)."""
+
+
+def is_lock_error(err: BaseException) -> bool:
+    """Whether an SQLite error is "database is locked" / "busy": another holder, not damage."""
+    if not isinstance(err, sqlite3.OperationalError):
+        return False
+    code = getattr(err, "sqlite_errorcode", None)
+    if code is not None:
+        return code & 0xFF in (5, 6)  # SQLITE_BUSY, SQLITE_LOCKED (and their extended codes)
+    text = str(err).lower()
+    return "locked" in text or "busy" in text
+
+
+def lock_holders(path) -> list[str]:
+    """Other processes with the index (or its WAL side files) open, as ``pid N (command)``; [] if unknown.
+
+    Read from ``/proc/*/fd`` (Linux); a process of another user is not visible
+    without privileges, so an empty list means "unknown", not "none".
+    """
+    target = os.path.realpath(str(path))
+    names = {target, target + "-wal", target + "-shm", target + "-journal"}
+    found = []
+    try:
+        pids = [p for p in os.listdir("/proc") if p.isdigit() and int(p) != os.getpid()]
+    except OSError:
+        return []
+    for pid in pids:
+        try:
+            fds = os.listdir(f"/proc/{pid}/fd")
+            if not any(os.readlink(f"/proc/{pid}/fd/{fd}") in names for fd in fds):
+                continue
+            with open(f"/proc/{pid}/cmdline", "rb") as fh:
+                cmd = " ".join(fh.read(200).replace(b"\0", b" ").decode("utf-8", "replace").split())
+        except OSError:
+            continue
+        found.append(f"pid {pid}" + (f" ({cmd[:80]})" if cmd else ""))
+        if len(found) >= 3:
+            break
+    return found
+
+
+def locked_message(path, waited_s: float, what: str = "nothing was changed") -> str:
+    """The one line a refused open or commit prints: which file, who holds it (if known), how long we waited."""
+    holders = lock_holders(path)
+    who = f"held by {', '.join(holders)}" if holders else "held by another process"
+    return (f"{path}: the run index is locked ({who}); waited {waited_s:g} s, {what}. "
+            "This is not damage: run again when that process is done")
 
 
 _dumps = spec_codec.dumps
@@ -74,29 +140,77 @@ def _finite(metrics: dict) -> dict:
 _json_default = spec_codec.json_default
 
 
+def _writes(method):
+    """A write that found the index locked past its wait raises :class:`IndexLocked` (exit 2), never a traceback."""
+    @functools.wraps(method)
+    def locked_is_refused(self, *args, **kwargs):
+        try:
+            return method(self, *args, **kwargs)
+        except sqlite3.OperationalError as err:
+            if not is_lock_error(err):
+                raise
+            raise IndexLocked(locked_message(self.path, self.waits_s)) from err
+    return locked_is_refused
+
+
 class RunIndex:
     """Open (creating) the index at ``path``; the caller has checked it is a plain file."""
 
-    def __init__(self, path):
+    def __init__(self, path, wait_s: float | None = None):
+        wait_s = LOCK_WAIT_S if wait_s is None else wait_s
         self.path = path
         self._part_texts: dict[str, str] = {}  # parts are content-addressed: a remembered text never goes stale
+        self.db = None
+        self.waits_s = wait_s
         try:
-            self.db = sqlite3.connect(str(path), isolation_level=None, timeout=30)
+            self.db = sqlite3.connect(str(path), isolation_level=None, timeout=wait_s)
             self.db.execute("PRAGMA journal_mode=WAL")
             self.db.execute("PRAGMA synchronous=NORMAL")
             self.db.executescript(_SCHEMA)
             self.db.execute("SELECT count(*) FROM runs").fetchone()
         except sqlite3.DatabaseError as err:
             try:
-                self.db.close()
+                if self.db is not None:
+                    self.db.close()
             except Exception:  # noqa: BLE001 -- closing a broken handle
                 pass
+            if is_lock_error(err):
+                raise IndexLocked(locked_message(path, wait_s)) from None
+            if getattr(err, "sqlite_errorcode", 0) & 0xFF in (8, 14):  # SQLITE_READONLY, SQLITE_CANTOPEN
+                raise UsageError(f"{path}: cannot open the run index ({err}); is the results folder "
+                                 "read-only? Nothing was changed") from None
             raise CorruptIndex(str(err)) from None
+
+    def damage(self) -> str | None:
+        """What is wrong with an index SQLite opens, in a few words; None when it is whole.
+
+        ``PRAGMA quick_check`` (pages and indexes, ~O(size), no table scans of
+        the rows' JSON) and the ``runs`` table's columns. Raises :class:`IndexLocked` while another process holds it.
+        """
+        try:
+            verdict = [r[0] for r in self.db.execute("PRAGMA quick_check(5)")]
+            if verdict != ["ok"]:
+                return "; ".join(verdict)[:120]
+            columns = tuple(r[1] for r in self.db.execute("PRAGMA table_info(runs)"))
+            if columns != RUN_COLUMNS:
+                return f"the runs table has other columns ({', '.join(columns)[:80]})"
+            self.db.execute("SELECT count(*), max(length(spec)) FROM runs").fetchone()
+        except sqlite3.DatabaseError as err:
+            if is_lock_error(err):
+                raise IndexLocked(locked_message(self.path, LOCK_WAIT_S)) from None
+            return str(err)[:120]
+        return None
+
+    def wait(self, seconds: float) -> None:
+        """How long the next statements wait for another process's lock."""
+        self.db.execute(f"PRAGMA busy_timeout = {int(seconds * 1000)}")
+        self.waits_s = seconds
 
     def close(self) -> None:
         self.db.close()
 
     # --- runs --------------------------------------------------------------
+    @_writes
     def put_many(self, items: list, curves: Sequence[tuple[str, str, str]] = (), parts: dict | None = None) -> None:
         """Store ``(record, spec[, blob])``, ``(run_id, digest, text)`` curves and spec parts in one transaction.
 
@@ -142,6 +256,7 @@ class RunIndex:
         """A stored spec as the planned dict (KeyError if a part is lost, ValueError if unreadable)."""
         return spec_codec.decode(spec_codec.wire(blob, self.part_text))
 
+    @_writes
     def delete_orphan_parts(self) -> None:
         """Forget spec parts no stored run refers to (after :meth:`delete`)."""
         used: set[str] = set()
@@ -179,6 +294,7 @@ class RunIndex:
         row = cur.fetchone()
         return dict(zip([d[0] for d in cur.description], row)) if row is not None else None
 
+    @_writes
     def delete(self, run_ids) -> None:
         """Forget runs (and which curves they had); a curve no run refers to any more goes too."""
         ids = [(i,) for i in run_ids]
@@ -273,6 +389,21 @@ class RunIndex:
                 bad.append(digest)
         return bad
 
+    def lost_curves(self) -> list[str]:
+        """Digests runs refer to whose curve text is not stored (a deleted ``curve_texts`` row)."""
+        return sorted({d for (d,) in self.db.execute(
+            "SELECT r.digest FROM run_curves r LEFT JOIN curve_texts c ON c.digest = r.digest "
+            "WHERE c.digest IS NULL")})
+
+    @_writes
+    def forget_curve_refs(self, digests) -> None:
+        """Drop the runs' references to curves that are not stored: the runner computes them again."""
+        with self.db:
+            self.db.execute("BEGIN")
+            self.db.executemany("DELETE FROM run_curves WHERE digest = ?", [(d,) for d in digests])
+            self._bump()
+
+    @_writes
     def delete_curves(self, digests) -> None:
         """Forget curves; the runs that had them get them computed again (the runner's first pass)."""
         ds = [(d,) for d in digests]
@@ -290,12 +421,56 @@ class RunIndex:
 
     def generation(self) -> int:
         row = self.db.execute("SELECT value FROM meta WHERE key = 'generation'").fetchone()
-        return int(row[0]) if row else 0
+        try:
+            return int(row[0]) if row else 0
+        except (TypeError, ValueError):
+            return -1  # junk (heal names it): no fingerprint ever matches, so the tables are rebuilt
 
     def get_meta(self, key: str) -> str | None:
         row = self.db.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
         return row[0] if row else None
 
-    def set_meta(self, key: str, value: str) -> None:
+    def bad_meta(self) -> list[str]:
+        """meta keys whose value the store cannot parse (junk written by hand or by a bad disk)."""
+        bad = []
+        for key, value in self.db.execute("SELECT key, value FROM meta"):
+            try:
+                if key in INTEGER_META:
+                    int(value)
+                elif key in JSON_META:
+                    json.loads(value)
+            except (TypeError, ValueError):
+                bad.append(key)
+        return bad
+
+    @_writes
+    def reset_meta(self, keys) -> None:
+        """Forget junk meta values and every fingerprint with them: the plan cache and tables are rebuilt."""
         with self.db:
-            self.db.execute("INSERT OR REPLACE INTO meta VALUES (?, ?)", (key, value))
+            self.db.execute("BEGIN")
+            forget = set(keys) | {"compacted", "plan_fingerprint", "plan_inputs", "plan_factors"}
+            self.db.executemany("DELETE FROM meta WHERE key = ?", [(k,) for k in forget])
+            self._bump()
+
+    def set_meta(self, key: str, value: str) -> bool:
+        return self.set_metas({key: value})
+
+    def set_metas(self, values: dict[str, str]) -> bool:
+        """Store meta values in one transaction; False (nothing stored) while another process holds the lock.
+
+        Every meta value but ``generation`` is a cache's fingerprint: one not
+        stored only costs a rebuild, so a lock is not worth a wait here.
+        """
+        before = self.waits_s
+        self.wait(COMMIT_WAIT_S)
+        try:
+            with self.db:
+                self.db.execute("BEGIN")
+                self.db.executemany("INSERT OR REPLACE INTO meta VALUES (?, ?)", list(values.items()))
+        except sqlite3.OperationalError as err:
+            if not is_lock_error(err):
+                raise
+            return False
+        finally:
+            self.wait(before)
+        return True

@@ -142,7 +142,6 @@ def save(store, study, simulate, plan, files: set) -> str | None:
             frame.to_parquet(fh, index=False)
     except (ValueError, TypeError, OverflowError):  # e.g. a factor column of mixed types: plan afresh next time
         return fp
-    store.index.set_meta("plan_inputs", json.dumps(inputs))
-    store.index.set_meta("plan_factors", json.dumps(plan.factors))
-    store.index.set_meta("plan_fingerprint", fp)
+    store.index.set_metas({"plan_inputs": json.dumps(inputs), "plan_factors": json.dumps(plan.factors),
+                           "plan_fingerprint": fp})  # not stored while locked: planned afresh next time
     return fp

@@ -167,10 +167,12 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     except KeyboardInterrupt:
         interrupted = True
     finally:
-        batch.flush()
+        batch.flush(settle=True)
         spool.close()
         pool.close(graceful=not interrupted)  # workers started for runs that all turned out infeasible or cached
         progress.close()
+    if store.spooled:  # the index stayed locked: no tables now, the finished runs wait in pending/
+        raise UsageError(store.spooled)
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
     table_status = _tables(study, store, plan, factors, (timeseries, spectra), plan_fp)
     executed = sum(counts.values())
@@ -216,11 +218,27 @@ class _Batch:
         if len(self.items) >= BATCH_RUNS or time.monotonic() - self.last >= BATCH_S:
             self.flush()
 
-    def flush(self) -> None:
+    def flush(self, settle: bool = False) -> None:
+        """Commit the records in hand (``settle``: and every kept one, waiting for a lock); count what committed.
+
+        While another process holds the index's lock the store keeps the
+        records (:meth:`.store.Store.write_many`) and they are counted when
+        they commit; ``settle`` at the end spools what the lock still holds
+        back and says where (exit 2).
+        """
         items, self.items = self.items, []
-        self.store.write_many(items)
+        done = self.store.write_many(items)
         self.last = time.monotonic()
-        for record, *_ in items:
+        if settle:
+            try:
+                done = done + self.store.settle(quiet=True)
+            finally:
+                self._count(done)
+            return
+        self._count(done)
+
+    def _count(self, records) -> None:
+        for record in records:
             self.counts[record["status"]] = self.counts.get(record["status"], 0) + 1
             self.progress.update(record["status"])
 

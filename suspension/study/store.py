@@ -33,16 +33,16 @@ appear in the tables; :meth:`Store.gc` deletes them.
 from __future__ import annotations
 
 import fcntl
-import functools
 import hashlib
 import json
 import os
+import time
 from contextlib import contextmanager
 from pathlib import Path
 
 from ..errors import UsageError
 from ..safe_io import SafeDir, check_name
-from . import index as run_index, spec_codec
+from . import damage, index as run_index, pending, spec_codec
 
 from .index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
 from .tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
@@ -51,7 +51,9 @@ from .tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
 PARTS = ((TS_DIR, "time series"), (SPECTRA_DIR, "spectra"))
 
 TAIL_COLUMNS = ("status", "error", "wall_s")
-QUARANTINE = "quarantine"
+QUARANTINE = damage.QUARANTINE
+#: After a commit found the index locked, the next try waits this long (s): the run goes on meanwhile.
+RETRY_S = 5.0
 
 
 class Store:
@@ -72,6 +74,10 @@ class Store:
         self._curve_text: tuple[int, str, str] | None = None
         self._curves: list[tuple[str, str, str]] = []
         self._parts: dict[str, str] = {}  # spec parts staged by write_parts, committed with the next batch
+        self._pending: list = []  # records waiting for a commit (the index was locked by another process)
+        self._locked_at: float | None = None  # when a commit last found the index locked
+        #: The line saying where finished runs were kept when the index stayed locked (see :meth:`settle`).
+        self.spooled: str | None = None
         #: One line per record moved aside by :meth:`heal` (the runner prints them).
         self.notes: list[str] = []
 
@@ -93,8 +99,12 @@ class Store:
                                  "wait for it to finish (the lock is released when it ends)") from None
             try:
                 yield
+            except BaseException:
+                self.settle(quiet=True)  # what finished is kept, whatever ends the run
+                raise
+            else:
+                self.settle()
             finally:
-                self.flush()
                 self.close()
                 fcntl.flock(fd, fcntl.LOCK_UN)
         finally:
@@ -148,9 +158,81 @@ class Store:
                 self.dir.write_bytes(f"{SPECTRA_DIR}/{record['run_id']}.parquet",
                                      spectra_form(record["run_id"], spectra))
             batch.append((record, spec, blob[0] if blob else None))
-        if batch or self._curves or self._parts:
-            self.index.put_many(batch, self._curves, self._parts)
-            self._curves, self._parts = [], {}
+        self._pending += batch
+        return self._commit(wait=False)
+
+    def _commit(self, wait: bool) -> list[dict]:
+        """Commit the kept records, curves and parts; the records committed ([] while the index is locked).
+
+        ``wait``: wait up to :data:`.index.LOCK_WAIT_S` for another process's
+        lock; else :data:`.index.COMMIT_WAIT_S`, and not at all within
+        :data:`RETRY_S` of a commit that found the index locked (the run goes
+        on; its records stay kept).
+        """
+        if not (self._pending or self._curves or self._parts):
+            return []
+        if not wait and self._locked_at is not None and time.monotonic() - self._locked_at < RETRY_S:
+            return []
+        idx = self.index
+        idx.wait(run_index.LOCK_WAIT_S if wait else run_index.COMMIT_WAIT_S)
+        try:
+            idx.put_many(self._pending, self._curves, self._parts)
+        except run_index.IndexLocked:
+            self._locked_at = time.monotonic()
+            return []
+        finally:
+            idx.wait(run_index.LOCK_WAIT_S)
+        done = [record for record, *_ in self._pending]
+        self._pending, self._curves, self._parts, self._locked_at = [], [], {}, None
+        return done
+
+    @property
+    def kept(self) -> int:
+        """Finished runs whose records wait for the index's lock to clear."""
+        return len(self._pending)
+
+    def settle(self, quiet: bool = False) -> list[dict]:
+        """Commit everything kept, waiting for a lock; if it is still held, spool it to ``pending/``.
+
+        Returns the records committed now. When the lock outlasts the wait the
+        records go to a spool file (:mod:`.pending`) that the next run commits,
+        and :class:`.index.IndexLocked` says how many and where (``quiet``:
+        that line only in :attr:`spooled`, for the caller to raise).
+        """
+        if not (self._pending or self._curves or self._parts):
+            return []
+        done = self._commit(wait=True)
+        if not (self._pending or self._curves or self._parts):
+            return done
+        rel = pending.name()
+        self.dir.write_bytes(rel, pending.dump(self._pending, self._curves, self._parts))
+        count, self._pending, self._curves, self._parts = len(self._pending), [], [], {}
+        line = run_index.locked_message(self.index_path, run_index.LOCK_WAIT_S,
+                                        f"{count} finished run(s) kept in {self.root / rel}, "
+                                        "stored by the next run of this study")
+        self.spooled = line
+        if quiet:
+            return done
+        raise run_index.IndexLocked(line)
+
+    def take_pending(self) -> list[str]:
+        """Commit the runs a locked-out driver spooled (:mod:`.pending`); one line per file."""
+        lines = []
+        for file in sorted(self.dir.listdir(pending.FOLDER)):
+            if not file.endswith(".json") or file.startswith("."):
+                continue
+            rel = f"{pending.FOLDER}/{file}"
+            try:
+                items, curves, parts = pending.load(self.dir.read_bytes(rel) or b"")
+            except (ValueError, KeyError, TypeError) as err:
+                self.dir.move_aside(rel, QUARANTINE)
+                lines.append(f"{self.root / rel}: unreadable kept runs ({str(err)[:60]}) -> moved to quarantine/")
+                continue
+            self.index.wait(run_index.LOCK_WAIT_S)
+            self.index.put_many(items, curves, parts)
+            self.dir.unlink(rel)
+            lines.append(f"{self.root / rel}: {len(items)} run(s) kept while the index was locked -> stored")
+        return lines
 
     def write_parts(self, parts: dict[str, str]) -> None:
         """Stage spec parts ``{digest: text}``: committed with the next :meth:`write_many` (or :meth:`flush`).
@@ -159,7 +241,7 @@ class Store:
         """
         self._parts.update(parts)
         if len(self._parts) >= 256:
-            self.flush()
+            self._commit(wait=False)  # kept in memory while the index is locked
 
     def part_text(self, digest: str) -> str:
         """A spec part's text, staged or stored (KeyError if neither)."""
@@ -202,10 +284,11 @@ class Store:
         self._curves.append((run_id, digest, text))
 
     def flush(self) -> None:
-        """Commit curves and spec parts written since the last :meth:`write_many`."""
-        if self._curves or self._parts:
-            self.index.put_many([], self._curves, self._parts)
-            self._curves, self._parts = [], {}
+        """Commit curves and spec parts written since the last :meth:`write_many` (and any kept records)."""
+        if self._curves or self._parts or self._pending:
+            self._commit(wait=True)
+            if self._curves or self._parts or self._pending:
+                raise run_index.IndexLocked(run_index.locked_message(self.index_path, run_index.LOCK_WAIT_S))
 
     def read_curves(self, run_id: str) -> dict | None:
         self.flush()
@@ -271,61 +354,27 @@ class Store:
 
     # --- corruption -----------------------------------------------------------
     def check(self) -> list[str]:
-        """One line per unreadable record (its spec too) or part (nothing is changed)."""
-        return [line for line, _ in self._problems(specs=True)]
+        """One line per damaged record, part, index or table, with what a run does about it (nothing is changed)."""
+        return [f"{line} (a run: {outcome})" for line, _, outcome in damage.problems(self, True, PARTS)]
 
     def heal(self) -> list[str]:
-        """Move every unreadable record aside into ``quarantine/``; its run is then simply missing.
+        """Fix every problem :mod:`.damage` finds; one line each, saying what was done.
 
-        A whole index that SQLite cannot read is moved aside as one file (all
-        its runs run again); single bad rows and curves are exported to a
-        quarantine file and deleted; a bad time-series or spectra part is moved. Returns
-        (and keeps in :attr:`notes`) one line per record moved.
+        A whole index that SQLite cannot read or check is moved aside as one
+        file (all its runs run again); single bad rows and curves are exported
+        to a quarantine file and deleted; a bad time-series or spectra part is
+        moved; a bad derived table is removed and rebuilt. Runs kept in
+        ``pending/`` by a locked-out driver are committed first. Returns (and
+        keeps in :attr:`notes`) the lines.
         """
         lines = []
-        for line, fix in self._problems(specs=False):
+        for line, fix, outcome in damage.problems(self, False, PARTS):
             fix()
-            lines.append(line + " -> moved to quarantine/, will run again")
+            lines.append(f"{line} -> {outcome}")
+        if self.dir.listdir(pending.FOLDER):
+            lines += self.take_pending()
         self.notes += lines
         return lines
-
-    def _problems(self, specs: bool):
-        """(line, fix) per unreadable record or part; ``specs``: also decode every stored spec (slow)."""
-        import pyarrow.parquet as pq
-
-        out = []
-        if self.index_path.is_file() and self._index is None:
-            try:
-                for name in (run_index.FILE, *run_index.SIDE_FILES):
-                    self.dir.check_plain(name)
-                idx = run_index.RunIndex(self.index_path)
-                bad = idx.db.execute("PRAGMA quick_check").fetchone()[0]
-                idx.close()
-                if bad != "ok":
-                    raise run_index.CorruptIndex(bad)
-            except run_index.CorruptIndex as err:
-                def move_index():
-                    for name in (run_index.FILE, *run_index.SIDE_FILES):
-                        if (self.root / name).is_file():
-                            self.dir.move_aside(name, QUARANTINE)
-                out.append((f"{self.index_path}: unreadable run index ({str(err)[:80]})", move_index))
-                return out
-        if self.index_path.is_file():
-            for run_id in self.index.unparsable(specs):
-                out.append((f"{self.index_path}: run {run_id}: unreadable record",
-                            functools.partial(self._quarantine_row, run_id)))
-            for digest in self.index.bad_curves():
-                out.append((f"{self.index_path}: curves {digest[:12]}: unreadable",
-                            functools.partial(self.index.delete_curves, [digest])))
-        for folder, what in PARTS:
-            for run_id in sorted(self._part_ids(folder)):
-                rel = f"{folder}/{run_id}.parquet"
-                try:
-                    pq.read_metadata(self.dir.path(rel))
-                except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
-                    out.append((f"{self.root / rel}: unreadable {what} ({type(err).__name__})",
-                                functools.partial(self.dir.move_aside, rel, QUARANTINE)))
-        return out
 
     def _quarantine_row(self, run_id: str) -> None:
         raw = self.index.raw_row(run_id)

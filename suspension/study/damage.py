@@ -1,0 +1,135 @@
+"""What is wrong in a study's store, and the one fix for each: ``gc --check`` lists, ``run`` heals.
+
+Each problem is a line naming the file and what is wrong, and a fix whose
+outcome the line states:
+
+- an index SQLite cannot open, or opens but fails ``PRAGMA quick_check``, has
+  or has a ``runs`` table of another schema: the index (and its WAL side files) is moved to ``quarantine/``, every run
+  runs again (its records cannot be trusted one by one);
+- a record or a curve that does not parse: exported to ``quarantine/`` and
+  deleted, its run runs again (or its curve is computed again);
+- a meta value the store cannot parse: forgotten with the fingerprints, so the
+  plan and the tables are made again (no run repeats);
+- a run that refers to a curve no longer stored: the reference is dropped, the
+  curve is computed again by the next run's first pass;
+- a time-series or spectra part that does not read as Parquet: moved aside;
+- a derived table (``runs.parquet``, ``curves.parquet``, ``timeseries.parquet``,
+  ``spectra.parquet``) that is truncated, not a regular file, or a symlink: removed
+  (the link itself, never its target) and rebuilt from the index.
+
+A lock held by another process is not damage: :class:`.index.IndexLocked`
+propagates (exit 2), nothing is moved.
+"""
+from __future__ import annotations
+
+import functools
+import os
+import stat
+
+from . import index as run_index
+
+QUARANTINE = "quarantine"
+#: Tables the store rebuilds from the index and its parts (never the only copy of anything).
+DERIVED = ("runs.parquet", "curves.parquet", "timeseries.parquet", "spectra.parquet")
+MOVED = "moved to quarantine/, will run again"
+REBUILT = "removed, rebuilt from the index"
+REFETCHED = "dropped, the curve is computed again"
+
+
+def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
+    """(line, fix, outcome) per problem in ``store``; ``specs``: also decode every stored spec (slow)."""
+    out: list[tuple[str, object, str]] = []
+    if store.index_path.is_file() and store._index is None:
+        why = _index_damage(store)
+        if why is not None:
+            out.append((f"{store.index_path}: unreadable run index ({why[:100]})",
+                        functools.partial(_move_index, store), MOVED))
+            return out + _derived(store)
+    if store.index_path.is_file():
+        idx = store.index
+        for run_id in idx.unparsable(specs):
+            out.append((f"{store.index_path}: run {run_id}: unreadable record",
+                        functools.partial(store._quarantine_row, run_id), MOVED))
+        for digest in idx.bad_curves():
+            out.append((f"{store.index_path}: curves {digest[:12]}: unreadable",
+                        functools.partial(idx.delete_curves, [digest]), MOVED))
+        junk = idx.bad_meta()
+        if junk:
+            out.append((f"{store.index_path}: meta {', '.join(junk)}: unreadable value",
+                        functools.partial(idx.reset_meta, junk), "reset, the plan and tables are rebuilt"))
+        lost = idx.lost_curves()
+        if lost:
+            out.append((f"{store.index_path}: {len(lost)} stored curve(s) referred to by runs are missing",
+                        functools.partial(idx.forget_curve_refs, lost), REFETCHED))
+    out += _parts(store, parts)
+    return out + _derived(store)
+
+
+def _index_damage(store) -> str | None:
+    for name in (run_index.FILE, *run_index.SIDE_FILES):
+        store.dir.check_plain(name)  # sqlite would follow a planted symlink
+    try:
+        idx = run_index.RunIndex(store.index_path)
+    except run_index.CorruptIndex as err:
+        return str(err)
+    try:
+        return idx.damage()
+    finally:
+        idx.close()
+
+
+def _move_index(store) -> None:
+    store.close()
+    for name in (run_index.FILE, *run_index.SIDE_FILES):
+        if (store.root / name).is_file():
+            store.dir.move_aside(name, QUARANTINE)
+
+
+def _parts(store, parts: tuple) -> list:
+    import pyarrow.parquet as pq
+
+    out = []
+    for folder, what in parts:
+        for run_id in sorted(store._part_ids(folder)):
+            rel = f"{folder}/{run_id}.parquet"
+            try:
+                st = os.lstat(store.dir.path(rel))
+                if not stat.S_ISREG(st.st_mode):
+                    raise OSError("not a regular file")
+                pq.read_metadata(store.dir.path(rel))
+            except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
+                out.append((f"{store.root / rel}: unreadable {what} ({type(err).__name__})",
+                            functools.partial(_part_aside, store, rel), MOVED))
+    return out
+
+
+def _part_aside(store, rel: str) -> None:
+    """A bad part: a symlink is removed itself (nothing to keep), anything else moved to quarantine/."""
+    if os.path.islink(store.dir.path(rel)):
+        store.dir.unlink(rel)
+    else:
+        store.dir.move_aside(rel, QUARANTINE)
+
+
+def _derived(store) -> list:
+    import pyarrow.parquet as pq
+
+    out = []
+    for name in DERIVED:
+        path = store.root / name
+        try:
+            st = os.lstat(path)
+        except FileNotFoundError:
+            continue
+        if stat.S_ISLNK(st.st_mode) or not stat.S_ISREG(st.st_mode):
+            kind = "a symlink" if stat.S_ISLNK(st.st_mode) else "not a regular file"
+            if stat.S_ISDIR(st.st_mode):
+                continue  # a folder is refused by the writer with its own line; never deleted here
+            out.append((f"{path}: is {kind}", functools.partial(store.dir.unlink, name), REBUILT))
+            continue
+        try:
+            pq.read_metadata(path)
+        except Exception as err:  # noqa: BLE001 -- any reason the table cannot be read
+            out.append((f"{path}: unreadable table ({type(err).__name__})",
+                        functools.partial(store.dir.unlink, name), REBUILT))
+    return out
