@@ -13,6 +13,14 @@ call) in the target's own folder and published with ``os.replace``, so a
 reader sees the old file or the new one, never half of one, and a symlink
 planted at a temporary name cannot redirect the write.
 
+Only regular files are replaced: a symlink, device, FIFO, socket or folder at
+the target is refused (as root, ``os.replace`` onto ``/dev/null`` would make it a
+regular file). A temporary left by a process killed mid-write
+(``.NAME.PID.HEX.tmp``, its PID dead) is removed by :meth:`SafeDir.clean_temps`,
+which the store calls on every run and ``gc``.
+
+Files the user names (``--out``) are written by :mod:`suspension.out_files`, through this module.
+
 Only the standard library and :mod:`suspension.errors`: this module sits on the
 lowest floor so that every layer can use it.
 """
@@ -32,6 +40,11 @@ from .errors import UsageError
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
 #: Longest name: well below every file system's 255-byte component limit, leaving room for suffixes.
 MAX_NAME_CHARS = 120
+
+#: Names folders of the project's own use: no study may be called so (results/nightly/ holds the summaries).
+RESERVED_NAMES = frozenset({"nightly"})
+#: The temporary names :meth:`SafeDir.open_write` makes: ``.NAME.PID.HEX.tmp``.
+TEMP_PATTERN = re.compile(r"\..+\.(\d+)\.[0-9a-f]{12}\.tmp")
 
 _DIR_FLAGS = os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0)
 
@@ -55,6 +68,9 @@ def check_name(name: str, what: str = "study name") -> str:
         shown = name if isinstance(name, str) and len(name) <= MAX_NAME_CHARS else f"{str(name)[:40]}..."
         raise UsageError(f"{what} {shown!r}: must match [A-Za-z0-9][A-Za-z0-9_.-]* "
                          f"(at most {MAX_NAME_CHARS} characters); rename the file")
+    if name in RESERVED_NAMES:
+        raise UsageError(f"{what} {name!r}: is the name of a folder suspension uses for itself "
+                         f"(results/{name}/); rename the file")
     return name
 
 
@@ -119,14 +135,14 @@ class SafeDir:
         folder, _, name = rel.rpartition("/")
         _parts(rel)
         with self.dir_fd(folder) as dfd:
+            _refuse_special(dfd, name, self.base / rel)
             tmp = f".{name[:80]}.{os.getpid()}.{secrets.token_hex(6)}.tmp"
             fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0),
                          0o644, dir_fd=dfd)
             try:
                 with os.fdopen(fd, "wb") as fh:
                     yield fh
-                # A symlink at the target is replaced itself (rename never follows it); a folder is refused.
-                _refuse_folder(dfd, name, self.base / rel)
+                _refuse_special(dfd, name, self.base / rel)  # again: it may have appeared while we wrote
                 os.replace(tmp, name, src_dir_fd=dfd, dst_dir_fd=dfd)
             except BaseException:
                 try:
@@ -195,6 +211,33 @@ class SafeDir:
             os.rename(name, target, src_dir_fd=src, dst_dir_fd=dst)
         return f"{into}/{target}"
 
+    def clean_temps(self, rel: str = "") -> tuple[int, int]:
+        """Remove temporaries in folder ``rel`` left by a process that died mid-write: (files, bytes).
+
+        A temporary is named with its writer's PID (:data:`TEMP_PATTERN`); one
+        whose PID is no live process on this host is stale. A live PID keeps its
+        file (it may be writing it, or be a reused PID: then it stays until the next clean).
+        """
+        files = freed = 0
+        try:
+            with self.dir_fd(rel, create=False) as dfd:
+                for name in os.listdir(dfd):
+                    match = TEMP_PATTERN.fullmatch(name)
+                    if match is None or _alive(int(match.group(1))):
+                        continue
+                    try:
+                        st = os.stat(name, dir_fd=dfd, follow_symlinks=False)
+                        if stat.S_ISDIR(st.st_mode):
+                            continue
+                        os.unlink(name, dir_fd=dfd)
+                    except FileNotFoundError:
+                        continue
+                    files += 1
+                    freed += st.st_size if stat.S_ISREG(st.st_mode) else 0
+        except FileNotFoundError:
+            pass
+        return files, freed
+
     def check_plain(self, rel: str) -> None:
         """UsageError if ``rel`` exists as a symlink or folder (for files opened by other libraries)."""
         folder, _, name = rel.rpartition("/")
@@ -212,6 +255,33 @@ class SafeDir:
                 if err.errno == errno.ELOOP:
                     raise UsageError(f"{self.base / rel}: is a symlink; refusing to use it as the lock") from None
                 raise
+
+
+def _alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError):
+        return True
+    return True
+
+
+def _refuse_special(dfd: int, name: str, shown: Path) -> None:
+    """UsageError unless ``name`` is missing or a regular file (never replace a link, device, FIFO, folder)."""
+    try:
+        st = os.stat(name, dir_fd=dfd, follow_symlinks=False)
+    except FileNotFoundError:
+        return
+    mode = st.st_mode
+    if stat.S_ISREG(mode):
+        return
+    kind = ("a symlink" if stat.S_ISLNK(mode) else "a folder" if stat.S_ISDIR(mode)
+            else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "a FIFO" if stat.S_ISFIFO(mode)
+            else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+    raise UsageError(f"{shown}: is {kind}; only a regular file is ever replaced (remove it, or write elsewhere)")
 
 
 def _parts(rel: str) -> list[str]:
@@ -246,15 +316,6 @@ def _is_link(parent_fd: int, name: str) -> bool:
         return stat.S_ISLNK(os.stat(name, dir_fd=parent_fd, follow_symlinks=False).st_mode)
     except OSError:
         return False
-
-
-def _refuse_folder(dfd: int, name: str, shown: Path) -> None:
-    try:
-        st = os.stat(name, dir_fd=dfd, follow_symlinks=False)
-    except FileNotFoundError:
-        return
-    if stat.S_ISDIR(st.st_mode):
-        raise UsageError(f"{shown}: is a folder where a file belongs (remove it)")
 
 
 def _refuse_symlink(dfd: int, name: str, shown: Path, missing_ok: bool, dir_ok: bool) -> None:

@@ -24,6 +24,8 @@ PEAKS = {"wheel_height_above_r0_max_mm": "Δ height above R0", "wheel_rise_max_m
 HOLDING = ("tire_load_min_N", "tire_load_dlc", "liftoff_s")
 RAMP, KINK = "scenario.road.ramp_mm", "reference.spring.rate_change_mm"
 MASS, MATCH, SCALE = "eccentric.masses.wheel_kg", "eccentric.damper.match", "eccentric.damper.scale"
+#: The factor columns a table must have to be read as the claim (those of studies/paper_claim.yaml).
+FACTORS = (RAMP, KINK, MASS, MATCH, SCALE)
 SHIPPED_WHEEL_KG = 14.7
 BUMPS = {400.0: "leyni", 50.0: "leyni_sharp"}
 

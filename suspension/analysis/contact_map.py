@@ -21,6 +21,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from .table import OK, mask_foreign_factors
+from ..out_files import write_figure
 
 RAMP = "scenario.road.ramp_mm"
 SPEED = "scenario.speed_kmh"
@@ -128,7 +129,7 @@ def contact_map_plot(table: pd.DataFrame, path, ratio: float = CONTACT_RATIO) ->
         ax.legend(fontsize=7, loc="upper left")
     fig.suptitle("Tire contact on the bump road: 0 means the tire lifts off", fontsize=10.5)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
     return str(path)
 
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 import textwrap
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -21,6 +20,7 @@ from matplotlib.ticker import MaxNLocator
 from .. import names
 from .effects import level_label
 from .table import describe_excluded
+from ..out_files import write_figure
 
 #: A legend longer than this covers the plot: levels of a numeric factor get a colour bar instead.
 MAX_LEGEND = 10
@@ -48,8 +48,7 @@ def _save(fig: Figure, path, footer: str | None = None) -> str:
         lines = footer.count("\n") + 1
         fig.text(0.01, 0.005, footer, fontsize=7, color="0.35", va="bottom")
     fig.tight_layout(rect=(0, 0.11 * lines / fig.get_figheight() + 0.01 if footer else 0, 1, 1))
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
     return str(path)
 
 

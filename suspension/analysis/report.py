@@ -29,13 +29,12 @@ report (the PNGs are also left beside it). Labels come from :mod:`suspension.nam
 from __future__ import annotations
 
 import json
-import os
-import uuid
 from pathlib import Path
 
 import pandas as pd
 
 from .. import names
+from ..out_files import user_target, write_file
 from ..results import read_results, results_folder
 from . import contact_map, html as h
 from . import plots
@@ -340,9 +339,11 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         raise AnalysisError(f"unknown response(s) {', '.join(unknown)}; the table has "
                             f"{', '.join(c for c in runs.columns if is_numeric(runs[c]))}")
     out = Path(results_dir) / "report"
-    out.mkdir(parents=True, exist_ok=True)
-    for old in out.glob("*.png"):  # stale figures of a previous report would mislead
-        old.unlink()
+    folder, rel = user_target(out / "index.html", "report")  # below the store: no symlink on the way
+    report_dir = rel.rpartition("/")[0]
+    for old in folder.listdir(report_dir):  # stale figures of a previous report would mislead
+        if old.endswith(".png"):
+            folder.unlink(f"{report_dir}/{old}" if report_dir else old)
     w = _Writer(out, runs, manifest, responses)
     if optimisation_report(w, results_dir, curves, ts):  # an optimiser's trials are not a design: no DoE sections
         return _publish(out, w.page)
@@ -368,9 +369,5 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
 
 
 def _publish(out: Path, page) -> str:
-    """Write ``out/index.html`` from a unique temporary, published with ``os.replace``."""
-    path = out / "index.html"
-    tmp = out / f".index.html.{os.getpid()}.{uuid.uuid4().hex}.tmp"
-    tmp.write_text(page.render(), encoding="utf-8")
-    os.replace(tmp, path)
-    return str(path)
+    """Write ``out/index.html`` from a unique temporary, published with ``os.replace`` (:mod:`suspension.out_files`)."""
+    return str(write_file(out / "index.html", page.render().encode("utf-8"), "report"))

@@ -23,6 +23,7 @@ from . import html as h
 from .replicates import REFERENCE, replicate_summary
 from .spectra_plots import mean_spectra, spectra_plot
 from .table import AnalysisError, describe_excluded
+from ..out_files import write_figure
 
 #: Responses of the section (display names and units from suspension.names).
 COMFORT_RESPONSES = ("frame_acc_wk_rms_ms2", "frame_vdv_ms175", "tire_load_dlc", "shock_travel_max_mm")
@@ -103,7 +104,7 @@ def delta_plot(summaries: dict, path, reference: str = REFERENCE) -> str:
             ax.legend(fontsize=7)
     fig.suptitle(f"Each suspension against the {reference} on the same roads (negative: lower)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
     return str(path)
 
 

@@ -24,6 +24,7 @@ from matplotlib.figure import Figure
 from .. import names
 from ..delta import delta_pct
 from . import html as h
+from ..out_files import write_figure
 
 HISTORY = "optimization.json"
 
@@ -113,7 +114,7 @@ def _history_plot(values, feasible, hv, history, path) -> None:
         ax.plot(hv.index, hv / hv.iloc[-1] * 100 if len(hv) and hv.iloc[-1] > 0 else hv, color="tab:green")
         ax.set(xlabel="trial", ylabel="hypervolume [% of final]")
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
 
 
 def _front_plot(values, feasible, front, ref_values, history, path) -> None:
@@ -131,7 +132,7 @@ def _front_plot(values, feasible, front, ref_values, history, path) -> None:
     ax.set(xlabel=axis_label(o1), ylabel=axis_label(o2))
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
 
 
 def _best_plot(curves, ts, chosen: dict, path) -> bool:
@@ -164,7 +165,7 @@ def _best_plot(curves, ts, chosen: dict, path) -> bool:
                        ylabel=names.label(panel))
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
     return True
 
 

@@ -17,6 +17,7 @@ from .. import names
 from ..metrics import wk_response
 from ..spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, peak_hz
 from .table import OK, AnalysisError, require
+from ..out_files import write_figure
 
 #: The stored spectra drawn, in panel-row order (display names from suspension.names).
 SIGNALS = ("frame_ay_ms2", "wheel_ay_ms2")
@@ -91,6 +92,6 @@ def spectra_plot(mean: pd.DataFrame, path, *, column: str, title: str, by: str =
             ax.legend(fontsize=7, loc="lower left")
     fig.suptitle(title, fontsize=10.5)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
     return str(path)
 

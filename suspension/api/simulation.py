@@ -271,10 +271,13 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
     from ..multibody.integrate import SolverFailure
     from ..multibody.simulate import simulate as run_model
 
-    path = Path(out)
+    from ..out_files import check_target, written
+
+    path = Path(out).expanduser()
     writer_for(str(path))  # a bad suffix or a missing ffmpeg fails before the run
     if path.is_dir():
         raise UsageError(f"--out {path}: is a folder; give a file name ending in .gif or .mp4")
+    check_target(path)  # a device, FIFO, symlink or a store's file: refused before the run
     (name, spec), = resolve_specs((template,), scenario, overrides, where).items()
     if spec["scenario"]["kind"] == "static_sweep":
         raise UsageError(f"--scenario {scenario}: a static sweep has no motion to draw")
@@ -282,5 +285,5 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
         result = run_model(spec)
     except SolverFailure as err:
         raise SolverFailure(f"{name}: {err}") from err
-    path.parent.mkdir(parents=True, exist_ok=True)
-    return animate_run(dict(spec), result["signals"], str(path), slow_motion=slow_motion)
+    with written(path) as inner:  # the animation writers want a path: a private one, then the one write path
+        return animate_run(dict(spec), result["signals"], str(inner), slow_motion=slow_motion)

@@ -198,6 +198,7 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
 
     from ..errors import UsageError
     from ..folders import user_folder
+    from ..out_files import check_target, write_file
     from ..study.store import Store, long_form
     from ..study.worker import DEFAULT_SIMULATE, load_callable
 
@@ -209,16 +210,20 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     spec = record.get("spec")
     if spec is None:
         raise UsageError(f"run {full_id} has no run spec to repeat ({record['status']}: {record['error']})")
-    folder = Path(out) if out else store.root / "rerun" / full_id
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / "spec.json").write_text(json.dumps(spec, indent=2))
+    folder = Path(out).expanduser() if out else store.root / "rerun" / full_id
+    if folder.exists() and not folder.is_dir():
+        raise UsageError(f"--out {out}: exists and is not a folder; rerun writes a folder of files")
+    for name in ("spec.json", "metrics.csv", "timeseries.parquet", "signals.png"):
+        check_target(folder / name)  # before the run: no symlink, device or store file on the way
+    write_file(folder / "spec.json", json.dumps(spec, indent=2).encode())
     result = load_callable(DEFAULT_SIMULATE)(spec)
     again = Run(spec["suspension"], spec, result)
     again.result["stored"] = record
     again.result["folder"] = str(folder)
-    pd.DataFrame([{"run_id": full_id, **(result.get("metrics") or {})}]).to_csv(folder / "metrics.csv", index=False)
+    metrics = pd.DataFrame([{"run_id": full_id, **(result.get("metrics") or {})}]).to_csv(index=False)
+    write_file(folder / "metrics.csv", metrics.encode())
     if result.get("signals"):
-        (folder / "timeseries.parquet").write_bytes(long_form(full_id, result["signals"]))
+        write_file(folder / "timeseries.parquet", long_form(full_id, result["signals"]))
     return again
 
 

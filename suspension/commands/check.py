@@ -45,8 +45,9 @@ def run(args) -> int:
     print(f"\nworst safety factor {worst['safety_factor']:.2f} ({worst['link']}, {worst['mode']}, at WT "
           f"{worst['at_wt_mm']:.0f} mm): {verdict} the required > {need:g}")
     if args.out:
-        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        link_table.to_csv(args.out, index=False, float_format="%.9g")
+        from ..out_files import write_file
+
+        write_file(args.out, link_table.to_csv(index=False, float_format="%.9g").encode())
     return 0 if verdict == "meets" else 1
 
 

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 HELP = "print every metric of each suspension per design point, absolute and Δ % against the reference"
 
@@ -55,8 +54,8 @@ def run(args) -> int:
                          f"(0 to {int(cmp['point'].max())})")
     print_comparison(cmp, args.point)
     if args.out:
-        out = Path(args.out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        cmp.to_csv(out, index=False, float_format="%.10g")
+        from ..out_files import write_file
+
+        out = write_file(args.out, cmp.to_csv(index=False, float_format="%.10g").encode())
         print(f"wrote {out}", file=sys.stderr)
     return 0

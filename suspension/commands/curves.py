@@ -60,11 +60,12 @@ def run(args) -> int:
         lines.append(f"{t.name} vs {templates[0].name}: max wheel-load error {100 * err['max_rel']:.2f} % "
                      f"at WT {err['at_wt_mm']:.0f} mm, RMS {100 * err['rms_rel']:.2f} %")
     if args.out:
-        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+        from ..out_files import write_file
+
         if args.out.endswith(".csv"):
-            table.to_csv(args.out, index=False, float_format="%.17g")
+            write_file(args.out, table.to_csv(index=False, float_format="%.17g").encode())
         else:
-            table.to_parquet(args.out, index=False)
+            write_file(args.out, table.to_parquet(index=False))
     else:
         with pd.option_context("display.max_rows", None, "display.max_columns", None, "display.width", 200):
             print(table.to_string(index=False))

@@ -12,6 +12,7 @@ import traceback
 from pathlib import Path
 
 from ..errors import UsageError
+from ..out_files import write_figure
 
 HELP = "reproduce one row of a study's results (NAME RUN_ID), writing its metrics, time series and figures"
 
@@ -67,4 +68,4 @@ def _plot(signals: dict, path: Path, title: str) -> None:
     axes[-1, 0].set_xlabel(names.label("t_s"))
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    write_figure(fig, path, 120)

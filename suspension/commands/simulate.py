@@ -53,11 +53,12 @@ def run(args) -> int:
                                "display.float_format", "{:.4g}".format):
             print(table.to_string(index=False))
     if args.out:
-        folder = Path(args.out)
-        folder.mkdir(parents=True, exist_ok=True)
-        table.to_csv(folder / "metrics.csv", index=False, float_format="%.10g")
+        from ..out_files import write_file
+
+        folder = Path(args.out).expanduser()
+        write_file(folder / "metrics.csv", table.to_csv(index=False, float_format="%.10g").encode())
         if not static:
-            runs.timeseries.to_parquet(folder / "timeseries.parquet", index=False)
+            write_file(folder / "timeseries.parquet", runs.timeseries.to_parquet(index=False))
         if args.plot and not static:
             from ..figures.dynamics import dynamics_figures
 

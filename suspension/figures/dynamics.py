@@ -16,6 +16,7 @@ from matplotlib.figure import Figure
 
 from .. import names
 from ..road import bump_windows_m, build_road, road_section
+from ..out_files import write_figure
 
 
 def _road(scenario: dict):
@@ -82,7 +83,7 @@ def overlay_figure(series: dict, scenario: dict, r0_mm: float, path, title: str,
         _panel(ax, sig, series, scenario, r0_mm)
     fig.suptitle(title, fontsize=10.5)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_figure(fig, path, 90)
     return str(path)
 
 

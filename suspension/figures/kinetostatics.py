@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import matplotlib
+from ..out_files import write_figure
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -25,7 +26,7 @@ def curves_figure(templates, sols, path: str, n_positions: int = 5) -> None:
     for ax, t, sol in zip(axes[2:], templates, sols):
         _mechanism(ax, t, sol, n_positions)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_figure(fig, path, 110)
     plt.close(fig)
 
 

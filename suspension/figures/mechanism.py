@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 import matplotlib
+from ..out_files import write_figure
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -125,5 +126,5 @@ def mechanism_figure(templates, path: str, *, radius_mm: dict[str, float] | None
         axes[0, col].set_title(f"{t.name}: linkage over the travel")
         axes[0, col].legend(fontsize=8, loc="upper right")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    write_figure(fig, path, 100)
     plt.close(fig)

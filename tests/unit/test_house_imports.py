@@ -28,7 +28,7 @@ FLOORS = (
     ("suspension.multibody",),
     ("suspension.config",),
     ("suspension.kinetostatics", "suspension.road", "suspension.road_spec", "suspension.metrics",
-     "suspension.spectra", "suspension.errors", "suspension.folders", "suspension.safe_io", "suspension.names", "suspension.delta",
+     "suspension.spectra", "suspension.errors", "suspension.folders", "suspension.safe_io", "suspension.out_files", "suspension.names", "suspension.delta",
      "suspension.value_keys"),
 )
 

@@ -21,15 +21,16 @@ def test_good_names_pass(name):
     assert check_name(name) == name
 
 
-def test_a_symlink_at_the_target_is_replaced_never_written_through(tmp_path):
+def test_a_symlink_at_the_target_is_refused_never_written_through_nor_replaced(tmp_path):
     victim = tmp_path / "victim.txt"
     victim.write_text("precious")
     out = SafeDir(tmp_path / "s")
     out.write_text("a.txt", "first")
     os.symlink(victim, tmp_path / "s" / "b.txt")
-    out.write_text("b.txt", "new")
-    assert victim.read_text() == "precious"
-    assert (tmp_path / "s" / "b.txt").read_text() == "new" and not (tmp_path / "s" / "b.txt").is_symlink()
+    with pytest.raises(UsageError, match="b.txt: is a symlink; only a regular file is ever replaced"):
+        out.write_text("b.txt", "new")
+    assert victim.read_text() == "precious" and (tmp_path / "s" / "b.txt").is_symlink()
+    assert sorted(p.name for p in (tmp_path / "s").iterdir()) == ["a.txt", "b.txt"], "no temporary is left"
 
 
 def test_a_symlinked_folder_below_the_base_is_refused(tmp_path):

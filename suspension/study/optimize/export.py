@@ -14,7 +14,7 @@ from ...config.templates import shipped
 from ...config.writer import emit, yaml_scalar
 from ...config.yamlio import unflatten
 from ...errors import UsageError
-from ...safe_io import SafeDir
+from ...out_files import check_target, write_file
 from ..store import Store
 from . import loop, schema
 
@@ -50,9 +50,7 @@ def trial_template(study, store: Store, number: int) -> tuple[str, str]:
 
 def export(study, store: Store, number: int, out: str | Path) -> str:
     """Write trial ``number`` to ``out``; returns its run_id."""
+    check_target(out)  # refused before the store is read: a device, FIFO, symlink, the store's own files
     text, run_id = trial_template(study, store, number)
-    out = Path(out)
-    if out.is_symlink():
-        raise UsageError(f"--out {out}: is a symlink; give a plain file path")
-    SafeDir(out.parent).write_bytes(out.name, text.encode())  # a unique temporary, then os.replace
+    write_file(out, text.encode())  # a unique temporary, then os.replace
     return run_id
