@@ -104,6 +104,11 @@ def check_target(path: str | Path, what: str = "--out") -> Path:
     folder, rel = user_target(path, what)
     target = folder.path(rel)
     try:
+        with folder.dir_fd(rel.rpartition("/")[0], create=False):
+            pass  # every folder on the way that exists is a real one (a symlink raises UsageError)
+    except FileNotFoundError:
+        return target
+    try:
         st = os.lstat(target)
     except FileNotFoundError:
         return target

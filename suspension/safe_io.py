@@ -103,6 +103,10 @@ class SafeDir:
             pfd = os.open(parent, os.O_RDONLY | os.O_DIRECTORY)
         except NotADirectoryError:
             raise UsageError(f"{parent}: is not a folder") from None
+        except FileNotFoundError:
+            if not create:
+                raise
+            raise UsageError(f"{parent}: cannot open (it vanished)") from None
         except OSError as err:
             raise UsageError(f"{parent}: cannot open ({err.strerror})") from None
         try:
@@ -211,14 +215,14 @@ class SafeDir:
             os.rename(name, target, src_dir_fd=src, dst_dir_fd=dst)
         return f"{into}/{target}"
 
-    def clean_temps(self, rel: str = "") -> tuple[int, int]:
-        """Remove temporaries in folder ``rel`` left by a process that died mid-write: (files, bytes).
+    def stale_temps(self, rel: str = "") -> list[tuple[str, int]]:
+        """Temporaries in folder ``rel`` left by a process that died mid-write: (name, bytes) each.
 
         A temporary is named with its writer's PID (:data:`TEMP_PATTERN`); one
         whose PID is no live process on this host is stale. A live PID keeps its
-        file (it may be writing it, or be a reused PID: then it stays until the next clean).
+        file (it may be writing it, or be a reused PID: then it waits for a later clean).
         """
-        files = freed = 0
+        out = []
         try:
             with self.dir_fd(rel, create=False) as dfd:
                 for name in os.listdir(dfd):
@@ -227,16 +231,20 @@ class SafeDir:
                         continue
                     try:
                         st = os.stat(name, dir_fd=dfd, follow_symlinks=False)
-                        if stat.S_ISDIR(st.st_mode):
-                            continue
-                        os.unlink(name, dir_fd=dfd)
                     except FileNotFoundError:
                         continue
-                    files += 1
-                    freed += st.st_size if stat.S_ISREG(st.st_mode) else 0
+                    if not stat.S_ISDIR(st.st_mode):
+                        out.append((name, st.st_size if stat.S_ISREG(st.st_mode) else 0))
         except FileNotFoundError:
             pass
-        return files, freed
+        return out
+
+    def clean_temps(self, rel: str = "") -> tuple[int, int]:
+        """Remove :meth:`stale_temps` of folder ``rel``: (files, bytes)."""
+        stale = self.stale_temps(rel)
+        for name, _ in stale:
+            self.unlink(f"{rel}/{name}" if rel else name)
+        return len(stale), sum(size for _, size in stale)
 
     def check_plain(self, rel: str) -> None:
         """UsageError if ``rel`` exists as a symlink or folder (for files opened by other libraries)."""

@@ -19,9 +19,12 @@ def run(args) -> int:
         problems = check(args.name, results_dir=user_folder("results", args.results))
         for line in problems:
             print(line)
-        print(f"{args.name}: {len(problems)} unreadable records" if problems else f"{args.name}: every record reads")
+        print(f"{args.name}: {len(problems)} unreadable records or files; the next `suspension run` heals each" if problems
+              else f"{args.name}: every record reads")
         return 1 if problems else 0
     out = gc(args.name, results_dir=user_folder("results", args.results))
+    for line in out.get("notes", ()):
+        print(line)
     print(f"{out['study']}: deleted {out['deleted']} stored runs not in the current design "
           f"({out['bytes'] / 1024:.0f} kB); {out['kept']} kept")
     return 0

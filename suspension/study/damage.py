@@ -15,7 +15,9 @@ outcome the line states:
 - a time-series or spectra part that does not read as Parquet: moved aside;
 - a derived table (``runs.parquet``, ``curves.parquet``, ``timeseries.parquet``,
   ``spectra.parquet``) that is truncated, not a regular file, or a symlink: removed
-  (the link itself, never its target) and rebuilt from the index.
+  (the link itself, never its target) and rebuilt from the index;
+- a temporary a writer killed mid-write left behind (its PID dead): removed;
+- finished runs a driver kept in ``pending/`` while the index was locked: committed.
 
 A lock held by another process is not damage: :class:`.index.IndexLocked`
 propagates (exit 2), nothing is moved.
@@ -44,7 +46,7 @@ def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
         if why is not None:
             out.append((f"{store.index_path}: unreadable run index ({why[:100]})",
                         functools.partial(_move_index, store), MOVED))
-            return out + _derived(store)
+            return out + _derived(store) + _temps(store) + _pending(store)
     if store.index_path.is_file():
         idx = store.index
         for run_id in idx.unparsable(specs):
@@ -62,7 +64,26 @@ def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
             out.append((f"{store.index_path}: {len(lost)} stored curve(s) referred to by runs are missing",
                         functools.partial(idx.forget_curve_refs, lost), REFETCHED))
     out += _parts(store, parts)
-    return out + _derived(store)
+    return out + _derived(store) + _temps(store) + _pending(store)
+
+
+def _temps(store) -> list:
+    stale = [(folder, name, size) for folder in store.TEMP_FOLDERS for name, size in store.dir.stale_temps(folder)]
+    if not stale:
+        return []
+    kb = sum(size for *_, size in stale) / 1024
+    return [(f"{store.root}: {len(stale)} temporary file(s) ({kb:.0f} kB) left by a process that died",
+             store.clean_temps, "removed")]
+
+
+def _pending(store) -> list:
+    from . import pending
+
+    files = [n for n in store.dir.listdir(pending.FOLDER) if n.endswith(".json") and not n.startswith(".")]
+    if not files:
+        return []
+    return [(f"{store.root / pending.FOLDER}: {len(files)} file(s) of finished runs kept while the index was locked",
+             store.take_pending, "stored")]
 
 
 def _index_damage(store) -> str | None:

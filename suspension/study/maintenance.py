@@ -25,7 +25,7 @@ def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | Non
             keep = {r["run_id"] for r in plans.iter_plan(study, points, _simulate)}
         deleted, freed = store.gc(keep)
         kept = len(keep & store.stored_ids())
-    return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": kept}
+    return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": kept, "notes": list(store.notes)}
 
 
 def check(study_ref, *, results_dir: str | Path | None = None) -> list[str]:

@@ -339,6 +339,7 @@ class Store:
         symlink inside it is removed itself, never its target.
         """
         gone = self.stored_ids() - keep
+        self.notes += self.clean_temps()
         parts, freed = set(), 0
         for folder, _ in PARTS:
             mine = self._part_ids(folder) - keep
@@ -369,12 +370,22 @@ class Store:
         """
         lines = []
         for line, fix, outcome in damage.problems(self, False, PARTS):
-            fix()
-            lines.append(f"{line} -> {outcome}")
-        if self.dir.listdir(pending.FOLDER):
-            lines += self.take_pending()
+            said = fix()  # a fix that reports its own lines (kept runs, temporaries) returns them
+            lines += said if isinstance(said, list) and said else [f"{line} -> {outcome}"]
         self.notes += lines
         return lines
+
+    #: Folders where writers publish through temporaries (:meth:`.safe_io.SafeDir.open_write`).
+    TEMP_FOLDERS = ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
+
+    def clean_temps(self) -> list[str]:
+        """Remove the temporaries a writer killed mid-write left (its PID dead); one line if any."""
+        files = freed = 0
+        for folder in self.TEMP_FOLDERS:
+            n, size = self.dir.clean_temps(folder)
+            files, freed = files + n, freed + size
+        return [f"{self.root}: {files} temporary file(s) ({freed / 1024:.0f} kB) left by a process that died "
+                "-> removed"] if files else []
 
     def _quarantine_row(self, run_id: str) -> None:
         raw = self.index.raw_row(run_id)

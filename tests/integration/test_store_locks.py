@@ -133,6 +133,7 @@ def test_runs_finished_under_a_lock_that_outlasts_the_run_are_kept_and_stored_by
     assert len(kept) == 1 and kept[0].name in line
     again = run(path, tmp_path / "res")
     assert again["runs_executed"] == 0, "the kept runs were stored, none runs again"
-    assert any("7 run(s) kept while the index was locked -> stored" in n for n in again["quarantined"])
+    assert [n for n in again["quarantined"] if "kept" in n] == [
+        f"{kept[0]}: 7 run(s) kept while the index was locked -> stored"]
     assert not list((tmp_path / "res" / "k" / "pending").iterdir())
     assert len(load_results("k", tmp_path / "res")) == 8
