@@ -44,6 +44,7 @@ def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
     if store.index_path.is_file() and store._index is None:
         why = _index_damage(store)
         if why is not None:
+            why = " ".join(why.split())  # SQLite's reports span lines: one line per problem
             out.append((f"{store.index_path}: unreadable run index ({why[:100]})",
                         functools.partial(_move_index, store), MOVED))
             return out + _derived(store) + _temps(store) + _pending(store)

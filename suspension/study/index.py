@@ -441,7 +441,7 @@ class RunIndex:
                     json.loads(value)
             except (TypeError, ValueError):
                 bad.append(key)
-        return bad
+        return sorted(bad)
 
     @_writes
     def reset_meta(self, keys) -> None:
