@@ -108,6 +108,9 @@ def _check_value(key: str, value) -> str | None:
         return None if value >= 0 else f"must be >= 0, got {value!r}"
     if value <= 0:
         return f"must be > 0, got {value!r}"
+    bound = MAX_HEIGHT_MM if "height" in key else MAX_LENGTH_MM if key.endswith("_mm") else None
+    if bound is not None and value > bound:
+        return f"must be <= {bound:g} mm (a bound by meaning: no road obstacle is larger), got {value:g}"
     if key == "cycles" and not float(2 * value).is_integer():
         # A sine returns to y = 0 only after whole half cycles; anything else would
         # leave a jump into the run-out.
@@ -115,6 +118,9 @@ def _check_value(key: str, value) -> str | None:
     return None
 
 
+#: Bounds by meaning of an obstacle: a wheel of ~0.3 m radius meets nothing taller, no bump is longer.
+MAX_HEIGHT_MM = 500.0
+MAX_LENGTH_MM = 10_000.0
 #: Upper bounds that keep a road's arrays (and the run's time steps) small:
 #: a road is checked before anything is built from it.
 MAX_COUNTS = {"count": 1000, "cycles": 1000}

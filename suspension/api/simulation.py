@@ -179,7 +179,7 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     from ..config.runspec import match_reference_of, resolve, split_overrides
     from ..config.scenarios import load_scenario
     from ..config.templates import load_suspension
-    from ..errors import UsageError
+    from ..errors import ConfigError, SuspensionError, UsageError
 
     if not templates:
         raise UsageError("simulate: name at least one suspension template")
@@ -187,8 +187,20 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     if len(set(keys)) != len(keys):
         raise UsageError(f"suspensions: each may be given once, got {' '.join(map(str, templates))}")
     per, scen_over, solver_over = split_overrides(overrides, keys, where)
-    scen = load_scenario(str(scenario), scen_over, override_where=where)
-    loaded = [load_suspension(str(n), per[k] or None, override_prefix=f"{k}.") for n, k in zip(templates, keys)]
+    problems: list = []  # every bad value of every template in one pass, not one template per pass
+
+    def collect(load):
+        try:
+            return load()
+        except SuspensionError as err:
+            problems.extend(err.problems)
+            return None
+
+    scen = collect(lambda: load_scenario(str(scenario), scen_over, override_where=where))
+    loaded = [collect(lambda n=n, k=k: load_suspension(str(n), per[k] or None, override_prefix=f"{k}."))
+              for n, k in zip(templates, keys)]
+    if problems:
+        raise ConfigError(problems)
     reference = match_reference_of(loaded)  # damper.match: wheel copies this one (else the shipped reference)
     return {k: resolve(t, scen, solver_over, match_reference=reference) for k, t in zip(keys, loaded)}
 

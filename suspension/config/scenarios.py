@@ -111,13 +111,20 @@ def scenario_overrider(name_or_path: str, override_where: str = "--set"):
         overrides = dict(overrides or {})
         values, found = apply_overrides(checked, overrides, SCENARIO_SCHEMA, override_where, prefix="scenario.",
                                         passthrough=("road.",))
-        raise_if(file_problems + found)  # the file's and the overrides' problems in one pass
-
         def where(key):  # file/line of a key: the override if it came from one
             if key in overrides:
                 return override_where, None, f"scenario.{key}"
             return file, lines.get(key), key
 
+        first = file_problems + found
+        if first:  # the road's own problems too, in the same pass (they need no other key)
+            road = road_section(values)
+            if road and values.get("kind") != "static_sweep":
+                try:
+                    _course(road, None)
+                except ConfigError as err:
+                    first += [Problem(p.message, *where(p.key)) for p in err.problems]
+        raise_if(first)  # the file's, the overrides' and the road's problems in one pass
         raise_if(_cross_checks(values, where, courses))
         return Scenario(name=path.stem, kind=values["kind"], params=values, file=file, lines=lines)
 

@@ -15,6 +15,12 @@ from typing import Any
 from ..errors import ConfigError, Problem
 
 _TYPE_NAMES = {float: "a number", int: "an integer", str: "a string", bool: "true or false", list: "a list"}
+#: Bounds by meaning for a key without a stated upper bound, by its unit: no part of a motorcycle,
+#: its bench or its road is beyond these, and each keeps the arithmetic and the grids finite
+#: (1e308 mm overflowed a length, 1e7 mm of travel made a 3.4 GB curve grid).
+PHYSICAL_LIMITS = {"mm": 5000.0, "m": 10000.0, "N": 1e6, "N/mm": 1e5, "N/m": 1e9, "N s/m": 1e7, "kg": 5000.0,
+                   "kg m^2": 1e3, "kg/m^3": 1e5, "MPa": 1e6, "s": 1e5, "Hz": 1e5, "m/s": 200.0, "km/h": 400.0,
+                   "deg": 3600.0, "": 1e6}
 
 
 @dataclass(frozen=True)
@@ -32,9 +38,19 @@ class Field:
     choices: tuple = ()
     doc: str = ""
 
+    def limit(self) -> float | None:
+        """The bound by meaning (:data:`PHYSICAL_LIMITS`) of a number key without its own upper bound."""
+        if self.type is not float or self.high is not None or self.choices:
+            return None
+        return PHYSICAL_LIMITS.get(self.unit)
+
     def range_text(self) -> str:
         if self.choices:
             return " | ".join(str(c) for c in self.choices)
+        limit = self.limit()
+        if limit is not None:
+            lo = f"{'(' if self.low_open else '['}{self.low:g}" if self.low is not None else f"[-{limit:g}"
+            return f"{lo}, {limit:g}]"
         if self.low is None and self.high is None:
             return "any"
         lo = "" if self.low is None else f"{'(' if self.low_open else '['}{self.low:g}"
@@ -58,6 +74,10 @@ class Field:
                 return f"must be {'>' if self.low_open else '>='} {self.low:g}, got {value:g}"
             if self.high is not None and (value >= self.high if self.high_open else value > self.high):
                 return f"must be {'<' if self.high_open else '<='} {self.high:g}, got {value:g}"
+            limit = self.limit()
+            if limit is not None and abs(value) > limit:
+                return f"must be within {self.range_text()} {self.unit} (a bound by meaning), got {value:g}".replace(
+                    "  (", " (")
         elif self.type is list:
             if not isinstance(value, list):
                 return f"must be a list, got {value!r}"

@@ -89,6 +89,8 @@ class Study:
     responses: list[str] = field(default_factory=list)
     problems: list[Problem] = field(default_factory=list)
     yaml_problems: list[Problem] = field(default_factory=list)
+    #: The kind of each suspension whose ``set:`` had problems: its factors are still checked, in the same pass.
+    failed_kinds: dict[str, str] = field(default_factory=dict)
     #: The scenario file read and checked once (see scenario_with).
     _scenario_overrider: Any = field(default=None, init=False, repr=False, compare=False)
 
@@ -102,6 +104,8 @@ class Study:
             return solver_schema().get(_solver_key(rest))
         if head in self.members:
             return SCHEMAS[self.members[head].template.kind].get(rest)
+        if head in self.failed_kinds:
+            return SCHEMAS[self.failed_kinds[head]].get(rest)
         return None
 
     def check_value(self, factor: str, value) -> str | None:
@@ -254,6 +258,11 @@ def _suspensions(study: Study, value, path: Path) -> None:
         except ConfigError as err:
             _relocate(study, err, f"{set_key}.", key if key != "suspensions" else "suspensions",
                       template_key=f"{key}.template" if isinstance(value, dict) else key)
+            if overrides:  # the template itself may be fine: its kind lets the factors be checked now
+                try:
+                    study.failed_kinds[name] = load_suspension(_template_path(template, path)).kind
+                except ConfigError:
+                    pass
             continue
         study.members[name] = Member(name, t, overrides)
         for ref_key, message in referenced_files(t.params, t.file):
@@ -363,8 +372,9 @@ def _check_target(study: Study, name: str, key: str) -> None:
         known = scenario_keys(study)
         if study.scenario is not None and rest not in known:
             study.problem(f"unknown parameter{suggest(rest, known)}", key)
-    elif head in study.members:
-        schema = SCHEMAS[study.members[head].template.kind]
+    elif head in study.members or head in study.failed_kinds:
+        kind = study.members[head].template.kind if head in study.members else study.failed_kinds[head]
+        schema = SCHEMAS[kind]
         if rest in NOT_FACTORS:
             study.problem(f"'{rest}' cannot be a factor", key)
         elif rest not in schema:

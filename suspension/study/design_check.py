@@ -14,6 +14,8 @@ from . import design, factors, replicates
 _FACTOR_IN_MESSAGE = re.compile(r"factor '([^']+)'")
 _FACTOR_PREFIX = re.compile(r"^factor '[^']+':\s*")
 _OPTION_IN_MESSAGE = re.compile(r"^\w+ design: (\w+) must")
+#: Bad levels of one factor a message names (the rest are counted).
+SHOWN_LEVELS = 5
 #: Default bound of a study's rows (``execution.max_runs`` raises or lowers it).
 MAX_RUNS = 1_000_000
 #: Methods whose points come from a seeded sample, and those that need ``samples``.
@@ -75,9 +77,10 @@ def _check_design(study: Study) -> list[dict]:
         except ValueError as err:
             study.problem(_FACTOR_PREFIX.sub("", str(err)), key)
             continue
-        for value in levels:
-            if _check_level(study, name, value, key):
-                break  # one bad level per factor is enough to point at the line
+        bad = [t for t in (_level_problem(study, name, v) for v in levels) if t]
+        if bad:  # every bad level in one pass, one line per factor (the first few named)
+            more = f"; and {len(bad) - SHOWN_LEVELS} more bad levels" if len(bad) > SHOWN_LEVELS else ""
+            study.problem("; ".join(dict.fromkeys(bad[:SHOWN_LEVELS])) + more, key)
     if len(study.problems) > before:
         return []
     try:
@@ -130,11 +133,15 @@ def _levels(fspec, name: str) -> list:
     return factors.factor_levels(fspec, name)
 
 
-def _check_level(study: Study, name: str, value, key: str) -> bool:
+def _level_problem(study: Study, name: str, value) -> str | None:
     head = name.partition(".")[0]
-    if head not in study.members and head not in ("scenario", "solver"):
-        return False  # the address itself is wrong, already reported
-    text = study.check_value(name, value)
+    if head not in study.members and head not in study.failed_kinds and head not in ("scenario", "solver"):
+        return None  # the address itself is wrong, already reported
+    return study.check_value(name, value) or None
+
+
+def _check_level(study: Study, name: str, value, key: str) -> bool:
+    text = _level_problem(study, name, value)
     if text:
         study.problem(text, key)
     return bool(text)

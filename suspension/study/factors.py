@@ -57,7 +57,11 @@ def _normalise_levels(name: str, values) -> list:
     if all(is_int(v) for v in values):
         return [int(v) for v in values]
     if all(is_number(v) for v in values):
-        return [finite(name, "level", v) for v in values]
+        bad = [v for v in values if not math.isfinite(float(v))]
+        if bad:  # every bad level in one message, not one per pass
+            raise ValueError(f"factor {name!r}: level{'s' if len(bad) > 1 else ''} must be finite numbers, "
+                             f"got {', '.join(map(repr, bad))}")
+        return [float(v) for v in values]
     return values
 
 
