@@ -58,7 +58,7 @@ def user_folder(kind: str, given: str | Path | None = None) -> Path:
     Returns
     -------
     pathlib.Path
-        Relative paths stay relative to the working folder of the call.
+        ``~`` expanded; relative paths stay relative to the working folder of the call.
 
     Raises
     ------
@@ -74,6 +74,8 @@ def user_folder(kind: str, given: str | Path | None = None) -> Path:
         folder = Path(os.environ[variable])
     else:
         folder = Path(kind)
+    # "~" once, here, for readers and writers alike (the shell leaves a quoted '~/res' alone).
+    folder = Path(os.path.expanduser(str(folder)))
     try:
         bad = folder.exists() and not folder.is_dir()
     except OSError as err:  # a name too long for the file system

@@ -182,3 +182,26 @@ def test_temporaries_of_a_dead_writer_are_listed_by_gc_check_and_removed_by_the_
     stale[0].write_bytes(b"\0")
     assert main(["gc", str(study), "--results", str(tmp_path / "res")]) == 0
     assert "1 temporary file(s)" in capsys.readouterr().out and not stale[0].exists()
+
+
+def test_a_results_folder_given_with_a_tilde_is_the_same_for_the_writer_and_the_reader(tmp_path, monkeypatch):
+    from suspension import load_results
+
+    home, work = tmp_path / "home", tmp_path / "work"
+    home.mkdir()
+    work.mkdir()
+    monkeypatch.setenv("HOME", str(home))
+    monkeypatch.chdir(work)
+    path = tmp_path / "s.yaml"
+    path.write_text(STUDY)
+    for given, env in (("~/sres", None), (None, "~")):
+        if env:
+            monkeypatch.setenv("SUSPENSION_RESULTS", env)
+        summary = runner.run(str(path), results_dir=given, _simulate=fake.TARGET, executor="serial",
+                             stream=io.StringIO())
+        root = home / "sres" if given else home
+        assert summary["table"] == str(root / "s" / "runs.parquet") and len(load_results("s", given)) == 2
+        again = runner.run(str(path), results_dir=given, _simulate=fake.TARGET, executor="serial",
+                           stream=io.StringIO())
+        assert again["runs_executed"] == 0
+    assert not (work / "~").exists()
