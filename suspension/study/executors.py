@@ -10,6 +10,7 @@ from __future__ import annotations
 import atexit
 import logging
 import os
+import time
 import uuid
 from typing import Any, Generator, Iterable, Protocol
 
@@ -263,6 +264,7 @@ def make(name: str, workers: int | None, scheduler: str | None = None, oversubsc
     pool: Any
     if scheduler:
         check_scheduler(scheduler)
+        probe_scheduler(scheduler)
         pool = Dask(workers or 1, scheduler)
         pool.note = ""
         return pool
@@ -279,3 +281,64 @@ def check_scheduler(address: str) -> None:
     if not sep or proto not in ("tcp", "tls", "ws", "wss", "inproc", "ucx") or not colon or not host \
             or not port.isdigit() or not 0 < int(port) < 65536:
         raise UsageError(f"--scheduler: expected tcp://HOST:PORT, got {address!r}")
+
+
+#: How long (s) ``--scheduler`` is given to connect and to greet, before anything is planned.
+SCHEDULER_TIMEOUT_S = 10.0
+#: Longest greeting read from it: a Dask handshake is ~60 bytes.
+_GREETING_MAX = 64 * 1024
+
+
+def probe_scheduler(address: str, timeout_s: float | None = None) -> None:
+    """UsageError unless a ``tcp://`` address answers as a Dask scheduler within ``timeout_s``.
+
+    A Dask comm greets first: right after the connection it sends its
+    handshake, one message framed as (total length, frame count, frame
+    lengths: little-endian uint64) holding msgpack with ``compression`` and
+    ``pickle-protocol``. Anything else is refused here, before Dask's client
+    would wait without end on a silent server (an HTTP port) or take a
+    stranger's first bytes for a frame length (``Unable to allocate 3.07 EiB``).
+    Other protocols (tls, ws, ucx) are left to Dask's own 10 s connect timeout.
+    """
+    import socket
+    import struct
+
+    timeout_s = SCHEDULER_TIMEOUT_S if timeout_s is None else timeout_s
+    proto, _, rest = address.partition("://")
+    if proto != "tcp":
+        return
+    host, _, port = rest.rpartition(":")
+    host = host.strip("[]")
+    deadline = time.monotonic() + timeout_s
+    try:
+        with socket.create_connection((host, int(port)), timeout=timeout_s) as conn:
+            data = b""
+            need = 8
+            while len(data) < need:
+                conn.settimeout(max(0.01, deadline - time.monotonic()))
+                chunk = conn.recv(min(4096, _GREETING_MAX))
+                if not chunk:
+                    break
+                data += chunk
+                if len(data) >= 8 and need == 8:
+                    need = 8 + struct.unpack("<Q", data[:8])[0]
+                    if need > _GREETING_MAX:
+                        break
+    except socket.timeout:
+        raise UsageError(f"--scheduler {address}: no Dask greeting within {timeout_s:g} s "
+                         "(something listens there, but not a Dask scheduler)") from None
+    except OSError as err:
+        raise UsageError(f"--scheduler {address}: cannot connect ({err.strerror or err})") from None
+    if len(data) < need or need > _GREETING_MAX or not _is_dask_greeting(data[8:need]):
+        raise UsageError(f"--scheduler {address}: what answers there is not a Dask scheduler")
+
+
+def _is_dask_greeting(body: bytes) -> bool:
+    import struct
+
+    if len(body) < 16:
+        return False
+    frames = struct.unpack("<Q", body[:8])[0]
+    if not 1 <= frames <= 16 or len(body) < 8 + 8 * frames:
+        return False
+    return b"pickle-protocol" in body or b"compression" in body
