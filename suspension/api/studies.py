@@ -140,6 +140,8 @@ def _state(root: Path, file: Path) -> str:
         return f"cannot run: {err}"
     manifest = store.manifest()
     if manifest is None:
+        if store.manifest_path.exists() or store.index_path.exists():
+            return "results stored, manifest.json unreadable (the next run of the study writes it again)"
         return "no results"
     counts = manifest.get("status_counts", {})
     text = ", ".join(f"{n} {s}" for s, n in counts.items() if n)

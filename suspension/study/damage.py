@@ -25,7 +25,9 @@ propagates (exit 2), nothing is moved.
 from __future__ import annotations
 
 import functools
+import json
 import os
+import sqlite3
 import stat
 
 from . import index as run_index
@@ -56,11 +58,11 @@ def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
         for digest in idx.bad_curves():
             out.append((f"{store.index_path}: curves {digest[:12]}: unreadable",
                         functools.partial(idx.delete_curves, [digest]), MOVED))
-        junk = idx.bad_meta()
+        junk = bad_meta(idx)
         if junk:
             out.append((f"{store.index_path}: meta {', '.join(junk)}: unreadable value",
                         functools.partial(idx.reset_meta, junk), "reset, the plan and tables are rebuilt"))
-        lost = idx.lost_curves()
+        lost = lost_curves(idx)
         if lost:
             out.append((f"{store.index_path}: {len(lost)} stored curve(s) referred to by runs are missing",
                         functools.partial(idx.forget_curve_refs, lost), REFETCHED))
@@ -95,9 +97,31 @@ def _index_damage(store) -> str | None:
     except run_index.CorruptIndex as err:
         return str(err)
     try:
-        return idx.damage()
+        return index_damage(idx)
     finally:
         idx.close()
+
+
+def index_damage(idx) -> str | None:
+    """What is wrong with an index SQLite opens, in a few words; None when it is whole.
+
+    ``PRAGMA quick_check`` (pages and indexes, ~O(size), no table scans of the
+    rows' JSON) and the ``runs`` table's columns. Raises :class:`.index.IndexLocked`
+    while another process holds it.
+    """
+    try:
+        verdict = [r[0] for r in idx.db.execute("PRAGMA quick_check(5)")]
+        if verdict != ["ok"]:
+            return "; ".join(verdict)[:120]
+        columns = tuple(r[1] for r in idx.db.execute("PRAGMA table_info(runs)"))
+        if columns != run_index.RUN_COLUMNS:
+            return f"the runs table has other columns ({', '.join(columns)[:80]})"
+        idx.db.execute("SELECT count(*), max(length(spec)) FROM runs").fetchone()
+    except sqlite3.DatabaseError as err:
+        if run_index.is_lock_error(err):
+            raise run_index.IndexLocked(run_index.locked_message(idx.path, run_index.LOCK_WAIT_S)) from None
+        return str(err)[:120]
+    return None
 
 
 def _move_index(store) -> None:
@@ -155,3 +179,23 @@ def _derived(store) -> list:
             out.append((f"{path}: unreadable table ({type(err).__name__})",
                         functools.partial(store.dir.unlink, name), REBUILT))
     return out
+
+
+def bad_meta(idx) -> list[str]:
+    """meta keys whose value the store cannot parse (junk written by hand or by a bad disk)."""
+    bad = []
+    for key, value in idx.db.execute("SELECT key, value FROM meta"):
+        try:
+            if key in run_index.INTEGER_META:
+                int(value)
+            elif key in run_index.JSON_META:
+                json.loads(value)
+        except (TypeError, ValueError):
+            bad.append(key)
+    return sorted(bad)
+
+
+def lost_curves(idx) -> list[str]:
+    """Digests runs refer to whose curve text is not stored (a deleted ``curve_texts`` row)."""
+    return sorted({d for (d,) in idx.db.execute(
+        "SELECT r.digest FROM run_curves r LEFT JOIN curve_texts c ON c.digest = r.digest WHERE c.digest IS NULL")})

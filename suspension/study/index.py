@@ -34,6 +34,7 @@ from typing import Sequence
 
 from ..errors import UsageError
 from . import spec_codec
+from .index_lock import IndexLocked, is_lock_error, locked_message  # noqa: F401 -- a lock is not damage
 
 FILE = "index.sqlite"
 #: ``rejected``: an optimisation trial that breaks a cheap constraint (see .optimize.loop).
@@ -59,7 +60,7 @@ CREATE TABLE IF NOT EXISTS spec_parts (digest TEXT PRIMARY KEY, text TEXT NOT NU
 LOCK_WAIT_S = 30.0
 #: How long a commit in the middle of a run waits before keeping its records for the next try.
 COMMIT_WAIT_S = 1.0
-#: The ``runs`` table's columns, in order: any other schema is damage (:meth:`RunIndex.damage`).
+#: The ``runs`` table's columns, in order: any other schema is damage (see .damage).
 RUN_COLUMNS = ("run_id", "status", "error", "wall_s", "timeout_s", "metrics", "static", "host", "pid", "spec",
                "wheel")
 #: meta keys the store parses: a whole number, JSON texts (the others are fingerprints, compared as text).
@@ -69,57 +70,6 @@ JSON_META = ("plan_inputs", "plan_factors")
 
 class CorruptIndex(Exception):
     """The index file cannot be read as an SQLite database."""
-
-
-class IndexLocked(UsageError):
-    """Another process holds a lock on the index: not damage, never quarantined (exit 2)."""
-
-
-def is_lock_error(err: BaseException) -> bool:
-    """Whether an SQLite error is "database is locked" / "busy": another holder, not damage."""
-    if not isinstance(err, sqlite3.OperationalError):
-        return False
-    code = getattr(err, "sqlite_errorcode", None)
-    if code is not None:
-        return code & 0xFF in (5, 6)  # SQLITE_BUSY, SQLITE_LOCKED (and their extended codes)
-    text = str(err).lower()
-    return "locked" in text or "busy" in text
-
-
-def lock_holders(path) -> list[str]:
-    """Other processes with the index (or its WAL side files) open, as ``pid N (command)``; [] if unknown.
-
-    Read from ``/proc/*/fd`` (Linux); a process of another user is not visible
-    without privileges, so an empty list means "unknown", not "none".
-    """
-    target = os.path.realpath(str(path))
-    names = {target, target + "-wal", target + "-shm", target + "-journal"}
-    found = []
-    try:
-        pids = [p for p in os.listdir("/proc") if p.isdigit() and int(p) != os.getpid()]
-    except OSError:
-        return []
-    for pid in pids:
-        try:
-            fds = os.listdir(f"/proc/{pid}/fd")
-            if not any(os.readlink(f"/proc/{pid}/fd/{fd}") in names for fd in fds):
-                continue
-            with open(f"/proc/{pid}/cmdline", "rb") as fh:
-                cmd = " ".join(fh.read(200).replace(b"\0", b" ").decode("utf-8", "replace").split())
-        except OSError:
-            continue
-        found.append(f"pid {pid}" + (f" ({cmd[:80]})" if cmd else ""))
-        if len(found) >= 3:
-            break
-    return found
-
-
-def locked_message(path, waited_s: float, what: str = "nothing was changed") -> str:
-    """The one line a refused open or commit prints: which file, who holds it (if known), how long we waited."""
-    holders = lock_holders(path)
-    who = f"held by {', '.join(holders)}" if holders else "held by another process"
-    return (f"{path}: the run index is locked ({who}); waited {waited_s:g} s, {what}. "
-            "This is not damage: run again when that process is done")
 
 
 _dumps = spec_codec.dumps
@@ -168,6 +118,7 @@ class RunIndex:
             self.db.execute("PRAGMA synchronous=NORMAL")
             self.db.executescript(_SCHEMA)
             self.db.execute("SELECT count(*) FROM runs").fetchone()
+            self.inode = os.stat(str(path)).st_ino  # to tell when the file is deleted under the open index
         except sqlite3.DatabaseError as err:
             try:
                 if self.db is not None:
@@ -176,30 +127,17 @@ class RunIndex:
                 pass
             if is_lock_error(err):
                 raise IndexLocked(locked_message(path, wait_s)) from None
-            if getattr(err, "sqlite_errorcode", 0) & 0xFF in (8, 14):  # SQLITE_READONLY, SQLITE_CANTOPEN
+            if getattr(err, "sqlite_errorcode", 0) & 0xFF in (8, 14) or "readonly" in str(err):  # READONLY, CANTOPEN
                 raise UsageError(f"{path}: cannot open the run index ({err}); is the results folder "
                                  "read-only? Nothing was changed") from None
             raise CorruptIndex(str(err)) from None
 
-    def damage(self) -> str | None:
-        """What is wrong with an index SQLite opens, in a few words; None when it is whole.
-
-        ``PRAGMA quick_check`` (pages and indexes, ~O(size), no table scans of
-        the rows' JSON) and the ``runs`` table's columns. Raises :class:`IndexLocked` while another process holds it.
-        """
+    def vanished(self) -> bool:
+        """Whether the index file was deleted or replaced since it was opened (commits then go nowhere)."""
         try:
-            verdict = [r[0] for r in self.db.execute("PRAGMA quick_check(5)")]
-            if verdict != ["ok"]:
-                return "; ".join(verdict)[:120]
-            columns = tuple(r[1] for r in self.db.execute("PRAGMA table_info(runs)"))
-            if columns != RUN_COLUMNS:
-                return f"the runs table has other columns ({', '.join(columns)[:80]})"
-            self.db.execute("SELECT count(*), max(length(spec)) FROM runs").fetchone()
-        except sqlite3.DatabaseError as err:
-            if is_lock_error(err):
-                raise IndexLocked(locked_message(self.path, LOCK_WAIT_S)) from None
-            return str(err)[:120]
-        return None
+            return os.stat(str(self.path)).st_ino != self.inode
+        except FileNotFoundError:
+            return True
 
     def wait(self, seconds: float) -> None:
         """How long the next statements wait for another process's lock."""
@@ -389,12 +327,6 @@ class RunIndex:
                 bad.append(digest)
         return bad
 
-    def lost_curves(self) -> list[str]:
-        """Digests runs refer to whose curve text is not stored (a deleted ``curve_texts`` row)."""
-        return sorted({d for (d,) in self.db.execute(
-            "SELECT r.digest FROM run_curves r LEFT JOIN curve_texts c ON c.digest = r.digest "
-            "WHERE c.digest IS NULL")})
-
     @_writes
     def forget_curve_refs(self, digests) -> None:
         """Drop the runs' references to curves that are not stored: the runner computes them again."""
@@ -429,19 +361,6 @@ class RunIndex:
     def get_meta(self, key: str) -> str | None:
         row = self.db.execute("SELECT value FROM meta WHERE key = ?", (key,)).fetchone()
         return row[0] if row else None
-
-    def bad_meta(self) -> list[str]:
-        """meta keys whose value the store cannot parse (junk written by hand or by a bad disk)."""
-        bad = []
-        for key, value in self.db.execute("SELECT key, value FROM meta"):
-            try:
-                if key in INTEGER_META:
-                    int(value)
-                elif key in JSON_META:
-                    json.loads(value)
-            except (TypeError, ValueError):
-                bad.append(key)
-        return sorted(bad)
 
     @_writes
     def reset_meta(self, keys) -> None:

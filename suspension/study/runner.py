@@ -171,8 +171,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         spool.close()
         pool.close(graceful=not interrupted)  # workers started for runs that all turned out infeasible or cached
         progress.close()
-    if store.spooled:  # the index stayed locked: no tables now, the finished runs wait in pending/
-        raise UsageError(store.spooled)
+    store.refuse_lost()  # runs kept in pending/ by a lock, or an index deleted under the run: exit 2
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
     table_status = _tables(study, store, plan, factors, (timeseries, spectra), plan_fp)
     executed = sum(counts.values())
@@ -219,13 +218,7 @@ class _Batch:
             self.flush()
 
     def flush(self, settle: bool = False) -> None:
-        """Commit the records in hand (``settle``: and every kept one, waiting for a lock); count what committed.
-
-        While another process holds the index's lock the store keeps the
-        records (:meth:`.store.Store.write_many`) and they are counted when
-        they commit; ``settle`` at the end spools what the lock still holds
-        back and says where (exit 2).
-        """
+        """Commit the records in hand (``settle``: and all kept by a lock, see .store); count what committed."""
         items, self.items = self.items, []
         done = self.store.write_many(items)
         self.last = time.monotonic()

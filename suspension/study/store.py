@@ -45,6 +45,7 @@ from ..safe_io import SafeDir, check_name
 from . import damage, index as run_index, pending, spec_codec
 
 from .index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
+from .part_files import long_form, spectra_form
 from .tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
 
 #: The per-run parts beside the index: (folder, what check/heal call an unreadable one).
@@ -214,6 +215,14 @@ class Store:
         if quiet:
             return done
         raise run_index.IndexLocked(line)
+
+    def refuse_lost(self) -> None:
+        """UsageError when finished runs did not reach the index: kept in ``pending/``, or the index vanished."""
+        if self.spooled:  # the index stayed locked: the runs wait in pending/
+            raise UsageError(self.spooled)
+        if self._index is not None and self._index.vanished():
+            raise UsageError(f"{self.index_path}: the run index was deleted or replaced during the run; the runs "
+                             "it recorded are lost with it. Run again to redo them")
 
     def take_pending(self) -> list[str]:
         """Commit the runs a locked-out driver spooled (:mod:`.pending`); one line per file."""
@@ -391,38 +400,3 @@ class Store:
         raw = self.index.raw_row(run_id)
         self.dir.write_bytes(f"{QUARANTINE}/run_{run_id}.json", json.dumps(raw, default=repr).encode())
         self.index.delete([run_id])
-
-
-def long_form(run_id: str, signals: dict) -> bytes:
-    """Parquet bytes of one run's signals as rows (run_id, t_s, signal, value)."""
-    import numpy as np
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    t = np.asarray(signals["t_s"], dtype=float)
-    names = [k for k in signals if k != "t_s"]
-    values = [np.asarray(signals[k], dtype=float) for k in names]
-    table = pa.table({
-        "run_id": pa.array([run_id] * (t.size * len(names)), pa.string()),
-        "t_s": pa.array(np.tile(t, len(names))),
-        "signal": pa.array([n for n in names for _ in range(t.size)], pa.string()),
-        "value": pa.array(np.concatenate(values) if values else np.array([], dtype=float)),
-    })
-    sink = pa.BufferOutputStream()
-    pq.write_table(table, sink)
-    return sink.getvalue().to_pybytes()
-
-
-def spectra_form(run_id: str, spectra: dict) -> bytes:
-    """Parquet bytes of one run's PSDs (``f_hz, signal, psd`` from .spectra) as rows (run_id, f_hz, signal, psd)."""
-    import numpy as np
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    f = np.asarray(spectra["f_hz"], dtype=float)
-    table = pa.table({"run_id": pa.array([run_id] * f.size, pa.string()), "f_hz": pa.array(f),
-                      "signal": pa.array([str(x) for x in spectra["signal"]], pa.string()),
-                      "psd": pa.array(np.asarray(spectra["psd"], dtype=float))})
-    sink = pa.BufferOutputStream()
-    pq.write_table(table, sink)
-    return sink.getvalue().to_pybytes()
