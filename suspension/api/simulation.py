@@ -180,7 +180,7 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     from ..config.runspec import match_reference_of, resolve, split_overrides
     from ..config.scenarios import load_scenario
     from ..config.templates import load_suspension
-    from ..errors import UsageError
+    from ..errors import ConfigError, SuspensionError, UsageError
 
     if not templates:
         raise UsageError("simulate: name at least one suspension template")
@@ -188,8 +188,20 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     if len(set(keys)) != len(keys):
         raise UsageError(f"suspensions: each may be given once, got {' '.join(map(str, templates))}")
     per, scen_over, solver_over = split_overrides(overrides, keys, where)
-    scen = load_scenario(str(scenario), scen_over, override_where=where)
-    loaded = [load_suspension(str(n), per[k] or None, override_prefix=f"{k}.") for n, k in zip(templates, keys)]
+    problems: list = []  # every bad value of every template in one pass, not one template per pass
+
+    def collect(load):
+        try:
+            return load()
+        except SuspensionError as err:
+            problems.extend(err.problems)
+            return None
+
+    scen = collect(lambda: load_scenario(str(scenario), scen_over, override_where=where))
+    loaded = [collect(lambda n=n, k=k: load_suspension(str(n), per[k] or None, override_prefix=f"{k}."))
+              for n, k in zip(templates, keys)]
+    if problems:
+        raise ConfigError(problems)
     reference = match_reference_of(loaded)  # damper.match: wheel copies this one (else the shipped reference)
     return {k: resolve(t, scen, solver_over, match_reference=reference) for k, t in zip(keys, loaded)}
 
@@ -274,10 +286,13 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
     from ..multibody.integrate import SolverFailure
     from ..multibody.simulate import simulate as run_model
 
-    path = Path(out)
+    from ..out_files import check_target, written
+
+    path = Path(out).expanduser()
     writer_for(str(path))  # a bad suffix or a missing ffmpeg fails before the run
     if path.is_dir():
         raise UsageError(f"--out {path}: is a folder; give a file name ending in .gif or .mp4")
+    check_target(path)  # a device, FIFO, symlink or a store's file: refused before the run
     (name, spec), = resolve_specs((template,), scenario, overrides, where).items()
     if spec["scenario"]["kind"] == "static_sweep":
         raise UsageError(f"--scenario {scenario}: a static sweep has no motion to draw")
@@ -287,5 +302,5 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
         result = run_model(spec)
     except SolverFailure as err:
         raise SolverFailure(f"{name}: {err}") from err
-    path.parent.mkdir(parents=True, exist_ok=True)
-    return animate_run(dict(spec), result["signals"], str(path), slow_motion=slow_motion, progress=stream)
+    with written(path) as inner:  # the animation writers want a path: a private one, then the one write path
+        return animate_run(dict(spec), result["signals"], str(inner), slow_motion=slow_motion, progress=stream)

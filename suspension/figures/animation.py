@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 import shutil
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -193,7 +192,7 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
 
     from tqdm import tqdm
 
-    bar = tqdm(total=int(times.size), desc=f"{Path(path).name}: frames", unit="frame", file=progress,
+    bar = tqdm(total=int(times.size), desc="frames", unit="frame", file=progress,
                disable=progress is None, mininterval=1.0)
     with writer.saving(fig, path, dpi=dpi), bar:
         for i, t in enumerate(times):

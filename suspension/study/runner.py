@@ -174,10 +174,11 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     except KeyboardInterrupt:
         interrupted = True
     finally:
-        batch.flush()
+        batch.flush(settle=True)
         spool.close()
         pool.close(graceful=not interrupted)  # workers started for runs that all turned out infeasible or cached
         progress.close()
+    store.refuse_lost()  # runs kept in pending/ by a lock, or an index deleted under the run: exit 2
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
     table_status = _tables(study, store, plan, factors, (timeseries, spectra), plan_fp)
     executed = sum(counts.values())
@@ -223,11 +224,21 @@ class _Batch:
         if len(self.items) >= BATCH_RUNS or time.monotonic() - self.last >= BATCH_S:
             self.flush()
 
-    def flush(self) -> None:
+    def flush(self, settle: bool = False) -> None:
+        """Commit the records in hand (``settle``: and all kept by a lock, see .store); count what committed."""
         items, self.items = self.items, []
-        self.store.write_many(items)
+        done = self.store.write_many(items)
         self.last = time.monotonic()
-        for record, *_ in items:
+        if settle:
+            try:
+                done = done + self.store.settle(quiet=True)
+            finally:
+                self._count(done)
+            return
+        self._count(done)
+
+    def _count(self, records) -> None:
+        for record in records:
             self.counts[record["status"]] = self.counts.get(record["status"], 0) + 1
             self.progress.update(record["status"])
 
