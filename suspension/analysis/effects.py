@@ -43,9 +43,50 @@ def _by_keys(by) -> list[str]:
     return [] if by is None else [by]
 
 
+def factor_levels(used: pd.DataFrame, factors, bins: int, max_levels: int) -> tuple[dict, list[str]]:
+    """Level of every row for each factor (NaN where it has none) and the binned factors."""
+    levels, binned = {}, []
+    for f in factors:
+        present = used[f].notna()
+        level, was_binned = _levels(used.loc[present, f], bins, max_levels)
+        levels[f] = level.reindex(used.index)
+        if was_binned:
+            binned.append(f)
+    return levels, binned
+
+
+def _groups(used: pd.DataFrame, by):
+    return [(None, used)] if by is None else list(used.groupby(by, sort=True))
+
+
+def _model(sub: pd.DataFrame, response: str, levels: dict, focus, factors, cache: dict, pairs=()):
+    """The model of ``sub`` (rows with every ``focus`` factor) over the factors complete there."""
+    from .linear_model import Model
+
+    rows = sub.index[np.all([levels[f].loc[sub.index].notna() for f in focus], axis=0)] \
+        if focus else sub.index
+    terms = [f for f in factors if f in focus or levels[f].loc[rows].notna().all()]
+    key = (tuple(rows), tuple(terms), tuple(pairs))
+    if key not in cache:
+        cache[key] = Model(sub.loc[rows, response], {f: levels[f].loc[rows] for f in terms}, pairs)
+    return cache[key], rows
+
+
+def _group_name(key) -> str:
+    return "all" if key is None else str(key)
+
+
 def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None = None,
                  *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
-    """Mean response per level of each factor.
+    """Least-squares (adjusted) mean response per level of each factor, and the plain mean.
+
+    ``mean`` is the estimated marginal mean of an additive model of every
+    factor (categorical levels, fitted per ``by`` group; see
+    :mod:`suspension.analysis.linear_model`): what the level's mean would be
+    had every combination of the other factors been run equally often.
+    ``raw_mean`` is the plain mean of the level's rows. They agree on a
+    balanced design; on an unbalanced one (lost runs, a list design) only
+    ``mean`` compares levels fairly.
 
     Parameters
     ----------
@@ -61,63 +102,93 @@ def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None =
     Returns
     -------
     DataFrame
-        Columns ``factor, [by], level, mean, std, count``; rows where the
-        factor is NaN (another suspension's factor) get no level and are
-        counted in ``attrs["not_applicable"]``.
+        Columns ``factor, [by], level, mean, raw_mean, std, count`` (``std`` and
+        ``count`` of the level's rows); rows where the factor is NaN (another
+        suspension's factor) get no level and are counted in
+        ``attrs["not_applicable"]``. ``attrs["r2"]``: ``{group: R²}`` of each
+        group's additive model (``"all"`` without ``by``), ``attrs["models"]``
+        its formula terms.
     """
     used, excluded = split_usable(df, [response] + _by_keys(by))
+    used = used.reset_index(drop=True)   # rows are looked up by label below: labels must be unique
     factors = resolve_factors(used, factors, exclude=_by_keys(by))
-    frames, not_applicable, binned = [], {}, []
-    for f in factors:
-        sub = used[used[f].notna()]
-        not_applicable[f] = int(len(used) - len(sub))
-        if sub.empty:
-            continue
-        level, was_binned = _levels(sub[f], bins, max_levels)
-        if was_binned:
-            binned.append(f)
-        g = sub.assign(level=level).groupby(_by_keys(by) + ["level"], sort=False)[response]
-        out = g.agg(mean="mean", std="std", count="count").reset_index()
-        out.insert(0, "factor", f)
-        frames.append(_sorted(out, _by_keys(by) + ["level"]))
-    cols = ["factor", *_by_keys(by), "level", "mean", "std", "count"]
+    levels, binned = factor_levels(used, factors, bins, max_levels)
+    frames, r2, models = [], {}, {}
+    not_applicable = {f: int(levels[f].isna().sum()) for f in factors}
+    for key, group in _groups(used, by):
+        cache: dict = {}
+        for f in factors:
+            sub = group[levels[f].loc[group.index].notna()]
+            if sub.empty:
+                continue
+            model, rows = _model(group, response, levels, [f], factors, cache)
+            level = levels[f].loc[rows]
+            g = sub.loc[rows].assign(level=level).groupby("level", sort=False)[response]
+            out = g.agg(raw_mean="mean", std="std", count="count").reset_index()
+            if f in model.factors:
+                out["mean"] = model.marginal_means([f], [(v,) for v in out["level"]])
+            else:   # one level here: nothing to adjust it against
+                out["mean"] = out["raw_mean"]
+            if by is not None:
+                out.insert(0, by, key)
+            out.insert(0, "factor", f)
+            frames.append(_sorted(out, _by_keys(by) + ["level"]))
+        if cache:
+            widest = max(cache.values(), key=lambda m: (m.n, len(m.factors)))
+            r2[_group_name(key)] = widest.r2
+            models[_group_name(key)] = widest.factors
+    cols = ["factor", *_by_keys(by), "level", "mean", "raw_mean", "std", "count"]
     result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=cols)
     return stamp(result[cols], excluded, len(used), not_applicable=not_applicable,
-                 binned=binned, response=response)
+                 binned=binned, response=response, r2=r2, models=models)
 
 
 def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None = None,
                  *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
-    """Mean response per pair of levels of every pair of factors.
+    """Least-squares mean response per pair of levels of every pair of factors.
+
+    For each pair ``a, b`` the model is additive in every factor plus the
+    ``a:b`` term, and ``mean`` is its estimated marginal mean at the cell
+    (averaged over the other factors' levels); ``raw_mean`` is the cell's
+    plain mean. Parallel lines of ``mean`` across ``b`` mean no interaction.
 
     Returns
     -------
     DataFrame
-        Columns ``factor_a, factor_b, [by], level_a, level_b, mean, std, count``;
-        ``attrs["not_applicable"]`` counts, per pair ``"a x b"``, ok rows where
-        either factor is NaN.
+        Columns ``factor_a, factor_b, [by], level_a, level_b, mean, raw_mean,
+        std, count``; ``attrs["not_applicable"]`` counts, per pair ``"a x b"``,
+        ok rows where either factor is NaN; ``attrs["r2"]``: ``{"a x b": {group: R²}}``.
     """
     used, excluded = split_usable(df, [response] + _by_keys(by))
+    used = used.reset_index(drop=True)
     factors = resolve_factors(used, factors, exclude=_by_keys(by))
-    frames, not_applicable, binned = [], {}, set[str]()
+    frames, not_applicable, binned, r2 = [], {}, set[str](), {}
     for a, b in itertools.combinations(factors, 2):
-        sub = used[used[a].notna() & used[b].notna()]
-        not_applicable[f"{a} x {b}"] = int(len(used) - len(sub))
-        if sub.empty:
-            continue
-        la, ba = _levels(sub[a], bins, max_levels)
-        lb, bb = _levels(sub[b], bins, max_levels)
-        binned.update(f for f, flag in ((a, ba), (b, bb)) if flag)
-        g = sub.assign(level_a=la, level_b=lb).groupby(
-            _by_keys(by) + ["level_a", "level_b"], sort=False)[response]
-        out = g.agg(mean="mean", std="std", count="count").reset_index()
-        out.insert(0, "factor_b", b)
-        out.insert(0, "factor_a", a)
-        frames.append(_sorted(out, _by_keys(by) + ["level_a", "level_b"]))
-    cols = ["factor_a", "factor_b", *_by_keys(by), "level_a", "level_b", "mean", "std", "count"]
+        levels, was = factor_levels(used[used[a].notna() & used[b].notna()], factors, bins, max_levels)
+        levels = {f: s.reindex(used.index) for f, s in levels.items()}
+        not_applicable[f"{a} x {b}"] = int((levels[a].isna() | levels[b].isna()).sum())
+        binned.update(f for f in was if f in (a, b))
+        for key, group in _groups(used, by):
+            sub = group[levels[a].loc[group.index].notna() & levels[b].loc[group.index].notna()]
+            if sub.empty:
+                continue
+            model, rows = _model(group, response, levels, [a, b], factors, {}, pairs=[(a, b)])
+            g = sub.loc[rows].assign(level_a=levels[a].loc[rows], level_b=levels[b].loc[rows]).groupby(
+                ["level_a", "level_b"], sort=False)[response]
+            out = g.agg(raw_mean="mean", std="std", count="count").reset_index()
+            targets = [f for f in (a, b) if f in model.factors]
+            cells = [tuple(row[f"level_{'a' if f == a else 'b'}"] for f in targets) for _, row in out.iterrows()]
+            out["mean"] = model.marginal_means(targets, cells) if targets else out["raw_mean"]
+            r2.setdefault(f"{a} x {b}", {})[_group_name(key)] = model.r2
+            if by is not None:
+                out.insert(0, by, key)
+            out.insert(0, "factor_b", b)
+            out.insert(0, "factor_a", a)
+            frames.append(_sorted(out, _by_keys(by) + ["level_a", "level_b"]))
+    cols = ["factor_a", "factor_b", *_by_keys(by), "level_a", "level_b", "mean", "raw_mean", "std", "count"]
     result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=cols)
     return stamp(result[cols], excluded, len(used), not_applicable=not_applicable,
-                 binned=sorted(binned), response=response)
+                 binned=sorted(binned), response=response, r2=r2)
 
 
 def failure_rates(df: pd.DataFrame, factors=None, by: str | None = None,
