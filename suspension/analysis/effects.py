@@ -125,7 +125,7 @@ def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None =
             level = levels[f].loc[rows]
             g = sub.loc[rows].assign(level=level).groupby("level", sort=False)[response]
             out = g.agg(raw_mean="mean", std="std", count="count").reset_index()
-            if f in model.factors:
+            if model.has(f):
                 out["mean"] = model.marginal_means([f], [(v,) for v in out["level"]])
             else:   # one level here: nothing to adjust it against
                 out["mean"] = out["raw_mean"]
@@ -176,7 +176,7 @@ def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None =
             g = sub.loc[rows].assign(level_a=levels[a].loc[rows], level_b=levels[b].loc[rows]).groupby(
                 ["level_a", "level_b"], sort=False)[response]
             out = g.agg(raw_mean="mean", std="std", count="count").reset_index()
-            targets = [f for f in (a, b) if f in model.factors]
+            targets = [f for f in (a, b) if model.has(f)]
             cells = [tuple(row[f"level_{'a' if f == a else 'b'}"] for f in targets) for _, row in out.iterrows()]
             out["mean"] = model.marginal_means(targets, cells) if targets else out["raw_mean"]
             r2.setdefault(f"{a} x {b}", {})[_group_name(key)] = model.r2

@@ -30,6 +30,11 @@ SHARED = "shared by correlated factors"
 SHARED_PCT = 0.5
 
 
+def _one_to_one(a: pd.Series, b: pd.Series) -> bool:
+    """Whether two level columns split the rows the same way (each level of one is one of the other)."""
+    return len(set(zip(a, b))) == a.nunique() == b.nunique()
+
+
 def _alias(i: int) -> str:
     return f"x{i}"
 
@@ -62,7 +67,17 @@ class Model:
     def __init__(self, y: pd.Series, levels: dict[str, pd.Series], pairs=()):
         from statsmodels.formula.api import ols
 
-        self.factors = [f for f, s in levels.items() if s.nunique() > 1]
+        varying = [f for f, s in levels.items() if s.nunique() > 1]
+        # Factors that move together (the reference's two spring rates) are one term: fitting
+        # both would split one effect between them at the pseudo-inverse's whim.
+        self.aliased: dict[str, tuple[str, dict]] = {}
+        self.factors = []
+        for f in varying:
+            same = next((k for k in self.factors if _one_to_one(levels[k], levels[f])), None)
+            if same is None:
+                self.factors.append(f)
+            else:
+                self.aliased[f] = (same, dict(zip(levels[f], levels[same])))
         self.alias = {f: _alias(i) for i, f in enumerate(self.factors)}
         self.levels: dict[str, list] = {}
         data = pd.DataFrame({"y": y.to_numpy(dtype=float)})
@@ -70,7 +85,9 @@ class Model:
             codes, uniq = _codes(levels[f])
             data[self.alias[f]] = codes.to_numpy()
             self.levels[f] = uniq
-        self.pairs = [p for p in pairs if p[0] in self.alias and p[1] in self.alias]
+        kept = {f: self.aliased[f][0] if f in self.aliased else f for f in varying}
+        self.pairs = list(dict.fromkeys((kept[a], kept[b]) for a, b in pairs
+                                        if a in kept and b in kept and kept[a] != kept[b]))
         terms = [f"C({self.alias[f]})" for f in self.factors]
         terms += [f"C({self.alias[a]}):C({self.alias[b]})" for a, b in self.pairs]
         self.formula = "y ~ " + (" + ".join(terms) if terms else "1")
@@ -89,6 +106,15 @@ class Model:
     def _code(self, f: str, value) -> str:
         return f"L{self.levels[f].index(value)}"
 
+    def has(self, factor: str) -> bool:
+        """Whether ``factor`` is in the model (itself or through a factor it moves with)."""
+        return factor in self.alias or factor in self.aliased
+
+    def term_name(self, factor: str) -> str:
+        """The factor's term: ``"a = b"`` for factors that move together."""
+        together = [f for f, (k, _) in self.aliased.items() if k == factor]
+        return " = ".join([factor, *together])
+
     def marginal_means(self, targets: list[str], cells: list[tuple]) -> np.ndarray:
         """Estimated marginal mean at each cell (a tuple of levels of ``targets``).
 
@@ -96,6 +122,11 @@ class Model:
         ``targets`` (see the module docstring: exact because no term joins them
         with the targets or with each other).
         """
+        for i, f in enumerate(targets):
+            if f in self.aliased:   # through the factor it moves with, at the matching level
+                kept, level_map = self.aliased[f]
+                targets = [*targets[:i], kept, *targets[i + 1:]]
+                cells = [(*c[:i], level_map[c[i]], *c[i + 1:]) for c in cells]
         others = [f for f in self.factors if f not in targets]
         rows, owner = [], []
         for k, cell in enumerate(cells):
@@ -156,7 +187,7 @@ class Model:
         """
         from statsmodels.stats.anova import anova_lm
 
-        back = {f"C({a})": f for f, a in self.alias.items()}
+        back = {f"C({a})": self.term_name(f) for f, a in self.alias.items()}
         back.update({f"C({self.alias[a]}):C({self.alias[b]})": f"{a} x {b}" for a, b in self.pairs})
         back["Residual"] = "Residual"
         resid_df = float(self.fit.df_resid)

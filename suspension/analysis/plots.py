@@ -92,7 +92,7 @@ def _level_colours(fig: Figure, ax, levels, factor: str):
 
 
 def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension") -> str:
-    """One panel per factor: mean response per level, one line per ``by`` group."""
+    """One panel per factor: adjusted (least-squares) mean per level, one line per ``by`` group."""
     response = effects.attrs.get("response", "response")
     factors = list(dict.fromkeys(effects["factor"]))
     fig, axes = _grid(max(len(factors), 1))
@@ -115,7 +115,7 @@ def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension"
         ax.grid(True, alpha=0.3)
         if by in sub.columns and sub[by].nunique() <= MAX_LEGEND:
             ax.legend(fontsize=8)
-    _title(fig, f"Main effects on {names.name(response).lower()} (mean per level)")
+    _title(fig, f"Main effects on {names.name(response).lower()} (least-squares mean per level)")
     return _save(fig, path, describe_excluded(effects.attrs))
 
 
@@ -137,7 +137,8 @@ def interaction_plot(inter: pd.DataFrame, path, by: str | None = "suspension") -
         ax.grid(True, alpha=0.3)
         if legend:
             ax.legend(fontsize=7)
-    _title(fig, f"Interactions on {names.name(response).lower()} (parallel lines: no interaction)")
+    _title(fig, f"Interactions on {names.name(response).lower()} (least-squares cell means; "
+                "parallel lines: no interaction)")
     return _save(fig, path, describe_excluded(inter.attrs))
 
 

@@ -7,7 +7,8 @@ Suspensions compared      two or more suspensions: per point, every metric with 
 Study (always)            description, design method and options, factors, responses
 Runs by status (always)   counts per suspension and status; when any run is not ok,
                           the distinct error messages and the failure rates per factor level
-Main effects (always)     per response, one line per suspension
+Main effects (always)     per response: the ANOVA (type II, % contribution) first, then
+                          least-squares main effects, one line per suspension (report_effects)
 Interactions              full-factorial designs with two or more varying factors
 Response surface          full-factorial and sampled designs (quadratic when the
                           design supports it, else linear), per suspension
@@ -38,8 +39,8 @@ import pandas as pd
 from .. import names
 from ..results import read_results, results_folder
 from . import contact_map, html as h
-from . import plots
-from .effects import curve_effects, failure_rates, interactions, level_label, main_effects
+from . import plots, report_effects
+from .effects import curve_effects, failure_rates
 from .factors import default_responses, factor_columns, is_numeric, varying
 from .pareto import default_sense, pareto
 from .report_comfort import comfort_section
@@ -127,39 +128,6 @@ class _Writer:
                 or c.startswith("frac_")]
         return h.para("Failure rates per factor level:") + h.table(fr[cols].assign(
             factor=fr["factor"].map(names.label)))
-
-    def main_effects_section(self) -> None:
-        if not self.factors:
-            return  # one point per suspension: the comparison section says it all
-        s = self.page.section("Main effects")
-        for r in self.responses:
-            s.append(h.heading(names.label(r)))
-
-            def one(r=r):
-                me = main_effects(self.runs, r, self.factors or None, by=BY)
-                self.figure(s, f"main_effects_{r}", plots.main_effects_plot, me)
-                s.append(h.para(describe_excluded(me.attrs), "note"))
-                counts = me.groupby(["factor", BY])["count"].nunique()
-                if (counts > 1).any() and not me.attrs["binned"]:
-                    # Lost runs unbalance a grid: a level mean then mixes other factors unevenly.
-                    s.append(h.para("Unbalanced: some levels have fewer runs than others (see count); "
-                                    "their means are not adjusted for the missing combinations.", "warn"))
-                s.append(h.table(me.assign(level=me["level"].map(level_label),
-                                           factor=me["factor"].map(names.label))))
-            self.guarded(s, f"main effects of {r}", one)
-
-    def interactions_section(self) -> None:
-        if self.method != "full_factorial" or len(self.factors) < 2:
-            return
-        s = self.page.section("Interactions")
-        for r in self.responses:
-            s.append(h.heading(names.label(r)))
-
-            def one(r=r):
-                it = interactions(self.runs, r, self.factors, by=BY)
-                self.figure(s, f"interactions_{r}", plots.interaction_plot, it)
-                s.append(h.para(describe_excluded(it.attrs), "note"))
-            self.guarded(s, f"interactions of {r}", one)
 
     def surface_section(self) -> None:
         if self.method not in ("full_factorial", *_SAMPLED) or not self.factors:
@@ -354,8 +322,8 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     w.study_section()
     mechanism_section(w)
     w.status_section()
-    w.main_effects_section()
-    w.interactions_section()
+    report_effects.main_effects_section(w)
+    report_effects.interactions_section(w)
     w.surface_section()
     w.sensitivity_section()
     w.pareto_section(objectives)

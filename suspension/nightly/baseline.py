@@ -25,7 +25,7 @@ def metric_columns(df: pd.DataFrame) -> list[str]:
 
 
 def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
-    """Range of the level means of every factor, per metric: the factors' ranking.
+    """Range of the plain level means of every factor, per metric: the factors' ranking.
 
     ``suspension`` counts as a factor like any other. Metrics that are NaN on
     every row, and designs with fewer than two factors, give no ranking.
@@ -45,7 +45,9 @@ def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
             me = main_effects(df, metric, factors=factors)
         except AnalysisError:
             continue
-        sizes = me.groupby("factor")["mean"].agg(lambda s: float(s.max() - s.min()))
+        # Plain level means, as the accepted baselines' effects.json were made: a ranking check
+        # compares like with like (least-squares means would need every baseline accepted again).
+        sizes = me.groupby("factor")["raw_mean"].agg(lambda s: float(s.max() - s.min()))
         out[metric] = {f: float(v) for f, v in sizes.items() if not math.isnan(v)}
     return out
 

@@ -135,3 +135,20 @@ def test_nested_fit_sums_of_squares_agree_with_statsmodels_anova():
 
     np.testing.assert_allclose(model._type2_by_comparison()["sum_sq"].to_numpy(),
                                anova_lm(model.fit, typ=2)["sum_sq"].to_numpy(), rtol=1e-9)
+
+
+def test_factors_that_move_together_are_one_term():
+    """The reference's two spring rates change together: one effect, not two halves of it."""
+    r1, r2 = "reference.spring.rate1_N_per_mm", "reference.spring.rate2_N_per_mm"
+    df = table({(80.0, 30.0): 1, (80.0, 60.0): 3, (100.0, 30.0): 2, (100.0, 60.0): 1},
+               lambda r, v: 0.5 * r + 0.1 * v).assign(suspension="reference")
+    df[r1], df[r2] = df[RATE], 2.5 * df[RATE]
+    df = df.drop(columns=RATE)
+    a = anova(df, Y).set_index("term")
+    assert f"{r1} = {r2}" in a.index and r2 not in a.index
+    me = main_effects(df, Y).set_index(["factor", "level"])
+    assert me.loc[(r1, 100.0), "mean"] - me.loc[(r1, 80.0), "mean"] == pytest.approx(10.0, abs=1e-9)
+    assert me.loc[(r2, 250.0), "mean"] - me.loc[(r2, 200.0), "mean"] == pytest.approx(10.0, abs=1e-9)
+    it = interactions(df, Y)
+    cell = it[(it.factor_a == SPEED) & (it.factor_b == r2)].set_index(["level_a", "level_b"])
+    assert cell.loc[(60.0, 250.0), "mean"] == pytest.approx(0.5 * 100 + 6.0, abs=1e-9)
