@@ -235,6 +235,11 @@ def better(column: str) -> str | None:
     return quantity(column).better
 
 
+def sense(column: str) -> str | None:
+    """``"min"`` or ``"max"``: the direction an optimum or a Pareto front takes (None: neither)."""
+    return {"lower": "min", "higher": "max"}.get(better(column) or "")
+
+
 def accuracy(column: str, reference_value: float | None = None) -> float | None:
     """Smallest meaningful absolute difference of ``column`` near ``reference_value``.
 

@@ -39,7 +39,8 @@ def _sorted(frame: pd.DataFrame, keys) -> pd.DataFrame:
         return frame.reset_index(drop=True)
 
 
-def _by_keys(by) -> list[str]:
+def by_keys(by) -> list[str]:
+    """``[by]``, or ``[]`` without a split column."""
     return [] if by is None else [by]
 
 
@@ -55,7 +56,8 @@ def factor_levels(used: pd.DataFrame, factors, bins: int, max_levels: int) -> tu
     return levels, binned
 
 
-def _groups(used: pd.DataFrame, by):
+def split_groups(used: pd.DataFrame, by):
+    """``[(key, rows)]`` per ``by`` group, or one ``(None, rows)``."""
     return [(None, used)] if by is None else list(used.groupby(by, sort=True))
 
 
@@ -72,7 +74,8 @@ def _model(sub: pd.DataFrame, response: str, levels: dict, focus, factors, cache
     return cache[key], rows
 
 
-def _group_name(key) -> str:
+def group_name(key) -> str:
+    """The key of a group in ``attrs`` records (``"all"`` without a split)."""
     return "all" if key is None else str(key)
 
 
@@ -109,13 +112,13 @@ def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None =
         group's additive model (``"all"`` without ``by``), ``attrs["models"]``
         its formula terms.
     """
-    used, excluded = split_usable(df, [response] + _by_keys(by))
+    used, excluded = split_usable(df, [response] + by_keys(by))
     used = used.reset_index(drop=True)   # rows are looked up by label below: labels must be unique
-    factors = resolve_factors(used, factors, exclude=_by_keys(by))
+    factors = resolve_factors(used, factors, exclude=by_keys(by))
     levels, binned = factor_levels(used, factors, bins, max_levels)
     frames, r2, models = [], {}, {}
     not_applicable = {f: int(levels[f].isna().sum()) for f in factors}
-    for key, group in _groups(used, by):
+    for key, group in split_groups(used, by):
         cache: dict = {}
         for f in factors:
             sub = group[levels[f].loc[group.index].notna()]
@@ -132,12 +135,12 @@ def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None =
             if by is not None:
                 out.insert(0, by, key)
             out.insert(0, "factor", f)
-            frames.append(_sorted(out, _by_keys(by) + ["level"]))
+            frames.append(_sorted(out, by_keys(by) + ["level"]))
         if cache:
             widest = max(cache.values(), key=lambda m: (m.n, len(m.factors)))
-            r2[_group_name(key)] = widest.r2
-            models[_group_name(key)] = widest.factors
-    cols = ["factor", *_by_keys(by), "level", "mean", "raw_mean", "std", "count"]
+            r2[group_name(key)] = widest.r2
+            models[group_name(key)] = widest.factors
+    cols = ["factor", *by_keys(by), "level", "mean", "raw_mean", "std", "count"]
     result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=cols)
     return stamp(result[cols], excluded, len(used), not_applicable=not_applicable,
                  binned=binned, response=response, r2=r2, models=models)
@@ -159,16 +162,16 @@ def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None =
         std, count``; ``attrs["not_applicable"]`` counts, per pair ``"a x b"``,
         ok rows where either factor is NaN; ``attrs["r2"]``: ``{"a x b": {group: R²}}``.
     """
-    used, excluded = split_usable(df, [response] + _by_keys(by))
+    used, excluded = split_usable(df, [response] + by_keys(by))
     used = used.reset_index(drop=True)
-    factors = resolve_factors(used, factors, exclude=_by_keys(by))
+    factors = resolve_factors(used, factors, exclude=by_keys(by))
     frames, not_applicable, binned, r2 = [], {}, set[str](), {}
     for a, b in itertools.combinations(factors, 2):
         levels, was = factor_levels(used[used[a].notna() & used[b].notna()], factors, bins, max_levels)
         levels = {f: s.reindex(used.index) for f, s in levels.items()}
         not_applicable[f"{a} x {b}"] = int((levels[a].isna() | levels[b].isna()).sum())
         binned.update(f for f in was if f in (a, b))
-        for key, group in _groups(used, by):
+        for key, group in split_groups(used, by):
             sub = group[levels[a].loc[group.index].notna() & levels[b].loc[group.index].notna()]
             if sub.empty:
                 continue
@@ -179,13 +182,13 @@ def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None =
             targets = [f for f in (a, b) if model.has(f)]
             cells = [tuple(row[f"level_{'a' if f == a else 'b'}"] for f in targets) for _, row in out.iterrows()]
             out["mean"] = model.marginal_means(targets, cells) if targets else out["raw_mean"]
-            r2.setdefault(f"{a} x {b}", {})[_group_name(key)] = model.r2
+            r2.setdefault(f"{a} x {b}", {})[group_name(key)] = model.r2
             if by is not None:
                 out.insert(0, by, key)
             out.insert(0, "factor_b", b)
             out.insert(0, "factor_a", a)
-            frames.append(_sorted(out, _by_keys(by) + ["level_a", "level_b"]))
-    cols = ["factor_a", "factor_b", *_by_keys(by), "level_a", "level_b", "mean", "raw_mean", "std", "count"]
+            frames.append(_sorted(out, by_keys(by) + ["level_a", "level_b"]))
+    cols = ["factor_a", "factor_b", *by_keys(by), "level_a", "level_b", "mean", "raw_mean", "std", "count"]
     result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=cols)
     return stamp(result[cols], excluded, len(used), not_applicable=not_applicable,
                  binned=sorted(binned), response=response, r2=r2)
@@ -205,9 +208,9 @@ def failure_rates(df: pd.DataFrame, factors=None, by: str | None = None,
         ``factor, [by], level, n, n_<status> for each status present,
         frac_<status> for each status other than ok, frac_not_ok``.
     """
-    require(df, ["status"] + _by_keys(by))
+    require(df, ["status"] + by_keys(by))
     df, shared = dedupe_shared(mask_foreign_factors(df))
-    factors = resolve_factors(df, factors, exclude=_by_keys(by))
+    factors = resolve_factors(df, factors, exclude=by_keys(by))
     present = set(df["status"].astype(str))
     statuses = [OK, *(s for s in STATUSES[1:] if s in present), *sorted(present - set(STATUSES))]
     frames, not_applicable, binned = [], {}, []
@@ -219,7 +222,7 @@ def failure_rates(df: pd.DataFrame, factors=None, by: str | None = None,
         level, was_binned = _levels(sub[f], bins, max_levels)
         if was_binned:
             binned.append(f)
-        counts = pd.crosstab([sub[k] for k in _by_keys(by)] + [level.rename("level")],
+        counts = pd.crosstab([sub[k] for k in by_keys(by)] + [level.rename("level")],
                              sub["status"].astype(str))
         counts = counts.reindex(columns=statuses, fill_value=0)
         out = pd.DataFrame({"n": counts.sum(axis=1)})
@@ -230,7 +233,7 @@ def failure_rates(df: pd.DataFrame, factors=None, by: str | None = None,
         out["frac_not_ok"] = 1.0 - counts[OK] / out["n"]
         out = out.reset_index()
         out.insert(0, "factor", f)
-        frames.append(_sorted(out, _by_keys(by) + ["level"]))
+        frames.append(_sorted(out, by_keys(by) + ["level"]))
     result = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
     return stamp(result, {SHARED: shared} if shared else {}, len(df),
                  not_applicable=not_applicable, binned=binned)
@@ -280,7 +283,7 @@ def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
     if factor not in cur.columns or (by is not None and by not in cur.columns):
         if runs is None:
             raise AnalysisError(f"curves table has no column {factor!r}; pass runs= to join it")
-        keys = [c for c in dict.fromkeys([factor, *_by_keys(by)]) if c not in cur.columns]
+        keys = [c for c in dict.fromkeys([factor, *by_keys(by)]) if c not in cur.columns]
         require(runs, keys)
         runs = mask_foreign_factors(runs)
         cur = cur.merge(runs[["run_id", *keys]].drop_duplicates("run_id"), on="run_id", how="left")
@@ -293,7 +296,7 @@ def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
     if missing.any():
         excluded["missing value (curve points)"] = int(missing.sum())
         cur = cur[~missing]
-    g = cur.groupby(_by_keys(by) + [factor, "wt_mm"], sort=True)["value"]
+    g = cur.groupby(by_keys(by) + [factor, "wt_mm"], sort=True)["value"]
     out = g.agg(mean="mean", std="std", count="count").reset_index().rename(columns={factor: "level"})
     return stamp(out, excluded, int(cur["run_id"].nunique()), factor=factor, quantity=quantity,
                  unit="runs", not_applicable=not_applicable)

@@ -200,12 +200,21 @@ def sensitivity_plot(sens: pd.DataFrame, path, by: str | None = "suspension") ->
     return _save(fig, path, describe_excluded(sens.attrs))
 
 
-def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = "suspension") -> str:
-    """Scatter of the first two objectives, the front marked and joined."""
+def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = "suspension",
+                competing: pd.DataFrame | None = None) -> str:
+    """Scatter of the first two objectives, the front marked and joined.
+
+    ``competing``: the rows meeting the study's limits (default all of ``used``);
+    the others are drawn as grey crosses, "breaks a limit".
+    """
     (a, sa), (b, sb) = list(front.attrs["objectives"].items())[:2]
     fig = Figure(figsize=(6.4, 5.0))
     ax = fig.add_subplot(1, 1, 1)
     colour = _colours(used, by)
+    if competing is not None and len(competing) < len(used):
+        out = used.loc[used.index.difference(competing.index)]
+        ax.scatter(out[a], out[b], s=16, marker="x", color="0.6", label=f"breaks a limit ({len(out)})")
+        used = competing
     for key, g in _groups(used, by):
         ax.scatter(g[a], g[b], s=14, alpha=0.6, color=colour[None if key is None else str(key)],
                    label=f"runs{'' if key is None else f' ({key})'}")

@@ -13,7 +13,8 @@ Interactions              full-factorial designs with two or more varying factor
 Response surface          full-factorial and sampled designs (quadratic when the
                           design supports it, else linear), per suspension
 Sensitivity               Sobol (saltelli design) or Morris (morris design)
-Pareto front              two or more responses
+Pareto front              two or more responses with a direction, over the rows meeting the
+                          study's analysis.constraints, and the best row of each (report_pareto)
 Kinetostatic curves       WL/WT per factor level, when curves.parquet exists
 Time series (Fig. 10/11)  chosen runs, when timeseries.parquet exists
 Tire contact              contact maps (ramp x speed), see analysis.contact_map
@@ -39,10 +40,9 @@ import pandas as pd
 from .. import names
 from ..results import read_results, results_folder
 from . import contact_map, html as h
-from . import plots, report_effects
+from . import plots, report_effects, report_pareto
 from .effects import curve_effects, failure_rates
 from .factors import default_responses, factor_columns, is_numeric, varying
-from .pareto import default_sense, pareto
 from .report_comfort import comfort_section
 from .report_optimisation import optimisation_report
 from .sensitivity import sensitivity
@@ -100,6 +100,7 @@ class _Writer:
         shown = ", ".join(names.label(r) for r in self.responses) or "none"
         s.append(h.para(f"{len(self.runs)} rows, {self.runs['point'].nunique()} design points; "
                         f"responses analysed: {shown}", "note"))
+        report_pareto.limits_note(self, s)
         if self.constant:
             s.append(h.para("Not analysed, the same in every ok run: " + "; ".join(
                 f"{names.label(r)}: constant ({v})" for r, v in self.constant.items()), "note"))
@@ -183,22 +184,6 @@ class _Writer:
                            if skipped else ""),
                         "note"))
         s.append(h.table(res.assign(factor=res["factor"].map(names.label))))
-
-    def pareto_section(self, objectives: dict | None) -> None:
-        objectives = objectives or {r: default_sense(r) for r in self.responses[:2]}
-        if len(objectives) < 2 or not self.factors:
-            return  # without a factor the "front" is one run per suspension
-        s = self.page.section("Pareto front")
-
-        def one():
-            front = pareto(self.runs, objectives)
-            used, _ = split_usable(self.runs, list(objectives))
-            self.figure(s, "pareto", plots.pareto_plot, used, front)
-            s.append(h.para(", ".join(f"{names.name(k)}: {v}" for k, v in objectives.items()) + "; "
-                            + describe_excluded(front.attrs), "note"))
-            cols = ["run_id", "point", BY, *self.factors, *objectives]
-            s.append(h.table(front[[c for c in dict.fromkeys(cols) if c in front.columns]]))
-        self.guarded(s, "Pareto front", one)
 
     def curves_section(self, curves: pd.DataFrame | None) -> None:
         if curves is None or curves.empty:
@@ -284,7 +269,8 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         manifest), else :func:`~suspension.analysis.factors.default_responses`.
     objectives : dict, optional
         Pareto objectives ``{response: "min"|"max"}``; default the first two
-        responses with :func:`~suspension.analysis.pareto.default_sense`.
+        responses with a direction in :mod:`suspension.names` (see
+        :func:`~suspension.analysis.report_pareto.default_objectives`).
     timeseries_runs : dict, optional
         ``run_id -> label`` for Fig. 10/11 of a one-suspension study; default
         the lowest point with stored series.
@@ -326,7 +312,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     report_effects.interactions_section(w)
     w.surface_section()
     w.sensitivity_section()
-    w.pareto_section(objectives)
+    report_pareto.pareto_section(w, objectives)
     w.curves_section(curves)
     if not several:
         w.timeseries_section(ts, timeseries_runs)

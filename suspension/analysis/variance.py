@@ -10,7 +10,7 @@ import itertools
 
 import pandas as pd
 
-from .effects import _by_keys, _group_name, _groups, factor_levels
+from .effects import by_keys, group_name, split_groups, factor_levels
 from .factors import resolve_factors
 from .table import split_usable, stamp
 
@@ -56,12 +56,12 @@ def anova(df: pd.DataFrame, response: str, factors=None, by: str | None = None, 
     """
     from .linear_model import Model
 
-    used, excluded = split_usable(df, [response] + _by_keys(by))
+    used, excluded = split_usable(df, [response] + by_keys(by))
     used = used.reset_index(drop=True)
-    factors = resolve_factors(used, factors, exclude=_by_keys(by))
+    factors = resolve_factors(used, factors, exclude=by_keys(by))
     levels, binned = factor_levels(used, factors, bins, max_levels)
     frames, r2, with_pairs = [], {}, {}
-    for key, group in _groups(used, by):
+    for key, group in split_groups(used, by):
         terms = [f for f in factors if levels[f].loc[group.index].notna().all()
                  and levels[f].loc[group.index].nunique() > 1]
         if not terms:
@@ -78,9 +78,9 @@ def anova(df: pd.DataFrame, response: str, factors=None, by: str | None = None, 
         if by is not None:
             table.insert(0, by, key)
         frames.append(table)
-        r2[_group_name(key)] = model.r2
-        with_pairs[_group_name(key)] = bool(wanted and model.pairs)
-    cols = [*_by_keys(by), "term", "sum_sq", "df", "contribution_pct", "F", "p"]
+        r2[group_name(key)] = model.r2
+        with_pairs[group_name(key)] = bool(wanted and model.pairs)
+    cols = [*by_keys(by), "term", "sum_sq", "df", "contribution_pct", "F", "p"]
     result = pd.concat(frames, ignore_index=True)[cols] if frames else pd.DataFrame(columns=cols)
     return stamp(result, excluded, len(used), binned=binned, response=response, r2=r2,
                  interactions=with_pairs)

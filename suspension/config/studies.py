@@ -27,14 +27,14 @@ from .responses import check_responses
 from .schema import Field, suggest, validate
 from .study_files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
 from .study_scenario import NOT_FACTORS, load_scenario_with, scenario_keys
-from .study_sections import parse_nightly, parse_tags
+from .study_sections import parse_analysis, parse_nightly, parse_tags
 from .suspension_schema import SCHEMAS
 from .references import FILE_KEYS, referenced_files
 from .templates import Template, is_file, load_suspension
 from .yamlio import flatten, load_yaml, without_echoes
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
-            "nightly", "responses", "optimize")
+            "nightly", "responses", "optimize", "analysis")
 #: Sensitivity-design options (study/salib_designs.py) and replicates (study/replicates.py) included.
 DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_order", "trajectories", "levels",
                "replicates")
@@ -87,6 +87,7 @@ class Study:
     tags: list[str] = field(default_factory=list)
     nightly: dict = field(default_factory=dict)
     responses: list[str] = field(default_factory=list)
+    analysis: dict = field(default_factory=dict)
     problems: list[Problem] = field(default_factory=list)
     yaml_problems: list[Problem] = field(default_factory=list)
     #: The scenario file read and checked once (see scenario_with).
@@ -189,6 +190,7 @@ def parse_study(name_or_path: str) -> Study:
     parse_tags(study, doc.get("tags", []))
     parse_nightly(study, doc.get("nightly"))
     study.responses = check_responses(study, doc.get("responses"))
+    parse_analysis(study, doc.get("analysis"))
     _design(study, doc.get("design"))
     study.optimize = doc.get("optimize")  # its schema: suspension.study.optimize.schema (design_check.load)
     return study

@@ -1,10 +1,11 @@
-"""Two small sections of a study file: ``tags`` and the nightly gate's ``nightly`` tolerances.
+"""Small sections of a study file: ``tags``, the nightly gate's ``nightly`` tolerances, ``analysis`` limits.
 
 Each function adds its problems to the study (``study.problem(message, key)``)
 and sets its attribute, like the sections :mod:`.studies` parses itself.
 """
 from __future__ import annotations
 
+from .limits import FORMS, number, split_limit
 from .schema import suggest
 
 
@@ -34,3 +35,57 @@ def parse_nightly(study, value) -> None:
     for key, message in gate(value, METRIC_NAMES)[1]:
         study.problem(message, key)
     study.nightly = dict(value)
+
+
+#: Most limits an ``analysis:`` block may hold (each is a pass over the table).
+MAX_LIMITS = 50
+
+
+def parse_analysis(study, value) -> None:
+    """``analysis: {constraints: {column: "<= X" | ">= X" | "LOW .. HIGH"}}``, X a number.
+
+    The grammar of ``optimize.constraints`` (:mod:`.limits`); the report keeps
+    rows that break a limit off its Pareto front and best rows. Bounds are
+    numbers: a DoE row's template values are its factors, not one design member's.
+    """
+    if value is None:
+        return
+    if not isinstance(value, dict):
+        study.problem("must be a mapping with constraints", "analysis")
+        return
+    for key in value:
+        if key != "constraints":
+            study.problem(f"unknown key{suggest(key, ['constraints']) or '; the one key here is constraints'}",
+                          f"analysis.{key}")
+    limits = value.get("constraints", {})
+    if not isinstance(limits, dict):
+        study.problem(f"must be a mapping of column -> {FORMS}", "analysis.constraints")
+        return
+    if len(limits) > MAX_LIMITS:
+        study.problem(f"at most {MAX_LIMITS} limits, got {len(limits)}", "analysis.constraints")
+        return
+    from .responses import known_responses
+
+    known = known_responses()
+    bad = False
+    for column, text in limits.items():
+        key = f"analysis.constraints.{column}"
+        if column not in known:
+            study.problem(f"unknown result column '{column}'{suggest(str(column), known)}", key)
+            bad = True
+            continue
+        split = split_limit(text)
+        if split is None:
+            study.problem(f"must be {FORMS} (X a number), got {text!r}", key)
+            bad = True
+            continue
+        pairs, between = split
+        bounds = [number(b) for _, b in pairs]
+        if any(b is None for b in bounds):
+            study.problem(f"the bound must be a number, got {text!r}", key)
+            bad = True
+        elif between and not bounds[0] < bounds[1]:
+            study.problem(f"needs LOW < HIGH, got {text!r}", key)
+            bad = True
+    if not bad:
+        study.analysis = {"constraints": dict(limits)}

@@ -28,7 +28,8 @@ def _row(run_id, point, suspension, factors, acc, status="ok"):
     ok = status == "ok"
     return {"run_id": run_id, "point": point, "suspension": suspension, **factors,
             "wheel_acc_max_ms2": acc if ok else np.nan, "wheel_rise_max_mm": 20 + 0.3 * acc if ok else np.nan,
-            "tire_load_min_N": 2000 - 40 * acc if ok else np.nan, "status": status,
+            # not a function of acc alone: two responses ranking the runs alike make no front
+            "tire_load_min_N": 2000 - 40 * acc + 150 * math.sin(3 * point) if ok else np.nan, "status": status,
             "error": None if ok else "integration failed: step size too small <t=0.31 s>", "wall_s": 2.0}
 
 
@@ -87,6 +88,21 @@ def lhs_results(root: Path) -> Path:
     rows = [_row(f"e-{p}", p, "eccentric", pt, 1 + 0.3 * (pt[FG] - 9) ** 2 + 0.04 * pt[RATE])
             for p, pt in enumerate(expand(design))]
     return _write(root / "eccentric_geometry_lhs", rows, design)
+
+
+def html_tables(page: str) -> list[pd.DataFrame]:
+    """The tables of a page as DataFrames of text, numbers where they parse (no HTML parser needed)."""
+    out = []
+    for body in re.findall(r"<table.*?</table>", page, flags=re.S):
+        rows = [re.findall(r"<t[hd][^>]*>(.*?)</t[hd]>", tr, flags=re.S)
+                for tr in re.findall(r"<tr[^>]*>(.*?)</tr>", body, flags=re.S)]
+        frame = pd.DataFrame(rows[1:], columns=rows[0])
+        for col in frame.columns:
+            numbers = pd.to_numeric(frame[col], errors="coerce")
+            if numbers.notna().all():
+                frame[col] = numbers
+        out.append(frame)
+    return out
 
 
 def sections(page: str) -> list[str]:
@@ -176,3 +192,47 @@ def test_the_studys_declared_responses_are_the_default(tmp_path):
     assert "responses analysed: Minimum tire load [N]<" in page
     assert ("responses analysed: Peak wheel-centre acceleration" in
             Path(write_report(folder, ["wheel_acc_max_ms2"])).read_text())
+
+
+def test_the_studys_limits_keep_rows_off_the_front_and_are_counted(tmp_path):
+    """eccentric_geometry_lhs ships kin_max_error_pct <= 3.8: no front or best row may break it."""
+    folder = lhs_results(tmp_path)
+    runs = pd.read_parquet(folder / "runs.parquet")
+    # The error grows away from FG 9 mm: the runs with the lowest acceleration lie near FG 9, but a
+    # few of them are made to break the limit, so an unconstrained front would hold them.
+    runs["kin_max_error_pct"] = 1.0 + 0.9 * (runs[FG] - 9.0) ** 2
+    best = runs.nsmallest(3, "wheel_acc_max_ms2").index
+    runs.loc[best, "kin_max_error_pct"] = 12.1
+    runs.to_parquet(folder / "runs.parquet", index=False)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    manifest["resolved_study"] = {**manifest["study"], "responses": ["wheel_acc_max_ms2", "tire_load_min_N"],
+                                  "analysis": {"constraints": {"kin_max_error_pct": "<= 3.8",
+                                                               "safety_factor_worst": ">= 3"}}}
+    (folder / "manifest.json").write_text(json.dumps(manifest))
+    page = Path(write_report(folder)).read_text()
+    breaking = int((runs["kin_max_error_pct"] > 3.8).sum())
+    assert f"removed: breaks kin_max_error_pct &lt;= 3.8 {breaking}" in page
+    assert f"{len(runs) - breaking} of {len(runs)} ok rows meet them" in page
+    assert "Not applied (no such column in this table): safety_factor_worst &gt;= 3" in page
+    front_html = page[page.index('id="pareto_front"'):]
+    front, best_rows = html_tables(front_html)[:2]
+    assert len(front) and (front["kin_max_error_pct"] <= 3.8).all()
+    assert (best_rows["kin_max_error_pct"] <= 3.8).all() and set(best_rows["run_id"]) <= set(front["run_id"])
+    assert "Peak wheel-centre acceleration: lower is better, Minimum tire load: higher is better" in page
+
+
+def test_the_default_front_skips_a_response_that_ranks_the_runs_alike(tmp_path):
+    """contact_map: the load ratio and the load in N are one question; the front takes the next one."""
+    folder = lhs_results(tmp_path)
+    runs = pd.read_parquet(folder / "runs.parquet")
+    runs["tire_load_min_ratio"] = runs["tire_load_min_N"] / 2500.0
+    runs.to_parquet(folder / "runs.parquet", index=False)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    manifest["resolved_study"] = {**manifest["study"],
+                                  "responses": ["tire_load_min_ratio", "tire_load_min_N", "wheel_acc_max_ms2"]}
+    (folder / "manifest.json").write_text(json.dumps(manifest))
+    page = Path(write_report(folder)).read_text()
+    assert ("Minimum tire load over static load: higher is better, Peak wheel-centre acceleration: "
+            "lower is better") in page
+    assert "Not on the default front: Minimum tire load (ranks the runs as minimum tire load over static " \
+           "load does)" in page

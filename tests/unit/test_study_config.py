@@ -72,6 +72,14 @@ EXPECTED = {
     "syntax_error.yaml": [":2: YAML syntax error: expected ',' or ']', but got ':'"],
     "replicates_on_bumps.yaml": [":4: design.replicates: needs a random road (road.kind: iso8608), but scenario "
                                  "'leyni' drives a 'bumps' road: every replicate would be the same run"],
+    "bad_analysis_limits.yaml": [":5: analysis.constraints.kin_max_eror_pct: unknown result column "
+                                 "'kin_max_eror_pct'; did you mean 'kin_max_error_pct'?",
+                                 ':6: analysis.constraints.wheel_acc_max_ms2: must be "<= X", ">= X" or '
+                                 "\"LOW .. HIGH\" (X a number), got 'below 300'",
+                                 ":7: analysis.constraints.tire_load_min_N: the bound must be a number, "
+                                 "got '>= damper.stroke_mm'",
+                                 ":8: analysis.constraints.liftoff_s: needs LOW < HIGH, got '0.1 .. 0.05'",
+                                 ":9: analysis.limits: unknown key; the one key here is constraints"],
     "unknown_response.yaml": [":3: responses: unknown response 'kin_max_eror_pct'; "
                               "did you mean 'kin_max_error_pct'?"],
     # bounded inputs (issue 11): refused before anything is allocated, all problems in one pass

@@ -21,3 +21,9 @@ design:
     eccentric.geometry.omega_deg: {low: 75.0, high: 95.0}
 execution: {timeout_s: 900}
 tags: [nightly]
+# The paper's limit on the design (section 3: the wheel-load curve within about 3.8 % of the
+# reference's): the report's Pareto front and best rows use only the rows meeting it and say how
+# many it removed. (The paper's other limit, link safety factors > 3, is checked by the
+# optimisation's pre-pass; a DoE table has no safety_factor_worst column to hold it to.)
+analysis:
+  constraints: {kin_max_error_pct: "<= 3.8"}

@@ -26,6 +26,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from ...config.limits import FORMS, split_limit
 from ...config.responses import known_responses
 from ...config.schema import suggest
 from .constraints import COLUMNS as PREPASS_COLUMNS
@@ -39,8 +40,6 @@ MAX_OBJECTIVES = 4
 DEFAULT_POPULATION = 50
 DEFAULT_BATCH = 16
 _DELTA = re.compile(r"^delta_pct\((\w+)\)$")
-_BOUND = re.compile(r"^\s*(<=|>=)\s*(\S+)\s*$")
-_BETWEEN = re.compile(r"^\s*(\S+)\s*\.\.\s*(\S+)\s*$")
 
 
 @dataclass(frozen=True)
@@ -260,22 +259,16 @@ def _constraints(study, value, member: str | None) -> list:
     for name, text in value.items():
         key = f"optimize.constraints.{name}"
         q = quantity(name, study, key)
-        spec = str(text) if isinstance(text, (str, int, float)) and not isinstance(text, bool) else ""
-        bound, between = _BOUND.match(spec), _BETWEEN.match(spec)
-        if not (bound or between):
-            study.problem(f'must be "<= X", ">= X" or "LOW .. HIGH" (X a number or a template key), '
-                          f"got {text!r}", key)
+        split = split_limit(text)
+        if split is None:
+            study.problem(f"must be {FORMS} (X a number or a template key), got {text!r}", key)
             continue
-        if bound is not None:
-            pairs = [(bound.group(1), bound.group(2))]
-        else:
-            assert between is not None  # one of the two matched
-            pairs = [(">=", between.group(1)), ("<=", between.group(2))]
+        pairs, between = split
         limits = [_limit(study, b, member, key) for _, b in pairs]
         if any(lim is None for lim in limits) or q is None:
             continue
         if between and all(isinstance(lim, float) for lim in limits) and not limits[0] < limits[1]:
-            study.problem(f"needs LOW < HIGH, got {spec!r}", key)
+            study.problem(f"needs LOW < HIGH, got {text!r}", key)
             continue
         out += [Constraint(q, op, lim) for (op, _), lim in zip(pairs, limits)]
     return out
