@@ -45,8 +45,22 @@ def limits_note(w, s: list) -> None:
             + ("; removed: " + ", ".join(f"{k} {v}" for k, v in removed.items()) if removed else "")
             + ". Fronts and best rows use only those rows.")
     s.append(h.para(text, "note"))
+    if len(used) and not len(kept):
+        s.append(h.para(nothing_meets(used, limits), "warn"))
     if absent:
         s.append(h.para("Not applied (no such column in this table): " + ", ".join(absent), "warn"))
+
+
+def nothing_meets(used: pd.DataFrame, limits: list[Limit]) -> str:
+    """Why a front is empty: every ok row breaks a limit; the value nearest to each limit."""
+    closest = []
+    for lim in limits:
+        values = pd.to_numeric(used[lim.column], errors="coerce").dropna()
+        if len(values):
+            near = values.min() if lim.op == "<=" else values.max()
+            closest.append(f"{lim.column} {near:.4g} (limit {lim.op} {lim.bound:g})")
+    return ("No ok row meets the limits, so there is no front and no best row: the design's box holds no "
+            "such design. Nearest: " + ", ".join(closest) + ".")
 
 
 def default_objectives(w) -> tuple[dict, list[str]]:
@@ -101,6 +115,8 @@ def pareto_section(w, objectives: dict | None) -> None:
         words = {"min": "lower is better", "max": "higher is better"}
         s.append(h.para(", ".join(f"{names.name(k)}: {words[v]}" for k, v in objectives.items()) + "; "
                         + describe_excluded(front.attrs), "note"))
+        if limits and not len(competing) and len(used):
+            s.append(h.para(nothing_meets(used, limits), "warn"))
         if skipped:
             s.append(h.para("Not on the default front: " + "; ".join(skipped) + ".", "note"))
         cols = ["run_id", "point", BY, *w.factors, *objectives, *(lim.column for lim in limits)]

@@ -50,9 +50,21 @@ def test_load_results_takes_a_name_a_study_file_or_a_folder(grid):
 
 def test_open_results_holds_the_folder(grid):
     r = s.open_results("studies/grid.yaml")
-    assert r.runs.equals(s.load_results("grid"))
+    assert r.table.equals(s.load_results("grid"))
     assert r.manifest["study"] == "grid" and r.factors == ["eccentric.spring.gas_force_N", "scenario.speed_kmh"]
     assert set(r.curves.suspension) == {"reference", "eccentric"}  # the pre-pass stores every feasible run's curves
+
+
+def test_points_and_runs_count_explicitly(grid):
+    """12 rows, 8 simulations: the reference does not depend on the eccentric's gas force."""
+    r = s.open_results("grid")
+    points, runs = r.points, r.runs
+    assert len(points) == 12 and points[["point", "suspension"]].drop_duplicates().shape[0] == 12
+    assert len(runs) == 8 and runs.run_id.is_unique
+    ref = points[points.suspension == "reference"]
+    assert ref.shared_run.all() and not points[points.suspension == "eccentric"].shared_run.any()
+    assert runs.groupby("suspension").size().to_dict() == {"eccentric": 6, "reference": 2}
+    assert runs.groupby("suspension").n_points.sum().to_dict() == {"eccentric": 6, "reference": 6}
 
 
 def test_to_xarray_puts_every_ok_row_at_its_grid_point(grid):
@@ -60,13 +72,13 @@ def test_to_xarray_puts_every_ok_row_at_its_grid_point(grid):
     r = s.open_results("grid")
     ds = r.to_xarray()
     assert dict(ds.sizes) == {"suspension": 2, "eccentric.spring.gas_force_N": 3, "scenario.speed_kmh": 2}
-    ok = r.runs[r.runs.status == "ok"]
+    ok = r.table[r.table.status == "ok"]
     for row in ok.itertuples(index=False):
         at = ds.sel({"suspension": row.suspension, "eccentric.spring.gas_force_N": row[ok.columns.get_loc(
             "eccentric.spring.gas_force_N")], "scenario.speed_kmh": row[ok.columns.get_loc("scenario.speed_kmh")]})
         assert float(at.wheel_acc_max_ms2) == pytest.approx(row.wheel_acc_max_ms2, rel=1e-12)
     # gas force 1.0 makes the double raise: those eccentric cells are missing, not invented
-    failed = r.runs[r.runs.status == "failed"]
+    failed = r.table[r.table.status == "failed"]
     assert len(failed) == 2
     assert ds.wheel_acc_max_ms2.sel({"suspension": "eccentric", "eccentric.spring.gas_force_N": 1.0}).isnull().all()
 

@@ -236,3 +236,17 @@ def test_the_default_front_skips_a_response_that_ranks_the_runs_alike(tmp_path):
             "lower is better") in page
     assert "Not on the default front: Minimum tire load (ranks the runs as minimum tire load over static " \
            "load does)" in page
+
+
+def test_limits_that_no_row_meets_say_so_and_how_near(tmp_path):
+    folder = lhs_results(tmp_path)
+    runs = pd.read_parquet(folder / "runs.parquet")
+    runs["kin_max_error_pct"] = 6.284 + runs.index * 0.5
+    runs.to_parquet(folder / "runs.parquet", index=False)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    manifest["resolved_study"] = {**manifest["study"], "responses": ["wheel_acc_max_ms2", "tire_load_min_N"],
+                                  "analysis": {"constraints": {"kin_max_error_pct": "<= 3.8"}}}
+    (folder / "manifest.json").write_text(json.dumps(manifest))
+    page = Path(write_report(folder)).read_text()
+    assert page.count("No ok row meets the limits") == 2       # Study section and Pareto front
+    assert "Nearest: kin_max_error_pct 6.284 (limit &lt;= 3.8)" in page
