@@ -52,6 +52,25 @@ def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
     return out
 
 
+def effect_accuracies(df: pd.DataFrame) -> dict[str, float]:
+    """Absolute accuracy of each metric in ``df`` (names.py), at its median magnitude over the ok rows.
+
+    A relative accuracy (0.2 % of a force) is taken of the metric's typical
+    value, not of an effect (a difference of means, often far smaller than
+    the values it is a difference of). Metrics with no known accuracy are left out.
+    """
+    from .. import names
+
+    ok = df[df["status"] == "ok"]
+    out = {}
+    for metric in metric_columns(df):
+        values = pd.to_numeric(ok[metric], errors="coerce").abs().dropna()
+        acc = names.accuracy(metric, float(values.median()) if len(values) else None)
+        if acc is not None and not math.isnan(acc):
+            out[metric] = float(acc)
+    return out
+
+
 def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = None) -> Path:
     """Record the current table and its effects as the baseline of study ``name``.
 

@@ -71,24 +71,32 @@ def compare_tables(baseline: pd.DataFrame, current: pd.DataFrame, factors: list[
 
 
 def compare_rankings(old_effects: dict[str, dict[str, float]], new_effects: dict[str, dict[str, float]],
-                     tolerances: dict[str, Tolerance]) -> list[Finding]:
+                     tolerances: dict[str, Tolerance],
+                     accuracies: dict[str, float] | None = None) -> list[Finding]:
     """Pairs of factors whose order by effect swapped, per response.
 
-    A swap counts only where the two current effects differ by more than the
-    response's tolerance (relative to the larger effect, or absolute), so that
-    two near-equal effects trading places through noise are not a regression.
+    Two effects closer than the response's accuracy (``accuracies``: absolute,
+    in the response's unit, from :func:`suspension.names.accuracy`; see
+    :func:`.baseline.effect_accuracies`) are tied: the solver cannot tell them
+    apart, so a swap of tied effects, before or after, is no regression. A
+    swap counts only where the two current effects differ by more than that
+    and by more than the response's tolerance (relative to the larger effect,
+    or absolute), so that near-equal effects trading places through noise are
+    not a regression either.
     """
     found = []
+    accuracies = accuracies or {}
     for response, new in new_effects.items():
         old = old_effects.get(response)
         if not old:
             continue
         tol = tolerances.get(response, Tolerance(relative=0.005))
+        tie = accuracies.get(response, 0.0)
         names = [f for f in new if f in old]
         for i, a in enumerate(names):
             for b in names[i + 1:]:
                 before, after = old[a] - old[b], new[a] - new[b]
-                if before * after >= 0:
+                if before * after >= 0 or abs(before) <= tie or abs(after) <= tie:
                     continue
                 big = max(abs(new[a]), abs(new[b]))
                 margin = tol.absolute if tol.absolute is not None else (tol.relative or 0.0) * big

@@ -103,7 +103,8 @@ def night(paths: list[Path], *, results_dir=None, executor=None, workers=None, s
                     raise UsageError("; ".join(f"{k}: {m}" for k, m in problems))
                 factors = baseline.factor_columns(table)  # suspension first, then the study's factors
                 s.findings = compare_tables(old, table, factors, tolerances)
-                s.findings += compare_rankings(old_effects, baseline.effect_sizes(table), tolerances)
+                s.findings += compare_rankings(old_effects, baseline.effect_sizes(table), tolerances,
+                                               baseline.effect_accuracies(table))
         except KeyboardInterrupt:
             raise
         except Exception as err:  # noqa: BLE001 -- any failure of one study is that study's regression

@@ -93,3 +93,27 @@ def test_summary_digest_names_each_metric_once_with_its_largest_move():
     lines = digest(found)
     assert lines == ["- sag_mm: 2 points beyond tolerance; largest 10 -> 14 at p2",
                      "- liftoff_s: 1 point beyond tolerance; largest 0.08 -> 0.09 at p2"]
+
+
+def test_a_swap_of_effects_tied_within_accuracy_is_no_regression():
+    """0.002000 against 0.002001: a difference the solver cannot resolve, even with a zero tolerance."""
+    strict = {"liftoff_s": Tolerance(relative=0.0)}
+    old = {"liftoff_s": {"a": 0.002001, "b": 0.002000}}
+    new = {"liftoff_s": {"a": 0.002000, "b": 0.002001}}
+    assert compare_rankings(old, new, strict)[0].regression          # without accuracies: flagged
+    assert compare_rankings(old, new, strict, {"liftoff_s": 0.001}) == []
+    # beyond the accuracy a swap still counts
+    far = {"liftoff_s": {"a": 0.002, "b": 0.0045}}
+    assert compare_rankings({"liftoff_s": {"a": 0.0045, "b": 0.002}}, far, strict,
+                            {"liftoff_s": 0.001})[0].regression
+
+
+def test_effect_accuracies_come_from_names_at_the_typical_value():
+    from suspension.nightly.baseline import effect_accuracies
+
+    table = pd.DataFrame({"suspension": "eccentric", "status": ["ok", "ok", "failed"],
+                          "tire_load_min_N": [1000.0, 1200.0, math.nan], "liftoff_s": [0.0, 0.01, math.nan],
+                          "sag_mm": [30.0, 31.0, math.nan]})
+    acc = effect_accuracies(table)
+    assert acc["tire_load_min_N"] == pytest.approx(0.002 * 1100.0)   # relative: 0.2 % of the median
+    assert acc["liftoff_s"] == 0.001 and acc["sag_mm"] == 0.1        # absolute: one sample, 0.1 mm
