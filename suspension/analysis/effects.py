@@ -116,7 +116,9 @@ def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None =
     used = used.reset_index(drop=True)   # rows are looked up by label below: labels must be unique
     factors = resolve_factors(used, factors, exclude=by_keys(by))
     levels, binned = factor_levels(used, factors, bins, max_levels)
-    frames, r2, models = [], {}, {}
+    frames: list[pd.DataFrame] = []
+    r2: dict[str, float] = {}
+    models: dict[str, list[str]] = {}
     not_applicable = {f: int(levels[f].isna().sum()) for f in factors}
     for key, group in split_groups(used, by):
         cache: dict = {}
@@ -165,7 +167,8 @@ def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None =
     used, excluded = split_usable(df, [response] + by_keys(by))
     used = used.reset_index(drop=True)
     factors = resolve_factors(used, factors, exclude=by_keys(by))
-    frames, not_applicable, binned, r2 = [], {}, set[str](), {}
+    frames, not_applicable, binned = [], {}, set[str]()
+    r2: dict[str, dict[str, float]] = {}
     for a, b in itertools.combinations(factors, 2):
         levels, was = factor_levels(used[used[a].notna() & used[b].notna()], factors, bins, max_levels)
         levels = {f: s.reindex(used.index) for f, s in levels.items()}

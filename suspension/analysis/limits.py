@@ -53,8 +53,9 @@ def parse_limits(constraints: Mapping[str, str] | None) -> list[Limit]:
         if split is None:
             raise AnalysisError(f"constraints: {column}: must be {FORMS} (X a number), got {text!r}")
         pairs, between = split
-        bounds = [number(b) for _, b in pairs]
-        if any(b is None for b in bounds):
+        maybe = [number(b) for _, b in pairs]
+        bounds = [b for b in maybe if b is not None]
+        if len(bounds) < len(maybe):
             raise AnalysisError(f"constraints: {column}: the bound must be a number, got {text!r}")
         if between and not bounds[0] < bounds[1]:
             raise AnalysisError(f"constraints: {column}: needs LOW < HIGH, got {text!r}")

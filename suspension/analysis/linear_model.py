@@ -71,7 +71,7 @@ class Model:
         # Factors that move together (the reference's two spring rates) are one term: fitting
         # both would split one effect between them at the pseudo-inverse's whim.
         self.aliased: dict[str, tuple[str, dict]] = {}
-        self.factors = []
+        self.factors: list[str] = []
         for f in varying:
             same = next((k for k in self.factors if _one_to_one(levels[k], levels[f])), None)
             if same is None:
@@ -128,7 +128,8 @@ class Model:
                 targets = [*targets[:i], kept, *targets[i + 1:]]
                 cells = [(*c[:i], level_map[c[i]], *c[i + 1:]) for c in cells]
         others = [f for f in self.factors if f not in targets]
-        rows, owner = [], []
+        rows: list[dict] = []
+        owner: list[tuple[int, str | None, int]] = []
         for k, cell in enumerate(cells):
             base = {self.alias[f]: self._code(f, v) for f, v in zip(targets, cell) if f in self.alias}
             base.update({self.alias[g]: "L0" for g in others})
@@ -142,11 +143,11 @@ class Model:
         pred = np.asarray(self.fit.predict(frame), dtype=float)
         out = np.zeros(len(cells))
         sums: dict[tuple, list[float]] = {}
-        for p, (k, g, _) in zip(pred, owner):
-            if g is None:
+        for p, (k, varied, _) in zip(pred, owner):
+            if varied is None:
                 out[k] += p
             else:
-                sums.setdefault((k, g), []).append(p)
+                sums.setdefault((k, varied), []).append(p)
         base_pred = out.copy()
         for (k, _g), values in sums.items():
             out[k] += float(np.mean(values)) - base_pred[k]

@@ -80,8 +80,9 @@ def parse_analysis(study, value) -> None:
             bad = True
             continue
         pairs, between = split
-        bounds = [number(b) for _, b in pairs]
-        if any(b is None for b in bounds):
+        maybe = [number(b) for _, b in pairs]
+        bounds = [b for b in maybe if b is not None]
+        if len(bounds) < len(maybe):
             study.problem(f"the bound must be a number, got {text!r}", key)
             bad = True
         elif between and not bounds[0] < bounds[1]:
