@@ -305,6 +305,20 @@ def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
                  unit="runs", not_applicable=not_applicable)
 
 
+def curve_spread(ceff: pd.DataFrame) -> float:
+    """Largest gap between two levels' mean curves at one WT, over the curves' own range (0: no effect).
+
+    Parameters
+    ----------
+    ceff : DataFrame
+        :func:`curve_effects`' result.
+    """
+    keys = [c for c in ceff.columns if c not in ("level", "wt_mm", "mean", "std", "count")]
+    gaps = ceff.groupby([*keys, "wt_mm"])["mean"].agg(lambda v: float(v.max() - v.min()))
+    span = float(ceff["mean"].max() - ceff["mean"].min()) if len(ceff) else 0.0
+    return float(gaps.max()) / span if len(gaps) and span > 0 else 0.0
+
+
 def level_label(value) -> str:
     """Short text of a level for legends and tables."""
     if isinstance(value, (float, np.floating)):

@@ -30,7 +30,7 @@ SHARED = "shared by correlated factors"
 SHARED_PCT = 0.5
 
 
-def _one_to_one(a: pd.Series, b: pd.Series) -> bool:
+def one_to_one(a: pd.Series, b: pd.Series) -> bool:
     """Whether two level columns split the rows the same way (each level of one is one of the other)."""
     return len(set(zip(a, b))) == a.nunique() == b.nunique()
 
@@ -73,7 +73,7 @@ class Model:
         self.aliased: dict[str, tuple[str, dict]] = {}
         self.factors: list[str] = []
         for f in varying:
-            same = next((k for k in self.factors if _one_to_one(levels[k], levels[f])), None)
+            same = next((k for k in self.factors if one_to_one(levels[k], levels[f])), None)
             if same is None:
                 self.factors.append(f)
             else:

@@ -41,7 +41,8 @@ from .. import names
 from ..results import read_results, results_folder
 from . import contact_map, html as h
 from . import plots, report_effects, report_pareto
-from .effects import curve_effects, failure_rates
+from .effects import curve_effects, curve_spread, failure_rates
+from .linear_model import one_to_one
 from .factors import default_responses, factor_columns, is_numeric, varying
 from .report_comfort import comfort_section
 from .report_optimisation import optimisation_report
@@ -50,6 +51,8 @@ from .surface import fit_surface
 from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
 
 BY = "suspension"
+#: A curve gap below this share of the curves' range is round-off: the factor changes no curve.
+NO_EFFECT = 1e-9
 _SAMPLED = ("latin_hypercube", "sobol", "random")
 
 
@@ -189,15 +192,31 @@ class _Writer:
         if curves is None or curves.empty:
             return
         s = self.page.section("Kinetostatic curves")
-        # Scenario factors (speed, road) cannot change a kinetostatic curve.
+        # Scenario factors (speed, road) cannot change a kinetostatic curve; a factor that moves with
+        # another (the reference's two rates) draws the same curves again; one that changes no curve
+        # (a damper, a mass) draws identical lines: those are named, not drawn.
         geometric = [f for f in self.factors if not f.startswith("scenario.")]
-        for f in geometric or [BY]:
+        together, no_effect = {}, []
+        for i, f in enumerate(geometric):
+            for k in geometric[:i]:
+                if k not in together and one_to_one(self.runs[f].astype(str), self.runs[k].astype(str)):
+                    together[f] = k
+                    break
+        for f in [g for g in geometric if g not in together] or [BY]:
             def one(f=f):
                 ce = curve_effects(curves, f, "wheel_load_N", runs=self.runs)
+                if f != BY and curve_spread(ce) < NO_EFFECT:
+                    no_effect.append(names.name(f))
+                    return
+                also = [names.name(g) for g, k in together.items() if k == f]
+                s.append(h.heading(f"Wheel load against wheel travel, by {names.name(f)}"
+                                   + (f" (= {', '.join(also)}: they move together)" if also else "")))
                 self.figure(s, f"curves_wheel_load_{f}", plots.curves_plot, ce)
                 s.append(h.para(describe_excluded(ce.attrs), "note"))
-            s.append(h.heading(f"Wheel load against wheel travel, by {names.name(f)}"))
             self.guarded(s, f"WL/WT by {names.name(f)}", one)
+        if no_effect:
+            s.append(h.para("No effect on the wheel load curve (the same curve at every level, not drawn): "
+                            + ", ".join(no_effect) + ".", "note"))
 
     def timeseries_section(self, ts: pd.DataFrame | None, chosen: dict | None) -> None:
         if ts is None or ts.empty:

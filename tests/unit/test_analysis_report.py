@@ -250,3 +250,22 @@ def test_limits_that_no_row_meets_say_so_and_how_near(tmp_path):
     page = Path(write_report(folder)).read_text()
     assert page.count("No ok row meets the limits") == 2       # Study section and Pareto front
     assert "Nearest: kin_max_error_pct 6.284 (limit &lt;= 3.8)" in page
+
+
+def test_a_factor_that_changes_no_curve_is_named_not_drawn(tmp_path):
+    """WL/WT by damper scale would draw one curve per level on top of each other."""
+    damper = "eccentric.damper.scale"
+    design = {"method": "full_factorial", "factors": {RATE: [80.0, 100.0], damper: [1.0, 1.5]}}
+    rows, curves = [], []
+    for p, pt in enumerate(expand(design)):
+        rid = f"e{p}"
+        rows.append(_row(rid, p, "eccentric", pt, 5 + 0.02 * pt[RATE] + pt[damper]))
+        wt = np.linspace(0.0, 160.0, 17)
+        curves += curves_records(rid, p, "eccentric", {"wt_mm": wt, "lever_ratio": 2 + 0 * wt,
+                                                        "wheel_load_N": 900 + pt[RATE] * wt / 8,
+                                                        "wheel_rate_N_per_mm": pt[RATE] / 8 + 0 * wt})
+    index = Path(write_report(_write(tmp_path / "damper", rows, design, curves)))
+    page = index.read_text()
+    assert "No effect on the wheel load curve (the same curve at every level, not drawn): Damper scale" in page
+    assert "Wheel load against wheel travel, by Spring rate, eccentric" in page
+    assert not any("damper" in name for name in images_exist(index))
