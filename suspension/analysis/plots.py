@@ -91,7 +91,7 @@ def _level_colours(fig: Figure, ax, levels, factor: str):
 
 
 def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension") -> str:
-    """One panel per factor: mean response per level, one line per ``by`` group."""
+    """One panel per factor: adjusted (least-squares) mean per level, one line per ``by`` group."""
     response = effects.attrs.get("response", "response")
     factors = list(dict.fromkeys(effects["factor"]))
     fig, axes = _grid(max(len(factors), 1))
@@ -114,7 +114,7 @@ def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension"
         ax.grid(True, alpha=0.3)
         if by in sub.columns and sub[by].nunique() <= MAX_LEGEND:
             ax.legend(fontsize=8)
-    _title(fig, f"Main effects on {names.name(response).lower()} (mean per level)")
+    _title(fig, f"Main effects on {names.name(response).lower()} (least-squares mean per level)")
     return _save(fig, path, describe_excluded(effects.attrs))
 
 
@@ -136,7 +136,8 @@ def interaction_plot(inter: pd.DataFrame, path, by: str | None = "suspension") -
         ax.grid(True, alpha=0.3)
         if legend:
             ax.legend(fontsize=7)
-    _title(fig, f"Interactions on {names.name(response).lower()} (parallel lines: no interaction)")
+    _title(fig, f"Interactions on {names.name(response).lower()} (least-squares cell means; "
+                "parallel lines: no interaction)")
     return _save(fig, path, describe_excluded(inter.attrs))
 
 
@@ -198,12 +199,21 @@ def sensitivity_plot(sens: pd.DataFrame, path, by: str | None = "suspension") ->
     return _save(fig, path, describe_excluded(sens.attrs))
 
 
-def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = "suspension") -> str:
-    """Scatter of the first two objectives, the front marked and joined."""
+def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = "suspension",
+                competing: pd.DataFrame | None = None) -> str:
+    """Scatter of the first two objectives, the front marked and joined.
+
+    ``competing``: the rows meeting the study's limits (default all of ``used``);
+    the others are drawn as grey crosses, "breaks a limit".
+    """
     (a, sa), (b, sb) = list(front.attrs["objectives"].items())[:2]
     fig = Figure(figsize=(6.4, 5.0))
     ax = fig.add_subplot(1, 1, 1)
     colour = _colours(used, by)
+    if competing is not None and len(competing) < len(used):
+        out = used.loc[used.index.difference(competing.index)]
+        ax.scatter(out[a], out[b], s=16, marker="x", color="0.6", label=f"breaks a limit ({len(out)})")
+        used = competing
     for key, g in _groups(used, by):
         ax.scatter(g[a], g[b], s=14, alpha=0.6, color=colour[None if key is None else str(key)],
                    label=f"runs{'' if key is None else f' ({key})'}")

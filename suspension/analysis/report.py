@@ -7,12 +7,14 @@ Suspensions compared      two or more suspensions: per point, every metric with 
 Study (always)            description, design method and options, factors, responses
 Runs by status (always)   counts per suspension and status; when any run is not ok,
                           the distinct error messages and the failure rates per factor level
-Main effects (always)     per response, one line per suspension
+Main effects (always)     per response: the ANOVA (type II, % contribution) first, then
+                          least-squares main effects, one line per suspension (report_effects)
 Interactions              full-factorial designs with two or more varying factors
 Response surface          full-factorial and sampled designs (quadratic when the
                           design supports it, else linear), per suspension
 Sensitivity               Sobol (saltelli design) or Morris (morris design)
-Pareto front              two or more responses
+Pareto front              two or more responses with a direction, over the rows meeting the
+                          study's analysis.constraints, and the best row of each (report_pareto)
 Kinetostatic curves       WL/WT per factor level, when curves.parquet exists
 Time series (Fig. 10/11)  chosen runs, when timeseries.parquet exists
 Tire contact              contact maps (ramp x speed), see analysis.contact_map
@@ -37,10 +39,10 @@ from .. import names
 from ..out_files import user_target, write_file
 from ..results import read_results, results_folder
 from . import contact_map, html as h
-from . import plots
-from .effects import curve_effects, failure_rates, interactions, level_label, main_effects
+from . import plots, report_effects, report_pareto
+from .effects import curve_effects, curve_spread, failure_rates
+from .linear_model import one_to_one
 from .factors import default_responses, factor_columns, is_numeric, varying
-from .pareto import default_sense, pareto
 from .report_comfort import comfort_section
 from .report_optimisation import optimisation_report
 from .sensitivity import sensitivity
@@ -48,6 +50,8 @@ from .surface import fit_surface
 from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
 
 BY = "suspension"
+#: A curve gap below this share of the curves' range is round-off: the factor changes no curve.
+NO_EFFECT = 1e-9
 _SAMPLED = ("latin_hypercube", "sobol", "random")
 
 
@@ -98,6 +102,7 @@ class _Writer:
         shown = ", ".join(names.label(r) for r in self.responses) or "none"
         s.append(h.para(f"{len(self.runs)} rows, {self.runs['point'].nunique()} design points; "
                         f"responses analysed: {shown}", "note"))
+        report_pareto.limits_note(self, s)
         if self.constant:
             s.append(h.para("Not analysed, the same in every ok run: " + "; ".join(
                 f"{names.label(r)}: constant ({v})" for r, v in self.constant.items()), "note"))
@@ -126,39 +131,6 @@ class _Writer:
                 or c.startswith("frac_")]
         return h.para("Failure rates per factor level:") + h.table(fr[cols].assign(
             factor=fr["factor"].map(names.label)))
-
-    def main_effects_section(self) -> None:
-        if not self.factors:
-            return  # one point per suspension: the comparison section says it all
-        s = self.page.section("Main effects")
-        for r in self.responses:
-            s.append(h.heading(names.label(r)))
-
-            def one(r=r):
-                me = main_effects(self.runs, r, self.factors or None, by=BY)
-                self.figure(s, f"main_effects_{r}", plots.main_effects_plot, me)
-                s.append(h.para(describe_excluded(me.attrs), "note"))
-                counts = me.groupby(["factor", BY])["count"].nunique()
-                if (counts > 1).any() and not me.attrs["binned"]:
-                    # Lost runs unbalance a grid: a level mean then mixes other factors unevenly.
-                    s.append(h.para("Unbalanced: some levels have fewer runs than others (see count); "
-                                    "their means are not adjusted for the missing combinations.", "warn"))
-                s.append(h.table(me.assign(level=me["level"].map(level_label),
-                                           factor=me["factor"].map(names.label))))
-            self.guarded(s, f"main effects of {r}", one)
-
-    def interactions_section(self) -> None:
-        if self.method != "full_factorial" or len(self.factors) < 2:
-            return
-        s = self.page.section("Interactions")
-        for r in self.responses:
-            s.append(h.heading(names.label(r)))
-
-            def one(r=r):
-                it = interactions(self.runs, r, self.factors, by=BY)
-                self.figure(s, f"interactions_{r}", plots.interaction_plot, it)
-                s.append(h.para(describe_excluded(it.attrs), "note"))
-            self.guarded(s, f"interactions of {r}", one)
 
     def surface_section(self) -> None:
         if self.method not in ("full_factorial", *_SAMPLED) or not self.factors:
@@ -215,35 +187,35 @@ class _Writer:
                         "note"))
         s.append(h.table(res.assign(factor=res["factor"].map(names.label))))
 
-    def pareto_section(self, objectives: dict | None) -> None:
-        objectives = objectives or {r: default_sense(r) for r in self.responses[:2]}
-        if len(objectives) < 2 or not self.factors:
-            return  # without a factor the "front" is one run per suspension
-        s = self.page.section("Pareto front")
-
-        def one():
-            front = pareto(self.runs, objectives)
-            used, _ = split_usable(self.runs, list(objectives))
-            self.figure(s, "pareto", plots.pareto_plot, used, front)
-            s.append(h.para(", ".join(f"{names.name(k)}: {v}" for k, v in objectives.items()) + "; "
-                            + describe_excluded(front.attrs), "note"))
-            cols = ["run_id", "point", BY, *self.factors, *objectives]
-            s.append(h.table(front[[c for c in dict.fromkeys(cols) if c in front.columns]]))
-        self.guarded(s, "Pareto front", one)
-
     def curves_section(self, curves: pd.DataFrame | None) -> None:
         if curves is None or curves.empty:
             return
         s = self.page.section("Kinetostatic curves")
-        # Scenario factors (speed, road) cannot change a kinetostatic curve.
+        # Scenario factors (speed, road) cannot change a kinetostatic curve; a factor that moves with
+        # another (the reference's two rates) draws the same curves again; one that changes no curve
+        # (a damper, a mass) draws identical lines: those are named, not drawn.
         geometric = [f for f in self.factors if not f.startswith("scenario.")]
-        for f in geometric or [BY]:
+        together, no_effect = {}, []
+        for i, f in enumerate(geometric):
+            for k in geometric[:i]:
+                if k not in together and one_to_one(self.runs[f].astype(str), self.runs[k].astype(str)):
+                    together[f] = k
+                    break
+        for f in [g for g in geometric if g not in together] or [BY]:
             def one(f=f):
                 ce = curve_effects(curves, f, "wheel_load_N", runs=self.runs)
+                if f != BY and curve_spread(ce) < NO_EFFECT:
+                    no_effect.append(names.name(f))
+                    return
+                also = [names.name(g) for g, k in together.items() if k == f]
+                s.append(h.heading(f"Wheel load against wheel travel, by {names.name(f)}"
+                                   + (f" (= {', '.join(also)}: they move together)" if also else "")))
                 self.figure(s, f"curves_wheel_load_{f}", plots.curves_plot, ce)
                 s.append(h.para(describe_excluded(ce.attrs), "note"))
-            s.append(h.heading(f"Wheel load against wheel travel, by {names.name(f)}"))
             self.guarded(s, f"WL/WT by {names.name(f)}", one)
+        if no_effect:
+            s.append(h.para("No effect on the wheel load curve (the same curve at every level, not drawn): "
+                            + ", ".join(no_effect) + ".", "note"))
 
     def timeseries_section(self, ts: pd.DataFrame | None, chosen: dict | None) -> None:
         if ts is None or ts.empty:
@@ -315,7 +287,8 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         manifest), else :func:`~suspension.analysis.factors.default_responses`.
     objectives : dict, optional
         Pareto objectives ``{response: "min"|"max"}``; default the first two
-        responses with :func:`~suspension.analysis.pareto.default_sense`.
+        responses with a direction in :mod:`suspension.names` (see
+        :func:`~suspension.analysis.report_pareto.default_objectives`).
     timeseries_runs : dict, optional
         ``run_id -> label`` for Fig. 10/11 of a one-suspension study; default
         the lowest point with stored series.
@@ -355,11 +328,11 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     w.study_section()
     mechanism_section(w)
     w.status_section()
-    w.main_effects_section()
-    w.interactions_section()
+    report_effects.main_effects_section(w)
+    report_effects.interactions_section(w)
     w.surface_section()
     w.sensitivity_section()
-    w.pareto_section(objectives)
+    report_pareto.pareto_section(w, objectives)
     w.curves_section(curves)
     if not several:
         w.timeseries_section(ts, timeseries_runs)

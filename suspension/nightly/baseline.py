@@ -25,7 +25,7 @@ def metric_columns(df: pd.DataFrame) -> list[str]:
 
 
 def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
-    """Range of the level means of every factor, per metric: the factors' ranking.
+    """Range of the plain level means of every factor, per metric: the factors' ranking.
 
     ``suspension`` counts as a factor like any other. Metrics that are NaN on
     every row, and designs with fewer than two factors, give no ranking.
@@ -45,8 +45,29 @@ def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
             me = main_effects(df, metric, factors=factors)
         except AnalysisError:
             continue
-        sizes = me.groupby("factor")["mean"].agg(lambda s: float(s.max() - s.min()))
+        # Plain level means, as the accepted baselines' effects.json were made: a ranking check
+        # compares like with like (least-squares means would need every baseline accepted again).
+        sizes = me.groupby("factor")["raw_mean"].agg(lambda s: float(s.max() - s.min()))
         out[metric] = {f: float(v) for f, v in sizes.items() if not math.isnan(v)}
+    return out
+
+
+def effect_accuracies(df: pd.DataFrame) -> dict[str, float]:
+    """Absolute accuracy of each metric in ``df`` (names.py), at its median magnitude over the ok rows.
+
+    A relative accuracy (0.2 % of a force) is taken of the metric's typical
+    value, not of an effect (a difference of means, often far smaller than
+    the values it is a difference of). Metrics with no known accuracy are left out.
+    """
+    from .. import names
+
+    ok = df[df["status"] == "ok"]
+    out = {}
+    for metric in metric_columns(df):
+        values = pd.to_numeric(ok[metric], errors="coerce").abs().dropna()
+        acc = names.accuracy(metric, float(values.median()) if len(values) else None)
+        if acc is not None and not math.isnan(acc):
+            out[metric] = float(acc)
     return out
 
 
