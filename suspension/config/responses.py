@@ -15,12 +15,14 @@ from ..kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
 #: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``); ``runs.parquet``
 #: has them after the metric columns.
 RESULT_COLUMNS = ("kin_max_error_pct", *WHEEL_COLUMNS)
+#: Kinetostatic columns some runs add (an optimisation's pre-pass, a kinetostatic-only study's runs).
+KINETOSTATIC_COLUMNS = ("safety_factor_worst", "sag_travel_pct")
 
 
 def known_responses() -> list[str]:
     from ..metrics import METRIC_NAMES
 
-    return [*METRIC_NAMES, *RESULT_COLUMNS]
+    return [*METRIC_NAMES, *RESULT_COLUMNS, *KINETOSTATIC_COLUMNS]
 
 
 def check_responses(study, value) -> list[str]:

@@ -34,7 +34,7 @@ from .templates import Template, is_file, load_suspension
 from .yamlio import flatten, load_yaml, without_echoes
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
-            "nightly", "responses", "optimize")
+            "nightly", "responses", "optimize", "uncertainty")
 #: Sensitivity-design options (study/salib_designs.py) and replicates (study/replicates.py) included.
 DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_order", "trajectories", "levels",
                "replicates")
@@ -45,7 +45,9 @@ _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
 MAX_WORKERS = 1024
 OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run"),
                   "spectra": Field(bool, required=False, default=False,
-                                   doc="store the frame and wheel acceleration PSDs of every run")}
+                                   doc="store the frame and wheel acceleration PSDs of every run"),
+                  "multibody": Field(bool, required=False, default=True,
+                                     doc="false: kinetostatic responses only, no Exudyn run (study.kinetostatic_run)")}
 EXECUTION_SCHEMA = {
     "workers": Field(int, low=1, high=MAX_WORKERS, required=False,
                      doc="worker processes (default and cap: the number of CPUs, see --oversubscribe)"),
@@ -82,6 +84,7 @@ class Study:
     solver: dict[str, Any] = field(default_factory=dict)
     design: dict | None = None
     optimize: dict | None = None
+    uncertainty: dict | None = None  # its schema: suspension.study.uncertainty (design_check.load)
     outputs: dict = field(default_factory=lambda: {"timeseries": False})
     execution: dict = field(default_factory=dict)
     tags: list[str] = field(default_factory=list)
@@ -191,6 +194,7 @@ def parse_study(name_or_path: str) -> Study:
     study.responses = check_responses(study, doc.get("responses"))
     _design(study, doc.get("design"))
     study.optimize = doc.get("optimize")  # its schema: suspension.study.optimize.schema (design_check.load)
+    study.uncertainty = doc.get("uncertainty")  # its schema: suspension.study.uncertainty (design_check.load)
     return study
 
 
@@ -353,6 +357,8 @@ def _check_target(study: Study, name: str, key: str) -> None:
     """Problem unless the factor ``name`` addresses a key of what it names."""
     head, dot, rest = name.partition(".")
     targets = [*study.members, *RESERVED]
+    if head == "uncertainty" and rest:
+        return  # an uncertainty input's width, checked with the uncertainty block (study.uncertainty)
     if not dot or not rest:
         study.problem("must be <suspension>.<key path>, scenario.<key path> or solver.<key>", key)
     elif head == "solver":

@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 
 from ..config.studies import Study, parse_study, raise_problems
-from . import design, factors, replicates
+from . import design, factors, kinetostatic_run, replicates, uncertainty
 
 _FACTOR_IN_MESSAGE = re.compile(r"factor '([^']+)'")
 _FACTOR_PREFIX = re.compile(r"^factor '[^']+':\s*")
@@ -32,6 +32,8 @@ def load(name_or_path: str) -> tuple[Study, list[dict]]:
         return study, []
     points = _check_design(study)
     replicates.check(study)
+    uncertainty.parse(study)
+    kinetostatic_run.check(study)
     raise_problems(study)
     return study, points
 
@@ -106,10 +108,13 @@ def _too_large(study: Study, spec: dict) -> bool:
             return True
     reps = spec.get("replicates")
     reps = reps if isinstance(reps, int) and not isinstance(reps, bool) and reps >= 1 else 1
+    drawn = (study.uncertainty or {}).get("samples") if isinstance(study.uncertainty, dict) else None
+    if isinstance(drawn, int) and not isinstance(drawn, bool) and 1 <= drawn <= uncertainty.MAX_SAMPLES:
+        reps *= drawn + 1  # every point's draws and its nominal row (study.uncertainty_plan)
     points = design.size(spec)
     rows = points * reps * max(1, len(study.members))
     if rows > limit:
-        reps_text = f"{reps} replicates x " if reps > 1 else ""
+        reps_text = (f"{reps} samples x " if drawn else f"{reps} replicates x ") if reps > 1 else ""
         study.problem(f"makes {rows} runs ({points} points x {reps_text}"
                       f"{max(1, len(study.members))} suspensions); execution.max_runs is {limit}", "design")
         return True
@@ -132,6 +137,11 @@ def _levels(fspec, name: str) -> list:
 
 def _check_level(study: Study, name: str, value, key: str) -> bool:
     head = name.partition(".")[0]
+    if name.startswith(uncertainty.WIDTH_PREFIX):
+        text = uncertainty.width_levels_problem(name, value)
+        if text:
+            study.problem(text, key)
+        return bool(text)
     if head not in study.members and head not in ("scenario", "solver"):
         return False  # the address itself is wrong, already reported
     text = study.check_value(name, value)

@@ -13,7 +13,7 @@ from dataclasses import replace
 from ..config.studies import Study
 from ..config.suspension_schema import cross_checks
 from ..errors import ConfigError, InfeasibleError
-from . import replicates
+from . import replicates, uncertainty_plan
 from ..value_keys import SCALAR_TYPES
 from .identity import canonical, entry_texts, run_id, scalar_text
 
@@ -79,7 +79,9 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
     memo = {} if memo is None else memo
     # damper.match: wheel copies the wheel damping of the study's reference at the same point.
     ref_name = next((n for n, m in study.members.items() if m.template.kind == "reference"), None)
-    for index, point, road_over, extra in replicates.planned(study, points):
+    drawn = study.uncertainty is not None
+    entries = uncertainty_plan.planned(study, points) if drawn else replicates.planned(study, points)
+    for index, point, road_over, extra in entries:
         members, scen_over, solver_over = _split(study, point)
         scen_over.update(road_over)
         scen_key = _key(scen_over)
@@ -106,7 +108,7 @@ def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | No
                                          _Kits(kits, own + (tires,), memo))
             row = dict(resolved[key])
             row.update(point=index, suspension=name, factors=point, **extra)
-            yield row
+            yield uncertainty_plan.finish(row) if drawn else row
 
 
 class _Kits:

@@ -123,7 +123,7 @@ def load(store, study, simulate):
     plan = PlanColumns(factors)
     for k in plan.cols:
         plan.cols[k] = frame[k].tolist()
-    for c in ("replicate", "road_seed"):
+    for c in ("replicate", "road_seed", "sample"):
         if c in frame.columns:
             plan.replicated[c] = frame[c].tolist()
     for f in factors:

@@ -22,7 +22,8 @@ from typing import Generator, Iterable
 from ..errors import UsageError
 from ..safe_io import check_name
 from ..folders import user_folder
-from . import code_version, design_check, executors, plan as plans, plan_cache, prepass, spec_codec, wheel_columns
+from . import code_version, design_check, executors, kinetostatic_run, plan as plans, plan_cache, prepass, spec_codec
+from . import uncertainty_plan, wheel_columns
 from .progress import Progress
 from .spool import Spool
 from .store import Store
@@ -38,8 +39,8 @@ TABLES_FORMAT = 1
 
 
 def factor_names(study, points: list[dict]) -> list[str]:
-    """Factor columns, named as in the study, in file order."""
-    return list(dict.fromkeys(k for p in points for k in p))
+    """Factor columns, named as in the study, in file order (then a tolerance study's inputs)."""
+    return list(dict.fromkeys([*(k for p in points for k in p), *uncertainty_plan.input_columns(study)]))
 
 
 def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
@@ -77,7 +78,8 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
             return loop.run_locked(study, pool, store, force=force, simulate=_simulate, stream=stream,
                                    manifest=lambda s, started: _manifest(study, s, started, exec_name),
                                    line=summary_line, now=_now)
-        return _run_locked(study, points, pool, store, force, retry, _simulate, stream, exec_name, inputs)
+        simulate = _simulate or kinetostatic_run.target(study)  # outputs.multibody: false, else the model
+        return _run_locked(study, points, pool, store, force, retry, simulate, stream, exec_name, inputs)
 
 
 def _no_records() -> Generator[RunRecord, None, None]:

@@ -20,6 +20,8 @@ _KEYS = ("run_id", "point", "suspension")
 REPLICATE_COLUMNS = ("replicate", "road_seed")
 #: An optimisation's trial number, after ``suspension`` (-1 on the reference rows; see .optimize.loop).
 TRIAL_COLUMNS = ("trial",)
+#: A tolerance study's draw number, after ``suspension`` (-1 on the nominal rows; see .uncertainty_plan).
+SAMPLE_COLUMNS = ("sample",)
 #: Folder of the per-run time-series parts.
 TS_DIR = "timeseries"
 #: Folder of the per-run spectra parts (see suspension.spectra).
@@ -48,7 +50,7 @@ class PlanColumns:
         """Append one planned row (``run_id, point, suspension, factors`` [, ``replicate, road_seed``])."""
         for k in _KEYS:
             self.cols[k].append(row[k])
-        for c in REPLICATE_COLUMNS + TRIAL_COLUMNS:  # integer bookkeeping columns, when the plan has them
+        for c in REPLICATE_COLUMNS + TRIAL_COLUMNS + SAMPLE_COLUMNS:  # integer bookkeeping columns, when the plan has them
             if c in row:
                 self.replicated.setdefault(c, []).append(row[c])
         factors = row.get("factors") or {}
