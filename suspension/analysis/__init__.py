@@ -17,7 +17,8 @@ from .replicates import replicate_summary
 from .sensitivity import sensitivity
 from .surface import Surface, fit_surface
 from .table import AnalysisError
+from .uncertainty import paired_difference, tolerance_contributions, uncertainty_summary
 
 __all__ = ["AnalysisError", "Surface", "curve_effects", "factor_columns",
-           "failure_rates", "fit_surface", "interactions", "main_effects", "pareto", "replicate_summary",
-           "response_columns", "sensitivity"]
+           "failure_rates", "fit_surface", "interactions", "main_effects", "paired_difference", "pareto",
+           "replicate_summary", "response_columns", "sensitivity", "tolerance_contributions", "uncertainty_summary"]

@@ -32,7 +32,7 @@ def load(name_or_path: str) -> tuple[Study, list[dict]]:
         return study, []
     points = _check_design(study)
     replicates.check(study)
-    uncertainty.parse(study)
+    uncertainty.parse(study, study.execution.get("max_runs") or MAX_RUNS)
     kinetostatic_run.check(study)
     raise_problems(study)
     return study, points
@@ -108,13 +108,10 @@ def _too_large(study: Study, spec: dict) -> bool:
             return True
     reps = spec.get("replicates")
     reps = reps if isinstance(reps, int) and not isinstance(reps, bool) and reps >= 1 else 1
-    drawn = (study.uncertainty or {}).get("samples") if isinstance(study.uncertainty, dict) else None
-    if isinstance(drawn, int) and not isinstance(drawn, bool) and 1 <= drawn <= uncertainty.MAX_SAMPLES:
-        reps *= drawn + 1  # every point's draws and its nominal row (study.uncertainty_plan)
     points = design.size(spec)
     rows = points * reps * max(1, len(study.members))
     if rows > limit:
-        reps_text = (f"{reps} samples x " if drawn else f"{reps} replicates x ") if reps > 1 else ""
+        reps_text = f"{reps} replicates x " if reps > 1 else ""
         study.problem(f"makes {rows} runs ({points} points x {reps_text}"
                       f"{max(1, len(study.members))} suspensions); execution.max_runs is {limit}", "design")
         return True

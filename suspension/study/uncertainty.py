@@ -104,8 +104,11 @@ class Uncertainty:
         return next(i for i in self.inputs if i.key == key)
 
 
-def parse(study) -> Uncertainty | None:
-    """The study's uncertainty block, its problems added to ``study`` (None when absent or broken)."""
+def parse(study, max_runs: int | None = None) -> Uncertainty | None:
+    """The study's uncertainty block, its problems added to ``study`` (None when absent or broken).
+
+    ``max_runs``: the study's bound on rows (``design_check`` passes it), checked before anything is drawn.
+    """
     value = getattr(study, "uncertainty", None)
     if value is None:
         return None
@@ -124,6 +127,8 @@ def parse(study) -> Uncertainty | None:
     inputs = _inputs(study, value.get("inputs"))
     limits = _limits(study, value.get("limits"))
     _conflicts(study)
+    if max_runs is not None:
+        _size(study, samples, max_runs)
     if len(study.problems) > before:
         return None
     return Uncertainty(samples, seed, method, tuple(inputs), tuple(limits))
@@ -139,7 +144,7 @@ def require(study) -> Uncertainty:
 
 def _int(study, value: dict, key: str, low: int, high: int) -> int:
     if key not in value:
-        study.problem("missing key", "uncertainty" if key == "samples" else f"uncertainty.{key}")
+        study.problem("missing key", f"uncertainty.{key}")
         return low
     v = value[key]
     if isinstance(v, bool) or not isinstance(v, int) or not low <= v <= high:
@@ -248,13 +253,19 @@ def _limits(study, value) -> list[Limit]:
         if name not in known:
             study.problem(f"unknown response '{name}'{suggest(str(name), known)}", key)
             continue
-        m = _LIMIT.match(text) if isinstance(text, str) else None
-        bound = _float(m.group(2)) if m else None
-        if bound is None:
+        limit = parse_limit(str(name), text)
+        if limit is None:
             study.problem(f'must be "<= NUMBER" or ">= NUMBER", got {text!r}', key)
             continue
-        out.append(Limit(str(name), m.group(1), bound))
+        out.append(limit)
     return out
+
+
+def parse_limit(response: str, text) -> Limit | None:
+    """``"<= 3.8"`` or ``">= 3"`` as a :class:`Limit` on ``response``; None when malformed."""
+    m = _LIMIT.match(text) if isinstance(text, str) else None
+    bound = _float(m.group(2)) if m else None
+    return None if m is None or bound is None else Limit(response, m.group(1), bound)
 
 
 def _float(text: str) -> float | None:
@@ -286,6 +297,17 @@ def _conflicts(study) -> None:
             if target not in inputs:
                 study.problem(f"sweeps the width of '{target}', which is not an uncertainty input"
                               f"{suggest(target, list(inputs))}", key)
+
+
+def _size(study, samples: int, limit: int) -> None:
+    """Problem when the draws make more rows than ``limit`` (``execution.max_runs``), counted before any is drawn."""
+    from .design import size
+
+    points, members = size(study.design), max(1, len(study.members))
+    rows = points * (samples + 1) * members
+    if rows > limit:
+        study.problem(f"makes {rows} runs ({points} points x {samples + 1} samples, the nominal one included, x "
+                      f"{members} suspensions); execution.max_runs is {limit}", "uncertainty.samples")
 
 
 def width_levels_problem(name: str, value) -> str | None:
