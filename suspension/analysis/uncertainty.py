@@ -121,10 +121,10 @@ def uncertainty_summary(df: pd.DataFrame, by=None, *, responses=None, limits=Non
     responses = list(responses) if responses is not None else list(dict.fromkeys(x.response for x in limits))
     if not responses:
         raise AnalysisError("nothing to summarise: give responses or limits")
-    require(df, ["status", SAMPLE, *responses])
+    work = drawn(df)
+    require(df, ["status", *responses])
     cols = _groups(df, by)
     nominal = df[pd.to_numeric(df[SAMPLE], errors="coerce") < 0]
-    work = drawn(df)
     status = work["status"].astype(str)
     excluded = {f"status={k}": int(v) for k, v in status[status != OK].value_counts().items()}
     rows = []
