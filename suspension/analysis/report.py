@@ -19,6 +19,8 @@ Tire contact              contact maps (ramp x speed), see analysis.contact_map
 Ride comfort (random roads)  replicated studies with frame comfort metrics (report_comfort.py)
 Optimisation              an optimize: study, instead of every section above but Study,
                           Mechanism and the status counts (report_optimisation.py)
+Tolerances                a study with an uncertainty: block, instead of the sections after
+                          the status counts (report_uncertainty.py)
 
 A section that cannot be computed (an :class:`AnalysisError`: too few runs,
 lost Sobol blocks, ...) shows the reason instead of numbers. A response that
@@ -44,6 +46,7 @@ from .factors import default_responses, factor_columns, is_numeric, varying
 from .pareto import default_sense, pareto
 from .report_comfort import comfort_section
 from .report_optimisation import optimisation_report
+from .report_uncertainty import uncertainty_section
 from .sensitivity import sensitivity
 from .surface import fit_surface
 from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
@@ -354,6 +357,8 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
     w.study_section()
     mechanism_section(w)
     w.status_section()
+    if uncertainty_section(w):  # a tolerance study's draws are not a design: no DoE sections
+        return _publish(out, w.page)
     w.main_effects_section()
     w.interactions_section()
     w.surface_section()

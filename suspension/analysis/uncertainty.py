@@ -209,11 +209,20 @@ def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs=None, by=
     by : str or list of str, optional
         Grouping columns; default ``["point", "suspension"]``.
 
+    Beside it, for responses that are not linear (a maximum such as
+    ``kin_max_error_pct`` bends where the design was fitted), the first-order
+    index ``S1_j = Var(E[y | x_j]) / Var(y)``, the share of the variance the
+    input explains alone, estimated from the same draws by binning ``x_j``
+    into quantile bins (a given-data Sobol estimate: no Saltelli design
+    needed). It reads about ``(bins - 1) / n`` high for an input with no
+    effect; its interval is a percentile bootstrap over the draws
+    (:data:`BOOTSTRAP` resamples, a fixed seed so that a report is reproducible).
+
     Returns
     -------
     DataFrame
         One row per group and varying input: ``input, src, src_low, src_high,
-        share, r2, n``, sorted by ``|src|`` within each group.
+        share, r2, s1, s1_low, s1_high, n``, sorted by ``s1`` within each group.
     """
     require(df, ["status", SAMPLE, response])
     cols = _groups(df, by)
@@ -233,10 +242,10 @@ def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs=None, by=
         varying = [c for c in candidates if x[c].notna().all() and x[c].std(ddof=1) > 0]
         y = pd.to_numeric(g[response], errors="coerce").to_numpy(float)
         rows += _src(ident, x[varying].to_numpy(float), y, varying, confidence)
-    out = pd.DataFrame(rows, columns=[*cols, "input", "src", "src_low", "src_high", "share", "r2", "n"])
+    out = pd.DataFrame(rows, columns=[*cols, "input", "src", "src_low", "src_high", "share", "r2",
+                                      "s1", "s1_low", "s1_high", "n"])
     if len(out):
-        out = (out.assign(_abs=out["src"].abs()).sort_values([*cols, "_abs"], ascending=[True] * len(cols) + [False])
-               .drop(columns="_abs").reset_index(drop=True))
+        out = out.sort_values([*cols, "s1"], ascending=[True] * len(cols) + [False]).reset_index(drop=True)
     return stamp(out, excluded, int(ok.sum()), unit="drawn runs", confidence=confidence, response=response)
 
 
@@ -260,9 +269,40 @@ def _src(ident: dict, x: np.ndarray, y: np.ndarray, names: list, confidence: flo
     for j, name in enumerate(names):
         scale = float(np.std(x[:, j], ddof=1)) / sd_y if sd_y > 0 else math.nan
         b, se = float(coef[j + 1]), math.sqrt(max(float(cov[j + 1, j + 1]), 0.0))
+        s1, s1_low, s1_high = _first_order(x[:, j], y, confidence)
         out.append({**ident, "input": name, "src": b * scale, "src_low": (b - tq * se) * scale,
-                    "src_high": (b + tq * se) * scale, "share": (b * scale) ** 2, "r2": r2, "n": n})
+                    "src_high": (b + tq * se) * scale, "share": (b * scale) ** 2, "r2": r2,
+                    "s1": s1, "s1_low": s1_low, "s1_high": s1_high, "n": n})
     return out
+
+
+#: Bootstrap resamples of the first-order index's interval, and their fixed seed.
+BOOTSTRAP, BOOTSTRAP_SEED = 200, 20261222
+
+
+def _bins(n: int) -> int:
+    """Quantile bins for a first-order index from ``n`` draws: ~n/16 draws a bin, 2 to 32 bins."""
+    return int(min(32, max(2, n // 16)))
+
+
+def _s1(x: np.ndarray, y: np.ndarray, bins: int) -> float:
+    order = np.argsort(x, kind="stable")
+    parts = np.array_split(y[order], bins)
+    total = float(((y - y.mean()) ** 2).sum())
+    if total <= 0:
+        return math.nan
+    return float(sum(p.size * (p.mean() - y.mean()) ** 2 for p in parts if p.size)) / total
+
+
+def _first_order(x: np.ndarray, y: np.ndarray, confidence: float) -> tuple[float, float, float]:
+    """First-order index of ``x`` on ``y`` by binning, with a percentile-bootstrap interval."""
+    n = y.size
+    bins = _bins(n)
+    est = _s1(x, y, bins)
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    boot = [_s1(x[i], y[i], bins) for i in (rng.integers(0, n, n) for _ in range(BOOTSTRAP))]
+    lo, hi = np.nanpercentile(boot, [50 * (1 - confidence), 50 * (1 + confidence)])
+    return est, float(lo), float(hi)
 
 
 def paired_difference(df: pd.DataFrame, response: str, a, b, *, column: str = "point",

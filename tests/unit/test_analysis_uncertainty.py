@@ -81,6 +81,22 @@ def test_a_linear_response_recovers_its_contributions():
         assert c.loc[name, "src"] == pytest.approx(truth, abs=0.02)
     assert c["r2"].iloc[0] == pytest.approx(25 / 25.25, abs=0.005)
     assert c["share"].sum() == pytest.approx(c["r2"].iloc[0], abs=0.01)
+    # the first-order indices, from binned draws, agree: 9/25.25 and 16/25.25 of the variance
+    for name, truth in (("eccentric.geometry.FG_mm", 9 / 25.25), ("eccentric.geometry.CH_mm", 16 / 25.25)):
+        assert c.loc[name, "s1"] == pytest.approx(truth, abs=0.03)
+        assert c.loc[name, "s1_low"] < c.loc[name, "s1"] < c.loc[name, "s1_high"]
+
+
+def test_a_v_shaped_response_is_found_by_its_first_order_index():
+    """|x1| has no linear trend (SRC ~ 0) yet is all the variance: S1 sees it, and not x2."""
+    rng = np.random.default_rng(4)
+    x1, x2 = rng.normal(0, 1, 512), rng.normal(0, 1, 512)
+    df = _table({"eccentric.geometry.FG_mm": x1, "eccentric.geometry.CH_mm": x2},
+                {"kin_max_error_pct": lambda p, v: abs(v["eccentric.geometry.FG_mm"])})
+    c = tolerance_contributions(df, "kin_max_error_pct").set_index("input")
+    assert abs(c.loc["eccentric.geometry.FG_mm", "src"]) < 0.15
+    assert c.index[0] == "eccentric.geometry.FG_mm" and c.loc["eccentric.geometry.FG_mm", "s1"] > 0.9
+    assert c.loc["eccentric.geometry.CH_mm", "s1"] < 0.1
 
 
 def test_paired_difference_removes_the_common_scatter():
