@@ -213,10 +213,12 @@ def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs=None, by=
     ``kin_max_error_pct`` bends where the design was fitted), the first-order
     index ``S1_j = Var(E[y | x_j]) / Var(y)``, the share of the variance the
     input explains alone, estimated from the same draws by binning ``x_j``
-    into quantile bins (a given-data Sobol estimate: no Saltelli design
-    needed). It reads about ``(bins - 1) / n`` high for an input with no
-    effect; its interval is a percentile bootstrap over the draws
-    (:data:`BOOTSTRAP` resamples, a fixed seed so that a report is reproducible).
+    into about sqrt(n)/2 quantile bins (a given-data Sobol estimate: no
+    Saltelli design needed). The binned share of an input without effect is
+    about ``c = (bins - 1) / (n - 1)`` by chance; ``s1`` is corrected for it,
+    ``(share - c) / (1 - c)``, so it may come out slightly negative. Its
+    interval is the estimate ± z times its bootstrap standard error over the draws (:data:`BOOTSTRAP`
+    resamples, a fixed seed so that a report is reproducible).
 
     Returns
     -------
@@ -281,28 +283,33 @@ BOOTSTRAP, BOOTSTRAP_SEED = 200, 20261222
 
 
 def _bins(n: int) -> int:
-    """Quantile bins for a first-order index from ``n`` draws: ~n/16 draws a bin, 2 to 32 bins."""
-    return int(min(32, max(2, n // 16)))
+    """Quantile bins for a first-order index from ``n`` draws: about sqrt(n)/2, 2 to 32."""
+    return int(min(32, max(2, round(math.sqrt(n) / 2))))
 
 
 def _s1(x: np.ndarray, y: np.ndarray, bins: int) -> float:
+    """Binned share of the variance of ``y`` explained by ``x``, less its chance level (see the caller)."""
     order = np.argsort(x, kind="stable")
     parts = np.array_split(y[order], bins)
     total = float(((y - y.mean()) ** 2).sum())
     if total <= 0:
         return math.nan
-    return float(sum(p.size * (p.mean() - y.mean()) ** 2 for p in parts if p.size)) / total
+    share = float(sum(p.size * (p.mean() - y.mean()) ** 2 for p in parts if p.size)) / total
+    chance = (bins - 1) / (y.size - 1)
+    return (share - chance) / (1.0 - chance)
 
 
 def _first_order(x: np.ndarray, y: np.ndarray, confidence: float) -> tuple[float, float, float]:
-    """First-order index of ``x`` on ``y`` by binning, with a percentile-bootstrap interval."""
+    """First-order index of ``x`` on ``y`` by binning, with a bootstrap standard-error interval."""
     n = y.size
     bins = _bins(n)
     est = _s1(x, y, bins)
     rng = np.random.default_rng(BOOTSTRAP_SEED)
     boot = [_s1(x[i], y[i], bins) for i in (rng.integers(0, n, n) for _ in range(BOOTSTRAP))]
-    lo, hi = np.nanpercentile(boot, [50 * (1 - confidence), 50 * (1 + confidence)])
-    return est, float(lo), float(hi)
+    # est +- z SE: a resample's repeated draws inflate its binned share, so the resamples' spread
+    # is used, not their quantiles (a percentile interval would sit beside the estimate).
+    half = float(stats.norm.ppf(0.5 + confidence / 2.0)) * float(np.nanstd(boot, ddof=1))
+    return est, est - half, est + half
 
 
 def paired_difference(df: pd.DataFrame, response: str, a, b, *, column: str = "point",

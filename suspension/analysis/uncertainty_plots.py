@@ -98,7 +98,7 @@ def contributions_plot(contrib: dict, labels: dict, path) -> str:
             err = np.clip(np.vstack([s1 - g["s1_low"].to_numpy(float), g["s1_high"].to_numpy(float) - s1]), 0, None)
             ax.barh(y, s1, height=height * 0.9, xerr=err, capsize=2, color=f"C{j % 10}", label=labels[key])
         ax.axvline(0, color="0.3", lw=0.8)
-        ax.set_xlim(0, 1)
+        ax.set_xlim(-0.1, 1.0)  # an index without effect scatters around 0, either side
         ax.set_yticks(np.arange(len(inputs)))
         ax.set_yticklabels([textwrap.fill(input_label(x), 28) for x in inputs], fontsize=7)
         ax.invert_yaxis()

@@ -88,15 +88,18 @@ def test_a_linear_response_recovers_its_contributions():
 
 
 def test_a_v_shaped_response_is_found_by_its_first_order_index():
-    """|x1| has no linear trend (SRC ~ 0) yet is all the variance: S1 sees it, and not x2."""
+    """|x1| has no linear trend (SRC ~ 0) yet is all the variance: S1 sees it, and not x2.
+
+    11 bins for 512 draws keep ~90 % of it: |x1| still varies inside a bin."""
     rng = np.random.default_rng(4)
     x1, x2 = rng.normal(0, 1, 512), rng.normal(0, 1, 512)
     df = _table({"eccentric.geometry.FG_mm": x1, "eccentric.geometry.CH_mm": x2},
                 {"kin_max_error_pct": lambda p, v: abs(v["eccentric.geometry.FG_mm"])})
     c = tolerance_contributions(df, "kin_max_error_pct").set_index("input")
     assert abs(c.loc["eccentric.geometry.FG_mm", "src"]) < 0.15
-    assert c.index[0] == "eccentric.geometry.FG_mm" and c.loc["eccentric.geometry.FG_mm", "s1"] > 0.9
-    assert c.loc["eccentric.geometry.CH_mm", "s1"] < 0.1
+    assert c.index[0] == "eccentric.geometry.FG_mm" and c.loc["eccentric.geometry.FG_mm", "s1"] > 0.85
+    assert abs(c.loc["eccentric.geometry.CH_mm", "s1"]) < 0.05  # chance level removed
+    assert c.loc["eccentric.geometry.CH_mm", "s1_low"] < 0 < c.loc["eccentric.geometry.CH_mm", "s1_high"]
 
 
 def test_paired_difference_removes_the_common_scatter():
