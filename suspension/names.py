@@ -167,6 +167,9 @@ OTHER: dict[str, Quantity] = {
     "acc_psd": Quantity("Acceleration PSD", "(m/s²)²/Hz"),
     "wk_gain": Quantity("ISO 2631-1 Wk gain (dashed)", ""),
     "delta_paired_pct": Quantity("Δ % vs the reference, paired (95 % CI)", "%"),
+    # Tolerance studies (analysis.uncertainty_plots).
+    "ecdf_share": Quantity("Share of the draws at or below", ""),
+    "first_order_index": Quantity("Share of the variance the tolerance explains alone (first-order index)", ""),
 }
 
 # Unit suffixes of column and key names, longest first so "N_per_mm" wins over "mm".

@@ -28,21 +28,39 @@ def applies(runs: pd.DataFrame) -> bool:
     return SAMPLE in runs.columns
 
 
-def point_labels(runs: pd.DataFrame) -> dict:
-    """``{(point, suspension): text}``: each group by the nominal values that differ between points."""
+def point_labels(runs: pd.DataFrame, inputs: dict | None = None) -> dict:
+    """``{(point, suspension): text}``: each group by the nominal values that differ between points.
+
+    A width factor ``uncertainty.<key>`` reads ``FG ± 0.1 mm`` (``sd`` for a normal input, ``%``
+    for a ``_pct`` one), from the study's ``inputs`` (their distributions).
+    """
     nominal = runs[runs[SAMPLE] < 0]
     factors = [c for c in nominal.columns if ("." in c) and nominal[c].nunique(dropna=True) > 1]
     several = runs["suspension"].nunique() > 1
     out = {}
     for rec in nominal.sort_values(["point", "suspension"]).to_dict("records"):
-        text = ", ".join(f"{_short(f)} {rec[f]:.4g}" for f in factors) or f"point {rec['point']}"
+        text = ", ".join(_factor_text(f, rec[f], inputs or {}) for f in factors) or f"point {rec['point']}"
         out[(rec["point"], rec["suspension"])] = text + (f" ({rec['suspension']})" if several else "")
     return out
 
 
-def _short(column: str) -> str:
-    text = input_label(column)
-    return text.split(" [")[0].replace(", eccentric", "").replace(", reference", "")
+def _factor_text(column: str, value, inputs: dict) -> str:
+    key = column[len("uncertainty."):] if column.startswith("uncertainty.") else column
+    name = names.name(key).replace(", eccentric", "").replace(", reference", "")
+    unit = names.unit(key)
+    if key != column:
+        kind = next(iter(inputs.get(key) or {"uniform": 0}))
+        sign = "sd " if kind.startswith("normal") else "± "
+        unit = "%" if kind.endswith("_pct") else unit
+        return f"{name} {sign}{value:g}" + (f" {unit}" if unit else "")
+    return f"{name} {value:.4g}" + (f" {unit}" if unit else "")
+
+
+def limit_text(limit) -> str:
+    """A limit's breaking side for people: ``Max wheel-load error vs reference > 3.8 %``."""
+    unit = names.unit(limit.response)
+    side = ">" if limit.op == "<=" else "<"
+    return f"{names.name(limit.response)} {side} {limit.bound:g}" + (f" {unit}" if unit and unit != "1" else "")
 
 
 def _pct(p: float, lo: float, hi: float) -> str:
@@ -51,15 +69,16 @@ def _pct(p: float, lo: float, hi: float) -> str:
     return f"{100 * p:.2f} % [{100 * lo:.2f}, {100 * hi:.2f}]"
 
 
-def probability_table(summary: pd.DataFrame, labels: dict) -> pd.DataFrame:
+def probability_table(summary: pd.DataFrame, labels: dict, limits: list) -> pd.DataFrame:
     """One row per group: P(break) [95 % interval] of each limit and of any, and the draws judged."""
     rows = []
     judged = summary.dropna(subset=["limit"])
+    texts = {x.text: limit_text(x) for x in limits}
     for key, g in judged.groupby(["point", "suspension"], sort=True):
         row = {"design": labels.get(key, str(key))}
         for r in g.itertuples():
-            name = "any limit" if r.response == "any limit" else r.limit
-            row[f"P({name} broken)"] = _pct(r.p_break, r.p_break_low, r.p_break_high)
+            name = "any limit broken" if r.response == "any limit" else texts.get(r.limit, r.limit)
+            row[f"P({name})"] = _pct(r.p_break, r.p_break_low, r.p_break_high)
         row["draws judged"] = int(g["n_judged"].max())
         row["infeasible"] = int(g["n_infeasible"].max()) if "n_infeasible" in g else 0
         rows.append(row)
@@ -85,6 +104,10 @@ def uncertainty_section(w) -> bool:
     except AnalysisError as err:
         s.append(h.para(f"limits: not read: {err}", "warn"))
         limits = []
+    absent = [x.text for x in limits if x.response not in runs.columns]
+    if absent:
+        s.append(h.para("Limits on responses the table does not have, not judged: " + "; ".join(absent), "warn"))
+    limits = [x for x in limits if x.response in runs.columns]
     responses = list(dict.fromkeys([x.response for x in limits] + [r for r in w.responses if r in runs.columns]))
     inputs = list(block.get("inputs") or {})
     n = int((runs[SAMPLE] >= 0).groupby([runs["point"], runs["suspension"]]).sum().max())
@@ -98,7 +121,7 @@ def uncertainty_section(w) -> bool:
     if not responses:
         s.append(h.para("No limits and no responses to show.", "warn"))
         return True
-    labels = point_labels(runs)
+    labels = point_labels(runs, block.get("inputs") or {})
     try:
         summary = uncertainty_summary(runs, responses=responses, limits=limits)
     except AnalysisError as err:
@@ -106,7 +129,7 @@ def uncertainty_section(w) -> bool:
         return True
     if limits:
         s.append(h.heading("Probability of breaking a limit"))
-        s.append(h.table(probability_table(summary, labels)))
+        s.append(h.table(probability_table(summary, labels, limits)))
     s.append(h.heading("Scatter of the responses"))
     w.figure(s, "tolerance_ecdf", ecdf_plot, runs, responses, limits, labels)
     s.append(h.table(scatter_table(summary, labels)))

@@ -241,7 +241,8 @@ def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs=None, by=
         key = key if isinstance(key, tuple) else (key,)
         ident = dict(zip(cols, key))
         x = g[candidates].apply(pd.to_numeric, errors="coerce")
-        varying = [c for c in candidates if x[c].notna().all() and x[c].std(ddof=1) > 0]
+        # nunique, not std > 0: a constant column's std can come out 1e-14 from round-off
+        varying = [c for c in candidates if x[c].notna().all() and x[c].nunique() > 1]
         y = pd.to_numeric(g[response], errors="coerce").to_numpy(float)
         rows += _src(ident, x[varying].to_numpy(float), y, varying, confidence)
     out = pd.DataFrame(rows, columns=[*cols, "input", "src", "src_low", "src_high", "share", "r2",

@@ -62,7 +62,7 @@ def ecdf_plot(runs: pd.DataFrame, responses: list, limits: list, labels: dict, p
             ax.set_xlim(lo, hi)
             ax.text(lim.bound, 0.02, f" limit {lim.op} {lim.bound:g}", color="crimson", fontsize=7)
         ax.set_xlabel(names.label(r), fontsize=8)
-        ax.set_ylabel("share of draws at or below", fontsize=8)
+        ax.set_ylabel(names.label("ecdf_share"), fontsize=8)
         ax.set_ylim(0, 1.02)
         ax.grid(alpha=0.3)
         ax.tick_params(labelsize=7)
@@ -84,7 +84,10 @@ def contributions_plot(contrib: dict, labels: dict, path) -> str:
     ``contrib``: ``{response: tolerance_contributions(...)}``.
     """
     n = len(contrib)
-    fig = Figure(figsize=(6.4 * min(n, 2), 0.5 + 3.6 * math.ceil(n / 2)))
+    bars = max(len(set(c["input"])) * min(MAX_LINES, c.groupby(["point", "suspension"]).ngroups)
+               for c in contrib.values())
+    fig = Figure(figsize=(6.4 * min(n, 2), (1.6 + 0.16 * bars + 0.18 * min(len(labels), MAX_LINES))
+                          * math.ceil(n / 2)))
     for i, (r, c) in enumerate(contrib.items()):
         ax = fig.add_subplot(math.ceil(n / 2), min(n, 2), i + 1)
         inputs = list(dict.fromkeys(c["input"]))
@@ -102,12 +105,12 @@ def contributions_plot(contrib: dict, labels: dict, path) -> str:
         ax.set_yticks(np.arange(len(inputs)))
         ax.set_yticklabels([textwrap.fill(input_label(x), 28) for x in inputs], fontsize=7)
         ax.invert_yaxis()
-        ax.set_xlabel("share of the response's variance the tolerance explains alone (first-order index)",
-                      fontsize=8)
+        ax.set_xlabel(names.label("first_order_index"), fontsize=8)
         ax.set_title(names.name(r), fontsize=9)
         ax.grid(alpha=0.3, axis="x")
         ax.tick_params(labelsize=7)
-        ax.legend(fontsize=6.5, loc="best")
+        ax.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.12 - 0.3 / max(1, len(inputs))),
+                  ncol=1, frameon=False)
     fig.suptitle("Which tolerance drives the spread (bars: 95 % intervals)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=90)

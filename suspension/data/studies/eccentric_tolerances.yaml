@@ -41,4 +41,4 @@ uncertainty:
   limits:
     kin_max_error_pct: "<= 3.8"
     safety_factor_worst: ">= 3"
-responses: [kin_max_error_pct, safety_factor_worst]
+responses: [kin_max_error_pct]     # and the limits' responses (safety_factor_worst)
