@@ -54,5 +54,5 @@ def test_the_tolerance_section(tmp_path):
     wide = runs[(runs["point"] == 1) & (runs["sample"] >= 0)]
     broken = int((wide["kin_max_error_pct"] > 3.8).sum()) + 1
     assert re.search(rf"{100 * broken / 64:.2f} % \[", html)
-    assert "tolerance on FG (eccentricity)" in html  # the width factor labelled for people
+    assert "FG (eccentricity) ± 0.2 mm" in html  # the width factor labelled for people, with its unit
     assert "draw by draw" in html  # the paired comparison of the two widths
