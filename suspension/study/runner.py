@@ -78,8 +78,9 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
             return loop.run_locked(study, pool, store, force=force, simulate=_simulate, stream=stream,
                                    manifest=lambda s, started: _manifest(study, s, started, exec_name),
                                    line=summary_line, now=_now)
-        simulate = _simulate or kinetostatic_run.target(study)  # outputs.multibody: false, else the model
-        return _run_locked(study, points, pool, store, force, retry, simulate, stream, exec_name, inputs)
+        # outputs.multibody: false runs the kinetostatics (study.kinetostatic_run), else the model
+        return _run_locked(study, points, pool, store, force, retry, _simulate or kinetostatic_run.target(study),
+                           stream, exec_name, inputs)
 
 
 def _no_records() -> Generator[RunRecord, None, None]:

@@ -287,8 +287,9 @@ def _conflicts(study) -> None:
                       "designs in a study with design: rows", "uncertainty")
     inputs = (study.uncertainty or {}).get("inputs") if isinstance(study.uncertainty, dict) else None
     inputs = inputs if isinstance(inputs, dict) else {}
-    factors = design.get("factors") if isinstance(design.get("factors"), dict) else {}
-    rows = design.get("rows") if isinstance(design.get("rows"), list) else []
+    given_factors, given_rows = design.get("factors"), design.get("rows")
+    factors: dict = given_factors if isinstance(given_factors, dict) else {}
+    rows: list = given_rows if isinstance(given_rows, list) else []
     keyed = [(f, f"design.factors.{f}") for f in factors] + \
         [(f, f"design.rows[{i}].{f}") for i, r in enumerate(rows) if isinstance(r, dict) for f in r]
     for name, key in keyed:
