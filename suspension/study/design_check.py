@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 
 from ..config.studies import Study, parse_study, raise_problems
-from . import design, factors, replicates
+from . import design, factors, kinetostatic_run, replicates, uncertainty
 
 _FACTOR_IN_MESSAGE = re.compile(r"factor '([^']+)'")
 _FACTOR_PREFIX = re.compile(r"^factor '[^']+':\s*")
@@ -34,6 +34,8 @@ def load(name_or_path: str) -> tuple[Study, list[dict]]:
         return study, []
     points = _check_design(study)
     replicates.check(study)
+    uncertainty.parse(study, study.execution.get("max_runs") or MAX_RUNS)
+    kinetostatic_run.check(study)
     raise_problems(study)
     return study, points
 
@@ -135,6 +137,8 @@ def _levels(fspec, name: str) -> list:
 
 def _level_problem(study: Study, name: str, value) -> str | None:
     head = name.partition(".")[0]
+    if name.startswith(uncertainty.WIDTH_PREFIX):
+        return uncertainty.width_levels_problem(name, value) or None
     if head not in study.members and head not in study.failed_kinds and head not in ("scenario", "solver"):
         return None  # the address itself is wrong, already reported
     return study.check_value(name, value) or None

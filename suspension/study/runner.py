@@ -22,8 +22,8 @@ from typing import Generator, Iterable
 from ..errors import UsageError
 from ..safe_io import check_name
 from ..folders import user_folder
-from . import code_version, design_check, executors, plan as plans, plan_cache, prepass, spec_codec, wheel_columns
-from . import worker_prepass
+from . import code_version, design_check, executors, kinetostatic_run, plan as plans, plan_cache, prepass, spec_codec
+from . import uncertainty_plan, wheel_columns, worker_prepass
 from .progress import Progress
 from .spool import Spool
 from .store import Store
@@ -39,8 +39,8 @@ TABLES_FORMAT = 1
 
 
 def factor_names(study, points: list[dict]) -> list[str]:
-    """Factor columns, named as in the study, in file order."""
-    return list(dict.fromkeys(k for p in points for k in p))
+    """Factor columns, named as in the study, in file order (then a tolerance study's inputs)."""
+    return list(dict.fromkeys([*(k for p in points for k in p), *uncertainty_plan.input_columns(study)]))
 
 
 def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
@@ -78,7 +78,9 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
             return loop.run_locked(study, pool, store, force=force, simulate=_simulate, stream=stream,
                                    manifest=lambda s, started: _manifest(study, s, started, exec_name),
                                    line=summary_line, now=_now)
-        return _run_locked(study, points, pool, store, force, retry, _simulate, stream, exec_name, inputs)
+        # outputs.multibody: false runs the kinetostatics (study.kinetostatic_run), else the model
+        return _run_locked(study, points, pool, store, force, retry, _simulate or kinetostatic_run.target(study),
+                           stream, exec_name, inputs)
 
 
 def _no_records() -> Generator[RunRecord, None, None]:
