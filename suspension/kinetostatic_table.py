@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from . import kinetostatics
-from .kinetostatics import KinematicSolution
+from .kinetostatics import KinematicSolution, chain_drive
 from .config.templates import Template
 
 CURVE_COLUMNS = ("suspension", "wt_mm", "wo_mm", "shock_length_mm", "lever_ratio", "spring_force_N",
@@ -24,7 +24,27 @@ def curve_frame(template: Template, step_mm: float = 1.0, wt_mm=None) -> tuple[p
         xy = sol["points"][point]
         cols[f"{point}_x_mm"] = np.asarray(xy[:, 0], dtype=float)
         cols[f"{point}_y_mm"] = np.asarray(xy[:, 1], dtype=float)
+    drive = drive_curves_of(template, sol)
+    cols.update(drive or dict.fromkeys(chain_drive.CURVE_COLUMNS, np.nan))
     return pd.DataFrame(cols), sol
+
+
+def drive_curves_of(template: Template, sol: KinematicSolution) -> dict | None:
+    """Contact point, squat point, anti-squat and chain growth over ``sol``'s travel; None without a chain drive.
+
+    ConfigError when the chain cannot run (one pitch circle holds the other).
+    """
+    if not chain_drive.has_chain(template.params):
+        return None
+    from .config.scenarios import load_tire
+    from .errors import ConfigError
+
+    p = template.params
+    _, tire = load_tire(p["tire"], near=template.file)
+    try:
+        return chain_drive.drive_curves(p, sol["points"]["B"], chain_drive.loaded_radius_mm(p, tire))
+    except ValueError as err:
+        raise ConfigError(f"{template.file}: {err}") from None
 
 
 def summary(template: Template, sol: KinematicSolution) -> dict:
@@ -40,7 +60,47 @@ def summary(template: Template, sol: KinematicSolution) -> dict:
         "sag_pct": 100.0 * sag / p["travel.wheel_travel_mm"],
         "lever_ratio_at_sag": float(np.interp(sag, sol["wt_mm"], sol["lever_ratio"])),
         "shock_stroke_used_mm": float(sol["compression_mm"].max()),
+        **drive_summary(template, sag),
     }
+
+
+def drive_summary(template: Template, sag_mm: float) -> dict:
+    """Progression over the travel and, with a chain drive, anti-squat at sag and the chain growth.
+
+    Keys ``progression_pct``, ``anti_squat_sag_pct``, ``chain_growth_bump_mm`` (at full bump),
+    ``chain_growth_max_mm`` and ``chain_growth_max_at_wt_mm`` (NaN without a chain drive or a sag).
+    """
+    import math
+
+    p = template.params
+    travel = p["travel.wheel_travel_mm"]
+    ends = kinetostatics.solve(p, [0.0, travel])
+    out = {"progression_pct": chain_drive.progression_pct(ends["lever_ratio"]),
+           **dict.fromkeys(("anti_squat_sag_pct", "chain_growth_bump_mm", "chain_growth_max_mm",
+                            "chain_growth_max_at_wt_mm"), math.nan)}
+    if not chain_drive.has_chain(p):
+        return out
+    wt = np.linspace(0.0, travel, 1 + max(int(math.ceil(travel)), 1))  # 1 mm grid for the maximum
+    over = drive_curves_of(template, kinetostatics.solve(p, wt))
+    assert over is not None
+    i = int(np.argmax(over["chain_growth_mm"]))
+    out.update(chain_growth_bump_mm=float(over["chain_growth_mm"][-1]),
+               chain_growth_max_mm=float(over["chain_growth_mm"][i]), chain_growth_max_at_wt_mm=float(wt[i]))
+    if math.isfinite(sag_mm):
+        at = drive_curves_of(template, kinetostatics.solve(p, [sag_mm]))
+        assert at is not None
+        out["anti_squat_sag_pct"] = float(at["anti_squat_pct"][0])
+    return out
+
+
+def drive_line(s: dict) -> str:
+    """The chain-drive part of a summary line (:func:`summary`)."""
+    text = f"progression {s['progression_pct']:.1f} %"
+    if not np.isnan(s["chain_growth_max_mm"]):
+        text = (f"anti-squat at sag {s['anti_squat_sag_pct']:.1f} %, chain growth over the travel "
+                f"{s['chain_growth_bump_mm']:+.1f} mm at full bump (largest {s['chain_growth_max_mm']:+.2f} mm at WT "
+                f"{s['chain_growth_max_at_wt_mm']:.0f} mm), " + text)
+    return text
 
 
 #: Units of the wheel-referenced numbers as people read them (names carry them too).

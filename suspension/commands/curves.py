@@ -24,7 +24,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..kinetostatic_table import curve_frame, summary, wheel_line, wheel_numbers
+    from ..kinetostatic_table import curve_frame, drive_line, summary, wheel_line, wheel_numbers
 
     if not args.step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
@@ -44,7 +44,7 @@ def run(args) -> int:
         s = summary(t, sol)
         lines.append(f"{t.name}: static rear load {s['rear_static_load_N']:.0f} N, suspension share "
                      f"{s['suspension_static_load_N']:.0f} N, kinetostatic sag {s['sag_mm']:.1f} mm ({s['sag_pct']:.0f} % of "
-                     f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}")
+                     f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}; {drive_line(s)}")
     from ..config.runspec import match_reference_of
 
     reference = match_reference_of(templates)

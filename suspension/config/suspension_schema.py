@@ -100,7 +100,24 @@ MATERIAL = {
     "structure.safety_factor_min": Field(float, "", **_POS, required=False, default=3.0,
                                          doc="smallest safety factor a link may have (paper: > 3)"),
 }
+# Chain drive and the laden centre of gravity (kinetostatics/chain_drive.py): optional and
+# without defaults, so a template without them keeps its run spec (and run_id); a template
+# sets all six or none (cross_checks). Bounds: road-motorcycle sprockets and chains.
+_CHAIN: dict[str, Any] = dict(required=False)
+DRIVE = {
+    "chain.front_teeth": Field(int, "", low=9, high=30, **_CHAIN, doc="countershaft (front) sprocket teeth"),
+    "chain.rear_teeth": Field(int, "", low=20, high=70, **_CHAIN, doc="rear sprocket teeth (sprocket on the axle B)"),
+    "chain.pitch_mm": Field(float, "mm", low=9.0, high=20.0, **_CHAIN,
+                            doc="chain pitch (15.875 for 520/525/530)"),
+    "chain.sprocket_x_mm": Field(float, "mm", low=-200.0, high=400.0, **_CHAIN,
+                                 doc="countershaft sprocket centre S on the frame, x"),
+    "chain.sprocket_y_mm": Field(float, "mm", low=-200.0, high=200.0, **_CHAIN,
+                                 doc="countershaft sprocket centre S on the frame, y"),
+    "vehicle.cg_height_mm": Field(float, "mm", low=200.0, high=1500.0, **_CHAIN,
+                                  doc="laden centre of gravity above the ground at static sag (anti-squat)"),
+}
 COMMON.update(MATERIAL)
+COMMON.update(DRIVE)
 COMMON.update(_link("swingarm", "rect", 110.0, 60.0, 4.0, "swing arm O-B, box section"))
 REFERENCE.update(_link("shock", "round", 46.0, 0.0, 3.0, "shock body A-C"))
 ECCENTRIC.update(_link("rod", "round", 14.0, 0.0, 0.0, "connecting rod D-E"))
@@ -120,4 +137,8 @@ def cross_checks(p: dict) -> list[tuple[str, str]]:
         out.append(("geometry.DH_mm", f"must be < geometry.CH_mm ({p['geometry.CH_mm']:g}): D lies on the lower body"))
     if p.get("kind") == "reference" and p.get("spring.rate_change_mm", 0) >= p.get("damper.stroke_mm", float("inf")):
         out.append(("spring.rate_change_mm", "must be < damper.stroke_mm"))
+    given = [k for k in DRIVE if k in p]
+    if given and len(given) < len(DRIVE):
+        missing = ", ".join(k for k in DRIVE if k not in p)
+        out.append((given[0], f"the chain drive needs all of its keys: also set {missing}"))
     return out

@@ -48,6 +48,13 @@ vehicle:
   cg_from_rear_mm: 796.8
   payload_kg: 200.0
   payload_from_rear_mm: 220.0
+  cg_height_mm: 650.0
+chain:
+  front_teeth: 15
+  rear_teeth: 40
+  pitch_mm: 15.875
+  sprocket_x_mm: 70.0
+  sprocket_y_mm: 15.0
 tire: rear_190_55_17
 limits:
   transmission_min_deg: 20.0
@@ -98,6 +105,12 @@ sources:
   vehicle.cg_from_rear_mm: estimate (48 % of the vehicle weight on the rear; Eq. 2 total 2700 N)
   vehicle.payload_kg: estimate (rider 85 + passenger 75 + luggage 40 kg)
   vehicle.payload_from_rear_mm: estimate (Eq. 2 total 2700 N, paper section 3)
+  vehicle.cg_height_mm: estimate, DOMAIN ~600-700 mm laden with rider (unverified), midpoint
+  chain.front_teeth: DOMAIN (15 T, ducati.ms forum "Tales of the Front Sprocket")
+  chain.rear_teeth: DOMAIN (40 T, 2010-2014 1200, owner reports, unverified)
+  chain.pitch_mm: DOMAIN (525 chain, 15.875 mm)
+  chain.sprocket_x_mm: estimate, DOMAIN ~60-80 mm ahead of the pivot, midpoint
+  chain.sprocket_y_mm: estimate, DOMAIN ~0-30 mm above the pivot, midpoint
   tire: DOMAIN (190/55 ZR17 rear)
   limits.transmission_min_deg: this project (customary linkage minimum)
   material.name: paper section 2.3 (Avional 14, Ducati's usual alloy)
