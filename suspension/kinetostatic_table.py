@@ -93,6 +93,32 @@ def drive_summary(template: Template, sag_mm: float) -> dict:
     return out
 
 
+def chain_at_sag(template: Template) -> dict | None:
+    """The chain drive drawn at the kinetostatic sag: sprocket centres and radii, tension run, contact, squat point.
+
+    None without a chain drive or without a sag. Points are (2,) arrays in frame coordinates [mm].
+    """
+    p = template.params
+    if not chain_drive.has_chain(p):
+        return None
+    sag = kinetostatics.sag_mm(p)
+    if not np.isfinite(sag):
+        return None
+    sol = kinetostatics.solve(p, [sag])
+    drive = drive_curves_of(template, sol)
+    assert drive is not None
+    axle = np.asarray(sol["points"]["B"][0], dtype=float)
+    sprocket = np.array([p["chain.sprocket_x_mm"], p["chain.sprocket_y_mm"]], dtype=float)
+    r_front = chain_drive.pitch_radius_mm(p["chain.pitch_mm"], int(p["chain.front_teeth"]))
+    r_rear = chain_drive.pitch_radius_mm(p["chain.pitch_mm"], int(p["chain.rear_teeth"]))
+    t_front, t_rear = chain_drive.tension_run_mm(sprocket, r_front, axle, r_rear)
+    return {"sag_mm": float(sag), "axle": axle, "sprocket": sprocket, "r_front_mm": r_front, "r_rear_mm": r_rear,
+            "t_front": t_front[0], "t_rear": t_rear[0],
+            "contact": np.array([drive["contact_x_mm"][0], drive["contact_y_mm"][0]]),
+            "squat": np.array([drive["squat_point_x_mm"][0], drive["squat_point_y_mm"][0]]),
+            "anti_squat_pct": float(drive["anti_squat_pct"][0])}
+
+
 def drive_line(s: dict) -> str:
     """The chain-drive part of a summary line (:func:`summary`)."""
     text = f"progression {s['progression_pct']:.1f} %"

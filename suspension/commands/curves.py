@@ -71,7 +71,10 @@ def run(args) -> int:
     if args.plot:
         from ..figures.kinetostatics import curves_figure
 
-        curves_figure(templates, sols, args.plot)
+        from ..kinetostatic_table import chain_at_sag, drive_curves_of
+
+        curves_figure(templates, sols, args.plot, drives=[drive_curves_of(t, s) for t, s in zip(templates, sols)],
+                      chains=[chain_at_sag(t) for t in templates])
         _mechanism_figure(templates, args.plot)
     print("\n".join(lines), file=sys.stderr)
     return 0
