@@ -106,6 +106,14 @@ RESULTS: dict[str, Quantity] = {
     "body_freq_hz": Quantity("Body natural frequency", "Hz"),
     "wheel_hop_freq_hz": Quantity("Wheel-hop natural frequency", "Hz"),
     "damper_match_k": Quantity("Damper match factor"),
+    # Chain drive (kinetostatics.chain_drive), exact kinetostatics: anti-squat near 100 % is what
+    # a designer aims at (neither squat nor rise under power), so the directions are None except
+    # for the chain growth, which a chain's slack has to take up.
+    "anti_squat_sag_pct": Quantity("Anti-squat at sag", "%"),
+    "anti_squat_min_pct": Quantity("Anti-squat, smallest over the travel", "%"),
+    "anti_squat_max_pct": Quantity("Anti-squat, largest over the travel", "%"),
+    "chain_growth_max_mm": Quantity("Chain growth, largest over the travel", "mm", "lower"),
+    "progression_pct": Quantity("Leverage progression", "%"),
 }
 
 #: Time signals of a multibody run.
@@ -129,6 +137,12 @@ CURVES: dict[str, Quantity] = {
     "spring_force_N": Quantity("Shock force", "N"),
     "shock_length_mm": Quantity("Shock length", "mm"),
     "transmission_deg": Quantity("Transmission angle", "deg"),
+    "contact_x_mm": Quantity("Rear contact P, x", "mm"),
+    "contact_y_mm": Quantity("Rear contact P, y", "mm"),
+    "squat_point_x_mm": Quantity("Squat point I, x", "mm"),
+    "squat_point_y_mm": Quantity("Squat point I, y", "mm"),
+    "anti_squat_pct": Quantity("Anti-squat", "%"),
+    "chain_growth_mm": Quantity("Chain growth from full extension", "mm"),
 }
 
 #: Template keys (the part of a factor after its owner), by key path.
@@ -145,6 +159,12 @@ KEYS: dict[str, str] = {
     "geometry.EF_mm": "EF (rocker)",
     "geometry.FG_mm": "FG (eccentricity)",
     "geometry.omega_deg": "Eccentric angle ω",
+    "chain.front_teeth": "Front sprocket teeth",
+    "chain.rear_teeth": "Rear sprocket teeth",
+    "chain.pitch_mm": "Chain pitch",
+    "chain.sprocket_x_mm": "Countershaft sprocket x",
+    "chain.sprocket_y_mm": "Countershaft sprocket y",
+    "vehicle.cg_height_mm": "Centre of gravity height",
     "road.height_mm": "Bump height",
     "road.class": "ISO 8608 road class",
     "step_s": "Solver step",

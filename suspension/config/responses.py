@@ -9,12 +9,13 @@ from __future__ import annotations
 
 from .schema import suggest
 
+from ..kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from ..kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
 
 #: Responses the study driver computes beside the metrics (suspension.study.kin_error,
-#: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``); ``runs.parquet``
-#: has them after the metric columns.
-RESULT_COLUMNS = ("kin_max_error_pct", *WHEEL_COLUMNS)
+#: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``, then the chain drive's);
+#: ``runs.parquet`` has them after the metric columns.
+RESULT_COLUMNS = ("kin_max_error_pct", *WHEEL_COLUMNS, *DRIVE_COLUMNS)
 
 
 def known_responses() -> list[str]:

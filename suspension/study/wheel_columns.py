@@ -1,4 +1,4 @@
-"""Wheel-referenced result columns of every row: rate, damping, modes and unsprung mass at sag.
+"""Wheel-referenced result columns of every row: rate, damping, modes and unsprung mass at sag; chain drive.
 
 ``kinetostatics.wheel_referenced.wheel_quantities`` of a run spec (its params,
 the damper curve, the resolved ``damper_match_k`` and the tire's vertical
@@ -7,23 +7,36 @@ simulate the next ones), once per distinct suspension in one invocation, and
 keeps them in the run's record under ``"wheel"``: a re-run reads them back
 with the record and computes nothing. They exist for every row whose spec
 resolved and that is not infeasible (also failed or timed-out runs); a row
-without a static sag gets NaN.
+without a static sag gets NaN. The chain drive's columns
+(``kinetostatics.chain_drive.COLUMNS``: anti-squat, chain growth,
+progression) are computed and kept the same way.
 """
 from __future__ import annotations
 
 import json
+import math
 from typing import Any
 
+from ..kinetostatics.chain_drive import drive_quantities
 from ..kinetostatics.wheel_referenced import COLUMNS, wheel_quantities
 
 
 def of_spec(spec: dict) -> dict:
-    """:data:`COLUMNS` of one run spec; {} when it has no sag or its loop does not close."""
+    """:data:`COLUMNS` and the chain drive's of one run spec; {} when its loop does not close.
+
+    Without a sag the wheel columns and the anti-squat at sag are missing (NaN
+    in the tables) and the rest of the chain drive's columns are kept.
+    """
     try:
-        return wheel_quantities(spec["params"], spec["damper_curve"], spec["tire"]["vertical.stiffness_N_per_m"],
-                                spec.get("damper_match_k", 1.0))
+        wheel = wheel_quantities(spec["params"], spec["damper_curve"], spec["tire"]["vertical.stiffness_N_per_m"],
+                                 spec.get("damper_match_k", 1.0))
     except Exception:  # noqa: BLE001 -- an extra output: a row without a sag or a closing loop has NaN
-        return {}
+        wheel = {}
+    try:
+        drive = drive_quantities(spec["params"], spec["tire"], wheel.get("sag_kin_mm", math.nan))
+    except Exception:  # noqa: BLE001 -- as above: a loop that does not close, or a chain that cannot run
+        drive = {}
+    return {**wheel, **{k: v for k, v in drive.items() if math.isfinite(v)}}
 
 
 class Cache:

@@ -37,8 +37,12 @@ design:
 #: sha256 of the 128 run_ids (one a line, plan order) this study gets with the model and Exudyn
 #: versions below: the ids a finished study is cached under. First main's (a5d1d67, before kits:
 #: 0610a3b1...); since 36cc69b every spec carries solver.tail_step_s, a new default, so every id
-#: changed once, checked against the plain definition by the next test.
-MAIN_IDS_SHA256 = "f4e022db1ec9d2051a00c48075492231c80038d9ddb0a1025e1cf5f7bd657a3c"
+#: changed once, checked against the plain definition by the next test. Since the chain drive
+#: (issue 29) the shipped templates carry chain.* and vehicle.cg_height_mm, which the stored
+#: anti-squat columns read: every id of a shipped template changed once more (f4e022db... before;
+#: a template without those keys keeps its spec text and ids, test_chain_keys_absent_keep_run_ids).
+PRE_CHAIN_IDS_SHA256 = "f4e022db1ec9d2051a00c48075492231c80038d9ddb0a1025e1cf5f7bd657a3c"
+MAIN_IDS_SHA256 = "2de39b8d4ccd2c73a397b7e79398d9e94386bb2c3941450b6423b4af41e7aa0a"
 
 
 def _plain_run_id(spec: dict, simulate=None) -> str:
@@ -103,6 +107,54 @@ def test_what_changes_a_kit_changes_the_id(tmp_path, fixed_versions):
     assert a and b and not a & b
     tires = {r["spec"]["tire"]["vertical.damping_N_s_per_m"] for r in rows}
     assert tires == {200.0, 250.0}
+
+
+def _without_chain(text: str) -> str:
+    """A shipped template's text without the chain drive's keys and their sources (a template written before them)."""
+    from suspension.kinetostatics.chain_drive import KEYS
+
+    leaves = {k.rsplit(".", 1)[1] for k in KEYS}
+    out, in_chain = [], False
+    for line in text.splitlines():
+        if line == "chain:":
+            in_chain = True
+            continue
+        if in_chain and line.startswith("  "):
+            continue
+        in_chain = False
+        key = line.strip().split(":", 1)[0]
+        if key in KEYS or (line.startswith("  ") and key in leaves):
+            continue
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def test_chain_keys_absent_keep_run_ids(tmp_path, fixed_versions):
+    """The chain keys are optional without defaults: a template without them has the spec, and ids, of before."""
+    from suspension import folders
+
+    study = STUDY
+    for name in ("reference", "eccentric"):
+        shipped = folders.shipped("templates", "suspensions", f"{name}.yaml").read_text()
+        assert "chain:" in shipped and "cg_height_mm" in shipped
+        path = tmp_path / f"old_{name}.yaml"
+        path.write_text(_without_chain(shipped))
+        study = study.replace(f"{{template: {name}", f"{{template: {path}")
+    (tmp_path / "plan").mkdir()
+    _, _, rows = _rows(tmp_path / "plan", study)
+    assert all("chain.pitch_mm" not in r["spec"]["params"] for r in rows)
+    ids = [r["run_id"] for r in rows]
+    assert hashlib.sha256("\n".join(ids).encode()).hexdigest() == PRE_CHAIN_IDS_SHA256
+
+
+def test_a_chain_key_changes_the_id(tmp_path, fixed_versions):
+    """The stored anti-squat columns read the chain keys: another sprocket height, another run."""
+    text = STUDY.replace("    solver.step_s: [0.0005, 0.001]\n", "    eccentric.chain.sprocket_y_mm: [5.0, 25.0]\n")
+    _, _, rows = _rows(tmp_path, text)
+    eccentric = [r for r in rows if r["suspension"] == "eccentric"]
+    by_height = {h: {r["run_id"] for r in eccentric if r["factors"]["eccentric.chain.sprocket_y_mm"] == h}
+                 for h in (5.0, 25.0)}
+    assert by_height[5.0] and by_height[25.0] and not by_height[5.0] & by_height[25.0]
 
 
 def test_rows_of_one_suspension_share_one_kit_by_reference(tmp_path):

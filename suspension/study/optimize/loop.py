@@ -68,8 +68,12 @@ def trial_row(design_study, values: dict, number: int, simulate, memo: dict | No
 
 
 def row_values(record: dict) -> dict:
-    """A record's column values: its metrics and its pre-pass values."""
-    return {**record.get("metrics", {}), **record.get("prepass", {})}
+    """A record's column values: its wheel and chain-drive columns (.wheel_columns), metrics and pre-pass values.
+
+    The wheel columns are responses an objective or a constraint may name
+    (``config.responses.RESULT_COLUMNS``): without them such a constraint read NaN, which counts as met.
+    """
+    return {**(record.get("wheel") or {}), **record.get("metrics", {}), **record.get("prepass", {})}
 
 
 def judge(opt, record: dict, reference: dict, params: dict) -> dict:
