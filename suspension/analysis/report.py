@@ -5,6 +5,7 @@ Sections, in order, each present only when it applies:
 Suspensions compared      two or more suspensions: per point, every metric with Δ %
                           against the reference, and Fig. 10/11 overlaid (report_compare)
 Study (always)            description, design method and options, factors, responses
+Anti-squat against the ride  when the anti-squat at sag varies (report_drive)
 Runs by status (always)   counts per suspension and status; when any run is not ok,
                           the distinct error messages and the failure rates per factor level
 Main effects (always)     per response, one line per suspension
@@ -329,6 +330,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         The suspension others are compared with (default ``reference``).
     """
     from .report_compare import comparison_section
+    from .report_drive import drive_section
     from .report_mechanism import mechanism_section
 
     runs, manifest, curves, ts = read_results(results_dir)
@@ -353,6 +355,7 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         comparison_section(w, series, points, reference)
     w.study_section()
     mechanism_section(w)
+    drive_section(w)
     w.status_section()
     w.main_effects_section()
     w.interactions_section()
