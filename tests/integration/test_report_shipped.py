@@ -24,7 +24,7 @@ from suspension.study.series import run_signals, store_of
 
 STUDIES = sorted(p.stem for p in shipped("studies").glob("*.yaml"))
 #: The small ones, in the default run (the sampled designs take minutes of matplotlib on 2 cores).
-FAST = ["leyni", "speed_sweep"]
+FAST = ["leyni", "speed_sweep", "swingarm_pivot"]
 
 
 @pytest.fixture(scope="module", params=[pytest.param(FAST, id="small"),
