@@ -55,3 +55,29 @@ def test_describe_lists_units_ranges_values_sources(capsys):
     out = capsys.readouterr().out
     line = next(l for l in out.splitlines() if l.startswith("geometry.FG_mm"))
     assert "mm" in line and "> 0" in line and "8.8" in line and "paper Table 1" in line
+
+
+def test_curves_have_the_chain_drive_and_the_summary_says_it(tmp_path, capsys):
+    out = tmp_path / "c.csv"
+    assert main(["curves", "reference", "eccentric", "--out", str(out), "--step-mm", "2"]) == 0
+    err = capsys.readouterr().err
+    df = pd.read_csv(out)
+    for col in ("contact_x_mm", "contact_y_mm", "squat_point_x_mm", "squat_point_y_mm", "anti_squat_pct",
+                "chain_growth_mm", "B_x_mm", "B_y_mm"):
+        assert df[col].notna().all(), col
+    # P directly below the axle, at the loaded radius (320 mm less 2700 N on 160 N/mm).
+    assert np.allclose(df.contact_x_mm, df.B_x_mm, rtol=0, atol=1e-12)
+    assert np.allclose(df.B_y_mm - df.contact_y_mm, 320.0 - 2700.0 / 160.0, rtol=0, atol=0.01)
+    assert df.chain_growth_mm[df.wt_mm == 0].abs().max() < 1e-9
+    for name in ("reference", "eccentric"):
+        line = next(l for l in err.splitlines() if l.startswith(f"{name}: static rear load"))
+        assert "anti-squat at sag" in line and "chain growth over the travel" in line and "progression" in line
+
+
+def test_describe_lists_the_chain_keys(capsys):
+    assert main(["describe", "reference"]) == 0
+    out = capsys.readouterr().out
+    line = next(l for l in out.splitlines() if l.startswith("chain.pitch_mm"))
+    assert "mm" in line and "[9, 20]" in line and "15.875" in line and "525 chain" in line
+    line = next(l for l in out.splitlines() if l.startswith("vehicle.cg_height_mm"))
+    assert "estimate" in line and "650" in line
