@@ -255,3 +255,40 @@ def test_a_chain_that_cannot_run_is_one_line(tmp_path, capsys):
     assert err.splitlines() == [f"{path}: chain: one sprocket's pitch circle holds the other's, they have no "
                                 "common tangent"]
     assert not out.exists()
+
+
+def test_the_numbers_the_readme_quotes():
+    """README "Chain drive" and the `curves` summary lines, from the shipped templates."""
+    ref, ecc = load_suspension("reference"), load_suspension("eccentric")
+    frame = curve_frame(ref, 1.0)[0]
+    assert frame["anti_squat_pct"].iloc[0] == pytest.approx(116.6, abs=0.05)
+    assert frame["anti_squat_pct"].iloc[-1] == pytest.approx(15.6, abs=0.05)
+    s_ref, s_ecc = (drive_summary(t, kinetostatics.sag_mm(t.params)) for t in (ref, ecc))
+    assert (round(s_ref["anti_squat_sag_pct"], 1), round(s_ecc["anti_squat_sag_pct"], 1)) == (58.3, 57.8)
+    assert (round(s_ref["progression_pct"], 1), round(s_ecc["progression_pct"], 1)) == (2.5, 41.9)
+    assert round(s_ref["chain_growth_bump_mm"], 1) == -7.1
+    assert s_ref["chain_growth_max_mm"] == 0.0 and s_ref["chain_growth_max_at_wt_mm"] == 0.0
+    # The chain is longest where S, O and B line up, B = -L S / |S|: 12.4 mm below full extension.
+    p = ref.params
+    s = np.array([p["chain.sprocket_x_mm"], p["chain.sprocket_y_mm"]])
+    wo_longest = -p["swingarm.length_mm"] * s[1] / np.hypot(*s)
+    assert p["travel.wo_extended_mm"] - wo_longest == pytest.approx(12.4, abs=0.05)
+    wo = np.linspace(-130.0, -90.0, 40001)
+    axle = np.stack([-np.sqrt(p["swingarm.length_mm"] ** 2 - wo ** 2), wo], axis=1)
+    growth = cd.drive_curves(p, axle, 300.0)["chain_growth_mm"]
+    assert wo[np.argmax(growth)] == pytest.approx(wo_longest, abs=2e-3)
+
+
+def test_the_pivot_study_range_the_readme_quotes():
+    """studies/swingarm_pivot.yaml: anti-squat at sag from 39 % (pivot -10 mm) to 112 % (+30 mm)."""
+    from suspension.kinetostatics.pivot_move import moved_pivot
+
+    tire = {"radius_m": 0.320, "vertical.stiffness_N_per_m": 160000.0}
+    values = []
+    for name in ("reference", "eccentric"):
+        p = load_suspension(name).params
+        for d, x in ((-10.0, 60.0), (-10.0, 80.0), (30.0, 60.0), (30.0, 80.0)):
+            q = dict(p, **moved_pivot(p, d), **{"chain.sprocket_x_mm": x})
+            values.append(cd.drive_quantities(q, tire, kinetostatics.sag_mm(q))["anti_squat_sag_pct"])
+    assert round(min(values)) == 39
+    assert round(max(values)) == 112

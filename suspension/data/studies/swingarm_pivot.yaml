@@ -6,7 +6,7 @@
 # the arm about the pivot), so it works as designed. The countershaft sprocket sits 60 or 80 mm
 # ahead of the pivot (DOMAIN's range). A list design because one pivot height sets six keys per
 # suspension together; tests/unit/test_pivot_move.py holds these rows against moved_pivot (and
-# prints them when they differ). Anti-squat at sag goes from ~40 % (pivot -10 mm) to ~110 %
+# prints them when they differ). Anti-squat at sag goes from 39 % (pivot -10 mm) to 112 %
 # (+30 mm); the linkage re-placed with the arm keeps the ride nearly the same, which is the
 # point: the pivot buys anti-squat, not comfort. The sprocket's x moves the anti-squat only
 # (the multibody run cannot see it), so half of the runs repeat a ride of the other half.
