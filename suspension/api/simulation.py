@@ -41,7 +41,8 @@ class Run:
         """The run's metrics (units in their names), a pandas Series named for the suspension.
 
         Also the wheel-referenced columns at sag (rate, damping, modes, unsprung
-        mass), as in a study's ``runs.parquet``. A static sweep has no dynamic
+        mass) and the chain drive's (anti-squat, chain growth, progression), as in
+        a study's ``runs.parquet``. A static sweep has no dynamic
         metrics: its table is :attr:`sweep`.
 
         >>> import suspension as s
@@ -50,12 +51,13 @@ class Run:
         """
         import pandas as pd
 
+        from ..kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
         from ..study.wheel_columns import COLUMNS, of_spec
 
         values = {k: (math.nan if v is None else float(v)) for k, v in (self.result.get("metrics") or {}).items()}
         if "wheel" not in self.result:  # ~0.1 s of kinetostatics: once per run
             self.result["wheel"] = of_spec(dict(self.spec))
-        values.update({c: float(self.result["wheel"].get(c, math.nan)) for c in COLUMNS})
+        values.update({c: float(self.result["wheel"].get(c, math.nan)) for c in (*COLUMNS, *DRIVE_COLUMNS)})
         return pd.Series(values, name=self.name, dtype=float)
 
     @property
