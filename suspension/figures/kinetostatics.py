@@ -7,6 +7,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .. import names  # noqa: E402
 from .mechanism import LINKS  # noqa: E402
 
 
@@ -58,7 +59,7 @@ def curves_figure(templates, sols, path: str, n_positions: int = 5, drives=None,
 def _chain_at_sag(ax, templates, chains) -> None:
     """The first template's chain at sag: sprockets, tension run, swing arm, squat point I and the line P-I."""
     chain = next((c for c in chains if c is not None), None)
-    ax.set(aspect="equal", xlabel="x forward from the swing-arm pivot [mm]", ylabel="y up from the swing-arm pivot [mm]")
+    ax.set(aspect="equal", xlabel=names.label("pivot_x_mm"), ylabel=names.label("pivot_y_mm"))
     if chain is None:
         ax.set_title("Chain at sag")
         ax.text(0.5, 0.5, "no chain drive in these templates", ha="center", transform=ax.transAxes)
@@ -100,7 +101,7 @@ def _mechanism(ax, template, sol, n_positions):
     for name, xy in last.items():
         ax.annotate(name, xy, textcoords="offset points", xytext=(4, 4), fontsize=8)
     ax.annotate("O", (0, 0), textcoords="offset points", xytext=(4, 4), fontsize=8)
-    ax.set(aspect="equal", xlabel="x forward from the swing-arm pivot [mm]", ylabel="y up [mm]",
+    ax.set(aspect="equal", xlabel=names.label("pivot_x_mm"), ylabel=names.label("pivot_y_mm"),
            title=f"{template.name} (paper Fig. 4)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="lower left")

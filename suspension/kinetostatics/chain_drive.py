@@ -24,7 +24,10 @@ coordinates (x forward, y up, origin at the swing-arm pivot O, mm):
   ratio dWO/dl: positive for a rising rate.
 
 Numpy only: the study driver writes these as result columns (``COLUMNS``),
-``suspension curves`` as curve columns (``CURVE_COLUMNS``).
+``suspension curves`` as curve columns (``CURVE_COLUMNS``). The figure of the
+construction is ``suspension curves NAME --plot FILE.png``: its panel "Chain
+and squat lines at sag" draws both pitch circles, the tension run, the arm O-B,
+their meeting point I and the line P-I (``figures.kinetostatics``).
 """
 from __future__ import annotations
 
