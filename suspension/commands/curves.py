@@ -22,7 +22,7 @@ def run(args) -> int:
     import pandas as pd
 
     from ..config.templates import load_suspension
-    from ..kinetostatic_table import curve_frame, summary, wheel_line, wheel_numbers
+    from ..kinetostatic_table import curve_frame, drive_line, summary, wheel_line, wheel_numbers
     from ..kinetostatics.compare import wheel_load_error
 
     if not args.step_mm > 0:
@@ -43,7 +43,7 @@ def run(args) -> int:
         s = summary(t, sol)
         lines.append(f"{t.name}: static rear load {s['rear_static_load_N']:.0f} N, suspension share "
                      f"{s['suspension_static_load_N']:.0f} N, kinetostatic sag {s['sag_mm']:.1f} mm ({s['sag_pct']:.0f} % of "
-                     f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}")
+                     f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}; {drive_line(s)}")
     from ..config.runspec import match_reference_of
 
     reference = match_reference_of(templates)
@@ -71,7 +71,10 @@ def run(args) -> int:
     if args.plot:
         from ..figures.kinetostatics import curves_figure
 
-        curves_figure(templates, sols, args.plot)
+        from ..kinetostatic_table import chain_at_sag, drive_curves_of
+
+        curves_figure(templates, sols, args.plot, drives=[drive_curves_of(t, s) for t, s in zip(templates, sols)],
+                      chains=[chain_at_sag(t) for t in templates])
         _mechanism_figure(templates, args.plot)
     print("\n".join(lines), file=sys.stderr)
     return 0
