@@ -230,3 +230,25 @@ def test_report_has_the_optimisation_section(tmp_path):
         assert (tmp_path / "res" / "z" / "report" / png).stat().st_size > 1000
     # two points and the box corner: 1x1 box minus the part neither dominates
     assert hypervolume_2d(np.array([[0.0, 0.5], [0.5, 0.0]]), np.array([1.0, 1.0])) == pytest.approx(0.75)
+
+
+def test_an_anti_squat_constraint_rejects_before_any_run(tmp_path):
+    """The chain drive's columns are known in the pre-pass: a trial below the bound never runs."""
+    text = STUDY.format(trials=16, sampler="random", extra="").replace(
+        "cand.masses.swingarm_inertia_kg_m2: {low: 0.1, high: 1.1}", "cand.chain.sprocket_y_mm: {low: -20, high: 40}"
+    ).replace('safety_factor_worst: ">= 3"', 'anti_squat_sag_pct: ">= 60"')
+    path = tmp_path / "a.yaml"
+    path.write_text(text)
+    summary = run(str(path), tmp_path / "res")
+    frame = load_results("a", tmp_path / "res")
+    rejected = frame[frame["status"] == "rejected"]
+    assert 0 < len(rejected) < 16 and summary["status_counts"]["rejected"] == len(rejected)
+    assert rejected["error"].str.match(r"^anti_squat_sag_pct \d+(\.\d+)? < 60$").all(), rejected["error"].tolist()
+    assert (rejected["anti_squat_sag_pct"] < 60).all() and (rejected["wall_s"] == 0).all()
+    ok = frame[(frame["status"] == "ok") & (frame["trial"] >= 0)]
+    assert (ok["anti_squat_sag_pct"] >= 60).all() and len(ok) == 16 - len(rejected)
+    # A lower countershaft sprocket gives more anti-squat (the chain line meets the arm nearer).
+    trials = frame[frame["trial"] >= 0].sort_values("cand.chain.sprocket_y_mm")
+    assert np.all(np.diff(trials["anti_squat_sag_pct"].to_numpy()) < 0)
+    again = run(str(path), tmp_path / "res")
+    assert again["runs_executed"] == 0, "a stored rejected trial stays rejected (its columns read back)"

@@ -14,11 +14,13 @@ from __future__ import annotations
 import math
 
 from ...delta import delta_pct
+from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 
 #: Columns the pre-pass adds to an optimisation's rows (beside the metrics; see .prepass).
 COLUMNS = ("safety_factor_worst", "sag_travel_pct")
-#: Everything known before the multibody run: constraints on these reject a trial early.
-CHEAP = ("kin_max_error_pct", *COLUMNS)
+#: Everything known before the multibody run: constraints on these reject a trial early
+#: (the chain drive's columns too: kinetostatics of the trial's params and tire).
+CHEAP = ("kin_max_error_pct", *COLUMNS, *DRIVE_COLUMNS)
 
 #: Violation told for a geometry that cannot move: worse than any design whose loop closes
 #: short of breaking a constraint by 100 times its bound.

@@ -12,6 +12,7 @@ import time
 from typing import Any
 
 from ...errors import UsageError
+from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from .. import code_version, kin_error, wheel_columns
 from ..worker import Task, base_record
 from . import constraints as cons
@@ -52,7 +53,8 @@ class Evaluator:
     def _prepass(self, rows: list[dict], reference: dict | None) -> list[dict]:
         """Pre-pass of ``rows``: here for the reference (``reference`` None), on the workers for trials."""
         if reference is None or not rows:
-            out = [prepass.evaluate(r["params"], self.reference_curve) for r in rows]
+            out = [prepass.evaluate(r["params"], self.reference_curve,
+                                    r["spec"]["tire"] if r.get("spec") is not None else None) for r in rows]
             for pre, row in zip(out, rows):
                 pre["wheel"] = self.wheel.of(row["spec"]) if pre["reason"] is None else {}
             return out
@@ -78,6 +80,7 @@ class Evaluator:
         """A stored record with its pre-pass values (kin error from its stored curve)."""
         record = self.store.read(row["run_id"])
         values = {c: record["metrics"].get(c, math.nan) for c in prepass.COLUMNS}
+        values.update({c: float((record.get("wheel") or {}).get(c, math.nan)) for c in DRIVE_COLUMNS})
         values["kin_max_error_pct"] = math.nan if row["params"].get("kind") == kin_error.REFERENCE_KIND else \
             kin_error.max_error_pct(self.reference_curve, self.store.read_curves(row["run_id"]))
         record["prepass"] = values

@@ -13,13 +13,14 @@ from __future__ import annotations
 import math
 
 from ... import kinetostatics
+from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS, drive_quantities
 from ...kinetostatics.structure import worst_safety_factor
 from .. import curve_records as curves, kin_error
 
 from .constraints import CHEAP, COLUMNS  # noqa: F401 -- the pre-pass's columns, named where judged
 
 
-def evaluate(params: dict, reference_curve: dict | None) -> dict:
+def evaluate(params: dict, reference_curve: dict | None, tire: dict | None = None) -> dict:
     """The pre-pass of one suspension.
 
     Parameters
@@ -28,6 +29,9 @@ def evaluate(params: dict, reference_curve: dict | None) -> dict:
         Flat, resolved suspension params.
     reference_curve : dict or None
         The study's reference curve in stored form (``kin_error.reference_curve``).
+    tire : dict or None
+        The run spec's flat tire, for the chain drive's columns (anti-squat needs
+        the loaded radius); None leaves them NaN.
 
     Returns
     -------
@@ -35,7 +39,9 @@ def evaluate(params: dict, reference_curve: dict | None) -> dict:
         ``reason`` (why the geometry cannot move, or None), ``curve`` (stored
         form, None when infeasible) and ``values``: ``kin_max_error_pct`` (%,
         NaN for a reference-kind suspension), ``sag_travel_pct`` (static sag in
-        % of the wheel travel) and ``safety_factor_worst`` (-), all NaN when infeasible.
+        % of the wheel travel), ``safety_factor_worst`` (-) and the chain drive's
+        (``kinetostatics.chain_drive.COLUMNS``, NaN without a chain drive or a tire),
+        all NaN when infeasible.
     """
     reason, curve = curves.judged_curve(params)
     values = dict.fromkeys(CHEAP, math.nan)
@@ -43,8 +49,14 @@ def evaluate(params: dict, reference_curve: dict | None) -> dict:
         return {"reason": reason or "curves not finite", "curve": None, "values": values}
     if params.get("kind") != kin_error.REFERENCE_KIND:
         values["kin_max_error_pct"] = kin_error.max_error_pct(reference_curve, curve)
-    values["sag_travel_pct"] = 100.0 * kinetostatics.sag_mm(params) / float(params["travel.wheel_travel_mm"])
+    sag = kinetostatics.sag_mm(params)
+    values["sag_travel_pct"] = 100.0 * sag / float(params["travel.wheel_travel_mm"])
     values["safety_factor_worst"] = worst_safety_factor(params)
+    if tire is not None:
+        try:
+            values.update(drive_quantities(params, tire, sag))
+        except ValueError:  # a chain that cannot run (one pitch circle holds the other): NaN, as in a study row
+            pass
     return {"reason": None, "curve": curve, "values": values}
 
 
@@ -69,13 +81,17 @@ def task(spec: dict) -> dict:
     from .constraints import broken
     from .schema import Constraint, Quantity
 
-    out = evaluate(spec["params"], spec["reference_curve"])
+    run_spec = spec.get("run_spec")
+    out = evaluate(spec["params"], spec["reference_curve"], run_spec["tire"] if run_spec is not None else None)
     if out["reason"] is not None:
         raise InfeasibleError(out["reason"])
     cheap = [(Constraint(Quantity(d["column"], d["delta"]), d["op"], float(d["bound"])), d["reference"])
              for d in spec.get("cheap", ())]
     rejected = any(broken([c], out["values"], {c.quantity.column: ref}, {}) for c, ref in cheap)
-    wheel = of_spec(spec["run_spec"]) if spec.get("run_spec") is not None and not rejected else {}
+    # A rejected trial keeps the chain drive's columns (a constraint on them may be what rejected
+    # it): the evaluator reads them back from here when it judges a stored trial again.
+    wheel = of_spec(run_spec) if run_spec is not None and not rejected else \
+        {c: out["values"][c] for c in DRIVE_COLUMNS if math.isfinite(out["values"][c])}
     return {"metrics": out["values"], "signals": out["curve"], "static": wheel}
 
 
