@@ -48,7 +48,7 @@ def curves_figure(templates, sols, path: str, n_positions: int = 5, drives=None,
             ax.legend()
     if not any(d is not None for d in drives):
         ax_as.text(0.5, 0.5, "no chain drive in these templates", ha="center", transform=ax_as.transAxes)
-    _chain_at_sag(fig.add_subplot(bottom[0, 0]), templates, chains)
+    _chain_at_sag(fig.add_subplot(bottom[0, 0]), templates, sols, chains)
     for i, (t, sol) in enumerate(zip(templates, sols)):
         _mechanism(fig.add_subplot(bottom[0, 1 + i]), t, sol, n_positions)
     fig.tight_layout()
@@ -56,21 +56,24 @@ def curves_figure(templates, sols, path: str, n_positions: int = 5, drives=None,
     plt.close(fig)
 
 
-def _chain_at_sag(ax, templates, chains) -> None:
-    """The first template's chain at sag: sprockets, tension run, swing arm, squat point I and the line P-I."""
+def _chain_at_sag(ax, templates, sols, chains) -> None:
+    """The first template's chain at sag: sprockets, tension run, swing arm, squat point I and the line P-I,
+    over its axle path."""
     chain = next((c for c in chains if c is not None), None)
     ax.set(aspect="equal", xlabel=names.label("pivot_x_mm"), ylabel=names.label("pivot_y_mm"))
     if chain is None:
         ax.set_title("Chain at sag")
         ax.text(0.5, 0.5, "no chain drive in these templates", ha="center", transform=ax.transAxes)
         return
-    name = next(t.name for t, c in zip(templates, chains) if c is not None)
+    name, sol = next((t.name, sol) for t, sol, c in zip(templates, sols, chains) if c is not None)
     ax.set_title(f"Chain and squat lines at sag, {name} (WT {chain['sag_mm']:.0f} mm)")
     angle = np.linspace(0.0, 2.0 * np.pi, 181)
     for centre, r in ((chain["sprocket"], chain["r_front_mm"]), (chain["axle"], chain["r_rear_mm"])):
         ax.plot(centre[0] + r * np.cos(angle), centre[1] + r * np.sin(angle), color="0.6", lw=0.8)
     o, b, p, i = np.zeros(2), chain["axle"], chain["contact"], chain["squat"]
     tf, tr = chain["t_front"], chain["t_rear"]
+    path = sol["points"]["B"]
+    ax.plot(path[:, 0], path[:, 1], color="#9467bd", lw=2.0, label="axle path over the travel")
     ax.plot([tr[0], tf[0]], [tr[1], tf[1]], color="k", lw=1.5, label="chain tension run")
     ax.plot([b[0], o[0]], [b[1], o[1]], "-o", color="#2ca02c", ms=3, lw=1.5, label="swing arm O-B")
     if np.all(np.isfinite(i)):
