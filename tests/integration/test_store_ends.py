@@ -1,0 +1,86 @@
+"""Issue 27 item 14: clean ends and honest states (an index deleted mid-run, a damaged manifest, odd names)."""
+from __future__ import annotations
+
+import io
+import os
+import sqlite3
+
+import pytest
+import test_runner_support as fake
+
+from suspension.cli import main
+from suspension.errors import UsageError
+from suspension.study import index, runner
+
+STUDY = """\
+suspensions: [eccentric]
+scenario: leyni
+design:
+  factors:
+    scenario.speed_kmh: [30, 35, 40, 45]
+"""
+#: The index :func:`simulate_deleting` removes on its second call (serial executor: the driver's process).
+VICTIM: dict = {}
+
+
+def simulate_deleting(spec: dict) -> dict:
+    VICTIM["calls"] = VICTIM.get("calls", 0) + 1
+    if VICTIM["calls"] == 2 and VICTIM.get("path") and os.path.exists(VICTIM["path"]):
+        os.unlink(VICTIM["path"])
+    return fake.simulate(spec)
+
+
+def test_an_index_deleted_during_the_run_ends_with_exit_2_saying_so(tmp_path):
+    path = tmp_path / "e.yaml"
+    path.write_text(STUDY)
+    VICTIM.clear()
+    VICTIM["path"] = str(tmp_path / "res" / "e" / "index.sqlite")
+    with pytest.raises(UsageError, match="the run index was deleted or replaced during the run"):
+        runner.run(str(path), results_dir=tmp_path / "res", _simulate="test_store_ends:simulate_deleting",
+                   executor="serial", stream=io.StringIO())
+
+
+def test_list_names_a_damaged_manifest_instead_of_no_results(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "studies").mkdir()
+    (tmp_path / "studies" / "e.yaml").write_text(STUDY)
+    runner.run("e", results_dir=tmp_path / "results", _simulate=fake.TARGET, executor="serial",
+               stream=io.StringIO())
+    (tmp_path / "results" / "e" / "manifest.json").write_text("{not json")
+    assert main(["list"]) == 0
+    line = [ln for ln in capsys.readouterr().out.splitlines() if ln.split()[:1] == ["e"]][0]
+    assert "manifest.json unreadable" in line and "no results" not in line
+
+
+def test_a_study_named_like_the_nightly_folder_is_refused(tmp_path, capsys):
+    path = tmp_path / "nightly.yaml"
+    path.write_text(STUDY)
+    assert main(["validate", str(path), "--results", str(tmp_path / "res")]) == 2
+    assert "is the name of a folder suspension uses for itself" in capsys.readouterr().err
+    with pytest.raises(UsageError, match="'nightly': is the name of a folder suspension uses for itself"):
+        runner.run(str(path), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
+                   stream=io.StringIO())
+    assert not (tmp_path / "res" / "nightly").exists()
+
+
+def test_a_read_only_index_is_named_as_such_never_as_damage(tmp_path, monkeypatch):
+    path = tmp_path / "e.yaml"
+    path.write_text(STUDY)
+    runner.run(str(path), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
+               stream=io.StringIO())
+    class ReadOnly:  # as root chmod is ignored: what SQLite says on a read-only disk, injected
+        def execute(self, *args):
+            raise sqlite3.OperationalError("attempt to write a readonly database")
+
+        def close(self):
+            pass
+
+    def read_only(*args, **kwargs):
+        return ReadOnly()
+
+    monkeypatch.setattr(index.sqlite3, "connect", read_only)
+    from suspension.api.studies import validate
+
+    with pytest.raises(UsageError, match="cannot open the run index .*read-only"):
+        validate(str(path), tmp_path / "res")
+    assert not (tmp_path / "res" / "e" / "quarantine").exists()
