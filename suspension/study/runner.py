@@ -253,7 +253,11 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
             continue
         if len(judged) > plans.PLAN_CACHE:
             judged.clear()
-        verdict = prepass.judge(row, store, judged)
+        try:
+            verdict = prepass.judge(row, store, judged)
+        except (ArithmeticError, MemoryError) as err:  # one geometry's numbers: its run's row, not the study's end
+            batch.add(base_record(stub, "failed", f"pre-pass: {type(err).__name__}: {err}"[:300]), blob, wheel)
+            continue
         if verdict is not None:
             batch.add(base_record(stub, "infeasible", verdict), blob, wheel)
             continue

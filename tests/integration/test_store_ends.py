@@ -84,3 +84,26 @@ def test_a_read_only_index_is_named_as_such_never_as_damage(tmp_path, monkeypatc
     with pytest.raises(UsageError, match="cannot open the run index .*read-only"):
         validate(str(path), tmp_path / "res")
     assert not (tmp_path / "res" / "e" / "quarantine").exists()
+
+
+def test_an_overflow_in_one_geometry_is_that_runs_failed_row_not_the_end_of_the_study(tmp_path, monkeypatch):
+    from suspension import load_results
+    from suspension.study import curve_records
+
+    path = tmp_path / "o.yaml"
+    path.write_text(STUDY.replace("scenario.speed_kmh: [30, 35, 40, 45]",
+                                  "eccentric.spring.preload_mm: [5, 6]\n    scenario.speed_kmh: [30, 40]"))
+    real = curve_records.judged_curve
+
+    def overflowing(params):
+        if params["spring.preload_mm"] == 6:
+            raise OverflowError("math range error")
+        return real(params)
+
+    monkeypatch.setattr(curve_records, "judged_curve", overflowing)
+    summary = runner.run(str(path), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
+                         stream=io.StringIO())
+    rows = load_results("o", tmp_path / "res")
+    bad = rows[rows["eccentric.spring.preload_mm"] == 6]
+    assert summary["status_counts"]["ok"] == 2 and (bad["status"] == "failed").all() and len(bad) == 2
+    assert bad["error"].str.startswith("pre-pass: OverflowError: math range error").all()
