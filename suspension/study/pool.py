@@ -53,17 +53,19 @@ def _serve(conn, preload: str | None) -> None:
     except Exception:
         pass  # the run itself reports the import error as its failure
     worker.code_version.versions()  # hashing the model's code is start-up too, not the first run's time
-    conn.send(_READY)
-    while True:
-        try:
+    # A driver that is gone (SIGTERM, kill) shows as EOF, a reset or a broken pipe: the worker ends
+    # quietly, without a traceback per worker on the terminal.
+    try:
+        conn.send(_READY)
+        while True:
             task = conn.recv()
-        except EOFError:
-            return
-        if task is None:
-            return
-        record = worker.execute(task)
-        record["_rss_mb"] = worker.rss_mb()
-        conn.send(record)
+            if task is None:
+                return
+            record = worker.execute(task)
+            record["_rss_mb"] = worker.rss_mb()
+            conn.send(record)
+    except (EOFError, OSError):
+        return
 
 
 def _death_text(exitcode: int | None) -> str:

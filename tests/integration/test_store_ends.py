@@ -107,3 +107,24 @@ def test_an_overflow_in_one_geometry_is_that_runs_failed_row_not_the_end_of_the_
     bad = rows[rows["eccentric.spring.preload_mm"] == 6]
     assert summary["status_counts"]["ok"] == 2 and (bad["status"] == "failed").all() and len(bad) == 2
     assert bad["error"].str.startswith("pre-pass: OverflowError: math range error").all()
+
+
+@pytest.mark.parametrize("fails", ["recv", "send"])
+def test_a_worker_whose_driver_is_gone_ends_quietly(fails, monkeypatch):
+    from suspension.study import pool, worker
+
+    class Gone:  # the pipe to a driver killed by SIGTERM
+        sent = 0
+
+        def send(self, obj):
+            self.sent += 1
+            if fails == "send" and self.sent > 1:
+                raise BrokenPipeError(32, "Broken pipe")
+
+        def recv(self):
+            if fails == "recv":
+                raise ConnectionResetError(104, "Connection reset by peer")
+            return {"run_id": "x"}
+
+    monkeypatch.setattr(worker, "execute", lambda task: {"run_id": task["run_id"], "status": "ok"})
+    pool._serve(Gone(), fake.TARGET)  # returns, raises nothing
