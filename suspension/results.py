@@ -77,14 +77,26 @@ def load_results(name_or_path: str | Path, results_dir: str | Path | None = None
     >>> sorted(df.suspension)
     ['eccentric', 'reference']
     """
-    import pandas as pd
-
     folder = results_folder(name_or_path, results_dir)
     path = folder / ("timeseries.parquet" if timeseries else "runs.parquet")
     if not path.is_file():
         raise _missing(name_or_path, path, "time series" if timeseries else "results",
                        " with outputs: {timeseries: true}" if timeseries else "")
-    return pd.read_parquet(path)
+    return _table(path)
+
+
+def _table(path: Path) -> "pd.DataFrame":
+    """A derived table, never read through a symlink; a damaged one is a UsageError saying what rebuilds it."""
+    import pandas as pd
+
+    if path.is_symlink():
+        raise UsageError(f"{path}: is a symlink; not read through it (`suspension run` removes it and rebuilds "
+                         "the table from the index)")
+    try:
+        return pd.read_parquet(path)
+    except (OSError, ValueError) as err:  # pyarrow's ArrowInvalid is a ValueError
+        raise UsageError(f"{path}: unreadable table ({type(err).__name__}); `suspension run` rebuilds it "
+                         "from the index") from None
 
 
 def read_results(name_or_path: str | Path, results_dir: str | Path | None = None
@@ -105,6 +117,6 @@ def read_results(name_or_path: str | Path, results_dir: str | Path | None = None
         manifest = json.loads((folder / "manifest.json").read_text(encoding="utf-8"))
     except (OSError, ValueError):
         manifest = {}
-    optional = [pd.read_parquet(folder / n) if (folder / n).is_file() else None
+    optional = [_table(folder / n) if (folder / n).is_file() else None
                 for n in ("curves.parquet", "timeseries.parquet")]
-    return pd.read_parquet(runs_path), manifest, optional[0], optional[1]
+    return _table(runs_path), manifest, optional[0], optional[1]

@@ -120,3 +120,18 @@ def test_a_symlinked_table_is_removed_itself_never_read_through_and_rebuilt(tmp_
     assert lines == [f"{table}: is a symlink (a run: removed, rebuilt from the index)"]
     assert run(study, tmp_path / "res")["runs_executed"] == 0
     assert not table.is_symlink() and table.is_file() and foreign.read_bytes() == before
+
+
+def test_the_reader_refuses_a_symlinked_or_truncated_table_with_one_line(tmp_path, study):
+    from suspension.errors import UsageError
+
+    table = tmp_path / "res" / "d" / "runs.parquet"
+    foreign = tmp_path / "foreign.parquet"
+    foreign.write_bytes(table.read_bytes())
+    table.write_bytes(table.read_bytes()[:100])
+    with pytest.raises(UsageError, match="unreadable table .*`suspension run` rebuilds it"):
+        load_results("d", tmp_path / "res")
+    table.unlink()
+    os.symlink(foreign, table)
+    with pytest.raises(UsageError, match="is a symlink; not read through it"):
+        load_results("d", tmp_path / "res")
