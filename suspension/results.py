@@ -107,8 +107,6 @@ def read_results(name_or_path: str | Path, results_dir: str | Path | None = None
     there is none (a folder written by hand); a missing ``runs.parquet`` is a
     UsageError naming the path.
     """
-    import pandas as pd
-
     folder = results_folder(name_or_path, results_dir)
     runs_path = folder / "runs.parquet"
     if not runs_path.is_file():
