@@ -8,8 +8,6 @@ where ``suspension rerun`` writes too, so it is computed once.
 """
 from __future__ import annotations
 
-import os
-import uuid
 from pathlib import Path
 
 import numpy as np
@@ -74,10 +72,8 @@ def run_signals(store: Store, run_ids, timeseries: pd.DataFrame | None = None,
             if not sig:
                 continue
             signals[run_id] = {k: np.asarray(v, dtype=float) for k, v in sig.items()}
-            cache.parent.mkdir(parents=True, exist_ok=True)
-            tmp = cache.with_name(f".{cache.name}.{os.getpid()}.{uuid.uuid4().hex}.tmp")
-            _signals_frame(run_id, sig).to_parquet(tmp, index=False)
-            tmp.replace(cache)
+            frame = _signals_frame(run_id, sig).to_parquet(index=False)
+            store.dir.write_bytes(f"rerun/{run_id}/timeseries.parquet", frame)  # no symlink on the way
     return signals, specs
 
 

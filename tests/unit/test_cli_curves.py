@@ -54,4 +54,5 @@ def test_describe_lists_units_ranges_values_sources(capsys):
     assert main(["describe", "eccentric"]) == 0
     out = capsys.readouterr().out
     line = next(l for l in out.splitlines() if l.startswith("geometry.FG_mm"))
-    assert "mm" in line and "> 0" in line and "8.8" in line and "paper Table 1" in line
+    # (0, 5000]: > 0 and its bound by meaning (config.schema.PHYSICAL_LIMITS)
+    assert "mm" in line and "(0, 5000]" in line and "8.8" in line and "paper Table 1" in line
