@@ -137,3 +137,9 @@ def test_runs_finished_under_a_lock_that_outlasts_the_run_are_kept_and_stored_by
         f"{kept[0]}: 7 run(s) kept while the index was locked -> stored"]
     assert not list((tmp_path / "res" / "k" / "pending").iterdir())
     assert len(load_results("k", tmp_path / "res")) == 8
+
+
+def test_the_waits_the_readme_states():
+    from suspension.study import executors
+
+    assert index.LOCK_WAIT_S == 30.0 and executors.SCHEDULER_TIMEOUT_S == 10.0
