@@ -101,7 +101,10 @@ class Store:
             try:
                 yield
             except BaseException:
-                self.settle(quiet=True)  # what finished is kept, whatever ends the run
+                try:
+                    self.settle(quiet=True)  # what finished is kept, whatever ends the run
+                except Exception:  # noqa: BLE001 -- the error that ends the run is the one to show
+                    pass
                 raise
             else:
                 self.settle()
@@ -140,13 +143,15 @@ class Store:
             return {}
         return self.index.statuses()
 
-    def write_many(self, items: list) -> None:
+    def write_many(self, items: list) -> list[dict]:
         """Store finished runs in one transaction: each ``(record, spec)`` or ``(record, spec, blob)``.
 
         ``blob``: the spec's stored form (:func:`.spec_codec.split`, or None); its parts
         were given to :meth:`write_parts` (they are committed first, or in this transaction).
 
         Signals and spectra go first to their own parts, so a stored record implies them.
+        Returns the records committed: while another process holds the index's
+        lock they are kept and committed by a later call (see :meth:`settle`).
         """
         batch = []
         for record, spec, *blob in items:
@@ -186,11 +191,6 @@ class Store:
         done = [record for record, *_ in self._pending]
         self._pending, self._curves, self._parts, self._locked_at = [], [], {}, None
         return done
-
-    @property
-    def kept(self) -> int:
-        """Finished runs whose records wait for the index's lock to clear."""
-        return len(self._pending)
 
     def settle(self, quiet: bool = False) -> list[dict]:
         """Commit everything kept, waiting for a lock; if it is still held, spool it to ``pending/``.
