@@ -84,6 +84,7 @@ def write_file(path: str | Path, data: bytes, what: str = "--out") -> Path:
 def write_figure(fig, path: str | Path, dpi: int, what: str = "figure") -> str:
     """Save a Matplotlib figure through :func:`write_file` (PNG unless the name says otherwise)."""
     buf = io.BytesIO()
+    buf.name = str(path)  # what the figure is for, to whoever looks (tests record it); never opened
     fmt = Path(str(path)).suffix.lstrip(".").lower() or "png"
     fig.savefig(buf, format=fmt, dpi=dpi)
     return str(write_file(path, buf.getvalue(), what))

@@ -36,7 +36,8 @@ def shipped_reports(request, tmp_path_factory, monkeypatch_session):
     original = Figure.savefig
 
     def recording(fig, path, *args, **kwargs):
-        seen.setdefault(current[0], []).append((Path(str(path)).name, _describe(fig)))
+        # Figures are saved to memory, then written by out_files: the buffer's name is the file's.
+        seen.setdefault(current[0], []).append((Path(str(getattr(path, "name", path))).name, _describe(fig)))
         return original(fig, path, *args, **kwargs)
 
     current = [""]
