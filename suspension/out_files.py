@@ -98,8 +98,6 @@ def _store_of(path: Path) -> Path | None:
     return None
 
 
-
-
 def check_target(path: str | Path, what: str = "--out") -> Path:
     """Refuse a user-named file before any work is done (the same rules as :func:`write_file`); its path."""
     folder, rel = user_target(path, what)
@@ -124,8 +122,10 @@ def check_target(path: str | Path, what: str = "--out") -> Path:
 
 @contextmanager
 def written(path: str | Path, what: str = "--out"):
-    """A fresh private folder's file name for a library that insists on writing a path itself
-    (Matplotlib's animation writers, pandas); its bytes then go through :func:`write_file`."""
+    """A path in a fresh private folder, for a library that writes only to a path (Matplotlib's animations).
+
+    When the block ends without error, the file's bytes go through :func:`write_file` to ``path``.
+    """
     check_target(path, what)
     with tempfile.TemporaryDirectory(prefix="suspension-out-") as tmp:
         inner = Path(tmp) / Path(str(path)).name
