@@ -71,12 +71,30 @@ def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
 
 
 def _temps(store) -> list:
-    stale = [(folder, name, size) for folder in store.TEMP_FOLDERS for name, size in store.dir.stale_temps(folder)]
+    stale = [(folder, name, size) for folder in _temp_folders() for name, size in store.dir.stale_temps(folder)]
     if not stale:
         return []
     kb = sum(size for *_, size in stale) / 1024
     return [(f"{store.root}: {len(stale)} temporary file(s) ({kb:.0f} kB) left by a process that died",
-             store.clean_temps, "removed")]
+             functools.partial(clean_temps, store), "removed")]
+
+
+def _temp_folders() -> tuple[str, ...]:
+    """Folders of a store where writers publish through temporaries (:meth:`.safe_io.SafeDir.open_write`)."""
+    from . import pending
+    from .tables import SPECTRA_DIR, TS_DIR
+
+    return ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
+
+
+def clean_temps(store) -> list[str]:
+    """Remove the temporaries a writer killed mid-write left in ``store`` (their PID dead); one line if any."""
+    files = freed = 0
+    for folder in _temp_folders():
+        n, size = store.dir.clean_temps(folder)
+        files, freed = files + n, freed + size
+    return [f"{store.root}: {files} temporary file(s) ({freed / 1024:.0f} kB) left by a process that died "
+            "-> removed"] if files else []
 
 
 def _pending(store) -> list:

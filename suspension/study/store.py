@@ -348,7 +348,7 @@ class Store:
         symlink inside it is removed itself, never its target.
         """
         gone = self.stored_ids() - keep
-        self.notes += self.clean_temps()
+        self.notes += damage.clean_temps(self)
         parts, freed = set(), 0
         for folder, _ in PARTS:
             mine = self._part_ids(folder) - keep
@@ -358,7 +358,11 @@ class Store:
             before = os.path.getsize(self.index_path)
             self.index.delete(gone)
             self.index.delete_orphan_parts()
-            self.index.db.execute("VACUUM")
+            try:
+                self.index.db.execute("VACUUM")
+            except Exception as err:  # noqa: BLE001 -- a reader holding the file: the space is reclaimed next time
+                if not run_index.is_lock_error(err):
+                    raise
             freed += max(0, before - os.path.getsize(self.index_path))
         return len(gone | parts), freed
 
@@ -383,18 +387,6 @@ class Store:
             lines += said if isinstance(said, list) and said else [f"{line} -> {outcome}"]
         self.notes += lines
         return lines
-
-    #: Folders where writers publish through temporaries (:meth:`.safe_io.SafeDir.open_write`).
-    TEMP_FOLDERS = ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
-
-    def clean_temps(self) -> list[str]:
-        """Remove the temporaries a writer killed mid-write left (its PID dead); one line if any."""
-        files = freed = 0
-        for folder in self.TEMP_FOLDERS:
-            n, size = self.dir.clean_temps(folder)
-            files, freed = files + n, freed + size
-        return [f"{self.root}: {files} temporary file(s) ({freed / 1024:.0f} kB) left by a process that died "
-                "-> removed"] if files else []
 
     def _quarantine_row(self, run_id: str) -> None:
         raw = self.index.raw_row(run_id)
