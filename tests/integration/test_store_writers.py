@@ -205,3 +205,26 @@ def test_a_results_folder_given_with_a_tilde_is_the_same_for_the_writer_and_the_
                            stream=io.StringIO())
         assert again["runs_executed"] == 0
     assert not (work / "~").exists()
+
+
+@pytest.mark.parametrize("argv", [["curves", "eccentric", "--out", "{out}.csv"],
+                                  ["curves", "eccentric", "--plot", "{out}.png"],
+                                  ["check", "eccentric", "--out", "{out}.csv"],
+                                  ["animate", "eccentric", "--out", "{out}.gif"]])
+def test_every_out_of_the_commands_refuses_a_fifo_and_a_symlink(tmp_path, capsys, argv):
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious")
+    for kind in ("fifo", "link"):
+        out = tmp_path / kind
+        suffix = argv[-1].rpartition(".")[2]
+        target = out.with_name(f"{kind}.{suffix}")
+        if kind == "fifo":
+            os.mkfifo(target)
+        else:
+            os.symlink(victim, target)
+        code = main([a.replace("{out}", str(out)) for a in argv])
+        assert code == 2, capsys.readouterr()
+        line = capsys.readouterr().err.strip().splitlines()[-1]
+        assert str(target) in line and ("symlink" in line or "regular file" in line), line
+        assert stat.S_ISFIFO(os.lstat(target).st_mode) if kind == "fifo" else target.is_symlink()
+    assert victim.read_text() == "precious"
