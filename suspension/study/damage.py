@@ -156,23 +156,18 @@ def _parts(store, parts: tuple) -> list:
     for folder, what in parts:
         for run_id in sorted(store._part_ids(folder)):
             rel = f"{folder}/{run_id}.parquet"
+            if os.path.islink(store.dir.path(rel)):  # never read through: the link itself goes
+                out.append((f"{store.root / rel}: {what} part is a symlink",
+                            functools.partial(store.dir.unlink, rel), "removed (never followed), will run again"))
+                continue
             try:
-                st = os.lstat(store.dir.path(rel))
-                if not stat.S_ISREG(st.st_mode):
+                if not stat.S_ISREG(os.lstat(store.dir.path(rel)).st_mode):
                     raise OSError("not a regular file")
                 pq.read_metadata(store.dir.path(rel))
             except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
                 out.append((f"{store.root / rel}: unreadable {what} ({type(err).__name__})",
-                            functools.partial(_part_aside, store, rel), MOVED))
+                            functools.partial(store.dir.move_aside, rel, QUARANTINE), MOVED))
     return out
-
-
-def _part_aside(store, rel: str) -> None:
-    """A bad part: a symlink is removed itself (nothing to keep), anything else moved to quarantine/."""
-    if os.path.islink(store.dir.path(rel)):
-        store.dir.unlink(rel)
-    else:
-        store.dir.move_aside(rel, QUARANTINE)
 
 
 def _derived(store) -> list:

@@ -98,12 +98,12 @@ def test_spectra_are_written_only_inside_their_folder(tmp_path):
     victim.write_text("precious")
     first = sorted((root / "spectra").iterdir())[0]
     first.unlink()
-    os.symlink(victim, first)  # a planted part: refused, neither read, moved nor written through
+    os.symlink(victim, first)  # a planted part: the link itself removed, never read, moved nor written through
     os.symlink(victim, root / ".spectra.parquet.tmp")  # the fixed temp name of the old store
-    with pytest.raises(UsageError, match="is a symlink"):
-        run(path, tmp_path / "res")
-    first.unlink()
-    assert run(path, tmp_path / "res")["runs_executed"] == 1
+    summary = run(path, tmp_path / "res")  # issue 27: damage heals or is named, a symlinked part too
+    assert summary["runs_executed"] == 1
+    assert summary["quarantined"] == [f"{first}: spectra part is a symlink -> removed (never followed), will run again"]
+    assert first.is_file() and not first.is_symlink()
     assert victim.read_text() == "precious" and (root / ".spectra.parquet.tmp").is_symlink()
     assert pd.read_parquet(root / "spectra.parquet")["run_id"].nunique() == 4
     elsewhere = tmp_path / "elsewhere"
