@@ -58,3 +58,29 @@ def load(data: bytes) -> tuple[list, list, dict]:
 def name() -> str:
     """A spool file name unique to this driver and moment."""
     return f"{FOLDER}/{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}-{secrets.token_hex(3)}.json"
+
+
+def take(store, committed: list | None = None) -> list[str]:
+    """Commit the spool files in ``store``'s ``pending/`` and delete them; one line per file.
+
+    ``committed``: the records stored are appended to it (the runner counts
+    them). A file that does not read as a spool is moved to ``quarantine/``.
+    """
+    lines = []
+    for file in sorted(store.dir.listdir(FOLDER)):
+        if not file.endswith(".json") or file.startswith("."):
+            continue
+        rel = f"{FOLDER}/{file}"
+        try:
+            items, curves, parts = load(store.dir.read_bytes(rel) or b"")
+        except (ValueError, KeyError, TypeError) as err:
+            store.dir.move_aside(rel, "quarantine")
+            lines.append(f"{store.root / rel}: unreadable kept runs ({str(err)[:60]}) -> moved to quarantine/")
+            continue
+        store.index.wait(run_index.LOCK_WAIT_S)
+        store.index.put_many(items, curves, parts)
+        store.dir.unlink(rel)
+        if committed is not None:
+            committed += [record for record, *_ in items]
+        lines.append(f"{store.root / rel}: {len(items)} run(s) kept while the index was locked -> stored")
+    return lines

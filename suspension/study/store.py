@@ -55,6 +55,8 @@ TAIL_COLUMNS = ("status", "error", "wall_s")
 QUARANTINE = damage.QUARANTINE
 #: After a commit found the index locked, the next try waits this long (s): the run goes on meanwhile.
 RETRY_S = 5.0
+#: Records kept in memory while the index is locked (~2 kB each); more go to ``pending/``.
+MAX_KEPT = 4096
 
 
 class Store:
@@ -77,6 +79,7 @@ class Store:
         self._parts: dict[str, str] = {}  # spec parts staged by write_parts, committed with the next batch
         self._pending: list = []  # records waiting for a commit (the index was locked by another process)
         self._locked_at: float | None = None  # when a commit last found the index locked
+        self._spilled = 0  # records this run spooled to pending/ under a long lock
         #: The line saying where finished runs were kept when the index stayed locked (see :meth:`settle`).
         self.spooled: str | None = None
         #: One line per record moved aside by :meth:`heal` (the runner prints them).
@@ -165,7 +168,10 @@ class Store:
                                      spectra_form(record["run_id"], spectra))
             batch.append((record, spec, blob[0] if blob else None))
         self._pending += batch
-        return self._commit(wait=False)
+        done = self._commit(wait=False)
+        if len(self._pending) >= MAX_KEPT:  # a long lock: the rest waits on disk, not in memory
+            self._spill()
+        return done
 
     def _commit(self, wait: bool) -> list[dict]:
         """Commit the kept records, curves and parts; the records committed ([] while the index is locked).
@@ -195,26 +201,35 @@ class Store:
     def settle(self, quiet: bool = False) -> list[dict]:
         """Commit everything kept, waiting for a lock; if it is still held, spool it to ``pending/``.
 
-        Returns the records committed now. When the lock outlasts the wait the
-        records go to a spool file (:mod:`.pending`) that the next run commits,
-        and :class:`.index.IndexLocked` says how many and where (``quiet``:
-        that line only in :attr:`spooled`, for the caller to raise).
+        Returns the records committed now (with those spilled to ``pending/``
+        during the run). When the lock outlasts the wait the records go to a
+        spool file (:mod:`.pending`) that the next run commits, and
+        :class:`.index.IndexLocked` says how many and where (``quiet``: that
+        line only in :attr:`spooled`, for the caller to raise).
         """
-        if not (self._pending or self._curves or self._parts):
+        if not (self._pending or self._curves or self._parts or self._spilled):
             return []
         done = self._commit(wait=True)
         if not (self._pending or self._curves or self._parts):
+            if self._spilled:  # the lock cleared: what went to pending/ during the run goes in now
+                self._spilled = 0
+                self.take_pending(done)
             return done
-        rel = pending.name()
-        self.dir.write_bytes(rel, pending.dump(self._pending, self._curves, self._parts))
-        count, self._pending, self._curves, self._parts = len(self._pending), [], [], {}
+        self._spill()
+        count, self._spilled = self._spilled, 0
         line = run_index.locked_message(self.index_path, run_index.LOCK_WAIT_S,
-                                        f"{count} finished run(s) kept in {self.root / rel}, "
+                                        f"{count} finished run(s) kept in {self.root / pending.FOLDER}/, "
                                         "stored by the next run of this study")
         self.spooled = line
         if quiet:
             return done
         raise run_index.IndexLocked(line)
+
+    def _spill(self) -> None:
+        """Write the kept records, curves and parts to a spool file (memory stays bounded under a long lock)."""
+        self.dir.write_bytes(pending.name(), pending.dump(self._pending, self._curves, self._parts))
+        self._spilled += len(self._pending)
+        self._pending, self._curves, self._parts = [], [], {}
 
     def refuse_lost(self) -> None:
         """UsageError when finished runs did not reach the index: kept in ``pending/``, or the index vanished."""
@@ -224,24 +239,9 @@ class Store:
             raise UsageError(f"{self.index_path}: the run index was deleted or replaced during the run; the runs "
                              "it recorded are lost with it. Run again to redo them")
 
-    def take_pending(self) -> list[str]:
-        """Commit the runs a locked-out driver spooled (:mod:`.pending`); one line per file."""
-        lines = []
-        for file in sorted(self.dir.listdir(pending.FOLDER)):
-            if not file.endswith(".json") or file.startswith("."):
-                continue
-            rel = f"{pending.FOLDER}/{file}"
-            try:
-                items, curves, parts = pending.load(self.dir.read_bytes(rel) or b"")
-            except (ValueError, KeyError, TypeError) as err:
-                self.dir.move_aside(rel, QUARANTINE)
-                lines.append(f"{self.root / rel}: unreadable kept runs ({str(err)[:60]}) -> moved to quarantine/")
-                continue
-            self.index.wait(run_index.LOCK_WAIT_S)
-            self.index.put_many(items, curves, parts)
-            self.dir.unlink(rel)
-            lines.append(f"{self.root / rel}: {len(items)} run(s) kept while the index was locked -> stored")
-        return lines
+    def take_pending(self, committed: list | None = None) -> list[str]:
+        """Commit the runs a locked-out driver spooled (:func:`.pending.take`); one line per file."""
+        return pending.take(self, committed)
 
     def write_parts(self, parts: dict[str, str]) -> None:
         """Stage spec parts ``{digest: text}``: committed with the next :meth:`write_many` (or :meth:`flush`).

@@ -130,7 +130,7 @@ def test_runs_finished_under_a_lock_that_outlasts_the_run_are_kept_and_stored_by
     line = str(err.value)
     assert "7 finished run(s) kept in" in line and "pending" in line and f"pid {holder.pid}" in line
     kept = list((tmp_path / "res" / "k" / "pending").iterdir())
-    assert len(kept) == 1 and kept[0].name in line
+    assert len(kept) == 1 and str(tmp_path / "res" / "k" / "pending") in line
     again = run(path, tmp_path / "res")
     assert again["runs_executed"] == 0, "the kept runs were stored, none runs again"
     assert [n for n in again["quarantined"] if "kept" in n] == [
@@ -143,3 +143,30 @@ def test_the_waits_the_readme_states():
     from suspension.study import executors
 
     assert index.LOCK_WAIT_S == 30.0 and executors.SCHEDULER_TIMEOUT_S == 10.0
+
+
+@pytest.mark.parametrize("released", [True, False])
+def test_under_a_long_lock_kept_runs_spill_to_disk_and_none_is_lost(tmp_path, short_waits, monkeypatch, released):
+    monkeypatch.setattr(stores, "MAX_KEPT", 2, raising=False)  # memory stays bounded: the rest goes to pending/
+    monkeypatch.setattr(runner, "BATCH_S", 0.0)  # every record goes to the store as it comes
+    path = setup(tmp_path, [30])
+    target = "test_store_locks:simulate_releasing"
+    HOLDER.clear()
+    HOLDER["proc"] = None
+    run(path, tmp_path / "res", target=target)
+    path.write_text(STUDY.replace("LEVELS", str([30, 35, 40, 45, 50, 55, 60, 65])))
+    HOLDER.clear()
+    proc = hold(tmp_path / "res" / "k" / "index.sqlite", "IMMEDIATE")
+    HOLDER["proc"] = proc if released else None  # released: let go at the third run; else held past the end
+    try:
+        if released:
+            summary = run(path, tmp_path / "res", target=target)
+            assert summary["runs_executed"] == 7 and summary["status_counts"]["ok"] == 8
+        else:
+            with pytest.raises(UsageError, match="7 finished run"):
+                run(path, tmp_path / "res", target=target)
+    finally:
+        release(proc)
+    again = run(path, tmp_path / "res", target=target)
+    assert again["runs_executed"] == 0 and len(load_results("k", tmp_path / "res")) == 8
+    assert not list((tmp_path / "res" / "k" / "pending").iterdir()), "spilled files (the folder exists: there were some) all stored, removed"
