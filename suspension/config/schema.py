@@ -76,8 +76,8 @@ class Field:
                 return f"must be {'<' if self.high_open else '<='} {self.high:g}, got {value:g}"
             limit = self.limit()
             if limit is not None and abs(value) > limit:
-                return f"must be within {self.range_text()} {self.unit} (a bound by meaning), got {value:g}".replace(
-                    "  (", " (")
+                unit = f" {self.unit}" if self.unit else ""
+                return f"must be within {self.range_text()}{unit} (a bound by meaning), got {value:g}"
         elif self.type is list:
             if not isinstance(value, list):
                 return f"must be a list, got {value!r}"
