@@ -84,6 +84,7 @@ def write_file(path: str | Path, data: bytes, what: str = "--out") -> Path:
 def write_figure(fig, path: str | Path, dpi: int, what: str = "figure") -> str:
     """Save a Matplotlib figure through :func:`write_file` (PNG unless the name says otherwise)."""
     buf = io.BytesIO()
+    buf.name = str(path)  # what the figure is for, to whoever looks (tests record it); never opened
     fmt = Path(str(path)).suffix.lstrip(".").lower() or "png"
     fig.savefig(buf, format=fmt, dpi=dpi)
     return str(write_file(path, buf.getvalue(), what))
@@ -95,8 +96,6 @@ def _store_of(path: Path) -> Path | None:
         if any(os.path.lexists(folder / mark) for mark in STORE_MARKS):
             return folder
     return None
-
-
 
 
 def check_target(path: str | Path, what: str = "--out") -> Path:
@@ -123,8 +122,10 @@ def check_target(path: str | Path, what: str = "--out") -> Path:
 
 @contextmanager
 def written(path: str | Path, what: str = "--out"):
-    """A fresh private folder's file name for a library that insists on writing a path itself
-    (Matplotlib's animation writers, pandas); its bytes then go through :func:`write_file`."""
+    """A path in a fresh private folder, for a library that writes only to a path (Matplotlib's animations).
+
+    When the block ends without error, the file's bytes go through :func:`write_file` to ``path``.
+    """
     check_target(path, what)
     with tempfile.TemporaryDirectory(prefix="suspension-out-") as tmp:
         inner = Path(tmp) / Path(str(path)).name

@@ -71,12 +71,30 @@ def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
 
 
 def _temps(store) -> list:
-    stale = [(folder, name, size) for folder in store.TEMP_FOLDERS for name, size in store.dir.stale_temps(folder)]
+    stale = [(folder, name, size) for folder in _temp_folders() for name, size in store.dir.stale_temps(folder)]
     if not stale:
         return []
     kb = sum(size for *_, size in stale) / 1024
     return [(f"{store.root}: {len(stale)} temporary file(s) ({kb:.0f} kB) left by a process that died",
-             store.clean_temps, "removed")]
+             functools.partial(clean_temps, store), "removed")]
+
+
+def _temp_folders() -> tuple[str, ...]:
+    """Folders of a store where writers publish through temporaries (:meth:`.safe_io.SafeDir.open_write`)."""
+    from . import pending
+    from .tables import SPECTRA_DIR, TS_DIR
+
+    return ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
+
+
+def clean_temps(store) -> list[str]:
+    """Remove the temporaries a writer killed mid-write left in ``store`` (their PID dead); one line if any."""
+    files = freed = 0
+    for folder in _temp_folders():
+        n, size = store.dir.clean_temps(folder)
+        files, freed = files + n, freed + size
+    return [f"{store.root}: {files} temporary file(s) ({freed / 1024:.0f} kB) left by a process that died "
+            "-> removed"] if files else []
 
 
 def _pending(store) -> list:
@@ -138,23 +156,18 @@ def _parts(store, parts: tuple) -> list:
     for folder, what in parts:
         for run_id in sorted(store._part_ids(folder)):
             rel = f"{folder}/{run_id}.parquet"
+            if os.path.islink(store.dir.path(rel)):  # never read through: the link itself goes
+                out.append((f"{store.root / rel}: {what} part is a symlink",
+                            functools.partial(store.dir.unlink, rel), "removed (never followed), will run again"))
+                continue
             try:
-                st = os.lstat(store.dir.path(rel))
-                if not stat.S_ISREG(st.st_mode):
+                if not stat.S_ISREG(os.lstat(store.dir.path(rel)).st_mode):
                     raise OSError("not a regular file")
                 pq.read_metadata(store.dir.path(rel))
             except Exception as err:  # noqa: BLE001 -- any reason a part cannot be read
                 out.append((f"{store.root / rel}: unreadable {what} ({type(err).__name__})",
-                            functools.partial(_part_aside, store, rel), MOVED))
+                            functools.partial(store.dir.move_aside, rel, QUARANTINE), MOVED))
     return out
-
-
-def _part_aside(store, rel: str) -> None:
-    """A bad part: a symlink is removed itself (nothing to keep), anything else moved to quarantine/."""
-    if os.path.islink(store.dir.path(rel)):
-        store.dir.unlink(rel)
-    else:
-        store.dir.move_aside(rel, QUARANTINE)
 
 
 def _derived(store) -> list:
