@@ -167,6 +167,9 @@ OTHER: dict[str, Quantity] = {
     "acc_psd": Quantity("Acceleration PSD", "(m/s²)²/Hz"),
     "wk_gain": Quantity("ISO 2631-1 Wk gain (dashed)", ""),
     "delta_paired_pct": Quantity("Δ % vs the reference, paired (95 % CI)", "%"),
+    # Fig. 10/11's difference traces (figures.dynamics): a run minus the reference run (short: a low panel).
+    "delta_wheel_y_mm": Quantity("Δ height", "mm"),
+    "delta_wheel_ay_ms2": Quantity("Δ acceleration", "m/s²"),
 }
 
 # Unit suffixes of column and key names, longest first so "N_per_mm" wins over "mm".

@@ -153,7 +153,7 @@ def overlay_figure(series: dict, scenario: dict, r0_mm: float, path, title: str,
             for label, (suspension, t, d) in _deltas(series, sig).items():
                 ax.plot(t, d, color=names.colour(suspension), lw=1.0, label=label)
             ax.axhline(0.0, color="k", lw=0.6)
-            ax.set(xlabel=names.label("t_s"), ylabel=f"Difference [{names.unit(sig)}]")
+            ax.set(xlabel=names.label("t_s"), ylabel=names.label(f"delta_{sig}"))
             ax.grid(True, alpha=0.3)
         if window is not None:
             zoom.set_xlim(*window)

@@ -33,11 +33,15 @@ def shipped_reports(request, tmp_path_factory, monkeypatch_session):
     studies = request.param
     root = tmp_path_factory.mktemp("shipped")
     seen: dict[str, list] = {}
+    clipped: list[str] = []
     original = Figure.savefig
 
     def recording(fig, path, *args, **kwargs):
         seen.setdefault(current[0], []).append((Path(str(path)).name, _describe(fig)))
-        return original(fig, path, *args, **kwargs)
+        result = original(fig, path, *args, **kwargs)
+        for text in texts_outside(fig):
+            clipped.append(f"{current[0]}/{Path(str(path)).name}: {text[:80]!r}")
+        return result
 
     current = [""]
     monkeypatch_session.setattr(Figure, "savefig", recording)
@@ -51,7 +55,7 @@ def shipped_reports(request, tmp_path_factory, monkeypatch_session):
         ts = pd.read_parquet(folder / "timeseries.parquet") if (folder / "timeseries.parquet").exists() else None
         store = store_of(folder)
         pages[name] = write_report(folder, series=lambda ids, s=store, t=ts: run_signals(s, ids, t, fake.TARGET))
-    return pages, seen, root
+    return pages, seen, root, clipped
 
 
 @pytest.fixture(scope="module")
@@ -59,6 +63,34 @@ def monkeypatch_session():
     mp = pytest.MonkeyPatch()
     yield mp
     mp.undo()
+
+
+def texts_outside(fig: Figure) -> list[str]:
+    """Every text drawn (ticks beyond the view are created, not drawn) that crosses the figure's edge."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.text import Text
+
+    drawn = []
+    draw = Text.draw
+
+    def record(self, renderer):
+        draw(self, renderer)
+        if self.get_visible() and self.get_text().strip():
+            drawn.append((self.get_text(), self.get_window_extent(renderer)))
+
+    Text.draw = record
+    try:
+        FigureCanvasAgg(fig).draw()
+    finally:
+        Text.draw = draw
+    w, h = fig.bbox.width, fig.bbox.height
+    return [text for text, e in drawn if e.x0 < -1 or e.y0 < -1 or e.x1 > w + 1 or e.y1 > h + 1]
+
+
+def test_no_text_leaves_its_figure(shipped_reports):
+    """Titles are wrapped and legends placed so that nothing is clipped at a figure's edge."""
+    clipped = shipped_reports[3]
+    assert not clipped, "\n".join(clipped)
 
 
 def _describe(fig: Figure) -> list[dict]:
@@ -78,14 +110,14 @@ def _allowed(root: Path, studies) -> set[str]:
 
 
 def test_every_shipped_study_has_a_report_with_figures(shipped_reports):
-    pages, seen, _ = shipped_reports
+    pages, seen, _, _ = shipped_reports
     for name in pages:
         assert Path(pages[name]).is_file()
         assert seen.get(name), f"{name}: the report drew no figure"
 
 
 def test_axis_labels_come_from_the_display_table_and_legends_stay_short(shipped_reports):
-    pages, seen, root = shipped_reports
+    pages, seen, root, _ = shipped_reports
     allowed = _allowed(root, pages)
     problems = []
     for study, figures in seen.items():
@@ -103,7 +135,7 @@ def test_axis_labels_come_from_the_display_table_and_legends_stay_short(shipped_
 
 
 def test_comparison_comes_first_when_a_study_has_two_suspensions(shipped_reports):
-    pages, _, root = shipped_reports
+    pages, _, root, _ = shipped_reports
     for name in pages:
         html = Path(pages[name]).read_text()
         two = pd.read_parquet(root / name / "runs.parquet")["suspension"].nunique() > 1
@@ -114,6 +146,6 @@ def test_comparison_comes_first_when_a_study_has_two_suspensions(shipped_reports
 
 
 def test_messages_are_in_cli_terms(shipped_reports):
-    pages, _, _ = shipped_reports
+    pages, _, _, _ = shipped_reports
     for page in pages.values():
         assert "missing=" not in Path(page).read_text(), "a CLI user cannot pass Python arguments"
