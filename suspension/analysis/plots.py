@@ -91,10 +91,45 @@ def _level_colours(fig: Figure, ax, levels, factor: str):
     return {v: f"C{i % 10}" for i, v in enumerate(levels)}, len(levels) <= MAX_LEGEND
 
 
+def _flat(values, scale: float) -> bool:
+    """True when ``values`` do not move beyond round-off of ``scale``."""
+    v = np.asarray(values, dtype=float)
+    return bool(np.all(np.isnan(v))) or float(np.nanmax(v) - np.nanmin(v)) <= 1e-9 * max(scale, 1e-300)
+
+
+def _effect_panels(effects: pd.DataFrame, by: str | None) -> tuple[list[str], dict, list[str]]:
+    """Factors to draw, ``{factor: [factors whose means are the same]}``, and factors with no effect."""
+    scale = float(np.nanmax(np.abs(effects["mean"].to_numpy(dtype=float)))) if len(effects) else 1.0
+    keys = [by] if by in effects.columns else []
+    signature: dict[str, tuple] = {}
+    draw, same, flat = [], {}, []
+    for f in dict.fromkeys(effects["factor"]):
+        sub = effects[effects["factor"] == f]
+        if all(_flat(g["mean"], scale) for _, g in (sub.groupby(keys) if keys else [(None, sub)])):
+            flat.append(f)
+            continue
+        sig = tuple((str(k), tuple(np.round(g["mean"].to_numpy(dtype=float) / scale, 9)))
+                    for k, g in (sub.groupby(keys) if keys else [(None, sub)]))
+        twin = next((d for d, s_ in signature.items() if s_ == sig), None)
+        if twin is not None:
+            same.setdefault(twin, []).append(f)
+            continue
+        signature[f] = sig
+        draw.append(f)
+    return draw, same, flat
+
+
 def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension") -> str:
-    """One panel per factor: adjusted (least-squares) mean per level, one line per ``by`` group."""
+    """One panel per factor: adjusted (least-squares) mean per level, one line per ``by`` group.
+
+    A factor whose means do not move is not drawn but named in the footer ("no
+    effect"); factors whose means are the same line (two rates that move
+    together) share one panel, titled with the others.
+    """
     response = effects.attrs.get("response", "response")
-    factors = list(dict.fromkeys(effects["factor"]))
+    factors, same, flat = _effect_panels(effects, by)
+    if not factors and flat:   # nothing moves: one flat panel shows it better than an empty figure
+        factors, flat = flat[:1], flat[1:]
     fig, axes = _grid(max(len(factors), 1))
     colour = _colours(effects, by)
     for ax, f in zip(axes, factors):
@@ -110,32 +145,61 @@ def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension"
         else:
             ax.xaxis.set_major_locator(MaxNLocator(5))  # bin centres are long numbers: keep ticks apart
         ax.set(xlabel=names.label(f), ylabel=names.label(response))
-        if f in effects.attrs.get("binned", []):
-            ax.set_title("binned into ranges", fontsize=8)
+        notes = (["binned into ranges"] if f in effects.attrs.get("binned", []) else []) + \
+            [f"the same as {names.name(g)}" for g in same.get(f, [])]
+        if notes:
+            ax.set_title(textwrap.fill("; ".join(notes), 48), fontsize=8)
         ax.grid(True, alpha=0.3)
         if by in sub.columns and sub[by].nunique() <= MAX_LEGEND:
             ax.legend(fontsize=8)
     _title(fig, f"Main effects on {names.name(response).lower()} (least-squares mean per level)")
-    return _save(fig, path, describe_excluded(effects.attrs))
+    footer = describe_excluded(effects.attrs)
+    if flat:
+        footer = f"no effect on {names.name(response).lower()}: {', '.join(names.name(f) for f in flat)}; " + footer
+    return _save(fig, path, footer)
+
+
+def _merged_lines(g: pd.DataFrame, scale: float) -> list[tuple[list, pd.DataFrame]]:
+    """Lines of ``level_b`` with their levels; lines on top of each other are one, with every level."""
+    out: list[tuple[list, pd.DataFrame]] = []
+    for lb, line in g.groupby("level_b", sort=True):
+        y = line["mean"].to_numpy(dtype=float)
+        for levels, kept in out:
+            other = kept["mean"].to_numpy(dtype=float)
+            if len(other) == len(y) and np.allclose(other, y, rtol=0, atol=1e-9 * max(scale, 1e-300)) \
+                    and list(kept["level_a"]) == list(line["level_a"]):
+                levels.append(lb)
+                break
+        else:
+            out.append(([lb], line))
+    return out
 
 
 def interaction_plot(inter: pd.DataFrame, path, by: str | None = "suspension") -> str:
-    """One panel per factor pair (and group): response against level_a, a line per level_b."""
+    """One panel per factor pair (and group): response against level_a, a line per level_b.
+
+    Lines that coincide (a factor that changes nothing at any level of the
+    other) are drawn once, labelled with every level they stand for.
+    """
     response = inter.attrs.get("response", "response")
     panels = [(a, b, key, g) for (a, b), pair in inter.groupby(["factor_a", "factor_b"], sort=False)
               for key, g in _groups(pair, by)]
+    scale = float(np.nanmax(np.abs(inter["mean"].to_numpy(dtype=float)))) if len(inter) else 1.0
     fig, axes = _grid(max(len(panels), 1))
     for ax, (a, b, key, g) in zip(axes, panels):
+        lines = _merged_lines(g, scale)
+        merged = any(len(levels) > 1 for levels, _ in lines)
         colour, legend = _level_colours(fig, ax, sorted(g["level_b"].unique()), b)
-        for lb, line in g.groupby("level_b", sort=True):
+        for levels, line in lines:
             x, cats = _positions(line["level_a"])
-            ax.plot(x, line["mean"], marker="o", color=colour[lb],
-                    label=f"{names.name(b)} = {level_label(lb)}")
+            text = ", ".join(level_label(v) for v in levels)
+            ax.plot(x, line["mean"], marker="o", color="0.3" if len(levels) > 1 else colour[levels[0]],
+                    label=f"{names.name(b)} = {text}")
             if cats:
                 ax.set_xticks(range(len(cats)), cats)
         ax.set(xlabel=names.label(a), ylabel=names.label(response), title=None if key is None else str(key))
         ax.grid(True, alpha=0.3)
-        if legend:
+        if legend or merged:
             ax.legend(fontsize=7)
     _title(fig, f"Interactions on {names.name(response).lower()} (least-squares cell means; "
                 "parallel lines: no interaction)")

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from suspension import names
 from suspension.study.curve_records import curves_records
 from suspension.analysis.report import write_report
 from suspension.commands import report as report_command
@@ -269,3 +270,37 @@ def test_a_factor_that_changes_no_curve_is_named_not_drawn(tmp_path):
     assert "No effect on the wheel load curve (the same curve at every level, not drawn): Damper scale" in page
     assert "Wheel load against wheel travel, by Spring rate, eccentric" in page
     assert not any("damper" in name for name in images_exist(index))
+
+
+def _drawn(monkeypatch):
+    """Figures as they are saved (the report's own files are still written)."""
+    from matplotlib.figure import Figure
+
+    saved, original = {}, Figure.savefig
+
+    def keep(fig, path, *args, **kwargs):
+        saved[Path(str(path)).name] = fig
+        return original(fig, path, *args, **kwargs)
+    monkeypatch.setattr(Figure, "savefig", keep)
+    return saved
+
+
+def test_effect_figures_draw_no_flat_panel_and_coinciding_lines_once(tmp_path, monkeypatch):
+    """kin_max_error_pct cannot depend on the speed: no panel for it, and one line for its levels."""
+    saved = _drawn(monkeypatch)
+    design = {"method": "full_factorial", "factors": {RATE: [80.0, 90.0, 100.0], SPEED: [30, 45, 60]}}
+    rows = []
+    for p, pt in enumerate(expand(design)):
+        row = _row(f"e{p}", p, "eccentric", pt, 5 + 0.02 * pt[RATE] + 0.1 * pt[SPEED])
+        rows.append({**row, "kin_max_error_pct": 1.0 + 0.05 * (pt[RATE] - 90.0) ** 2})
+    folder = _write(tmp_path / "grid", rows, design)
+    write_report(folder, ["kin_max_error_pct", "wheel_acc_max_ms2"])
+    me = saved["main_effects_kin_max_error_pct.png"]
+    assert [ax.get_xlabel() for ax in me.axes] == [names.label(RATE)]
+    assert "no effect on max wheel-load error vs reference: Bench speed" in " ".join(
+        t.get_text() for t in me.texts).replace("\n", " ")
+    inter = saved["interactions_kin_max_error_pct.png"]
+    labels = [line.get_label() for line in inter.axes[0].get_lines()]
+    assert labels == ["Bench speed = 30, 45, 60"]
+    acc = saved["interactions_wheel_acc_max_ms2.png"]
+    assert len(acc.axes[0].get_lines()) == 3           # parallel, not coinciding: three lines
