@@ -73,6 +73,20 @@ class LinkageArtist:
         return [*self.lines.values(), self.joints, *self.names]
 
 
+def colour_key(ax, kind: str) -> list:
+    """Legend handles of the link colours of ``kind``: each role once, with the links it draws."""
+    joined: dict[str, list[str]] = {}
+    for (a, b), role in LINKS[kind].items():
+        joined.setdefault(role, []).append(f"{a}{b}")
+    handles = []
+    for role, links in joined.items():
+        style = {k: v for k, v in _STYLE[role].items() if k != "lw"}
+        (h,) = ax.plot([], [], lw=3.0, label=f"{role} ({', '.join(links)})", **style)
+        handles.append(h)
+    (frame,) = ax.plot([], [], marker="^", ms=9, ls="none", color="0.6", label="frame joint")
+    return [*handles, frame]
+
+
 def _ground_marks(ax, pts, names):
     for n in names:
         x, y = pts[n][0]
@@ -124,6 +138,8 @@ def mechanism_figure(templates, path: str, *, radius_mm: dict[str, float] | None
         axes[1, col].set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), title=f"{t.name}: shock and links, close-up")
         axes[0, col].set_title(f"{t.name}: linkage over the travel")
         axes[0, col].legend(fontsize=8, loc="upper right")
+        axes[1, col].legend(handles=colour_key(axes[1, col], t.kind), fontsize=8, loc="upper left",
+                            bbox_to_anchor=(1.03, 1.0), borderaxespad=0.0, title="links", title_fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
