@@ -131,6 +131,39 @@ def writer_for(path: str):
     raise UsageError(f"--out: must end in .gif or .mp4, got {path}")
 
 
+#: Room around the drawing [mm], and below the flat road for the ground [mm].
+MARGIN_MM = 40.0
+GROUND_MM = 40.0
+#: Figure margins [in]: the title and the three-line corner text above, the x label below.
+_TOP_IN, _BOTTOM_IN, _LEFT, _RIGHT = 1.15, 0.6, 0.1, 0.97
+
+
+def view_box(pts: dict[str, np.ndarray], r0_mm: float) -> tuple[float, float, float, float]:
+    """``(x_lo, x_hi, y_lo, y_hi)`` [mm] holding every point and the whole tire in every frame.
+
+    ``pts``: ``{name: (frames, 2)}`` world coordinates (flat road at y = 0), the
+    wheel centre ``B`` among them. Below the road, :data:`GROUND_MM` of ground.
+    """
+    xy = np.concatenate(list(pts.values()))
+    b = pts["B"]
+    x_lo = min(float(xy[:, 0].min()), float((b[:, 0] - r0_mm).min())) - MARGIN_MM
+    x_hi = max(float(xy[:, 0].max()), float((b[:, 0] + r0_mm).max())) + MARGIN_MM
+    y_hi = max(float(xy[:, 1].max()), float((b[:, 1] + r0_mm).max())) + MARGIN_MM
+    return x_lo, x_hi, -GROUND_MM, y_hi
+
+
+def frame_layout(span_x_mm: float, span_y_mm: float, width_in: float) -> tuple[float, dict]:
+    """Figure height [in] and ``subplots_adjust`` margins that fit an equal-aspect axes exactly.
+
+    The axes' width is the figure's less the side margins; its height follows
+    from the drawing's aspect, and the figure is that plus the top and bottom
+    margins: no blank band above or below the drawing.
+    """
+    axes_h = width_in * (_RIGHT - _LEFT) * span_y_mm / span_x_mm
+    height = axes_h + _TOP_IN + _BOTTOM_IN
+    return height, {"left": _LEFT, "right": _RIGHT, "bottom": _BOTTOM_IN / height, "top": 1.0 - _TOP_IN / height}
+
+
 def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = True, dpi: int = 80) -> int:
     """Write the film of one run to ``path``; returns the number of frames.
 
@@ -165,13 +198,12 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
     # The model is built at the kinetostatic sag: its axle x there is the road reference (multibody.model).
     sag = kinetostatics.sag_mm(p)
     b_ref_x = float(points_at(p, [sag if math.isfinite(sag) else 0.5 * p["travel.wheel_travel_mm"]])["B"][0, 0])
-    x_lo = min(v[:, 0].min() for v in pts.values()) - 80.0
-    x_hi = max(float(pts["B"][:, 0].max()) + r0_mm + 250.0, max(v[:, 0].max() for v in pts.values()) + 80.0)
-    y_hi = max(v[:, 1].max() for v in pts.values()) + 60.0
+    x_lo, x_hi, y_lo, y_hi = view_box(pts, r0_mm)
+    width_in, (height_in, margins) = 8.0, frame_layout(x_hi - x_lo, y_hi - y_lo, 8.0)
 
-    fig, ax = plt.subplots(figsize=(8.0, 8.0 * (y_hi + 40.0) / (x_hi - x_lo) + 1.2))
-    fig.subplots_adjust(top=0.9)
-    ax.set(xlim=(x_lo, x_hi), ylim=(-40.0, y_hi), aspect="equal",
+    fig, ax = plt.subplots(figsize=(width_in, height_in))
+    fig.subplots_adjust(**margins)
+    ax.set(xlim=(x_lo, x_hi), ylim=(y_lo, y_hi), aspect="equal",
            xlabel=label("pivot_x_mm"), ylabel=label("road_y_mm"),
            title=f"{spec['suspension']} on {spec.get('scenario_name', sc['kind'])} at {sc['speed_kmh']:g} km/h")
     ax.grid(True, alpha=0.25)
@@ -197,7 +229,7 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
             x_road_m = speed * t + (now["B"][0] - b_ref_x) / 1000.0
             heights = 1000.0 * road.height_m(x_road_m + (xs - now["B"][0]) / 1000.0) if road else 0.0 * xs
             road_line.set_data(xs, heights)
-            ground_fill.set_xy(np.column_stack([np.r_[xs, xs[::-1]], np.r_[heights, np.full(xs.size, -40.0)]]))
+            ground_fill.set_xy(np.column_stack([np.r_[xs, xs[::-1]], np.r_[heights, np.full(xs.size, y_lo)]]))
             slow = next((1.0 / FPS / ((t1 - t0) / MIN_FRAMES_PER_PASSAGE) for t0, t1, t2 in windows
                          if t0 <= t < t2 and (t1 - t0) / MIN_FRAMES_PER_PASSAGE < 1.0 / FPS), 1.0)
             corner.set_text(f"t = {t:6.3f} s{'   slow motion x' + format(slow, '.0f') if slow > 1.0 else ''}\n"

@@ -112,3 +112,19 @@ def test_mp4_without_ffmpeg_says_so(monkeypatch, capsys):
     monkeypatch.setattr(animation.shutil, "which", lambda name: None)
     assert main(["animate", "eccentric", "--out", "x.mp4"]) == 2
     assert "needs ffmpeg" in capsys.readouterr().err
+
+
+def test_the_view_holds_the_whole_tire_and_leaves_no_blank_band():
+    """The film once cut off the rear half of the tire and left a blank band above the drawing."""
+    spec = _spec("eccentric", overrides=ONE_BUMP)
+    p = spec["params"]
+    pts = points_at(p, np.linspace(0.0, p["travel.wheel_travel_mm"], 9))
+    r0 = 1000.0 * spec["tire"]["radius_m"]
+    x_lo, x_hi, y_lo, y_hi = animation.view_box(pts, r0)
+    b = pts["B"]
+    assert x_lo < (b[:, 0] - r0).min() and x_hi > (b[:, 0] + r0).max() and y_hi > (b[:, 1] + r0).max()
+    assert y_lo < 0.0 < y_hi
+    height, m = animation.frame_layout(x_hi - x_lo, y_hi - y_lo, 8.0)
+    axes_w, axes_h = 8.0 * (m["right"] - m["left"]), height * (m["top"] - m["bottom"])
+    # equal aspect: the axes box has the drawing's proportions, so matplotlib shrinks nothing
+    assert axes_h / axes_w == pytest.approx((y_hi - y_lo) / (x_hi - x_lo), rel=1e-12)
