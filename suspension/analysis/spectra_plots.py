@@ -56,7 +56,7 @@ def spectra_plot(mean: pd.DataFrame, path, *, column: str, title: str, by: str =
     cols = sorted(mean[column].unique())
     if not signals or not cols:
         raise AnalysisError("no frame or wheel acceleration spectra to draw")
-    fig = Figure(figsize=(4.3 * len(cols), 3.3 * len(signals) + 0.7))
+    fig = Figure(figsize=(4.3 * len(cols), 4.0 * len(signals) + 0.7))
     f_wk = np.geomspace(0.3, 50.0, 200)
     wk_gain = np.abs(wk_response(f_wk))
     for r, sig in enumerate(signals):
@@ -67,13 +67,14 @@ def spectra_plot(mean: pd.DataFrame, path, *, column: str, title: str, by: str =
             sub = mean[(mean["signal"] == sig) & (mean[column] == value) & (mean["f_hz"] > 0)]
             for key, g in sub.groupby(by, sort=True):
                 colour = names.colour(key)
-                ax.loglog(g["f_hz"], g["psd"], color=colour, lw=1.2, label=f"{key} (n = {g['n_runs'].max()})")
                 f0 = peak_hz(g["f_hz"], g["psd"], band)
+                # The peak's frequency in the legend, not beside its marker: two suspensions' peaks
+                # lie a few pixels apart, and a label there covers the other's marker and the data.
+                peak = f", {peak_name} ▼ {f0:.2f} Hz" if np.isfinite(f0) else ""
+                ax.loglog(g["f_hz"], g["psd"], color=colour, lw=1.2,
+                          label=f"{key} (n = {g['n_runs'].max()}){peak}")
                 if np.isfinite(f0):
-                    p0 = float(np.interp(f0, g["f_hz"], g["psd"]))
-                    ax.plot([f0], [p0], "v", color=colour, ms=7)
-                    ax.annotate(f"{peak_name} {f0:.2f} Hz", (f0, p0), textcoords="offset points",
-                                xytext=(4, 6 if key == "reference" else -12), fontsize=7, color=colour)
+                    ax.plot([f0], [float(np.interp(f0, g["f_hz"], g["psd"]))], "v", color=colour, ms=7)
             wk_ax = ax.twinx()
             wk_ax.semilogx(f_wk, wk_gain, color="0.55", ls="--", lw=0.9)
             wk_ax.set_ylim(0.0, 1.25)
@@ -88,7 +89,8 @@ def spectra_plot(mean: pd.DataFrame, path, *, column: str, title: str, by: str =
             if c == 0:
                 ax.set_ylabel(names.label("acc_psd"), fontsize=8)
             ax.tick_params(labelsize=7)
-            ax.legend(fontsize=7, loc="lower left")
+            # Below the panel, outside the data: every corner of a spectrum holds a line or the Wk gain.
+            ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), borderaxespad=0.0)
     fig.suptitle(title, fontsize=10.5)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
