@@ -40,6 +40,12 @@ def _title(fig: Figure, text: str) -> None:
     fig.suptitle(textwrap.fill(text, int(fig.get_figwidth() * 11)), fontsize=10.5)
 
 
+def _in_text(column: str) -> str:
+    """A display name inside a sentence: first letter lowered, acronyms (RMS, ISO) and Wk kept."""
+    text = names.name(column)
+    return text if text[:2].isupper() else text[:1].lower() + text[1:]
+
+
 def _save(fig: Figure, path, footer: str | None = None) -> str:
     lines = 0
     if footer:
@@ -152,10 +158,10 @@ def main_effects_plot(effects: pd.DataFrame, path, by: str | None = "suspension"
         ax.grid(True, alpha=0.3)
         if by in sub.columns and sub[by].nunique() <= MAX_LEGEND:
             ax.legend(fontsize=8)
-    _title(fig, f"Main effects on {names.name(response).lower()} (least-squares mean per level)")
+    _title(fig, f"Main effects on {_in_text(response)} (least-squares mean per level)")
     footer = describe_excluded(effects.attrs)
     if flat:
-        footer = f"no effect on {names.name(response).lower()}: {', '.join(names.name(f) for f in flat)}; " + footer
+        footer = f"no effect on {_in_text(response)}: {', '.join(names.name(f) for f in flat)}; " + footer
     return _save(fig, path, footer)
 
 
@@ -201,7 +207,7 @@ def interaction_plot(inter: pd.DataFrame, path, by: str | None = "suspension") -
         ax.grid(True, alpha=0.3)
         if legend or merged:
             ax.legend(fontsize=7)
-    _title(fig, f"Interactions on {names.name(response).lower()} (least-squares cell means; "
+    _title(fig, f"Interactions on {_in_text(response)} (least-squares cell means; "
                 "parallel lines: no interaction)")
     return _save(fig, path, describe_excluded(inter.attrs))
 
@@ -259,7 +265,7 @@ def sensitivity_plot(sens: pd.DataFrame, path, by: str | None = "suspension") ->
         ax.legend(fontsize=8)
     name = "Sobol indices" if sobol else "Morris screening"
     note = "" if sens.attrs.get("complete", True) else " (INCOMPLETE design: lost blocks dropped)"
-    response = names.name(sens.attrs.get("response", "")).lower()
+    response = _in_text(sens.attrs.get("response", ""))
     _title(fig, f"{name} of {response}{note}" + (" (bars: 95 % confidence intervals)" if sobol else ""))
     return _save(fig, path, describe_excluded(sens.attrs))
 
@@ -288,8 +294,8 @@ def pareto_plot(used: pd.DataFrame, front: pd.DataFrame, path, by: str | None = 
                label=f"Pareto front ({len(front)})")
     word = {"min": "lower", "max": "higher"}
     ax.set(xlabel=names.label(a), ylabel=names.label(b))
-    ax.set_title(textwrap.fill(f"Pareto front: {word.get(sa, sa)} {names.name(a).lower()}, "
-                               f"{word.get(sb, sb)} {names.name(b).lower()}", 60), fontsize=10)
+    ax.set_title(textwrap.fill(f"Pareto front: {word.get(sa, sa)} {_in_text(a)}, "
+                               f"{word.get(sb, sb)} {_in_text(b)}", 60), fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return _save(fig, path, describe_excluded(front.attrs))
@@ -334,5 +340,5 @@ def timeseries_plot(ts: pd.DataFrame, runs: dict, path,
         ax.grid(True, alpha=0.3)
         if len(runs) <= MAX_LEGEND:
             ax.legend(fontsize=8)
-    _title(fig, "Fig. 10/11: " + " and ".join(names.name(s_).lower() for s_ in signals))
+    _title(fig, "Fig. 10/11: " + " and ".join(_in_text(s_) for s_ in signals))
     return _save(fig, path)
