@@ -304,3 +304,14 @@ def test_effect_figures_draw_no_flat_panel_and_coinciding_lines_once(tmp_path, m
     assert labels == ["Bench speed = 30, 45, 60"]
     acc = saved["interactions_wheel_acc_max_ms2.png"]
     assert len(acc.axes[0].get_lines()) == 3           # parallel, not coinciding: three lines
+
+
+def test_each_response_opens_with_its_anova_and_the_adjusted_means(tmp_path):
+    page = Path(write_report(grid_results(tmp_path))).read_text()
+    section = page[page.index('id="main_effects"'):page.index('id="interactions"')]
+    first = section.index("<h3>Peak wheel-centre acceleration [m/s²]</h3>")
+    anova_at = section.index("Analysis of variance", first)
+    figure_at = section.index('alt="main_effects_wheel_acc_max_ms2"', first)
+    assert anova_at < figure_at                                   # the ANOVA comes first
+    assert "Least-squares means of an additive model" in section and "raw_mean" in section
+    assert re.search(r"R² \d\.\d{3} \(eccentric\)", section)
