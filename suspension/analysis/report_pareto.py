@@ -120,8 +120,8 @@ def pareto_section(w, objectives: dict | None) -> None:
         if skipped:
             s.append(h.para("Not on the default front: " + "; ".join(skipped) + ".", "note"))
         cols = ["run_id", "point", BY, *w.factors, *objectives, *(lim.column for lim in limits)]
-        s.append(h.table(front[[c for c in dict.fromkeys(cols) if c in front.columns]]))
         if len(front):
+            s.append(h.table(front[[c for c in dict.fromkeys(cols) if c in front.columns]]))
             best = best_rows(front, objectives)
             s.append(h.para("Best row in each objective" + (" among the rows meeting the limits" if limits else "")
                             + ":"))
