@@ -72,6 +72,7 @@ EXPECTED = {
     "syntax_error.yaml": [":2: YAML syntax error: expected ',' or ']', but got ':'"],
     "replicates_on_bumps.yaml": [":4: design.replicates: needs a random road (road.kind: iso8608), but scenario "
                                  "'leyni' drives a 'bumps' road: every replicate would be the same run"],
+    "analysis_too_many_limits.yaml": [":4: analysis.constraints: at most 50 limits, got 51"],
     "bad_analysis_limits.yaml": [":5: analysis.constraints.kin_max_eror_pct: unknown result column "
                                  "'kin_max_eror_pct'; did you mean 'kin_max_error_pct'?",
                                  ':6: analysis.constraints.wheel_acc_max_ms2: must be "<= X", ">= X" or '
