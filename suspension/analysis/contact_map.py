@@ -20,6 +20,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from .. import names as display
 from .table import OK, mask_foreign_factors
 
 RAMP = "scenario.road.ramp_mm"
@@ -121,12 +122,13 @@ def contact_map_plot(table: pd.DataFrame, path, ratio: float = CONTACT_RATIO) ->
         ax.text(ax.get_xlim()[0], ratio, f" {100 * ratio:g} % of the static load", color="tab:red",
                 va="bottom", fontsize=8)
         ax.set_title(name)
-        ax.set_xlabel("bump ramp length (up = down) [mm]")
-        ax.set_ylabel("minimum tire load / static load [-]")
+        ax.set_xlabel(display.label(RAMP))
+        ax.set_ylabel(display.label(RATIO))
         ax.set_ylim(bottom=-0.03)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper left")
-    fig.suptitle("Tire contact on the bump road: 0 means the tire lifts off", fontsize=10.5)
+    fig.suptitle("Tire contact on the bump road (ramp up = ramp down): 0 means the tire lifts off",
+                 fontsize=10.5)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     return str(path)
