@@ -108,7 +108,9 @@ def _effect_panels(effects: pd.DataFrame, by: str | None) -> tuple[list[str], di
     scale = float(np.nanmax(np.abs(effects["mean"].to_numpy(dtype=float)))) if len(effects) else 1.0
     keys = [by] if by in effects.columns else []
     signature: dict[str, tuple] = {}
-    draw, same, flat = [], {}, []
+    draw: list[str] = []
+    same: dict[str, list[str]] = {}
+    flat: list[str] = []
     for f in dict.fromkeys(effects["factor"]):
         sub = effects[effects["factor"] == f]
         if all(_flat(g["mean"], scale) for _, g in (sub.groupby(keys) if keys else [(None, sub)])):

@@ -33,7 +33,11 @@ def _road(scenario: dict):
 def _panel(ax, signal: str, series: dict, scenario: dict | None, r0_mm: float | None,
            window: tuple[float, float] | None = None) -> None:
     """One signal of every run (``window``: only that time span, a zoom on one bump)."""
-    road, bumps, height = _road(scenario) if scenario else ({}, [], None)
+    road: dict = {}
+    bumps: list = []
+    height = None
+    if scenario:
+        road, bumps, height = _road(scenario)
     for t0, t1 in bumps:
         ax.axvspan(t0, t1, color="0.92", lw=0)
     t_all = np.concatenate([np.asarray(sig["t_s"]) for _, sig in series.values()])
@@ -94,7 +98,7 @@ def zoom_window(series: dict, signal: str, scenario: dict | None) -> tuple[float
         at = float(t[int(np.argmax(np.abs(np.asarray(sig[signal], dtype=float))))])
     if t.size < 2:
         return None
-    _, bumps, _ = _road(scenario) if scenario else ({}, [], None)
+    bumps = _road(scenario)[1] if scenario else []
     for t0, t1 in bumps:
         margin = 0.6 * (t1 - t0)
         if t0 - margin <= at <= t1 + margin:
