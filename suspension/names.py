@@ -190,6 +190,9 @@ OTHER: dict[str, Quantity] = {
     # Tolerance studies (analysis.uncertainty_plots).
     "ecdf_share": Quantity("Share of the draws at or below", ""),
     "first_order_index": Quantity("Share of the variance the tolerance explains alone (first-order index)", ""),
+    # Fig. 10/11's difference traces (figures.dynamics): a run minus the reference run (short: a low panel).
+    "delta_wheel_y_mm": Quantity("Δ height", "mm"),
+    "delta_wheel_ay_ms2": Quantity("Δ acceleration", "m/s²"),
 }
 
 # Unit suffixes of column and key names, longest first so "N_per_mm" wins over "mm".
