@@ -29,6 +29,7 @@ import json
 import os
 import sqlite3
 import stat
+from typing import Callable
 
 from . import index as run_index
 
@@ -40,9 +41,9 @@ REBUILT = "removed, rebuilt from the index"
 REFETCHED = "dropped, the curve is computed again"
 
 
-def problems(store, specs: bool, parts: tuple) -> list[tuple[str, object, str]]:
+def problems(store, specs: bool, parts: tuple) -> list[tuple[str, Callable[[], object], str]]:
     """(line, fix, outcome) per problem in ``store``; ``specs``: also decode every stored spec (slow)."""
-    out: list[tuple[str, object, str]] = []
+    out: list[tuple[str, Callable[[], object], str]] = []
     if store.index_path.is_file() and store._index is None:
         why = _index_damage(store)
         if why is not None:

@@ -110,19 +110,20 @@ class RunIndex:
         wait_s = LOCK_WAIT_S if wait_s is None else wait_s
         self.path = path
         self._part_texts: dict[str, str] = {}  # parts are content-addressed: a remembered text never goes stale
-        self.db = None
         self.waits_s = wait_s
+        db: sqlite3.Connection | None = None
         try:
-            self.db = sqlite3.connect(str(path), isolation_level=None, timeout=wait_s)
-            self.db.execute("PRAGMA journal_mode=WAL")
-            self.db.execute("PRAGMA synchronous=NORMAL")
-            self.db.executescript(_SCHEMA)
-            self.db.execute("SELECT count(*) FROM runs").fetchone()
+            db = sqlite3.connect(str(path), isolation_level=None, timeout=wait_s)
+            db.execute("PRAGMA journal_mode=WAL")
+            db.execute("PRAGMA synchronous=NORMAL")
+            db.executescript(_SCHEMA)
+            db.execute("SELECT count(*) FROM runs").fetchone()
             self.inode = os.stat(str(path)).st_ino  # to tell when the file is deleted under the open index
+            self.db: sqlite3.Connection = db
         except sqlite3.DatabaseError as err:
             try:
-                if self.db is not None:
-                    self.db.close()
+                if db is not None:
+                    db.close()
             except Exception:  # noqa: BLE001 -- closing a broken handle
                 pass
             if is_lock_error(err):

@@ -279,7 +279,7 @@ def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
     if "curve" not in record and record["status"] != "infeasible" and blob is not None:
         pre = worker_prepass.run(spec_codec.decode(spec_codec.wire(blob, store.part_text)))
         if pre["reason"] is not None:
-            record.update(status="infeasible", error=pre["reason"], wall_s=0.0)
+            record["status"], record["error"], record["wall_s"] = "infeasible", pre["reason"], 0.0
         record["curve"], record["wheel"] = pre["curve"], pre["wheel"]
     curve = record.pop("curve", None)
     if curve is not None:

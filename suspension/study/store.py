@@ -381,7 +381,7 @@ class Store:
         ``pending/`` by a locked-out driver are committed first. Returns (and
         keeps in :attr:`notes`) the lines.
         """
-        lines = []
+        lines: list[str] = []
         for line, fix, outcome in damage.problems(self, False, PARTS):
             said = fix()  # a fix that reports its own lines (kept runs, temporaries) returns them
             lines += said if isinstance(said, list) and said else [f"{line} -> {outcome}"]

@@ -15,13 +15,13 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Any
+from typing import Any, Mapping
 
 from ..kinetostatics.chain_drive import drive_quantities
 from ..kinetostatics.wheel_referenced import COLUMNS, wheel_quantities
 
 
-def of_spec(spec: dict) -> dict:
+def of_spec(spec: Mapping[str, Any]) -> dict:
     """:data:`COLUMNS` and the chain drive's of one run spec; {} when its loop does not close.
 
     Without a sag the wheel columns and the anti-squat at sag are missing (NaN
@@ -45,7 +45,7 @@ class Cache:
     def __init__(self):
         self._done: dict[Any, dict] = {}
 
-    def of(self, spec: dict | None) -> dict:
+    def of(self, spec: Mapping[str, Any] | None) -> dict:
         if spec is None:
             return {}
         curve = spec["damper_curve"]

@@ -135,7 +135,8 @@ def execute(task: Task) -> RunRecord:
     except Exception as err:  # a run's failure is data, not a crash of the study
         return {**base_record(task, "failed", _error_text(err), time.perf_counter() - start), **extra}
     record = base_record(task, "ok", "", time.perf_counter() - start)
-    record.update(extra)
+    if extra:  # the pre-pass's outputs, key by key (a RunRecord is a TypedDict)
+        record["curve"], record["wheel"] = extra["curve"], extra["wheel"]
     record["metrics"] = {str(k): _plain_float(v) for k, v in (out.get("metrics") or {}).items()}
     record["static"] = {str(k): _plain_float(v) for k, v in (out.get("static") or {}).items()
                         if isinstance(v, (int, float, np.floating, np.integer))}

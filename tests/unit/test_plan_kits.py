@@ -43,9 +43,10 @@ design:
 #: (1.0787430268294989 -> ...5013 at FG 8.8, 1.077730818305066 -> ...0684 at FG 9.4) and their ids.
 #: Since the chain drive (issue 29) the shipped templates carry chain.* and vehicle.cg_height_mm,
 #: which the stored anti-squat columns read: every id of a shipped template changed once more
-#: (a template without those keys keeps its spec text and ids, test_chain_keys_absent_keep_run_ids).
+#: (a template without those keys keeps its spec text and ids, test_chain_keys_absent_keep_run_ids:
+#: bc508474... is issue 24's hash). Both together: a747611e....
 PRE_CHAIN_IDS_SHA256 = "bc508474de4d02a75a7bd6452f898c69132388356ab9c04cfd0b0326a2b0ef9d"
-MAIN_IDS_SHA256 = "2de39b8d4ccd2c73a397b7e79398d9e94386bb2c3941450b6423b4af41e7aa0a"
+MAIN_IDS_SHA256 = "a747611e15de6a1b1cc695b678bfcce379734bc1315926cbbf97d5c8e9ed2c3f"
 
 
 def _plain_run_id(spec: dict, simulate=None) -> str:
