@@ -8,7 +8,8 @@ import pytest
 
 from suspension.kinetostatics.structure import worst_safety_factor
 from suspension.config.templates import load_suspension
-from suspension.study import kinetostatic_run, runner
+from suspension.study import design_check, kinetostatic_run, plan_cache, runner
+from suspension.study.store import Store
 
 FG = "eccentric.geometry.FG_mm"
 BODY = """\
@@ -37,6 +38,11 @@ def test_draws_run_once_and_more_samples_run_only_the_new_ones(tmp_path):
     assert first["runs_executed"] == 4  # the nominal row and 3 draws
     again = _run(tmp_path, 3)
     assert again["runs_executed"] == 0
+    study, _ = design_check.load(str(tmp_path / "tol.yaml"))  # the re-run's plan came from the plan cache
+    store = Store(tmp_path / "results" / "tol")
+    cached, _ = plan_cache.load(store, study, kinetostatic_run.target(study))
+    store.close()
+    assert cached is not None and cached.replicated["sample"] == [-1, 0, 1, 2]
     more = _run(tmp_path, 5)
     assert (more["runs_executed"], more["runs_cached"]) == (2, 4)
     runs = pd.read_parquet(tmp_path / "results" / "tol" / "runs.parquet")

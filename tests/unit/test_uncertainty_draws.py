@@ -96,3 +96,19 @@ def test_the_draws_are_in_the_run_id(tmp_path):
     assert [r["run_id"] for r in one] == [r["run_id"] for r in same]
     assert one[0]["run_id"] == other[0]["run_id"]  # the nominal row does not depend on the seed
     assert not {r["run_id"] for r in one[1:]} & {r["run_id"] for r in other[1:]}
+
+
+def test_a_scenario_input_scatters_every_suspension(tmp_path):
+    path = tmp_path / "scen.yaml"
+    path.write_text("suspensions: [reference, eccentric]\nscenario: leyni\nuncertainty:\n  samples: 4\n  seed: 1\n"
+                    "  inputs: {scenario.speed_kmh: {normal_pct: 5}, eccentric.vehicle.payload_kg: {uniform: 20}}\n")
+    study, points = design_check.load(str(path))
+    rows = plan.plan(study, points)
+    assert len(rows) == 2 * 5 and not any(r["status"] for r in rows)
+    nominal = study.scenario.params["speed_kmh"]
+    for k in range(4):
+        pair = [r for r in rows if r["sample"] == k]
+        speeds = {r["spec"]["scenario"]["speed_kmh"] for r in pair}
+        assert len(speeds) == 1 and speeds != {nominal}  # both suspensions drive the drawn speed
+        ref = next(r for r in pair if r["suspension"] == "reference")
+        assert ref["spec"]["params"]["vehicle.payload_kg"] == 200.0  # the eccentric's payload is its own
