@@ -22,5 +22,5 @@ def test_the_readme_counts_of_breaking_the_wheel_load_band():
         reason, curve = curve_records.judged_curve(r["params"])
         assert reason is None, "every draw of these widths assembles and moves over its travel"
         broken[r["point"]] += kin_error.max_error_pct(reference, curve) > 3.8
-    # README, "Tolerance studies": 53.5 %, 0.78 % and 4.3 % of 256 draws
-    assert broken == {0: 137, 1: 2, 2: 11}
+    # README, "Tolerance studies": 53.5 %, 0.78 % and 1.95 % of 256 draws
+    assert broken == {0: 137, 1: 2, 2: 5}

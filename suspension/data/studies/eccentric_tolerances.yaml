@@ -7,7 +7,7 @@
 # Design points (a list of tolerance widths, each an uncertainty.<input> factor):
 #   0  the named tolerances (spring +-2 %);
 #   1  the same with a matched spring (springs sorted by measured rate: +-0 %);
-#   2-5  the matched spring and FG's tolerance widened to 0.1, 0.2, 0.3, 0.4 mm: the largest
+#   2-5  the matched spring and FG's tolerance widened to 0.075, 0.1, 0.2, 0.3 mm: the largest
 #        FG tolerance whose probability of leaving the band stays under 1 %.
 # Every point draws the same 256 deviates (common random numbers, scrambled Sobol, seed 1),
 # so the widths compare draw by draw; every point's nominal design is the same run.
@@ -23,10 +23,10 @@ design:
   rows:
     - {uncertainty.eccentric.spring.rate_N_per_mm: 2.0, uncertainty.eccentric.geometry.FG_mm: 0.05}
     - {uncertainty.eccentric.spring.rate_N_per_mm: 0.0, uncertainty.eccentric.geometry.FG_mm: 0.05}
+    - {uncertainty.eccentric.spring.rate_N_per_mm: 0.0, uncertainty.eccentric.geometry.FG_mm: 0.075}
     - {uncertainty.eccentric.spring.rate_N_per_mm: 0.0, uncertainty.eccentric.geometry.FG_mm: 0.1}
     - {uncertainty.eccentric.spring.rate_N_per_mm: 0.0, uncertainty.eccentric.geometry.FG_mm: 0.2}
     - {uncertainty.eccentric.spring.rate_N_per_mm: 0.0, uncertainty.eccentric.geometry.FG_mm: 0.3}
-    - {uncertainty.eccentric.spring.rate_N_per_mm: 0.0, uncertainty.eccentric.geometry.FG_mm: 0.4}
 uncertainty:
   samples: 256
   seed: 1
