@@ -60,7 +60,7 @@ def ecdf_plot(runs: pd.DataFrame, responses: list, limits: list, labels: dict, p
             ax.axvspan(lim.bound, max(hi, lim.bound), color="crimson", alpha=0.07) if lim.op == "<=" else \
                 ax.axvspan(min(lo, lim.bound), lim.bound, color="crimson", alpha=0.07)
             ax.set_xlim(lo, hi)
-            ax.text(lim.bound, 0.02, f" limit {lim.op} {lim.bound:g}", color="crimson", fontsize=7)
+            ax.text(lim.bound, 0.96, f" limit {lim.op} {lim.bound:g}", color="crimson", fontsize=7, va="top")
         ax.set_xlabel(names.label(r), fontsize=8)
         ax.set_ylabel(names.label("ecdf_share"), fontsize=8)
         ax.set_ylim(0, 1.02)
