@@ -28,6 +28,8 @@ def load(name_or_path: str) -> tuple[Study, list[dict]]:
         from .optimize import schema
 
         schema.parse(study)  # its problems join the file's; trials are asked, not planned
+        uncertainty.parse(study)  # refused beside optimize: (yet), and said so
+        kinetostatic_run.check(study)
         raise_problems(study)
         return study, []
     points = _check_design(study)

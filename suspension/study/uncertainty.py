@@ -85,23 +85,16 @@ class Limit:
     def text(self) -> str:
         return f"{self.response} {self.op} {self.bound:g}"
 
-    def broken(self, value: float) -> bool:
-        """True when ``value`` breaks the limit (NaN: not known, so False; see analysis.uncertainty)."""
-        if math.isnan(value):
-            return False
-        return value > self.bound if self.op == "<=" else value < self.bound
-
 
 @dataclass(frozen=True)
 class Uncertainty:
+    """A parsed ``uncertainty:`` block: draws per point, seed, method, inputs and limits in file order."""
+
     samples: int
     seed: int
     method: str
     inputs: tuple
     limits: tuple
-
-    def input(self, key: str) -> Input:
-        return next(i for i in self.inputs if i.key == key)
 
 
 def parse(study, max_runs: int | None = None) -> Uncertainty | None:

@@ -45,6 +45,17 @@ EXPECTED = {
     "too_many_runs.yaml": [
         ":5: uncertainty.samples: makes 130 runs (1 points x 65 samples, the nominal one included, x 2 "
         "suspensions); execution.max_runs is 100"],
+    "with_replicates.yaml": [
+        ":5: uncertainty: design.replicates and uncertainty: not both (each sample would need its own roads)",
+        ":9: uncertainty.inputs.scenario.road.kind: must be a number-valued key (scatter moves numbers)",
+        ":10: uncertainty.inputs.scenario.speed_kph: unknown parameter; did you mean 'speed_kmh'?",
+        ":11: uncertainty.limits: must be a mapping of response -> \"<= X\" or \">= X\""],
+    "with_optimize.yaml": [
+        ":3: outputs.multibody: an optimisation runs the multibody model for its objectives: drop outputs.multibody",
+        ":9: uncertainty: an optimize: study cannot have an uncertainty block (yet): evaluate the chosen designs in "
+        "a study with design: rows",
+        ":12: uncertainty.inputs: must be a non-empty mapping of <suspension>.<key> -> {normal: SD} | "
+        "{uniform: HALF_WIDTH} (or normal_pct, uniform_pct)"],
 }
 
 
