@@ -125,12 +125,16 @@ class Validation:
     design: list[dict[str, Any]]  # the points as planned, by value
     #: An optimisation's trial budget and problem, one line each (first: the summary); [] for a design.
     budget: list[str] = field(default_factory=list)
+    #: A tolerance study's draws per point (its ``uncertainty.samples``), else None.
+    draws: int | None = None
 
     @property
     def line(self) -> str:
         if self.budget:
             return self.budget[0]
         reps = f"{self.replicates} replicates (road seeds) x " if self.replicates else ""
+        if self.draws:
+            reps = f"({self.draws} draws + the nominal) x "
         known = f", {self.known} known infeasible or unresolvable" if self.known else ""
         return (f"{self.file}: valid; {self.method}, {len(self.points)} points x {reps}{len(self.suspensions)} "
                 f"suspensions ({', '.join(self.suspensions)}) = {self.rows} rows, {self.runs} distinct runs"
@@ -165,6 +169,7 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
     return Validation(
         file=str(spec.file), method=design.get("method", "full_factorial") if design else "single point",
         replicates=design.get("replicates"), suspensions=list(spec.members),
+        draws=(spec.uncertainty or {}).get("samples") if isinstance(spec.uncertainty, dict) else None,
         points=pd.DataFrame(points, columns=list(dict.fromkeys(k for p in points for k in p))),
         rows=len(rows), runs=len(ids), known=len({r["run_id"] for r in rows if r["status"]}),
         stored=len(ids & store.stored_ids()), design=points)
