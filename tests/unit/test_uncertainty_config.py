@@ -72,3 +72,13 @@ def test_bad_uncertainty_messages(name, capsys, tmp_path, monkeypatch):
     assert err.splitlines() == [f"{BAD / name}{line}" for line in EXPECTED[name]]
     assert "Traceback" not in err
     assert not any(tmp_path.iterdir()), "nothing written for a bad study"
+
+
+def test_the_shipped_tolerance_study_is_valid():
+    from suspension.study import design_check, uncertainty
+
+    study, points = design_check.load("eccentric_tolerances")
+    u = uncertainty.require(study)
+    assert len(points) == 6 and u.samples == 256 and len(u.inputs) == 6
+    assert [x.text for x in u.limits] == ["kin_max_error_pct <= 3.8", "safety_factor_worst >= 3"]
+    assert study.outputs["multibody"] is False
