@@ -64,9 +64,11 @@ def main() -> None:
         rows = [r for r in plan.plan(study, points) if r["spec"] is not None]
     print(f"  study of {summary['runs_executed']} draws, 2 workers: {wall:.1f} s, "
           f"{1000 * wall / summary['runs_executed']:.0f} ms a draw")
-    print(f"  driver pre-pass (judged curve): {_median_ms(lambda r: curve_records.judged_curve(r['params']), rows):.1f} ms")
-    print(f"  driver wheel columns:           {_median_ms(lambda r: wheel_columns.of_spec(r['spec']), rows):.1f} ms")
-    print(f"  worker kinetostatic run:        {_median_ms(lambda r: kinetostatic_run.simulate(r['spec']), rows):.1f} ms")
+    parts = (("driver pre-pass (judged curve)", lambda r: curve_records.judged_curve(r["params"])),
+             ("driver wheel columns", lambda r: wheel_columns.of_spec(r["spec"])),
+             ("worker kinetostatic run", lambda r: kinetostatic_run.simulate(r["spec"])))
+    for what, fn in parts:
+        print(f"  {what + ':':32s}{_median_ms(fn, rows):.1f} ms")
     simulate = load_callable(DEFAULT_SIMULATE)
     t0 = time.perf_counter()
     simulate(rows[0]["spec"])

@@ -50,7 +50,7 @@ class PlanColumns:
         """Append one planned row (``run_id, point, suspension, factors`` [, ``replicate, road_seed``])."""
         for k in _KEYS:
             self.cols[k].append(row[k])
-        for c in REPLICATE_COLUMNS + TRIAL_COLUMNS + SAMPLE_COLUMNS:  # integer bookkeeping columns, when the plan has them
+        for c in REPLICATE_COLUMNS + TRIAL_COLUMNS + SAMPLE_COLUMNS:  # integer bookkeeping, when the plan has it
             if c in row:
                 self.replicated.setdefault(c, []).append(row[c])
         factors = row.get("factors") or {}

@@ -37,7 +37,8 @@ def test_clopper_pearson_limits():
 def test_summary_recovers_a_known_normal_and_its_tail():
     rng = np.random.default_rng(5)
     x = rng.normal(0.0, 0.05, 4000)
-    df = _table({"eccentric.geometry.FG_mm": x}, {"kin_max_error_pct": lambda p, v: 3.0 + 10 * v["eccentric.geometry.FG_mm"]})
+    df = _table({"eccentric.geometry.FG_mm": x},
+                {"kin_max_error_pct": lambda p, v: 3.0 + 10 * v["eccentric.geometry.FG_mm"]})
     s = uncertainty_summary(df, limits={"kin_max_error_pct": "<= 3.8"})
     row = s[s["response"] == "kin_max_error_pct"].iloc[0]
     assert row["n"] == 4000 and row["nominal"] == 3.0

@@ -88,11 +88,10 @@ def test_a_draw_outside_the_range_is_an_infeasible_row(tmp_path):
 
 
 def test_the_draws_are_in_the_run_id(tmp_path):
-    one = plan.plan(*_study(tmp_path, f"uncertainty:\n  samples: 4\n  seed: 1\n  inputs: {{{FG}: {{normal: 0.05}}}}\n"))
-    same = plan.plan(*_study(tmp_path, f"uncertainty:\n  samples: 4\n  seed: 1\n  inputs: {{{FG}: {{normal: 0.05}}}}\n",
-                             "same"))
-    other = plan.plan(*_study(tmp_path, f"uncertainty:\n  samples: 4\n  seed: 2\n  inputs: {{{FG}: {{normal: 0.05}}}}\n",
-                              "other"))
+    body = "uncertainty:\n  samples: 4\n  seed: SEED\n  inputs: {" + FG + ": {normal: 0.05}}\n"
+    one = plan.plan(*_study(tmp_path, body.replace("SEED", "1")))
+    same = plan.plan(*_study(tmp_path, body.replace("SEED", "1"), "same"))
+    other = plan.plan(*_study(tmp_path, body.replace("SEED", "2"), "other"))
     assert [r["run_id"] for r in one] == [r["run_id"] for r in same]
     assert one[0]["run_id"] == other[0]["run_id"]  # the nominal row does not depend on the seed
     assert not {r["run_id"] for r in one[1:]} & {r["run_id"] for r in other[1:]}
