@@ -130,6 +130,7 @@ def uncertainty_section(w) -> bool:
     if limits:
         s.append(h.heading("Probability of breaking a limit"))
         s.append(h.table(probability_table(summary, labels, limits)))
+        s.append(h.para(resolution_note(n), "note"))
     s.append(h.heading("Scatter of the responses"))
     w.figure(s, "tolerance_ecdf", ecdf_plot, runs, responses, limits, labels)
     s.append(h.table(scatter_table(summary, labels)))
@@ -137,6 +138,17 @@ def uncertainty_section(w) -> bool:
     _contributions(w, s, runs, responses, inputs, labels)
     _paired(s, runs, responses, labels)
     return True
+
+
+def resolution_note(n: int, confidence: float = 0.95) -> str:
+    """What ``n`` draws can show: the upper bound when none breaks, and the draws that would show 1 %."""
+    if n < 1:
+        return ""
+    alpha = (1 - confidence) / 2
+    upper = 1 - alpha ** (1 / n)
+    needed = math.ceil(math.log(alpha) / math.log(0.99))
+    return (f"With {n} draws and none broken, the probability is below {100 * upper:.2f} % (95 %); showing "
+            f"it below 1 % takes at least {needed} draws without a break (uncertainty.samples).")
 
 
 def _dist(spec) -> str:

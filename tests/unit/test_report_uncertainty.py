@@ -56,3 +56,5 @@ def test_the_tolerance_section(tmp_path):
     assert re.search(rf"{100 * broken / 64:.2f} % \[", html)
     assert "FG (eccentricity) ± 0.2 mm" in html  # the width factor labelled for people, with its unit
     assert "draw by draw" in html  # the paired comparison of the two widths
+    # 64 draws, none broken: below 1 - 0.025^(1/64) = 5.60 %; 1 % needs ln 0.025 / ln 0.99 -> 368 draws
+    assert "below 5.60 % (95 %)" in html and "at least 368 draws" in html
