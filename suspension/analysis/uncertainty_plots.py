@@ -52,8 +52,9 @@ def ecdf_plot(runs: pd.DataFrame, responses: list, limits: list, labels: dict, p
             ax.step(x, np.arange(1, x.size + 1) / x.size, where="post", color=colours[j % 10], lw=1.3,
                     label=text)
             nominal = pd.to_numeric(g.loc[g[SAMPLE] < 0, r], errors="coerce").dropna()
-            if len(nominal):
-                ax.plot([nominal.iloc[0]], [0.5], "o", color=colours[j % 10], ms=5, mfc="white")
+            if len(nominal):  # on its own curve: the share of the draws at or below the nominal value
+                x0 = float(nominal.iloc[0])
+                ax.plot([x0], [float((x <= x0).mean())], "o", color=colours[j % 10], ms=5, mfc="white")
         for lim in (x for x in limits if x.response == r):
             ax.axvline(lim.bound, color="crimson", lw=1.2, ls="--")
             lo, hi = ax.get_xlim()
