@@ -232,7 +232,9 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
 
     Writes ``spec.json``, ``metrics.csv`` and ``timeseries.parquet`` into
     ``out`` (default ``results/NAME/rerun/RUN_ID/``). A failure raises with
-    its whole traceback: that is the point of a rerun.
+    its whole traceback: that is the point of a rerun. A row of a
+    kinetostatic-only study (``outputs: {multibody: false}``, as its manifest
+    says) is repeated with the kinetostatics, as it ran.
 
     >>> import suspension as s
     >>> r = s.open_results("leyni")
@@ -259,7 +261,14 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     folder = Path(out) if out else store.root / "rerun" / full_id
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "spec.json").write_text(json.dumps(spec, indent=2))
-    result = load_callable(DEFAULT_SIMULATE)(spec)
+    # A kinetostatic-only study's rows (outputs.multibody: false) are repeated as they ran: no Exudyn run.
+    outputs = ((store.manifest() or {}).get("resolved_study") or {}).get("outputs") or {}
+    if outputs.get("multibody", True) is False:
+        from ..study.kinetostatic_run import simulate as kinetostatic_simulate
+
+        result = kinetostatic_simulate(spec)
+    else:
+        result = load_callable(DEFAULT_SIMULATE)(spec)
     again = Run(spec["suspension"], spec, result)
     again.result["stored"] = record
     again.result["folder"] = str(folder)

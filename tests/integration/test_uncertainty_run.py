@@ -59,6 +59,11 @@ def test_draws_run_once_and_more_samples_run_only_the_new_ones(tmp_path):
     params.update({FG: row[FG], "eccentric.geometry.omega_deg": row["eccentric.geometry.omega_deg"]})
     params = {k.partition(".")[2] if k.startswith("eccentric.") else k: v for k, v in params.items()}
     assert row["safety_factor_worst"] == pytest.approx(worst_safety_factor(params), rel=1e-12)
+    # a rerun of the row repeats the kinetostatic run, not a multibody one
+    import suspension as s
+
+    again = s.rerun("tol", row["run_id"], results=tmp_path / "results")
+    assert again.result["metrics"]["safety_factor_worst"] == pytest.approx(row["safety_factor_worst"], rel=1e-12)
     bad = runs[runs["eccentric.geometry.omega_deg"] >= 180]
     assert (bad["status"] == "infeasible").all() and bad["error"].str.contains("must be < 180").all()
 
