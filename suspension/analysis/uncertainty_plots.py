@@ -52,15 +52,16 @@ def ecdf_plot(runs: pd.DataFrame, responses: list, limits: list, labels: dict, p
             ax.step(x, np.arange(1, x.size + 1) / x.size, where="post", color=colours[j % 10], lw=1.3,
                     label=text)
             nominal = pd.to_numeric(g.loc[g[SAMPLE] < 0, r], errors="coerce").dropna()
-            if len(nominal):
-                ax.plot([nominal.iloc[0]], [0.5], "o", color=colours[j % 10], ms=5, mfc="white")
+            if len(nominal):  # on its own curve: the share of the draws at or below the nominal value
+                x0 = float(nominal.iloc[0])
+                ax.plot([x0], [float((x <= x0).mean())], "o", color=colours[j % 10], ms=5, mfc="white")
         for lim in (x for x in limits if x.response == r):
             ax.axvline(lim.bound, color="crimson", lw=1.2, ls="--")
             lo, hi = ax.get_xlim()
             ax.axvspan(lim.bound, max(hi, lim.bound), color="crimson", alpha=0.07) if lim.op == "<=" else \
                 ax.axvspan(min(lo, lim.bound), lim.bound, color="crimson", alpha=0.07)
             ax.set_xlim(lo, hi)
-            ax.text(lim.bound, 0.02, f" limit {lim.op} {lim.bound:g}", color="crimson", fontsize=7)
+            ax.text(lim.bound, 0.96, f" limit {lim.op} {lim.bound:g}", color="crimson", fontsize=7, va="top")
         ax.set_xlabel(names.label(r), fontsize=8)
         ax.set_ylabel(names.label("ecdf_share"), fontsize=8)
         ax.set_ylim(0, 1.02)

@@ -125,12 +125,16 @@ class Validation:
     design: list[dict[str, Any]]  # the points as planned, by value
     #: An optimisation's trial budget and problem, one line each (first: the summary); [] for a design.
     budget: list[str] = field(default_factory=list)
+    #: A tolerance study's draws per point (its ``uncertainty.samples``), else None.
+    draws: int | None = None
 
     @property
     def line(self) -> str:
         if self.budget:
             return self.budget[0]
         reps = f"{self.replicates} replicates (road seeds) x " if self.replicates else ""
+        if self.draws:
+            reps = f"({self.draws} draws + the nominal) x "
         known = f", {self.known} known infeasible or unresolvable" if self.known else ""
         return (f"{self.file}: valid; {self.method}, {len(self.points)} points x {reps}{len(self.suspensions)} "
                 f"suspensions ({', '.join(self.suspensions)}) = {self.rows} rows, {self.runs} distinct runs"
@@ -165,6 +169,7 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
     return Validation(
         file=str(spec.file), method=design.get("method", "full_factorial") if design else "single point",
         replicates=design.get("replicates"), suspensions=list(spec.members),
+        draws=(spec.uncertainty or {}).get("samples") if isinstance(spec.uncertainty, dict) else None,
         points=pd.DataFrame(points, columns=list(dict.fromkeys(k for p in points for k in p))),
         rows=len(rows), runs=len(ids), known=len({r["run_id"] for r in rows if r["status"]}),
         stored=len(ids & store.stored_ids()), design=points)
@@ -229,7 +234,9 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
 
     Writes ``spec.json``, ``metrics.csv`` and ``timeseries.parquet`` into
     ``out`` (default ``results/NAME/rerun/RUN_ID/``). A failure raises with
-    its whole traceback: that is the point of a rerun.
+    its whole traceback: that is the point of a rerun. A row of a
+    kinetostatic-only study (``outputs: {multibody: false}``, as its manifest
+    says) is repeated with the kinetostatics, as it ran.
 
     >>> import suspension as s
     >>> r = s.open_results("leyni")
@@ -260,7 +267,14 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     for name in ("spec.json", "metrics.csv", "timeseries.parquet", "signals.png"):
         check_target(folder / name)  # before the run: no symlink, device or store file on the way
     write_file(folder / "spec.json", json.dumps(spec, indent=2).encode())
-    result = load_callable(DEFAULT_SIMULATE)(spec)
+    # A kinetostatic-only study's rows (outputs.multibody: false) are repeated as they ran: no Exudyn run.
+    outputs = ((store.manifest() or {}).get("resolved_study") or {}).get("outputs") or {}
+    if outputs.get("multibody", True) is False:
+        from ..study.kinetostatic_run import simulate as kinetostatic_simulate
+
+        result = kinetostatic_simulate(spec)
+    else:
+        result = load_callable(DEFAULT_SIMULATE)(spec)
     again = Run(spec["suspension"], spec, result)
     again.result["stored"] = record
     again.result["folder"] = str(folder)

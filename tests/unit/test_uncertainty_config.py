@@ -45,6 +45,17 @@ EXPECTED = {
     "too_many_runs.yaml": [
         ":5: uncertainty.samples: makes 130 runs (1 points x 65 samples, the nominal one included, x 2 "
         "suspensions); execution.max_runs is 100"],
+    "with_replicates.yaml": [
+        ":5: uncertainty: design.replicates and uncertainty: not both (each sample would need its own roads)",
+        ":9: uncertainty.inputs.scenario.road.kind: must be a number-valued key (scatter moves numbers)",
+        ":10: uncertainty.inputs.scenario.speed_kph: unknown parameter; did you mean 'speed_kmh'?",
+        ":11: uncertainty.limits: must be a mapping of response -> \"<= X\" or \">= X\""],
+    "with_optimize.yaml": [
+        ":3: outputs.multibody: an optimisation runs the multibody model for its objectives: drop outputs.multibody",
+        ":9: uncertainty: an optimize: study cannot have an uncertainty block (yet): evaluate the chosen designs in "
+        "a study with design: rows",
+        ":12: uncertainty.inputs: must be a non-empty mapping of <suspension>.<key> -> {normal: SD} | "
+        "{uniform: HALF_WIDTH} (or normal_pct, uniform_pct)"],
 }
 
 
@@ -61,3 +72,13 @@ def test_bad_uncertainty_messages(name, capsys, tmp_path, monkeypatch):
     assert err.splitlines() == [f"{BAD / name}{line}" for line in EXPECTED[name]]
     assert "Traceback" not in err
     assert not any(tmp_path.iterdir()), "nothing written for a bad study"
+
+
+def test_the_shipped_tolerance_study_is_valid():
+    from suspension.study import design_check, uncertainty
+
+    study, points = design_check.load("eccentric_tolerances")
+    u = uncertainty.require(study)
+    assert len(points) == 6 and u.samples == 256 and len(u.inputs) == 6
+    assert [x.text for x in u.limits] == ["kin_max_error_pct <= 3.8", "safety_factor_worst >= 3"]
+    assert study.outputs["multibody"] is False
