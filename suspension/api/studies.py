@@ -95,7 +95,7 @@ def next_steps(study: str, results: Results) -> list[str]:
     from ..analysis.compare import compare as compare_runs
 
     lines = []
-    runs = results.runs
+    runs = results.points  # every (point, suspension) row: compare matches the reference's row at each point
     if runs is not None and "point" in runs and runs["point"].nunique() == 1 and runs["suspension"].nunique() > 1:
         cmp = compare_runs(runs, metrics=[m for m in HEADLINE if m in runs])
         for other, rows in (cmp.groupby("suspension", sort=False) if not cmp.empty else ()):
