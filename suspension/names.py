@@ -187,6 +187,9 @@ OTHER: dict[str, Quantity] = {
     "acc_psd": Quantity("Acceleration PSD", "(m/s²)²/Hz"),
     "wk_gain": Quantity("ISO 2631-1 Wk gain (dashed)", ""),
     "delta_paired_pct": Quantity("Δ % vs the reference, paired (95 % CI)", "%"),
+    # An optimisation's history (analysis.report_optimisation).
+    "trial": Quantity("Trial", ""),
+    "hypervolume_pct_of_final": Quantity("Hypervolume", "% of final"),
     # Tolerance studies (analysis.uncertainty_plots).
     "ecdf_share": Quantity("Share of the draws at or below", ""),
     "first_order_index": Quantity("Share of the variance the tolerance explains alone (first-order index)", ""),

@@ -67,7 +67,11 @@ def drive_plot(used: pd.DataFrame, ride: list[str], path) -> str:
         ax.grid(True, alpha=0.3)
         if i == 0:
             ax.legend(fontsize=8)
-    fig.suptitle("Ride responses against the anti-squat at sag (dashed: 100 %)", fontsize=10.5)
+    import textwrap
+
+    # wrapped to the figure's width (about 11 characters an inch at this size), never clipped
+    fig.suptitle(textwrap.fill("Ride responses against the anti-squat at sag (dashed: 100 %)", int(11 * 4.4 * cols)),
+                 fontsize=10.5)
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     return str(path)

@@ -29,11 +29,16 @@ from ..out_files import write_figure
 HISTORY = "optimization.json"
 
 
+def delta_label(column: str) -> str:
+    """The axis label of an objective taken as Δ % against the reference."""
+    return f"{names.name(column)}, change vs reference [%]"
+
+
 def axis_label(objective: dict) -> str:
     """A person's label for an objective: name and unit (or % for a Δ)."""
     col = objective["column"]
     if objective["delta"]:
-        return f"{names.name(col)}, change vs reference [%]"
+        return delta_label(col)
     return names.label(col)
 
 
@@ -107,12 +112,12 @@ def _history_plot(values, feasible, hv, history, path) -> None:
         best = v.where(feas)
         best = (best.cummin() if o["direction"] == "min" else best.cummax()).ffill()  # held over infeasible trials
         ax.plot(best.index, best, color="tab:red", label="best feasible so far")
-        ax.set(xlabel="trial", ylabel=axis_label(o))
+        ax.set(xlabel=names.label("trial"), ylabel=axis_label(o))
         ax.legend(fontsize=7)
     if hv is not None:
         ax = fig.add_subplot(1, n, n)
         ax.plot(hv.index, hv / hv.iloc[-1] * 100 if len(hv) and hv.iloc[-1] > 0 else hv, color="tab:green")
-        ax.set(xlabel="trial", ylabel="hypervolume [% of final]")
+        ax.set(xlabel=names.label("trial"), ylabel=names.label("hypervolume_pct_of_final"))
     fig.tight_layout()
     write_figure(fig, path, 90)
 
@@ -155,7 +160,7 @@ def _best_plot(curves, ts, chosen: dict, path) -> bool:
                 c = curves[(curves["run_id"] == run_id) & (curves["quantity"] == "wheel_load_N")]
                 c = c.drop_duplicates("wt_mm")
                 ax.plot(c["wt_mm"], c["value"], label=label, **style)
-                ax.set(xlabel="wheel travel WT [mm]", ylabel="wheel load WL [N]")
+                ax.set(xlabel=names.label("wt_mm"), ylabel=names.label("wheel_load_N"))
             else:
                 s = ts[(ts["run_id"] == run_id) & (ts["signal"] == panel)]
                 if window is not None:

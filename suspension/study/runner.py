@@ -277,7 +277,12 @@ def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
     then an infeasible geometry makes the row infeasible, as it always did.
     """
     if "curve" not in record and record["status"] != "infeasible" and blob is not None:
-        pre = worker_prepass.run(spec_codec.decode(spec_codec.wire(blob, store.part_text)))
+        try:
+            pre = worker_prepass.run(spec_codec.decode(spec_codec.wire(blob, store.part_text)))
+        except Exception as err:  # noqa: BLE001 -- one geometry's numbers: its run's row, never the study's end
+            if record["status"] == "ok":
+                record["status"], record["error"] = "failed", f"pre-pass: {type(err).__name__}: {err}"[:300]
+            return {}
         if pre["reason"] is not None:
             record["status"], record["error"], record["wall_s"] = "infeasible", pre["reason"], 0.0
         record["curve"], record["wheel"] = pre["curve"], pre["wheel"]

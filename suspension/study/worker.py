@@ -125,7 +125,7 @@ def execute(task: Task) -> RunRecord:
                 return base_record(task, "infeasible", pre["reason"])
             extra = {"curve": pre["curve"], "wheel": pre["wheel"]}
     except Exception as err:  # noqa: BLE001 -- as a run's failure below
-        return base_record(task, "failed", _error_text(err))
+        return base_record(task, "failed", f"pre-pass: {_error_text(err)}")
     start = time.perf_counter()
     try:
         simulate = load_callable(task.get("simulate") or DEFAULT_SIMULATE)

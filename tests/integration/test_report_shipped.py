@@ -108,7 +108,9 @@ def _allowed(root: Path, studies) -> set[str]:
     cols = set(METRIC_NAMES) | set(names.RESULTS) | set(names.SIGNALS) | set(names.CURVES) | set(names.OTHER)
     for name in studies:
         cols |= set(pd.read_parquet(root / name / "runs.parquet").columns)
-    return {names.label(c) for c in cols}
+    from suspension.analysis.report_optimisation import delta_label
+
+    return {names.label(c) for c in cols} | {delta_label(c) for c in cols}
 
 
 def test_every_shipped_study_has_a_report_with_figures(shipped_reports):
@@ -140,8 +142,12 @@ def test_comparison_comes_first_when_a_study_has_two_suspensions(shipped_reports
     pages, _, root, _ = shipped_reports
     for name in pages:
         html = Path(pages[name]).read_text()
-        two = pd.read_parquet(root / name / "runs.parquet")["suspension"].nunique() > 1
+        runs = pd.read_parquet(root / name / "runs.parquet")
+        two = runs["suspension"].nunique() > 1
         first = html.index("<section")
+        if "trial" in runs:  # an optimisation compares its best designs with the reference in its own sections
+            assert not html[first:].startswith('<section id="suspensions_compared"'), name
+            continue
         assert (html[first:].startswith('<section id="suspensions_compared"')) == two, name
         if two:
             assert "Δ %" in html and "compare_point" not in html  # embedded, not a file reference

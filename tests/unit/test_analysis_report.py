@@ -279,7 +279,8 @@ def _drawn(monkeypatch):
     saved, original = {}, Figure.savefig
 
     def keep(fig, path, *args, **kwargs):
-        saved[Path(str(path)).name] = fig
+        # Figures are saved to memory, then written by out_files: the buffer's name is the file's.
+        saved[Path(str(getattr(path, "name", path))).name] = fig
         return original(fig, path, *args, **kwargs)
     monkeypatch.setattr(Figure, "savefig", keep)
     return saved
