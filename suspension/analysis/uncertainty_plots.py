@@ -71,8 +71,11 @@ def ecdf_plot(runs: pd.DataFrame, responses: list, limits: list, labels: dict, p
             ax.legend(fontsize=7, loc="lower right")
     shown = min(len(labels), MAX_LINES)
     more = f" (first {shown} of {len(labels)} groups)" if len(labels) > shown else ""
-    fig.suptitle("Scatter of each response over the draws" + more + "; o: the nominal design; "
-                 "shaded: beyond the limit", fontsize=10)
+    import textwrap
+
+    # wrapped to the figure's width (about 11 characters an inch at this size), never clipped
+    fig.suptitle(textwrap.fill("Scatter of each response over the draws" + more + "; o: the nominal design; "
+                               "shaded: beyond the limit", int(11 * 6.2 * cols)), fontsize=10)
     fig.tight_layout()
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=90)
