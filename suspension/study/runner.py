@@ -17,7 +17,7 @@ import socket
 import sys
 import time
 from pathlib import Path
-from typing import Iterable
+from typing import Generator, Iterable
 
 from ..errors import UsageError
 from ..safe_io import check_name
@@ -158,7 +158,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
             pool.start(simulate, todo)
         inflight: dict = {}  # the stored spec of each run handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
-        results = pool.run(tasks) if todo else iter(())
+        results: Generator[RunRecord, None, None] = pool.run(tasks) if todo else _no_records()
         for record in results:
             if record["status"] == "refused":
                 refused = record["error"]
@@ -250,6 +250,10 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
 
+def _no_records() -> Generator[RunRecord, None, None]:
+    yield from ()
+
+
 def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
     """Store a returned run's curves; its wheel columns (for :meth:`_Batch.add`).
 
@@ -261,7 +265,7 @@ def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
     if "curve" not in record and record["status"] != "infeasible" and blob is not None:
         pre = worker_prepass.run(spec_codec.decode(spec_codec.wire(blob, store.part_text)))
         if pre["reason"] is not None:
-            record.update(status="infeasible", error=pre["reason"], wall_s=0.0)
+            record["status"], record["error"], record["wall_s"] = "infeasible", pre["reason"], 0.0
         record["curve"], record["wheel"] = pre["curve"], pre["wheel"]
     curve = record.pop("curve", None)
     if curve is not None:

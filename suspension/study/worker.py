@@ -114,7 +114,7 @@ def execute(task: Task) -> RunRecord:
         return base_record(task, "refused", f"{socket.gethostname()}: {why}")
     from ..errors import InfeasibleError
 
-    extra: dict = {}
+    pre = None
     try:
         spec = task["spec"] if "spec" in task else spec_codec.decode(task["spec_blob"])
         if task.get("prepass"):
@@ -123,7 +123,6 @@ def execute(task: Task) -> RunRecord:
             pre = worker_prepass.run(spec)
             if pre["reason"] is not None:
                 return base_record(task, "infeasible", pre["reason"])
-            extra = {"curve": pre["curve"], "wheel": pre["wheel"]}
     except Exception as err:  # noqa: BLE001 -- as a run's failure below
         return base_record(task, "failed", _error_text(err))
     start = time.perf_counter()
@@ -131,11 +130,10 @@ def execute(task: Task) -> RunRecord:
         simulate = load_callable(task.get("simulate") or DEFAULT_SIMULATE)
         out = simulate(spec)
     except InfeasibleError as err:
-        return {**base_record(task, "infeasible", err.reason, time.perf_counter() - start), **extra}
+        return _with_prepass(base_record(task, "infeasible", err.reason, time.perf_counter() - start), pre)
     except Exception as err:  # a run's failure is data, not a crash of the study
-        return {**base_record(task, "failed", _error_text(err), time.perf_counter() - start), **extra}
-    record = base_record(task, "ok", "", time.perf_counter() - start)
-    record.update(extra)
+        return _with_prepass(base_record(task, "failed", _error_text(err), time.perf_counter() - start), pre)
+    record = _with_prepass(base_record(task, "ok", "", time.perf_counter() - start), pre)
     record["metrics"] = {str(k): _plain_float(v) for k, v in (out.get("metrics") or {}).items()}
     record["static"] = {str(k): _plain_float(v) for k, v in (out.get("static") or {}).items()
                         if isinstance(v, (int, float, np.floating, np.integer))}
@@ -144,6 +142,13 @@ def execute(task: Task) -> RunRecord:
     if task.get("spectra") and "t_s" in (out.get("signals") or {}):
         # In the worker: only ~200 PSD rows per signal cross back, not the time series.
         record["spectra"] = acceleration_psd(out["signals"])
+    return record
+
+
+def _with_prepass(record: RunRecord, pre: dict | None) -> RunRecord:
+    """``record`` with the pre-pass's curve and wheel columns, if it ran."""
+    if pre is not None:
+        record["curve"], record["wheel"] = pre["curve"], pre["wheel"]
     return record
 
 

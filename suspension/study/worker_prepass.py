@@ -17,7 +17,7 @@ the check's solve instead of its own.
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Mapping, cast
 
 from ..value_keys import value_key
 from . import curve_records, wheel_columns
@@ -42,7 +42,7 @@ def judged(params: dict) -> tuple[str | None, dict | None]:
     return hit
 
 
-def run(spec: dict) -> dict[str, Any]:
+def run(spec: Mapping[str, Any]) -> dict[str, Any]:
     """The pre-pass of one run spec: ``reason`` (why it cannot move, or None), ``curve`` and ``wheel``.
 
     ``curve`` is the stored form (None when infeasible or not finite) and
@@ -51,4 +51,4 @@ def run(spec: dict) -> dict[str, Any]:
     reason, curve = judged(spec["params"])
     if reason is not None:
         return {"reason": reason, "curve": None, "wheel": {}}
-    return {"reason": None, "curve": curve, "wheel": _wheel.of(spec)}
+    return {"reason": None, "curve": curve, "wheel": _wheel.of(cast(dict, spec))}
