@@ -1,7 +1,8 @@
 """Progress of a study on stderr: a bar on a terminal, plain lines in a log.
 
 Both show finished/total, failures and an ETA. Plain lines are throttled (every
-10 % or 10 s, whichever comes first) so that a nightly log stays readable.
+10 % or 10 s, whichever comes first) so that a nightly log stays readable; the
+first finished run always gets one, so that a log shows an ETA within seconds.
 """
 from __future__ import annotations
 
@@ -42,8 +43,9 @@ class Progress:
             return
         now = time.monotonic()
         pct = 100 * self.done // self.total
-        if self.done == self.total or pct >= self._last_pct + 10 or now - self._last_line >= _PLAIN_EVERY_S:
-            self._last_line, self._last_pct = now, pct
+        if (self.done in (1, self.total) or pct >= self._last_pct + 10
+                or now - self._last_line >= _PLAIN_EVERY_S):
+            self._last_line, self._last_pct = now, pct - pct % 10  # the next line at the next 10 % mark
             print(self.line(), file=self.stream, flush=True)
 
     def line(self) -> str:

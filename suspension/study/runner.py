@@ -34,6 +34,8 @@ from .worker import RunRecord, Task, base_record
 RETRYABLE = frozenset({"failed", "timeout"})
 #: Commit the records in hand when the last commit is this old (s) or this many wait.
 BATCH_S, BATCH_RUNS = 0.2, 256
+#: While planning, a line this often (s): the first output of a large study comes within it.
+PLANNING_LINE_S = 1.0
 #: Part of the tables' fingerprint: bump when the table layout changes.
 TABLES_FORMAT = 1
 
@@ -132,8 +134,13 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         wheel = wheel_columns.Cache()
         kits: dict = {}  # each kit's stored texts (_spooled)
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
+        said = time.monotonic()
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
+                if time.monotonic() - said >= PLANNING_LINE_S:  # a large plan takes seconds: say so
+                    said = time.monotonic()
+                    print(f"{study.name}: planning, {i} rows planned, {todo} to run, "
+                          f"{said - t0:.0f} s elapsed", file=stream, flush=True)
                 plan.add(row)
                 rid = row["run_id"]
                 if rid in seen:

@@ -205,3 +205,14 @@ def test_wheel_columns_and_the_resolved_k_are_in_the_table(tmp_path):
         assert ecc.loc[("none", 1.0), col] < ref[col]
     for col in ("wheel_rate_sag_N_per_mm", "body_freq_hz", "wheel_hop_freq_hz", "unsprung_mass_eff_kg"):
         assert frame[col].notna().all() and (frame[col] > 0).all()
+
+
+def test_a_long_plan_says_so_and_the_first_run_gives_an_eta(tmp_path, monkeypatch):
+    monkeypatch.setattr(runner, "PLANNING_LINE_S", 0.0)  # every row's planning "takes long"
+    out = io.StringIO()
+    runner.run(study(tmp_path, SPEEDS.replace("SPEEDS", "[30, 40]")), results_dir=tmp_path / "res",
+               _simulate=fake.TARGET, stream=out, executor="serial")
+    lines = out.getvalue().splitlines()
+    assert lines[0].startswith("s: planning, 0 rows planned, 0 to run") and "s: planning, 1 rows planned" in lines[1]
+    first_run = next(line for line in lines if " runs, " in line)
+    assert first_run.startswith("s: 1/4 runs, 0 failed") and "ETA ?" not in first_run
