@@ -11,7 +11,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-SECTIONS = ["kinetostatics", "fit", "multibody", "tail_step", "study", "scale", "optimize"]
+SECTIONS = ["kinetostatics", "fit", "multibody", "tail_step", "study", "scale", "optimize", "geometry"]
 
 
 def main() -> int:

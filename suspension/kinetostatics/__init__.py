@@ -165,7 +165,7 @@ def _sag_and_rate(params: dict, tol_rel: float) -> tuple[float, float]:
 
 
 def forget() -> None:
-    """Forget every remembered sag and coarse curve (tests, benchmarks of a first solve)."""
+    """Forget every remembered sag and coarse curve (tests, benchmarks of a first solve; see also masses.forget)."""
     _SAGS.clear()
     eccentric.forget()
 

@@ -78,12 +78,13 @@ def low_speed_slopes_N_s_per_m(velocity_m_per_s, force_N) -> tuple[float, float]
 
 def at_sag(params: dict) -> tuple[float, KinematicSolution]:
     """(sag WT in mm, ``solve`` at the sag) of a suspension; InfeasibleError without a sag."""
-    from . import sag_mm, solve
+    from . import sag_mm, solve, travel_span_mm
 
     sag = sag_mm(params)
     if not math.isfinite(sag):
         raise InfeasibleError("no static sag within the travel (the full travel does not carry the static load)")
-    return sag, solve(params, [sag])
+    # Finite: the sag's solve over the whole travel closed, so the sag's own solve follows its coarse curve.
+    return sag, solve(params, [sag], span_mm=travel_span_mm(params))
 
 
 def lever_ratio_at_sag(params: dict) -> tuple[float, float]:

@@ -20,7 +20,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..value_keys import value_key
 from . import positions
+
+#: Link tables remembered per process (:func:`link_properties`).
+MEMO_LINKS = 1024
+_LINKS: dict = {}
 from .sections import LINKS, Section, material, section
 
 # Joint points of each link (names of solve's points; "O" is the pivot at the origin).
@@ -81,7 +86,28 @@ def _swingarm(params: dict, pts: dict):
 
 
 def link_properties(params: dict) -> dict:
-    """{link: {mass_kg, cg_mm (x, y), inertia_kg_m2, points_mm {joint: (x, y)}, source}} at WT = 0."""
+    """{link: {mass_kg, cg_mm (x, y), inertia_kg_m2, points_mm {joint: (x, y)}, source}} at WT = 0.
+
+    Remembered by value per process (the study pre-pass's wheel columns and the
+    run's model ask for one geometry's table); each call gets its own copy, link
+    by link (every value below is a float, str or tuple).
+    """
+    key = value_key(params)
+    if key is None:
+        return _link_properties(params)
+    if key not in _LINKS:
+        if len(_LINKS) >= MEMO_LINKS:
+            _LINKS.clear()
+        _LINKS[key] = _link_properties(params)
+    return {name: {**link, "points_mm": dict(link["points_mm"])} for name, link in _LINKS[key].items()}
+
+
+def forget() -> None:
+    """Forget the remembered link tables (tests)."""
+    _LINKS.clear()
+
+
+def _link_properties(params: dict) -> dict:
     pts = _points_extended(params)
     rho = material(params).density_kg_per_m3
     out = {}

@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from . import positions, statics
+from . import positions, statics, travel_span_mm
 from .damper import at_sag, effective_curve, low_speed_slopes_N_s_per_m
 from .masses import SHOCK_LOWER_SHARE, link_properties
 
@@ -73,7 +73,8 @@ def _frames(pts: dict, body: dict, i: int) -> tuple[np.ndarray, np.ndarray, floa
     return pts[body["anchor"]][i], u, math.atan2(u[1], u[0])
 
 
-def kinetic_energy_J(params: dict, wt_mm: float, wt_rate_m_per_s: float = 1.0) -> tuple[float, float]:
+def kinetic_energy_J(params: dict, wt_mm: float, wt_rate_m_per_s: float = 1.0,
+                     span_mm: tuple[float, float] | None = None) -> tuple[float, float]:
     """(T, v_B): kinetic energy of the moving parts and axle speed when WT changes at ``wt_rate_m_per_s``.
 
     Parameters
@@ -84,13 +85,15 @@ def kinetic_energy_J(params: dict, wt_mm: float, wt_rate_m_per_s: float = 1.0) -
         Wheel travel of the configuration (mm).
     wt_rate_m_per_s : float
         dWT/dt; T scales with its square, v_B with it.
+    span_mm : tuple of float, optional
+        ``kinetostatics.positions``'s: the travel span for a geometry known to close over it.
 
     Returns
     -------
     tuple of float
         T in J and v_B (the axle's full speed, along its arc) in m/s.
     """
-    sol = positions(params, np.array([0.0, wt_mm - _H_MM, wt_mm + _H_MM]))
+    sol = positions(params, np.array([0.0, wt_mm - _H_MM, wt_mm + _H_MM]), span_mm)
     pts = {k: np.asarray(v, dtype=float) for k, v in sol["points"].items()}
     pts["O"] = np.zeros((3, 2))
     # d/dt = dWT/dt d/dWT: a point's mm per mm of WT times m/s is m/s; an angle's
@@ -166,7 +169,7 @@ def wheel_quantities(params: dict, damper_curve: dict, tire_rate_N_per_m: float,
                             params.get("damper.scale", 1.0), match_k)
     bump, rebound = (c / lr ** 2 for c in low_speed_slopes_N_s_per_m(curve["velocity_m_per_s"], curve["force_N"]))
     ms = statics.suspension_static_load_N(params) / statics.G_M_PER_S2
-    t, v_b = kinetic_energy_J(params, sag)
+    t, v_b = kinetic_energy_J(params, sag, span_mm=travel_span_mm(params))  # a sag: it closes over its travel
     # The heave coordinate is WO (dWO/dt = 1 m/s here), so the mass the wheel
     # rate and the tire act on is 2T; the axle's arc makes v_B slightly larger
     # (the two masses are < 0.01 % apart at the shipped sags).

@@ -20,6 +20,7 @@ import numpy as np
 
 from .. import kinetostatics
 from ..kinetostatics.feasibility import Feasibility
+from ..kinetostatics import masses
 from ..kinetostatics.masses import link_properties as _link_properties
 from ..value_keys import value_key
 
@@ -136,3 +137,4 @@ def clear() -> None:
     for f in (_feasibility_c, _sag_c, _positions_c, _links_c):
         f.cache_clear()
     kinetostatics.forget()
+    masses.forget()

@@ -73,3 +73,17 @@ def test_template_overrides_win():
 def test_overrides_are_schema_keys():
     t = load_suspension("eccentric", {"links.rod.mass_kg": 0.25})
     assert link_properties(t.params)["rod"]["mass_kg"] == 0.25
+
+
+
+def test_remembered_link_table_is_a_copy_and_the_computed_one():
+    from suspension.kinetostatics import masses
+
+    p = {**load_suspension("eccentric").params, "geometry.FG_mm": 8.77}
+    masses.forget()
+    first = link_properties(p)
+    first["rod"]["mass_kg"] = -1.0
+    first["rod"]["points_mm"]["D"] = (0.0, 0.0)
+    again = link_properties(p)  # remembered
+    masses.forget()
+    assert again == link_properties(p) and again["rod"]["mass_kg"] > 0.0 and again["rod"]["points_mm"]["D"] != (0.0, 0.0)

@@ -39,9 +39,9 @@ design:
 #: 0610a3b1...); since 36cc69b every spec carries solver.tail_step_s, a new default, so every id
 #: changed once, checked against the plain definition by the next test. Issue 24's eccentric
 #: solver (analytic slopes, not complex steps) moved the eccentric's sag and lever ratio in their
-#: last bits (~2e-15 relative), hence the damper.match: wheel factor of the 32 eccentric specs
-#: (1.0787430268294989 -> ...5013 at FG 8.8, 1.077730818305066 -> ...0684 at FG 9.4) and their ids.
-MAIN_IDS_SHA256 = "bc508474de4d02a75a7bd6452f898c69132388356ab9c04cfd0b0326a2b0ef9d"
+#: last bits (~1e-15 relative), hence the damper.match: wheel factor at FG 9.4
+#: (1.077730818305066 -> ...065; at FG 8.8 it is unchanged) and the ids of those 32 rows.
+MAIN_IDS_SHA256 = "6687670a108089ba19bc7b2fb9c4ba41257b6e62846d58aee867acbb435bcc19"
 
 
 def _plain_run_id(spec: dict, simulate=None) -> str:
