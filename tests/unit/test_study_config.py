@@ -117,7 +117,7 @@ def test_validate_reports_the_same(capsys):
 
 
 @pytest.mark.parametrize("name", ["leyni", "spring_rate_speed", "eccentric_geometry_lhs", "speed_sweep",
-                                  "eccentric_sobol", "contact_map"])
+                                  "eccentric_sobol", "contact_map", "eccentric_sobol_10k"])
 def test_shipped_studies_are_valid(name):
     study, points = design_check.load(name)
     assert Path(study.file).resolve() == (folders.shipped("studies") / f"{name}.yaml").resolve()
@@ -130,6 +130,7 @@ def test_shipped_study_sizes():
     assert len(design_check.load("eccentric_geometry_lhs")[1]) >= 64
     assert len(design_check.load("speed_sweep")[1]) == 6
     assert len(design_check.load("eccentric_sobol")[1]) == 16 * (2 * 7 + 2)
+    assert len(design_check.load("eccentric_sobol_10k")[1]) == 1024 * (7 + 2)  # first-order and total only
     assert len(design_check.load("contact_map")[1]) == 9 * 3 + 9 * 2  # ramps x speeds, ramps x +-10 % spring
 
 
