@@ -22,7 +22,8 @@ from suspension.metrics import METRIC_NAMES
 from suspension.study import runner
 from suspension.study.series import run_signals, store_of
 
-STUDIES = sorted(p.stem for p in shipped("studies").glob("*.yaml"))
+#: eccentric_sobol_10k is eccentric_sobol's report at 36 times the runs (9216, minutes here): left out.
+STUDIES = sorted(p.stem for p in shipped("studies").glob("*.yaml") if p.stem != "eccentric_sobol_10k")
 #: The small ones, in the default run (the sampled designs take minutes of matplotlib on 2 cores).
 FAST = ["leyni", "speed_sweep"]
 
