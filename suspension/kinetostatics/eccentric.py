@@ -11,16 +11,19 @@ Convention: E lies omega counter-clockwise from G about F (seen with x forward,
 y up). ``geometry.branch`` picks the assembly closure by the sign of the
 transmission: +1 when the rod's pull on E turns the eccentric counter-clockwise.
 
-How :func:`solve` finds psi (issue 24: ~1 ms a geometry instead of ~7 ms,
-the same answers): a scan of the rod-length residual over 721 angles at coarse
-wheel travels 5 mm apart brackets every closure, the branch's root is followed
-from full extension, and Newton refines every requested travel from the coarse
-curve. The residual, its psi-derivative and the lever's derivatives are written
-out by hand on plain float arrays (``eccentric_loop.Loop``) instead of the point
-dictionaries and complex steps of :func:`points`, which stay as the readable
-definition (and the loop margin's). The scan and the following are unchanged,
-so the verdict on a geometry is the one the 2026-12-22 solver gave
-(``tests/frozen_eccentric_scan.py`` holds that solver; the tests compare).
+How :func:`solve` finds psi (issue 24: a new geometry in a few ms instead of
+~25, the same answers): the rod-length residual bracketed over 721 angles at
+coarse wheel travels 5 mm apart, the branch's root followed from full extension
+(``eccentric_scan``: a window of those angles around the previous root where
+that provably gives the full scan's roots, the full scan otherwise), then
+Newton at every requested travel from a cubic start through the refined coarse
+roots. The residual, its slope and the lever's derivatives are written out on
+plain float arrays (``eccentric_loop``) instead of the point dictionaries and
+complex steps of :func:`points`, which stay as the readable definition (and the
+loop margin's). The coarse curve is remembered per geometry and span
+(:func:`_coarse`), so a geometry's check, sag and start positions scan once.
+The 2026-12-22 solver is kept in ``tests/frozen_eccentric_scan.py``; the tests
+hold the curves within 1e-9 of it and the shipped designs' verdicts equal.
 """
 from __future__ import annotations
 

@@ -1,8 +1,8 @@
 """The kinetostatic numbers a run starts from, computed once per geometry in a process.
 
 Every run asks for the feasibility over the travel, the static sag, the
-positions at the start and the links' masses; for the eccentric that is four
-loop-closure solves (~50 ms beside a ~0.1 s run), and a study's runs, a bench's
+positions at the start and the links' masses; for the eccentric that was four
+loop-closure solves (~25 ms beside a ~30 ms run; a few ms since issue 24), and a study's runs, a bench's
 repetitions and a worker's queue share them whenever only the scenario, the
 solver or the damper changes. Each answer is cached keyed on the *whole*
 parameter dict (every key, exact values), so a different value of any

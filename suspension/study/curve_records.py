@@ -1,4 +1,4 @@
-"""Kinetostatic curves of every run: computed by the driver, stored per run, compacted long.
+"""Kinetostatic curves of every run: computed with its pre-pass, stored per run, compacted long.
 
 ``results/NAME/curves.parquet`` holds, per row of ``runs.parquet``, the curves
 of :func:`suspension.kinetostatics.solve` over the travel in long form
@@ -6,13 +6,13 @@ of :func:`suspension.kinetostatics.solve` over the travel in long form
 number of runs stack in one table and ``analysis.curve_effects`` can average
 them per factor level.
 
-Why the driver and not the worker: a curve is a function of the suspension
-params alone (~8 ms with numpy), not of the dynamic run. Computing it from the
-stored run's params before each compaction means it exists for runs stored
-before curves did (no re-simulation), for runs whose simulation failed or
-timed out (the geometry is still valid), and it keeps this code out of the
-model's hash (the worker never imports it, see ``code_version``), so adding curves changed no
-run_id. Infeasible runs have no curves: their loop does not close over the travel.
+A curve is a function of the suspension params alone (~1 ms with numpy), not
+of the dynamic run. A run's curve comes from the solve that judged its
+geometry, on the worker (:mod:`.worker_prepass`, since issue 24; this module is
+therefore part of the model's hash); the driver computes it from the stored
+params for runs stored before curves existed and for runs whose record came
+back without it (a timeout, a dead worker). Infeasible runs have no curves:
+their loop does not close over the travel.
 
 The grid is coarse on purpose: :data:`STEP_MM` = 2 mm (86 points over 170 mm).
 The curves are smooth (lever ratio and wheel load vary on a scale of tens of

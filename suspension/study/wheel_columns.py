@@ -2,12 +2,13 @@
 
 ``kinetostatics.wheel_referenced.wheel_quantities`` of a run spec (its params,
 the damper curve, the resolved ``damper_match_k`` and the tire's vertical
-stiffness). The driver computes them when it stores a run (while the workers
-simulate the next ones), once per distinct suspension in one invocation, and
-keeps them in the run's record under ``"wheel"``: a re-run reads them back
-with the record and computes nothing. They exist for every row whose spec
-resolved and that is not infeasible (also failed or timed-out runs); a row
-without a static sag gets NaN.
+stiffness). Each run's worker computes them in its pre-pass (:mod:`.worker_prepass`),
+once per distinct suspension in its process, and they are kept in the run's
+record under ``"wheel"``: a re-run reads them back with the record and
+computes nothing (the driver computes them only for a row decided without a
+run, and for a record that came back without them). They exist for every row
+whose spec resolved and that is not infeasible (also failed or timed-out runs);
+a row without a static sag gets NaN.
 """
 from __future__ import annotations
 
