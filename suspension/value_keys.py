@@ -21,7 +21,8 @@ def negative_zero(values) -> bool:
     """Whether a -0.0 is among ``values``."""
     if 0.0 not in values:
         return False
-    return any(is_negative_zero(v) for v in values)
+    # is_negative_zero inlined: a suspension's ~80 params are scanned on every cached kinetostatic call
+    return any(type(v) is float and v == 0.0 and math.copysign(1.0, v) < 0 for v in values)
 
 
 def value_key(value):

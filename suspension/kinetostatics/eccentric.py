@@ -71,6 +71,8 @@ def _coarse_rows(loop: Loop, lo: float, hi: float) -> tuple[np.ndarray, np.ndarr
     # Coarse rows start at full extension so the branch is picked where the template defines it.
     up = np.linspace(0.0, hi, max(2, int(np.ceil(hi / _COARSE_STEP_MM)) + 1))
     down = np.linspace(0.0, lo, max(2, int(np.ceil(-lo / _COARSE_STEP_MM)) + 1))[1:] if lo < 0 else np.empty(0)
+    if hi == 0.0 and not down.size:  # full extension alone (the link table's): two equal rows, one root
+        return up, np.repeat(branch_roots(loop, up[:1]), 2)
     psi_up = branch_roots(loop, up)
     if not down.size:
         return up, psi_up
