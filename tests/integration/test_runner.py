@@ -61,6 +61,11 @@ def test_exception_hang_and_hard_crash_in_the_process_pool(tmp_path):
     assert summary["status_counts"] == {"ok": 6, "failed": 3, "infeasible": 0, "timeout": 1}
     ok = frame[frame["status"] == "ok"]
     assert ok["sag_mm"].notna().all() and frame[frame["status"] != "ok"]["sag_mm"].isna().all()
+    # The pre-pass runs on the workers; a run whose record never came back (timeout, dead
+    # worker) still gets its curves and wheel columns, from the driver.
+    curves = pd.read_parquet(tmp_path / "res" / "s" / "curves.parquet")
+    assert set(curves["run_id"]) == set(frame["run_id"])
+    assert frame["lever_ratio_sag"].notna().all() and frame["wheel_rate_sag_N_per_mm"].notna().all()
 
 
 def test_exception_and_hang_in_serial(tmp_path):
