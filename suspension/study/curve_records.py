@@ -22,6 +22,7 @@ This module is the study layer's (the analysis reads the tables only).
 """
 from __future__ import annotations
 
+import hashlib
 import json
 from typing import Any, Mapping
 
@@ -127,6 +128,12 @@ def curve_of(sol: KinematicSolution | None) -> dict | None:
     if not all(np.all(np.isfinite(v)) for v in out.values()):
         return None
     return {k: v.tolist() for k, v in out.items()}
+
+
+def stored_text(curve: dict) -> tuple[str, str]:
+    """(JSON text, its sha1) of a stored-form curve: what ``Store.write_curves`` stores and keys it by."""
+    text = json.dumps(curve)
+    return text, hashlib.sha1(text.encode()).hexdigest()
 
 
 def geometry_key(params: dict) -> str:

@@ -276,7 +276,7 @@ def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
         record["curve"], record["wheel"] = pre["curve"], pre["wheel"]
     curve = record.pop("curve", None)
     if curve is not None:
-        store.write_curves(record["run_id"], curve)
+        store.write_curve_text(record["run_id"], *curve)
     return record.pop("wheel", {})
 
 

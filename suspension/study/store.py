@@ -201,6 +201,10 @@ class Store:
         _, text, digest = self._curve_text
         self._curves.append((run_id, digest, text))
 
+    def write_curve_text(self, run_id: str, text: str, digest: str) -> None:
+        """:meth:`write_curves` of a curve already in stored form (``curve_records.stored_text``: a worker's)."""
+        self._curves.append((run_id, digest, text))
+
     def flush(self) -> None:
         """Commit curves and spec parts written since the last :meth:`write_many`."""
         if self._curves or self._parts:

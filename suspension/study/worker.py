@@ -70,7 +70,7 @@ class RunRecord(_RecordRequired, total=False):
     spec: RunSpec                   # added by the store
     timeout_s: float | None         # the limit the run ran under (a timeout re-runs when it is raised)
     wheel: dict[str, float]         # wheel-referenced columns at sag (study.wheel_columns), from the pre-pass
-    curve: dict[str, Any] | None    # the kinetostatic curves (.curve_records), from the pre-pass
+    curve: list[str] | None         # the kinetostatic curves' stored text and digest (.worker_prepass)
     _rss_mb: float                  # the worker's memory after the run (process pool), read by the pool
 
 

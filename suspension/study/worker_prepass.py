@@ -29,24 +29,35 @@ _judged: dict = {}
 _wheel = wheel_columns.Cache()
 
 
-def judged(params: dict) -> tuple[str | None, dict | None]:
-    """:func:`.curve_records.judged_curve` of ``params``, remembered by value in this process."""
+def _judged_text(params: dict) -> tuple[str | None, list | None]:
+    reason, curve = curve_records.judged_curve(params)
+    return reason, None if curve is None else list(curve_records.stored_text(curve))
+
+
+def judged(params: dict) -> tuple[str | None, list | None]:
+    """The verdict and the stored curve ``[text, digest]`` of ``params``, remembered by value in this process.
+
+    :func:`.curve_records.judged_curve`, its curve in the text the store keeps
+    (:func:`.curve_records.stored_text`): made once per geometry here, in
+    parallel, instead of once per run in the driver (~0.5 ms each).
+    """
     key = value_key(params)
     if key is None:
-        return curve_records.judged_curve(params)
+        return _judged_text(params)
     hit = _judged.get(key)
     if hit is None:
         if len(_judged) >= MAX_GEOMETRIES:
             _judged.clear()
-        hit = _judged[key] = curve_records.judged_curve(params)
+        hit = _judged[key] = _judged_text(params)
     return hit
 
 
 def run(spec: Mapping[str, Any]) -> dict[str, Any]:
     """The pre-pass of one run spec: ``reason`` (why it cannot move, or None), ``curve`` and ``wheel``.
 
-    ``curve`` is the stored form (None when infeasible or not finite) and
-    ``wheel`` the row's wheel-referenced columns ({} when infeasible).
+    ``curve`` is ``[JSON text, digest]`` of the stored form (None when
+    infeasible or not finite) and ``wheel`` the row's wheel-referenced columns
+    ({} when infeasible).
     """
     reason, curve = judged(spec["params"])
     if reason is not None:

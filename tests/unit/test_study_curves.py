@@ -112,3 +112,14 @@ def test_curve_columns_match_curves_records():
     rows = pd.DataFrame(curves_records("r1", 3, "eccentric", curve), columns=list(COLUMNS))
     cols = pd.DataFrame(curve_columns("r1", 3, "eccentric", curve), columns=list(COLUMNS))
     pd.testing.assert_frame_equal(rows, cols, check_dtype=False)
+
+
+def test_a_workers_curve_text_is_the_one_the_store_makes(tmp_path):
+    """The pre-pass sends the curve as stored text and digest (study.worker_prepass): the store's own."""
+    curve = curves.judged_curve(load_suspension("eccentric").params)[1]
+    store = Store(tmp_path / "s")
+    store.write_curves("a", curve)
+    store.write_curve_text("b", *curves.stored_text(curve))
+    store.flush()
+    digests = store.index.curve_digests()
+    assert digests["a"] == digests["b"] and store.read_curves("b") == curve
