@@ -63,8 +63,8 @@ def combine(parts) -> tuple[float, np.ndarray, float]:
     return m, cg, inertia
 
 
-def _points_extended(params: dict) -> dict:
-    sol = positions(params, [0.0])
+def _points_extended(params: dict, span_mm) -> dict:
+    sol = positions(params, [0.0], span_mm)
     pts = {k: np.asarray(v[0], float) for k, v in sol["points"].items()}
     pts["O"] = np.zeros(2)
     return pts
@@ -85,20 +85,24 @@ def _swingarm(params: dict, pts: dict):
     return params["masses.swingarm_kg"], cg, params["masses.swingarm_inertia_kg_m2"]
 
 
-def link_properties(params: dict) -> dict:
+def link_properties(params: dict, span_mm: tuple[float, float] | None = None) -> dict:
     """{link: {mass_kg, cg_mm (x, y), inertia_kg_m2, points_mm {joint: (x, y)}, source}} at WT = 0.
 
-    Remembered by value per process (the study pre-pass's wheel columns and the
-    run's model ask for one geometry's table); each call gets its own copy, link
-    by link (every value below is a float, str or tuple).
+    ``span_mm``: as ``kinetostatics.positions``'s (the travel span for a
+    geometry known to close over it: the run's model and the wheel columns
+    pass it, so the table comes from the travel's coarse curve, not a scan of
+    its own). Remembered by value per process (the study pre-pass's wheel
+    columns and the run's model ask for one geometry's table); each call gets
+    its own copy, link by link (every value below is a float, str or tuple).
     """
     key = value_key(params)
     if key is None:
-        return _link_properties(params)
+        return _link_properties(params, span_mm)
+    key = (key, span_mm)
     if key not in _LINKS:
         if len(_LINKS) >= MEMO_LINKS:
             _LINKS.clear()
-        _LINKS[key] = _link_properties(params)
+        _LINKS[key] = _link_properties(params, span_mm)
     return {name: {**link, "points_mm": dict(link["points_mm"])} for name, link in _LINKS[key].items()}
 
 
@@ -107,8 +111,8 @@ def forget() -> None:
     _LINKS.clear()
 
 
-def _link_properties(params: dict) -> dict:
-    pts = _points_extended(params)
+def _link_properties(params: dict, span_mm) -> dict:
+    pts = _points_extended(params, span_mm)
     rho = material(params).density_kg_per_m3
     out = {}
     for link in LINKS[params["kind"]]:

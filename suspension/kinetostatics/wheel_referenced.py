@@ -39,7 +39,7 @@ COLUMNS = ("sag_kin_mm", "lever_ratio_sag", "wheel_rate_sag_N_per_mm", "damping_
 _H_MM = 1e-2
 
 
-def _bodies(params: dict) -> list[dict]:
+def _bodies(params: dict, span_mm: tuple[float, float] | None = None) -> list[dict]:
     """Moving rigid bodies: mass, inertia, and the frame that carries each centre of mass.
 
     A body is carried by an anchor point and the direction between two of its
@@ -47,7 +47,7 @@ def _bodies(params: dict) -> list[dict]:
     The reference shock is two bodies (the multibody prismatic pair): the lower
     one turns with the shock line about C, the upper one about A.
     """
-    links = link_properties(params)
+    links = link_properties(params, span_mm)
     out = []
     for name, link in links.items():
         names = list(link["points_mm"])
@@ -100,7 +100,7 @@ def kinetic_energy_J(params: dict, wt_mm: float, wt_rate_m_per_s: float = 1.0,
     # rad per mm of WT times the rate in mm/s is rad/s.
     scale = wt_rate_m_per_s / (2 * _H_MM)
     total = 0.0
-    for body in _bodies(params):
+    for body in _bodies(params, span_mm):
         a0, u0, _ = _frames(pts, body, 0)
         if body["cg0_mm"] is None:
             local = np.zeros(2)

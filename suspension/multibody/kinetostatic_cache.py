@@ -87,11 +87,6 @@ def _positions_c(key, wt_mm: float) -> tuple[dict, float]:
     return _positions(_as_params(key), wt_mm)
 
 
-@lru_cache(maxsize=MAX_GEOMETRIES)
-def _links_c(key) -> dict:
-    return _link_properties(_as_params(key))
-
-
 # ------------------------------------------------------------ public
 
 def feasibility(params: dict) -> Feasibility:
@@ -120,21 +115,18 @@ def positions_mm(params: dict, wt_mm: float) -> tuple[dict[str, np.ndarray], flo
 
 
 def link_properties(params: dict) -> dict[str, Any]:
-    """``kinetostatics.masses.link_properties(params)``, a copy.
+    """``kinetostatics.masses.link_properties(params, span)``, a copy (remembered there).
 
-    Copied level by level (link, its joints), not deep-copied: every value below
-    is a float, a str or a tuple, which no caller can change (a deep copy was
-    ~1 ms of every build).
+    ``span`` as in :func:`positions_mm`: the full travel's for a geometry that
+    closes over it, so the table and the wheel columns' share one solve. Copied
+    level by level, not deep-copied (a deep copy was ~1 ms of every build).
     """
-    key = _key(params)
-    if key is None:
-        return _link_properties(params)
-    return {name: {**link, "points_mm": dict(link["points_mm"])} for name, link in _links_c(key).items()}
+    return _link_properties(params, kinetostatics.travel_span_mm(params) if feasibility(params).feasible else None)
 
 
 def clear() -> None:
     """Forget every cached geometry (tests)."""
-    for f in (_feasibility_c, _sag_c, _positions_c, _links_c):
+    for f in (_feasibility_c, _sag_c, _positions_c):
         f.cache_clear()
     kinetostatics.forget()
     masses.forget()

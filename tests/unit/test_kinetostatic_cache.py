@@ -30,7 +30,7 @@ def test_cached_answers_are_the_direct_ones(name):
         assert set(points) == set(direct["points"])
         for k, xy in points.items():
             assert np.array_equal(xy, direct["points"][k][0])
-        assert cache.link_properties(p) == link_properties(p)
+        assert cache.link_properties(p) == link_properties(p, kinetostatics.travel_span_mm(p))
 
 
 @pytest.mark.parametrize("key, factor", [("spring.rate_N_per_mm", 1.1), ("geometry.FG_mm", 1.02),
@@ -57,4 +57,4 @@ def test_cached_values_cannot_be_changed_by_a_caller():
     assert cache.positions_mm(p, 30.0)[0]["B"][1] != 0.0
     again = cache.link_properties(p)
     assert again["rod"]["mass_kg"] > 0.0 and again["rod"]["points_mm"]["D"] != (0.0, 0.0) and "eccentric" in again
-    assert again == link_properties(p)
+    assert again == link_properties(p, kinetostatics.travel_span_mm(p))
