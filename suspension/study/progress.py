@@ -2,7 +2,9 @@
 
 Both show finished/total, failures and an ETA. Plain lines are throttled (every
 10 % or 10 s, whichever comes first) so that a nightly log stays readable; the
-first finished run always gets one, so that a log shows an ETA within seconds.
+first finished run and the :data:`EARLY_LINE_AT`-th always get one, so that a log shows
+an ETA within seconds. From the second finished run on, the ETA is the pace since the
+first one: the workers' start (~1-2 s, before any run can finish) is not a run's cost.
 """
 from __future__ import annotations
 
@@ -10,6 +12,8 @@ import sys
 import time
 
 _PLAIN_EVERY_S = 10.0
+#: A plain line at this many finished runs too: the first pace without the workers' start.
+EARLY_LINE_AT = 10
 
 
 def _clock(seconds: float) -> str:
@@ -25,6 +29,7 @@ class Progress:
         self.stream = stream if stream is not None else sys.stderr
         self.done = self.failed = 0
         self.start = time.monotonic()
+        self._first = None  # when the first run finished
         self._last_line = self.start
         self._last_pct = 0
         self._bar = None
@@ -42,15 +47,22 @@ class Progress:
             self._bar.update(1)
             return
         now = time.monotonic()
+        if self._first is None:
+            self._first = now
         pct = 100 * self.done // self.total
-        if (self.done in (1, self.total) or pct >= self._last_pct + 10
+        if (self.done in (1, EARLY_LINE_AT, self.total) or pct >= self._last_pct + 10
                 or now - self._last_line >= _PLAIN_EVERY_S):
             self._last_line, self._last_pct = now, pct - pct % 10  # the next line at the next 10 % mark
             print(self.line(), file=self.stream, flush=True)
 
     def line(self) -> str:
-        elapsed = time.monotonic() - self.start
-        eta = elapsed / self.done * (self.total - self.done) if self.done else float("nan")
+        now = time.monotonic()
+        elapsed = now - self.start
+        left = self.total - self.done
+        if self.done >= 2 and self._first is not None and now > self._first:
+            eta = (now - self._first) / (self.done - 1) * left
+        else:
+            eta = elapsed / self.done * left if self.done else float("nan")
         eta_text = _clock(eta) if self.done else "?"
         return (f"{self.label}: {self.done}/{self.total} runs, {self.failed} failed, "
                 f"{_clock(elapsed)} elapsed, ETA {eta_text}")
