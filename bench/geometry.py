@@ -1,9 +1,9 @@
 """Benchmark of geometry sweeps against speed sweeps (issue 24).
 
 1. 192 eccentric runs over 192 distinct geometries (FG 8.6-9.0 mm, CH 56.7-57.3 mm,
-   Latin hypercube) against 192 runs of one geometry at 192 speeds, back to back,
-   process pool of 2 workers: wall ratio (goal <= 1.15x) and time to the first line
-   of output (goal <= 2 s), both studies after the same warm-up;
+   Latin hypercube) against 192 runs of one geometry at 192 speeds, alternating twice,
+   process pool of 2 workers: wall ratio of the medians (goal <= 1.15x) and time to
+   the first line of output (goal <= 2 s), after one warm-up;
 2. one ``simulate`` of a new eccentric geometry against one of a geometry seen
    before (CPU time, median), and the kinetostatic work of a new geometry alone
    (feasibility, sag, start positions, link table: goal <= 3 ms); with
@@ -136,7 +136,8 @@ def _study(folder: Path, text: str, name: str) -> str:
     return str(path)
 
 
-def sweeps() -> None:
+def sweeps(rounds: int = 2) -> None:
+    """The two sweeps alternating, ``rounds`` times each, speed first (the first study after the warm-up runs slower)."""
     from suspension.study import runner
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -144,19 +145,22 @@ def sweeps() -> None:
         # The pool's fork server imports the model once per driver process (~1 s): warm it.
         runner.run(_study(tmp, WARM, "warm"), results_dir=tmp / "warm", executor="process", workers=2,
                    stream=io.StringIO())
-        out = {}
-        for name, text in (("geometry", GEOMETRIES), ("speed", SPEEDS)):
-            path, stream = _study(tmp, text, name), _Stamped()
-            t0 = time.monotonic()
-            summary = runner.run(path, results_dir=tmp / name, executor="process", workers=2, stream=stream)
-            wall = time.monotonic() - t0
-            out[name] = (wall, (stream.first or float("nan")) - t0, summary["status_counts"])
-            print(f"  {name} sweep, {RUNS} runs, 2 workers: {wall:.1f} s, first output after "
-                  f"{out[name][1]:.2f} s ({_load()})  {summary['status_counts']}", flush=True)
-        ratio = out["geometry"][0] / out["speed"][0]
-        first = out["geometry"][1]
-        print(f"  geometry / speed sweep wall: {ratio:.2f}x  (goal <= {GOAL_RATIO}x); geometry sweep's first "
-              f"output {first:.2f} s  (goal <= {GOAL_FIRST_S:g} s)  "
+        walls: dict = {"speed": [], "geometry": []}
+        firsts: dict = {"speed": [], "geometry": []}
+        for r in range(rounds):
+            for name, text in (("speed", SPEEDS), ("geometry", GEOMETRIES)):
+                path, stream = _study(tmp, text, name), _Stamped()
+                t0 = time.monotonic()
+                summary = runner.run(path, results_dir=tmp / f"{name}{r}", executor="process", workers=2,
+                                     stream=stream)
+                walls[name].append(time.monotonic() - t0)
+                firsts[name].append((stream.first or float("nan")) - t0)
+                print(f"  {name} sweep, {RUNS} runs, 2 workers: {walls[name][-1]:.1f} s, first output after "
+                      f"{firsts[name][-1]:.2f} s ({_load()})  {summary['status_counts']}", flush=True)
+        ratio = statistics.median(walls["geometry"]) / statistics.median(walls["speed"])
+        first = max(firsts["geometry"])
+        print(f"  geometry / speed sweep wall (medians of {rounds}): {ratio:.2f}x  (goal <= {GOAL_RATIO}x); "
+              f"geometry sweep's first output at most {first:.2f} s  (goal <= {GOAL_FIRST_S:g} s)  "
               f"{'met' if ratio <= GOAL_RATIO and first <= GOAL_FIRST_S else 'MISSED'}")
 
 
@@ -211,9 +215,12 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--against", type=Path, default=os.environ.get("SUSPENSION_BENCH_AGAINST") or None)
     ap.add_argument("--saltelli-samples", type=int, default=int(os.environ.get("SUSPENSION_BENCH_SALTELLI", 1024)))
+    ap.add_argument("--sweeps-only", action="store_true", help="item 1 only")
     args = ap.parse_args(argv or [])
     print(f"tree {_tree_name(ROOT)}")
     sweeps()
+    if args.sweeps_only:
+        return
     simulate_times(args.against)
     if args.saltelli_samples:
         saltelli(args.saltelli_samples)
