@@ -11,7 +11,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-SECTIONS = ["kinetostatics", "fit", "multibody", "tail_step", "study", "scale", "optimize", "tolerance"]
+SECTIONS = ["kinetostatics", "fit", "multibody", "tail_step", "study", "scale", "optimize", "tolerance",
+            "geometry"]
 
 
 def main() -> int:

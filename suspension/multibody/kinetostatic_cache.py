@@ -1,8 +1,8 @@
 """The kinetostatic numbers a run starts from, computed once per geometry in a process.
 
 Every run asks for the feasibility over the travel, the static sag, the
-positions at the start and the links' masses; for the eccentric that is four
-loop-closure solves (~50 ms beside a ~0.1 s run), and a study's runs, a bench's
+positions at the start and the links' masses; for the eccentric that was four
+loop-closure solves (~25 ms beside a ~30 ms run; a few ms since issue 24), and a study's runs, a bench's
 repetitions and a worker's queue share them whenever only the scenario, the
 solver or the damper changes. Each answer is cached keyed on the *whole*
 parameter dict (every key, exact values), so a different value of any
@@ -20,6 +20,7 @@ import numpy as np
 
 from .. import kinetostatics
 from ..kinetostatics.feasibility import Feasibility
+from ..kinetostatics import masses
 from ..kinetostatics.masses import link_properties as _link_properties
 from ..value_keys import value_key
 
@@ -86,11 +87,6 @@ def _positions_c(key, wt_mm: float) -> tuple[dict, float]:
     return _positions(_as_params(key), wt_mm)
 
 
-@lru_cache(maxsize=MAX_GEOMETRIES)
-def _links_c(key) -> dict:
-    return _link_properties(_as_params(key))
-
-
 # ------------------------------------------------------------ public
 
 def feasibility(params: dict) -> Feasibility:
@@ -119,20 +115,18 @@ def positions_mm(params: dict, wt_mm: float) -> tuple[dict[str, np.ndarray], flo
 
 
 def link_properties(params: dict) -> dict[str, Any]:
-    """``kinetostatics.masses.link_properties(params)``, a copy.
+    """``kinetostatics.masses.link_properties(params, span)``, a copy (remembered there).
 
-    Copied level by level (link, its joints), not deep-copied: every value below
-    is a float, a str or a tuple, which no caller can change (a deep copy was
-    ~1 ms of every build).
+    ``span`` as in :func:`positions_mm`: the full travel's for a geometry that
+    closes over it, so the table and the wheel columns' share one solve. Copied
+    level by level, not deep-copied (a deep copy was ~1 ms of every build).
     """
-    key = _key(params)
-    if key is None:
-        return _link_properties(params)
-    return {name: {**link, "points_mm": dict(link["points_mm"])} for name, link in _links_c(key).items()}
+    return _link_properties(params, kinetostatics.travel_span_mm(params) if feasibility(params).feasible else None)
 
 
 def clear() -> None:
     """Forget every cached geometry (tests)."""
-    for f in (_feasibility_c, _sag_c, _positions_c, _links_c):
+    for f in (_feasibility_c, _sag_c, _positions_c):
         f.cache_clear()
     kinetostatics.forget()
+    masses.forget()

@@ -34,6 +34,8 @@ from .worker import RunRecord, Task, base_record
 RETRYABLE = frozenset({"failed", "timeout"})
 #: Commit the records in hand when the last commit is this old (s) or this many wait.
 BATCH_S, BATCH_RUNS = 0.2, 256
+#: While planning, a line this often (s): the first output of a large study comes within it.
+PLANNING_LINE_S = 1.0
 #: Part of the tables' fingerprint: bump when the table layout changes.
 TABLES_FORMAT = 1
 
@@ -139,8 +141,13 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         wheel = wheel_columns.Cache()
         kits: dict = {}  # each kit's stored texts (_spooled)
         # Pass 1: the table's columns, what to run, and curves of stored runs that lack them.
+        said = time.monotonic()
         with plan_cache.Recorder() as files:
             for i, row in enumerate(plans.iter_plan(study, points, simulate)):
+                if time.monotonic() - said >= PLANNING_LINE_S:  # a large plan takes seconds: say so
+                    said = time.monotonic()
+                    print(f"{study.name}: planning, {i} rows planned, {todo} to run, "
+                          f"{said - t0:.0f} s elapsed", file=stream, flush=True)
                 plan.add(row)
                 rid = row["run_id"]
                 if rid in seen:
@@ -165,7 +172,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
             pool.start(simulate, todo)
         inflight: dict = {}  # the stored spec of each run handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
-        results = pool.run(tasks) if todo else _no_records()
+        results: Generator[RunRecord, None, None] = pool.run(tasks) if todo else _no_records()
         for record in results:
             if record["status"] == "refused":
                 refused = record["error"]
@@ -268,6 +275,10 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
 
+def _no_records() -> Generator[RunRecord, None, None]:
+    yield from ()
+
+
 def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
     """Store a returned run's curves; its wheel columns (for :meth:`_Batch.add`).
 
@@ -288,7 +299,7 @@ def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
         record["curve"], record["wheel"] = pre["curve"], pre["wheel"]
     curve = record.pop("curve", None)
     if curve is not None:
-        store.write_curves(record["run_id"], curve)
+        store.write_curve_text(record["run_id"], *curve)
     return record.pop("wheel", {})
 
 

@@ -61,6 +61,11 @@ def test_exception_hang_and_hard_crash_in_the_process_pool(tmp_path):
     assert summary["status_counts"] == {"ok": 6, "failed": 3, "infeasible": 0, "timeout": 1}
     ok = frame[frame["status"] == "ok"]
     assert ok["sag_mm"].notna().all() and frame[frame["status"] != "ok"]["sag_mm"].isna().all()
+    # The pre-pass runs on the workers; a run whose record never came back (timeout, dead
+    # worker) still gets its curves and wheel columns, from the driver.
+    curves = pd.read_parquet(tmp_path / "res" / "s" / "curves.parquet")
+    assert set(curves["run_id"]) == set(frame["run_id"])
+    assert frame["lever_ratio_sag"].notna().all() and frame["wheel_rate_sag_N_per_mm"].notna().all()
 
 
 def test_exception_and_hang_in_serial(tmp_path):
@@ -205,3 +210,14 @@ def test_wheel_columns_and_the_resolved_k_are_in_the_table(tmp_path):
         assert ecc.loc[("none", 1.0), col] < ref[col]
     for col in ("wheel_rate_sag_N_per_mm", "body_freq_hz", "wheel_hop_freq_hz", "unsprung_mass_eff_kg"):
         assert frame[col].notna().all() and (frame[col] > 0).all()
+
+
+def test_a_long_plan_says_so_and_the_first_run_gives_an_eta(tmp_path, monkeypatch):
+    monkeypatch.setattr(runner, "PLANNING_LINE_S", 0.0)  # every row's planning "takes long"
+    out = io.StringIO()
+    runner.run(study(tmp_path, SPEEDS.replace("SPEEDS", "[30, 40]")), results_dir=tmp_path / "res",
+               _simulate=fake.TARGET, stream=out, executor="serial")
+    lines = out.getvalue().splitlines()
+    assert lines[0].startswith("s: planning, 0 rows planned, 0 to run") and "s: planning, 1 rows planned" in lines[1]
+    first_run = next(line for line in lines if " runs, " in line)
+    assert first_run.startswith("s: 1/4 runs, 0 failed") and "ETA ?" not in first_run

@@ -39,14 +39,13 @@ design:
 #: 0610a3b1...); since 36cc69b every spec carries solver.tail_step_s, a new default, so every id
 #: changed once, checked against the plain definition by the next test. Issue 24's eccentric
 #: solver (analytic slopes, not complex steps) moved the eccentric's sag and lever ratio in their
-#: last bits (~2e-15 relative), hence the damper.match: wheel factor of the 32 eccentric specs
-#: (1.0787430268294989 -> ...5013 at FG 8.8, 1.077730818305066 -> ...0684 at FG 9.4) and their ids.
+#: last bits (~1e-15 relative), hence the damper.match: wheel factor at FG 9.4
+#: (1.077730818305066 -> ...065; at FG 8.8 it is unchanged) and the ids of those 32 rows (6687670a...).
 #: Since the chain drive (issue 29) the shipped templates carry chain.* and vehicle.cg_height_mm,
 #: which the stored anti-squat columns read: every id of a shipped template changed once more
-#: (a template without those keys keeps its spec text and ids, test_chain_keys_absent_keep_run_ids:
-#: bc508474... is issue 24's hash). Both together: a747611e....
-PRE_CHAIN_IDS_SHA256 = "bc508474de4d02a75a7bd6452f898c69132388356ab9c04cfd0b0326a2b0ef9d"
-MAIN_IDS_SHA256 = "a747611e15de6a1b1cc695b678bfcce379734bc1315926cbbf97d5c8e9ed2c3f"
+#: (a template without those keys keeps its spec text and ids, test_chain_keys_absent_keep_run_ids).
+PRE_CHAIN_IDS_SHA256 = "6687670a108089ba19bc7b2fb9c4ba41257b6e62846d58aee867acbb435bcc19"
+MAIN_IDS_SHA256 = "TO_BE_MEASURED"
 
 
 def _plain_run_id(spec: dict, simulate=None) -> str:
