@@ -29,7 +29,7 @@ class Progress:
         self.stream = stream if stream is not None else sys.stderr
         self.done = self.failed = 0
         self.start = time.monotonic()
-        self._first = None  # when the first run finished
+        self._first: float | None = None  # when the first run finished
         self._last_line = self.start
         self._last_pct = 0
         self._bar = None

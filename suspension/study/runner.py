@@ -275,10 +275,6 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}
 
 
-def _no_records() -> Generator[RunRecord, None, None]:
-    yield from ()
-
-
 def _prepass_outputs(record: RunRecord, blob, store: Store) -> dict:
     """Store a returned run's curves; its wheel columns (for :meth:`_Batch.add`).
 

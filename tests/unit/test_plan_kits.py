@@ -43,9 +43,10 @@ design:
 #: (1.077730818305066 -> ...065; at FG 8.8 it is unchanged) and the ids of those 32 rows (6687670a...).
 #: Since the chain drive (issue 29) the shipped templates carry chain.* and vehicle.cg_height_mm,
 #: which the stored anti-squat columns read: every id of a shipped template changed once more
-#: (a template without those keys keeps its spec text and ids, test_chain_keys_absent_keep_run_ids).
+#: (a template without those keys keeps its spec text and ids, test_chain_keys_absent_keep_run_ids);
+#: with issue 24's solver, b7f5b5c9...
 PRE_CHAIN_IDS_SHA256 = "6687670a108089ba19bc7b2fb9c4ba41257b6e62846d58aee867acbb435bcc19"
-MAIN_IDS_SHA256 = "TO_BE_MEASURED"
+MAIN_IDS_SHA256 = "b7f5b5c952f41266e4249a012979b09d71ec923ea9155ae6ffc9303955e0ea15"
 
 
 def _plain_run_id(spec: dict, simulate=None) -> str:
