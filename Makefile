@@ -33,3 +33,8 @@ report: $(STAMP)
 
 nightly: $(STAMP)
 	$(VENV)/bin/suspension nightly $(if $(TAG),--tag $(TAG)) $(ARGS)
+
+# The documentation site into site/ (offline, --strict: a broken link or reference fails).
+.PHONY: docs
+docs: $(STAMP)
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --site-dir site

@@ -1,0 +1,88 @@
+# The documentation site: `make docs` builds it into site/ with --strict (a broken link or a
+# missing reference fails the build). It must work offline and from file://: no web fonts, no
+# CDN, no analytics; the offline plugin makes search and links work without a server.
+site_name: suspension
+site_description: Parametric kinetostatic and Exudyn multibody studies of motorcycle rear suspensions
+docs_dir: docs
+site_dir: site
+use_directory_urls: false
+strict: true
+exclude_docs: |
+  hooks/
+
+theme:
+  name: material
+  font: false            # no Google Fonts: the system's fonts
+  features:
+    - navigation.sections
+    - navigation.top
+    - content.code.copy
+  palette:
+    primary: blue grey
+
+plugins:
+  - search
+  - offline
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [.]
+          options:
+            extensions:
+              - docs/hooks/griffe_doctests.py:DoctestsAsExamples
+            docstring_style: numpy
+            show_source: false
+            show_root_heading: true
+            show_root_full_path: false
+            heading_level: 2
+            members_order: source
+            show_signature_annotations: true
+            separate_signature: false
+
+hooks:
+  - docs/hooks/generated.py
+
+markdown_extensions:
+  - admonition
+  - tables
+  - attr_list
+  - toc:
+      permalink: true
+  - pymdownx.highlight
+  - pymdownx.superfences
+  - pymdownx.details
+
+validation:
+  anchors: warn
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - Tutorials:
+      - The paper's comparison: tutorials/paper-comparison.md
+      - A first DoE study: tutorials/first-doe-study.md
+  - Explanations:
+      - The model: explanations/model.md
+      - "The paper's claims": explanations/paper-claim.md
+      - Accuracy and step convergence: explanations/accuracy.md
+      - Studies: explanations/studies.md
+      - Optimisation studies: explanations/optimisation.md
+      - Ride comfort on random roads: explanations/ride-comfort.md
+      - Result store and run identity: explanations/result-store.md
+      - On a Dask cluster: explanations/dask.md
+      - Nightly sweeps and baselines: explanations/nightly.md
+      - Performance: explanations/performance.md
+      - Design of the package: explanations/design.md
+      - Package layout: explanations/layout.md
+      - Domain numbers and sources: explanations/domain.md
+  - Reference:
+      - Template and study keys: reference/keys.md
+      - Command line: reference/cli.md
+      - Metrics and columns: reference/metrics.md
+      - Exit codes: reference/exit-codes.md
+  - API:
+      - The facade (import suspension as s): api/facade.md
+      - suspension.analysis: api/analysis.md
