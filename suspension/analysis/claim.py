@@ -6,7 +6,7 @@ extra unsprung mass on the eccentric, the eccentric's damper), the wheel-load
 error of that point's pair (the refitted reference against the eccentric), the
 eccentric's Δ % of every peak metric against the reference at the same point
 (:func:`suspension.delta.delta_table`) and both suspensions' road holding.
-:func:`markdown_block` writes it for the README, :func:`replace_block` puts it
+:func:`markdown_block` writes it for the docs page (docs/explanations/paper-claim.md), :func:`replace_block` puts it
 between the ``<!-- paper_claim -->`` markers.
 """
 from __future__ import annotations
@@ -18,7 +18,7 @@ from ..delta import delta_table
 from .table import OK
 
 MARKER = "<!-- paper_claim -->"
-#: The peak metrics whose Δ % the claim is about, and their README headings.
+#: The peak metrics whose Δ % the claim is about, and their headings in the block.
 PEAKS = {"wheel_height_above_r0_max_mm": "Δ height above R0", "wheel_rise_max_mm": "Δ rise",
          "wheel_height_p2p_mm": "Δ p2p", "wheel_acc_max_ms2": "Δ acc", "tire_load_max_N": "Δ Fz max"}
 HOLDING = ("tire_load_min_N", "tire_load_dlc", "liftoff_s")
@@ -100,7 +100,7 @@ def claim_table(runs: pd.DataFrame) -> pd.DataFrame:
 
 
 def markdown_block(table: pd.DataFrame) -> str:
-    """The README's table of the claim (Δ % to 1 decimal, loads to the newton)."""
+    """The docs page's table of the claim (Δ % to 1 decimal, loads to the newton)."""
     head = (["bump", "rate change [mm]", "ecc. +kg", "ecc. damper", "WL err. %"] + list(PEAKS.values())
             + ["Fz min ref / ecc [N]", "DLC ref / ecc", "lift-off ref / ecc [s]"])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]

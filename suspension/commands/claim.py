@@ -1,4 +1,9 @@
-"""suspension claim: the README's paper_claim block from the study's results."""
+"""suspension claim: the paper_claim block of the documentation from the study's results.
+
+The block lives in ``docs/explanations/paper-claim.md`` (``--page``; ``--readme`` is
+its older name), between two ``<!-- paper_claim -->`` lines; its numbers are kept
+in ``claims/NAME.csv`` in the current folder, and a test compares the two.
+"""
 from __future__ import annotations
 
 from pathlib import Path
@@ -6,7 +11,9 @@ from pathlib import Path
 from ..errors import UsageError
 from ..safe_io import SafeDir
 
-HELP = ("rewrite the README block between <!-- paper_claim --> markers (and its table, claims/NAME.csv) "
+#: The page that holds the block, relative to a clone's root (where `suspension claim` is run).
+PAGE = "docs/explanations/paper-claim.md"
+HELP = ("rewrite the block between <!-- paper_claim --> markers of the docs page (and its table, claims/NAME.csv) "
         "from results/NAME")
 
 
@@ -15,10 +22,11 @@ def add_arguments(p) -> None:
                    help="study name (results/NAME), default paper_claim")
     p.add_argument("--results", metavar="DIR",
                    help="folder holding the study results (default: $SUSPENSION_RESULTS, else ./results)")
-    p.add_argument("--readme", default="README.md", metavar="FILE", help="file with the two markers (README.md)")
+    p.add_argument("--page", "--readme", dest="page", default=PAGE, metavar="FILE",
+                   help=f"file with the two markers (default {PAGE})")
     p.add_argument("--table", metavar="FILE.csv",
-                   help="where the block's numbers are kept (default claims/NAME.csv beside the README)")
-    p.add_argument("--check", action="store_true", help="write nothing; exit 1 when the README differs")
+                   help="where the block's numbers are kept (default claims/NAME.csv in the current folder)")
+    p.add_argument("--check", action="store_true", help="write nothing; exit 1 when the page's block differs")
 
 
 def _publish(path: Path, text: str) -> None:
@@ -33,9 +41,9 @@ def run(args) -> int:
     folder = results_folder(args.name, args.results)
     if not (folder / "runs.parquet").is_file():
         raise UsageError(f"claim: no results at {folder / 'runs.parquet'}; run `suspension run {args.name}` first")
-    readme = Path(args.readme)
+    readme = Path(args.page)
     if not readme.is_file():
-        raise UsageError(f"claim: --readme: no file {readme}")
+        raise UsageError(f"claim: --page: no file {readme}")
     text = readme.read_text(encoding="utf-8")
     if text.count(MARKER) != 2:
         raise UsageError(f"claim: {readme}: needs exactly two {MARKER} lines, found {text.count(MARKER)}")
@@ -46,7 +54,7 @@ def run(args) -> int:
     print(block, end="")
     if args.check:
         return 0 if current_block(text) == block else 1
-    csv = Path(args.table) if args.table else readme.resolve().parent / "claims" / f"{args.name}.csv"
+    csv = Path(args.table) if args.table else Path("claims") / f"{args.name}.csv"
     csv.parent.mkdir(parents=True, exist_ok=True)
     _publish(csv, table.to_csv(index=False, float_format="%.6g"))
     _publish(readme, replace_block(text, block))

@@ -1,4 +1,4 @@
-"""The paper_claim block: its numbers, its Δ % and the README that must show them."""
+"""The paper_claim block: its numbers, its Δ % and the docs page that must show them."""
 from __future__ import annotations
 
 import subprocess
@@ -12,14 +12,15 @@ import pytest
 from suspension.analysis.claim import MARKER, claim_table, current_block, markdown_block, replace_block
 
 ROOT = Path(__file__).resolve().parents[2]
+PAGE = "docs/explanations/paper-claim.md"
 
 
-def test_readme_block_is_the_commands_output():
-    """`suspension claim` wrote claims/paper_claim.csv and the README block from one table:
+def test_docs_block_is_the_commands_output():
+    """`suspension claim` wrote claims/paper_claim.csv and the docs page's block from one table:
     a hand edit of either, or a re-run whose numbers were not written back, fails here."""
     table = pd.read_csv(ROOT / "claims" / "paper_claim.csv")
     assert len(table) == 24  # 2 bumps x 2 rate changes x 2 masses x 3 dampers
-    assert current_block((ROOT / "README.md").read_text(encoding="utf-8")) == markdown_block(table)
+    assert current_block((ROOT / PAGE).read_text(encoding="utf-8")) == markdown_block(table)
 
 
 def _runs() -> pd.DataFrame:
@@ -50,7 +51,7 @@ def test_claim_table_deltas_labels_and_pair_error():
     assert t.loc[0, "d_wheel_acc_max_ms2_pct"] == pytest.approx(-7.0)
     assert t.loc[1, "d_wheel_acc_max_ms2_pct"] == pytest.approx(100 * (94 - 101) / 101)
     assert t.loc[0, "ref_tire_load_min_N"] == 600.0 and t.loc[0, "ecc_tire_load_min_N"] == 0.0
-    # the shipped pair's WL error (README: 2.98 %), and the refitted one inside the paper's 3.8 %
+    # the shipped pair's WL error (docs, the model: 2.98 %), and the refitted one inside the paper's 3.8 %
     assert t.loc[0, "kin_max_error_pct"] == pytest.approx(2.98, abs=0.005)
     assert 3.7 < t.loc[1, "kin_max_error_pct"] <= 3.8
 
@@ -72,6 +73,8 @@ def test_replace_block_needs_two_markers():
 @pytest.mark.parametrize("args, text", [
     (["--results", "{tmp}/none"], "claim: no results at"),
     (["--readme", "{tmp}/README.md"], "needs exactly two <!-- paper_claim --> lines, found 0"),
+    (["--page", "{tmp}/README.md"], "needs exactly two <!-- paper_claim --> lines, found 0"),
+    (["--page", "{tmp}/none.md"], "claim: --page: no file"),
 ])
 def test_cli_errors_exit_2_with_one_line(tmp_path, args, text):
     folder = tmp_path / "res" / "paper_claim"
@@ -91,12 +94,14 @@ def test_cli_writes_block_and_table_then_check_passes(tmp_path):
     folder = tmp_path / "res" / "paper_claim"
     folder.mkdir(parents=True)
     _runs().to_parquet(folder / "runs.parquet", index=False)
-    (tmp_path / "README.md").write_text(f"intro\n{MARKER}\nstale\n{MARKER}\nend\n")
+    page = tmp_path / PAGE  # the default --page, relative to the folder the command runs in
+    page.parent.mkdir(parents=True)
+    page.write_text(f"intro\n{MARKER}\nstale\n{MARKER}\nend\n")
     base = [sys.executable, "-m", "suspension", "claim", "--results", str(tmp_path / "res")]
     assert subprocess.run([*base, "--check"], cwd=tmp_path, capture_output=True).returncode == 1
     r = subprocess.run(base, cwd=tmp_path, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    written = (tmp_path / "README.md").read_text()
+    written = page.read_text()
     assert "| leyni | 67.1 | +0 | same wheel damping x 1.5 |" in written and "stale" not in written
     assert current_block(written) == markdown_block(pd.read_csv(tmp_path / "claims" / "paper_claim.csv"))
     assert subprocess.run([*base, "--check"], cwd=tmp_path, capture_output=True).returncode == 0
