@@ -1,6 +1,8 @@
 # The documentation site: `make docs` builds it into site/ with --strict (a broken link or a
 # missing reference fails the build). It must work offline and from file://: no web fonts, no
-# CDN, no analytics; the offline plugin makes search and links work without a server.
+# CDN, no analytics, and links to pages as files (use_directory_urls: false). Not the material
+# theme's offline plugin: it makes search work from file:// by loading a script from unpkg.com.
+# Search works when the site is served (python -m http.server -d site).
 site_name: suspension
 site_description: Parametric kinetostatic and Exudyn multibody studies of motorcycle rear suspensions
 docs_dir: docs
@@ -20,9 +22,11 @@ theme:
   palette:
     primary: blue grey
 
+extra_css:
+  - css/extra.css
+
 plugins:
   - search
-  - offline
   - mkdocstrings:
       handlers:
         python:

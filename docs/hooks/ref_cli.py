@@ -30,7 +30,7 @@ def _argument(action: argparse.Action) -> str:
 
 
 def _default(action: argparse.Action) -> str:
-    if action.nargs == 0 or action.default in (None, argparse.SUPPRESS) or action.default == []:
+    if action.nargs == 0 or action.default in (None, argparse.SUPPRESS, "") or action.default == []:
         return "-"
     return f"`{action.default}`"
 

@@ -36,7 +36,8 @@ def field_table(schema: Mapping[str, Any], prefix: str = "", values: Mapping[str
 def _value(v: Any) -> str:
     if v is None:
         return "-"
-    return f"{v:g}" if isinstance(v, float) else str(v)
+    text = f"{v:g}" if isinstance(v, float) else str(v)
+    return text if len(text) <= 40 else text[:37] + "..."  # free text (a description) is not the point here
 
 
 #: Meanings of the study file's sections and of the design options (the parser holds only the names).
