@@ -68,6 +68,7 @@ nav:
   - Tutorials:
       - The paper's comparison: tutorials/paper-comparison.md
       - A first DoE study: tutorials/first-doe-study.md
+      - Geometry sensitivity with Sobol: tutorials/sobol-sensitivity.md
   - Explanations:
       - The model: explanations/model.md
       - "The paper's claims": explanations/paper-claim.md
