@@ -69,6 +69,7 @@ nav:
       - The paper's comparison: tutorials/paper-comparison.md
       - A first DoE study: tutorials/first-doe-study.md
       - Geometry sensitivity with Sobol: tutorials/sobol-sensitivity.md
+      - Constrained optimisation: tutorials/optimisation.md
   - Explanations:
       - The model: explanations/model.md
       - "The paper's claims": explanations/paper-claim.md

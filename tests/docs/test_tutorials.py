@@ -11,7 +11,7 @@ import pytest
 from doc_blocks import DOCS, blocks, run_page, run_text
 
 PAGES = ["getting-started.md", "tutorials/paper-comparison.md", "tutorials/first-doe-study.md",
-         "tutorials/sobol-sensitivity.md"]
+         "tutorials/sobol-sensitivity.md", "tutorials/optimisation.md"]
 
 
 def test_every_tutorial_in_the_nav_is_run_here():
