@@ -70,6 +70,7 @@ nav:
       - A first DoE study: tutorials/first-doe-study.md
       - Geometry sensitivity with Sobol: tutorials/sobol-sensitivity.md
       - Constrained optimisation: tutorials/optimisation.md
+      - Ride comfort on random roads: tutorials/ride-comfort.md
   - Explanations:
       - The model: explanations/model.md
       - "The paper's claims": explanations/paper-claim.md
