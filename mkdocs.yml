@@ -71,6 +71,8 @@ nav:
       - Geometry sensitivity with Sobol: tutorials/sobol-sensitivity.md
       - Constrained optimisation: tutorials/optimisation.md
       - Ride comfort on random roads: tutorials/ride-comfort.md
+      - Running on a Dask cluster: tutorials/dask-cluster.md
+      - Nightly sweeps and baselines: tutorials/nightly.md
   - Explanations:
       - The model: explanations/model.md
       - "The paper's claims": explanations/paper-claim.md

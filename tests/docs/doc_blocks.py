@@ -7,8 +7,9 @@ The convention the pages follow (docs/index.md says it too):
   ``suspension`` first on the PATH; a line that fails fails the page;
 - ```` ```yaml title="PATH" ```` blocks are written to ``PATH`` (relative to the folder)
   before the blocks after them run, so a study a page shows is the study it runs;
-- ```` ```shell ````, ```` ```text ````, ```` ```yaml ```` without a title and other
-  languages are shown only (commands for a clone, such as ``make``, and printed output).
+- ```` ```shell ````, ```` ```py ````, ```` ```text ````, ```` ```yaml ```` without a title and
+  other languages are shown only (commands for a clone such as ``make``, code that needs a
+  batch system, printed output).
 """
 from __future__ import annotations
 

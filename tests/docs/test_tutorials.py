@@ -12,7 +12,8 @@ from doc_blocks import DOCS, blocks, run_page, run_text
 
 PAGES = ["getting-started.md", "tutorials/paper-comparison.md", "tutorials/first-doe-study.md",
          "tutorials/sobol-sensitivity.md", "tutorials/optimisation.md",
-         "tutorials/ride-comfort.md"]
+         "tutorials/ride-comfort.md",
+         "tutorials/dask-cluster.md", "tutorials/nightly.md"]
 
 
 def test_every_tutorial_in_the_nav_is_run_here():
