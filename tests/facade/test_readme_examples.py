@@ -1,9 +1,11 @@
-"""The README's Python examples run, in an empty folder, against a small study run there.
+"""The README's and the reference pages' Python examples run, in an empty folder, against small studies.
 
-Every ```python block of README.md is executed in order in one namespace
+Every ```python block of README.md, then of each page of :data:`DOC_PAGES` (the
+documentation pages that explain rather than teach; the tutorials have their own
+test, tests/docs/test_tutorials.py), is executed in order in one namespace
 (later blocks may use earlier names), from a temporary folder holding the
 results of the shipped ``leyni`` study and of small copies of
-``spring_rate_speed`` and ``comfort_random_road``, the studies the README's examples read.
+``spring_rate_speed`` and ``comfort_random_road``, the studies the examples read.
 """
 from __future__ import annotations
 
@@ -13,7 +15,11 @@ from pathlib import Path
 
 import pytest
 
-README = Path(__file__).resolve().parents[2] / "README.md"
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "README.md"
+#: Documentation pages whose Python examples this test runs (after the README's, in one namespace).
+DOC_PAGES = ["api/facade.md", "explanations/model.md", "explanations/result-store.md",
+             "explanations/ride-comfort.md"]
 BLOCK = re.compile(r"^```python\n(.*?)^```", re.S | re.M)
 
 #: A small stand-in for the shipped spring_rate_speed study: same factors, 2 x 2 points, one suspension
@@ -45,8 +51,8 @@ design:
 """
 
 
-def blocks() -> list[str]:
-    return BLOCK.findall(README.read_text(encoding="utf-8"))
+def blocks(path: Path = README) -> list[str]:
+    return BLOCK.findall(path.read_text(encoding="utf-8"))
 
 
 def test_the_readme_has_python_examples():
@@ -64,8 +70,15 @@ def test_readme_python_blocks_run(tmp_path, monkeypatch):
     for study in ("leyni", "spring_rate_speed", "comfort_random_road"):
         s.run_study(study, executor="serial", progress=io.StringIO())
     namespace: dict = {}
-    for i, code in enumerate(blocks()):
-        try:
-            exec(compile(code, f"README.md python block {i + 1}", "exec"), namespace)
-        except Exception as err:  # name the block, not this test's line
-            pytest.fail(f"README.md python block {i + 1} failed: {type(err).__name__}: {err}\n{code}")
+    for path in [README, *(ROOT / "docs" / page for page in DOC_PAGES)]:
+        name = path.relative_to(ROOT)
+        for i, code in enumerate(blocks(path)):
+            try:
+                exec(compile(code, f"{name} python block {i + 1}", "exec"), namespace)
+            except Exception as err:  # name the block, not this test's line
+                pytest.fail(f"{name} python block {i + 1} failed: {type(err).__name__}: {err}\n{code}")
+
+
+@pytest.mark.parametrize("page", DOC_PAGES)
+def test_each_doc_page_has_python_examples(page):
+    assert blocks(ROOT / "docs" / page), f"docs/{page} has no python block: drop it from DOC_PAGES"
