@@ -41,7 +41,7 @@ plugins:
             heading_level: 2
             members_order: source
             show_signature_annotations: true
-            separate_signature: false
+            separate_signature: true
 
 hooks:
   - docs/hooks/generated.py

@@ -53,8 +53,11 @@ def test_api_pages_hold_the_facade_and_the_analysis(site):
     for name in ("simulation.simulate", "studies.run_study", "study_results.open_results", "results.load_results"):
         assert f'id="suspension.api.{name}"' in facade or f'id="suspension.{name}"' in facade, name
     analysis = (site / "api" / "analysis.html").read_text(encoding="utf-8")
-    for name in ("main_effects", "pareto", "sensitivity", "interactions", "fit_surface", "replicate_summary"):
+    for name in ("main_effects", "pareto.pareto", "sensitivity.sensitivity", "interactions", "fit_surface",
+                 "replicate_summary"):
         assert f'id="suspension.analysis.{name}"' in analysis, name
+    # a function that shares its module's name is the function, not the module's members
+    assert 'id="suspension.analysis.pareto.non_dominated"' not in analysis
     # the docstrings' Parameters sections are rendered as tables, not left as text
     assert "wheel_acc_max_ms2" in analysis and "Parameters" in analysis
 
