@@ -5,7 +5,7 @@ the same run with the tail at the obstacle step (``tail_step_s = bump_step_s``,
 the plan before the tail had a step of its own), each as its error against a run
 with every step divided by 8 and sampled 8x as fast. Prints the steps, the worst
 peak error, the worst lift-off edge and the worst metric of each, and at the end
-the worst DLC / RMS error over all cases (README "Benchmarks", config/solver.py).
+the worst DLC / RMS error over all cases (docs/explanations/performance.md, config/solver.py).
 
     python bench/tail_step.py [--speeds 20 45 70] [--scenarios leyni leyni_sharp quarter_vehicle]
 """

@@ -1,4 +1,4 @@
-# Nightly parameter sweeps with the regression gate (see README, "Nightly sweeps").
+# Nightly parameter sweeps with the regression gate (see docs/tutorials/nightly.md).
 name: nightly
 on:
   schedule:

@@ -56,7 +56,7 @@ def test_leyni_run(leyni, name):
     assert abs(st["sag_mm"] - kinetostatics.sag_mm(load_suspension(name).params)) < 3.0
     assert 20.0 < m["wheel_rise_max_mm"] < 60.0 and m["wheel_acc_max_ms2"] > 50.0
     # issue 10, item 4: the default bench keeps contact with the contact map's margin
-    # (>= 15 % of the static load; 0.241 / 0.248 at 400 mm ramps, README "contact map")
+    # (>= 15 % of the static load; 0.241 / 0.248 at 400 mm ramps, docs/explanations/paper-claim.md, "the contact map")
     assert m["liftoff_s"] == 0.0 and m["tire_load_min_ratio"] >= 0.15
     assert math.isnan(m["frame_vdv_ms175"])  # frame driven on the bench: n/a, not 0
     assert np.all(np.diff(sig["t_s"]) == pytest.approx(1e-3))

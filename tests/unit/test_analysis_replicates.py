@@ -114,7 +114,7 @@ def test_delta_pct_and_bad_input():
 
 def test_paired_narrower_on_the_shipped_study_rows():
     # tests/data/comfort_random_road_rows.csv: the four responses of
-    # `make study NAME=comfort_random_road` (180 runs, as measured for the README).
+    # `make study NAME=comfort_random_road` (180 runs, as measured for docs/explanations/ride-comfort.md).
     from pathlib import Path
     rows = pd.read_csv(Path(__file__).parents[1] / "data" / "comfort_random_road_rows.csv")
     for response in ("frame_acc_wk_rms_ms2", "frame_vdv_ms175", "tire_load_dlc", "shock_travel_max_mm"):

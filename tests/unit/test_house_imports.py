@@ -17,7 +17,7 @@ import suspension
 PACKAGE = Path(suspension.__file__).resolve().parent
 ROOT = "suspension"
 
-#: Floors from the top down (shared/DESIGN.md): a module may import its own
+#: Floors from the top down (docs/explanations/design.md): a module may import its own
 #: floor and the floors below it, never one above.
 FLOORS = (
     ("suspension.cli", "suspension.__main__", "suspension.commands"),

@@ -8,7 +8,7 @@ from suspension.metrics import (
     METRIC_NAMES, METRIC_UNITS, compute_metrics, mtvv, rms, vdv, wk_filter, wk_response,
 )
 
-# |Wk| from ISO 2631-1 (DOMAIN.md, "Ride and road-holding metrics")
+# |Wk| from ISO 2631-1 (docs/explanations/domain.md, "Ride and road-holding metrics")
 WK_GAINS = {1.0: 0.482, 6.3: 1.05, 31.5: 0.405}
 STATIC = {"sag_mm": 31.0, "shock_length_extended_mm": 330.0, "tire_fz_static_N": 2700.0, "tire_radius_mm": 320.0}
 
