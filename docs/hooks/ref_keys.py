@@ -128,7 +128,9 @@ def road_section() -> str:
         for key in road_spec._REQUIRED[kind]:
             rows.append(f"| `{kind}` | `road.{key}` | {split_unit(key)[1] or '-'} | required |")
         for key, default in road_spec._OPTIONAL.get(kind, {}).items():
-            shown = "from `ramp_mm`" if default is None else f"`{default}`"
+            # None: the bump's ramps, each its own key or both from ramp_mm (road_spec._fill_ramps)
+            shown = ("`ramp_up_mm` and `ramp_down_mm`, or `ramp_mm` for both" if key == "ramp_mm" else
+                     "`ramp_mm`" if default is None else f"`{default}`")
             rows.append(f"| `{kind}` | `road.{key}` | {split_unit(key)[1] or '-'} | {shown} |")
     return "\n".join(rows) + "\n"
 
