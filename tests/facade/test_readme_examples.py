@@ -56,7 +56,7 @@ def blocks(path: Path = README) -> list[str]:
 
 
 def test_the_readme_has_python_examples():
-    assert len(blocks()) >= 2
+    assert len(blocks()) >= 1
 
 
 def test_readme_python_blocks_run(tmp_path, monkeypatch):

@@ -2,7 +2,7 @@
 # Paper Table 1 for the mechanism and the spring; frame-side placements are this
 # project's own choice (the paper does not give them): chosen so that the Table 1
 # mechanism moves over 170 mm of travel with a crank-rod transmission angle of at
-# least 24 deg and a lever ratio of ~2.3 at static sag (see README, "Templates").
+# least 24 deg and a lever ratio of ~2.3 at static sag (see docs/explanations/model.md, "Templates").
 # Frame coordinates: x forward, y up, origin at the swing-arm pivot, mm.
 kind: eccentric
 description: Novel suspension of the paper (Table 1), Multistrada-class frame placements.
