@@ -1,8 +1,8 @@
-"""The README's cron line works in cron's bare environment on a fresh checkout.
+"""The cron line of docs/explanations/nightly.md works in cron's bare environment on a fresh checkout.
 
 Cron runs a job with ``PATH=/usr/bin:/bin``, ``HOME`` and little else. On a
 fresh clone the line failed before make even started (``results/nightly/``
-did not exist for its log). Here the README's own line runs, less its ``git
+did not exist for its log). Here the page's own line runs, less its ``git
 pull``, in a copy of the checkout with no ``.venv``: make installs, the
 nightly runs and compares the tagged studies with the committed baselines,
 and the log holds the summary.
@@ -21,9 +21,9 @@ REPO = Path(__file__).resolve().parents[2]
 
 
 def cron_line() -> str:
-    text = (REPO / "README.md").read_text(encoding="utf-8")
+    text = (REPO / "docs" / "explanations" / "nightly.md").read_text(encoding="utf-8")
     block = re.search(r"```cron\n(.*?)```", text, re.S)
-    assert block, "README has no ```cron block"
+    assert block, "docs/explanations/nightly.md has no ```cron block"
     lines = [ln for ln in block[1].splitlines() if ln.strip() and not ln.startswith("#")]
     assert len(lines) == 1, lines
     fields = lines[0].split(None, 5)
