@@ -58,6 +58,9 @@ def factor_names_section() -> str:
 
 #: What exit code 1 means for each command that can return it.
 EXIT_1 = {
+    "run": "some rows are `failed` or `timeout` (fresh or cached): one line per status with its count and "
+           "first error, then `suspension run NAME --retry failed,timeout` (`run_study` warns "
+           "`RunsFailedWarning` with the same lines); `ok`, `infeasible` and `rejected` rows are a 0",
     "check": "the worst link safety factor is not above the template's `structure.safety_factor_min`",
     "simulate": "the solver failed (its message is printed)",
     "animate": "the solver failed (its message is printed)",
@@ -85,7 +88,7 @@ def exit_codes_section() -> str:
     rows += [f"| 1 | `suspension {n}`: {EXIT_1[n]} |" for n in ones]
     rows += ["| 2 | bad input of any kind: one line per problem (file, line, key), nothing half-written; "
              "also an unreadable or full disk and a damaged run index |",
-             "| 130 | interrupted (Ctrl-C) |"]
+             "| 130 | interrupted (Ctrl-C); what finished is stored |"]
     return "\n".join(rows) + "\n"
 
 
