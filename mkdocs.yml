@@ -76,8 +76,10 @@ nav:
   - Explanations:
       - The model: explanations/model.md
       - "The paper's claims": explanations/paper-claim.md
+      - The chain drive and anti-squat: explanations/chain-drive.md
       - Accuracy and step convergence: explanations/accuracy.md
       - Studies: explanations/studies.md
+      - Tolerance studies: explanations/tolerances.md
       - Optimisation studies: explanations/optimisation.md
       - Ride comfort on random roads: explanations/ride-comfort.md
       - Result store and run identity: explanations/result-store.md

@@ -258,7 +258,7 @@ def test_a_chain_that_cannot_run_is_one_line(tmp_path, capsys):
 
 
 def test_the_numbers_the_readme_quotes():
-    """README "Chain drive" and the `curves` summary lines, from the shipped templates."""
+    """docs/explanations/chain-drive.md and the `curves` summary lines of docs/explanations/model.md, from the shipped templates."""
     ref, ecc = load_suspension("reference"), load_suspension("eccentric")
     frame = curve_frame(ref, 1.0)[0]
     assert frame["anti_squat_pct"].iloc[0] == pytest.approx(116.6, abs=0.05)
