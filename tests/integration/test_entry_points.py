@@ -5,7 +5,7 @@ child (and the fork server) the parent's ``__main__`` to import again. A user's
 script without ``if __name__ == "__main__":`` then started the study once more
 in every worker ("another run of this study is in progress"), and a script fed
 on stdin made them look for a file named ``<stdin>``: every row came back
-``failed / worker died``. Each test runs the README's kind of script from one
+``failed / worker died``. Each test runs the kind of script docs/api/facade.md describes from one
 entry and checks that the process pool gave ok rows.
 """
 from __future__ import annotations
