@@ -53,6 +53,9 @@ STUDY_MEANINGS = {
     "nightly": "the nightly gate: {tolerances: {METRIC: '1%' or '0.5mm'}, default: '0.5%'}",
     "responses": "result columns `suspension report` analyses by default",
     "optimize": "an optimisation instead of a design (keys below)",
+    "analysis": "{constraints: {COLUMN: '<= X' | '>= X' | 'LOW .. HIGH'}}: rows that break one are left off "
+                "Pareto fronts and best rows (the grammar of `optimize.constraints`)",
+    "uncertainty": "a tolerance study: inputs scattered around every design point (keys below)",
 }
 DESIGN_MEANINGS = {
     "method": "the design method (one of the methods listed below)",
@@ -65,6 +68,13 @@ DESIGN_MEANINGS = {
     "levels": "morris: grid levels of each factor",
     "replicates": "repeat every point N times on a random road (common random numbers: replicate k "
                   "drives the same road seed at every point)",
+}
+UNCERTAINTY_MEANINGS = {
+    "samples": "draws per design point (plus the nominal row, sample -1)",
+    "seed": "random seed of the draws (draw k is the same deviates at every point)",
+    "method": "sobol (scrambled, scipy.stats.qmc) | random",
+    "inputs": "KEY: {normal: sd} | {uniform: half-width} in the key's unit, or normal_pct / uniform_pct in %",
+    "limits": "COLUMN: '<= X' | '>= X': the probability of breaking each is estimated per point",
 }
 OPTIMIZE_MEANINGS = {
     "variables": "FACTOR: {low, high}; every variable addresses the same suspension (the design member)",
@@ -151,13 +161,16 @@ def study_section() -> str:
     from suspension.config.studies import DESIGN_KEYS, EXECUTION_SCHEMA, OUTPUTS_SCHEMA, TOP_KEYS
     from suspension.study.design import METHODS
     from suspension.study.optimize.schema import KEYS as OPTIMIZE_KEYS
+    from suspension.study.uncertainty import KEYS as UNCERTAINTY_KEYS
 
     return ("### Sections\n\n" + _name_table(TOP_KEYS, STUDY_MEANINGS, "study")
             + "\n### `design:`\n\nMethods: " + ", ".join(f"`{m}`" for m in METHODS) + ".\n\n"
             + _name_table(DESIGN_KEYS, DESIGN_MEANINGS, "design", "design.")
             + "\n### `outputs:`\n\n" + field_table(OUTPUTS_SCHEMA, prefix="outputs.")
             + "\n### `execution:`\n\n" + field_table(EXECUTION_SCHEMA, prefix="execution.")
-            + "\n### `optimize:`\n\n" + _name_table(OPTIMIZE_KEYS, OPTIMIZE_MEANINGS, "optimize", "optimize."))
+            + "\n### `optimize:`\n\n" + _name_table(OPTIMIZE_KEYS, OPTIMIZE_MEANINGS, "optimize", "optimize.")
+            + "\n### `uncertainty:`\n\nSee [tolerance studies](../explanations/tolerances.md).\n\n"
+            + _name_table(UNCERTAINTY_KEYS, UNCERTAINTY_MEANINGS, "uncertainty", "uncertainty."))
 
 
 SECTIONS = {"keys-suspension": suspension_section, "keys-scenario": scenario_section, "keys-road": road_section,
