@@ -39,7 +39,7 @@ exit codes:
   0    done; for run, every row is ok, infeasible or rejected (fresh or cached)
   1    run: some rows failed or timed out (it prints the --retry command that runs them again);
        simulate, animate, rerun: the run failed; check, claim --check, gc --check, nightly: a
-       check found a problem (a safety factor, a stale README block, damage, a regression)
+       check found a problem (a safety factor, a stale claim block in the docs, damage, a regression)
   2    bad input, reported one line per problem (file, line, key)
   130  interrupted (Ctrl-C); what finished is stored
 SUSPENSION_DEBUG=1 shows the traceback. 'suspension COMMAND --help' for a command's options.
