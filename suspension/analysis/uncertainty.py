@@ -197,6 +197,17 @@ def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs=None, by=
     coefficient's Student-t interval scaled alike. A low R² says the response
     is not linear over the scatter: then the ranking is only indicative.
 
+    Beside it, for responses that are not linear (a maximum such as
+    ``kin_max_error_pct`` bends where the design was fitted), the first-order
+    index ``S1_j = Var(E[y | x_j]) / Var(y)``, the share of the variance the
+    input explains alone, estimated from the same draws by binning ``x_j``
+    into about sqrt(n)/2 quantile bins (a given-data Sobol estimate: no
+    Saltelli design needed). The binned share of an input without effect is
+    about ``c = (bins - 1) / (n - 1)`` by chance; ``s1`` is corrected for it,
+    ``(share - c) / (1 - c)``, so it may come out slightly negative. Its
+    interval is the estimate ± z times its bootstrap standard error over the draws (:data:`BOOTSTRAP`
+    resamples, a fixed seed so that a report is reproducible).
+
     Parameters
     ----------
     df : DataFrame
@@ -208,17 +219,6 @@ def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs=None, by=
         varies within a group (``<suspension>.<key>`` or ``scenario.<key>``).
     by : str or list of str, optional
         Grouping columns; default ``["point", "suspension"]``.
-
-    Beside it, for responses that are not linear (a maximum such as
-    ``kin_max_error_pct`` bends where the design was fitted), the first-order
-    index ``S1_j = Var(E[y | x_j]) / Var(y)``, the share of the variance the
-    input explains alone, estimated from the same draws by binning ``x_j``
-    into about sqrt(n)/2 quantile bins (a given-data Sobol estimate: no
-    Saltelli design needed). The binned share of an input without effect is
-    about ``c = (bins - 1) / (n - 1)`` by chance; ``s1`` is corrected for it,
-    ``(share - c) / (1 - c)``, so it may come out slightly negative. Its
-    interval is the estimate ± z times its bootstrap standard error over the draws (:data:`BOOTSTRAP`
-    resamples, a fixed seed so that a report is reproducible).
 
     Returns
     -------

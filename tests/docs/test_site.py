@@ -54,7 +54,7 @@ def test_api_pages_hold_the_facade_and_the_analysis(site):
         assert f'id="suspension.api.{name}"' in facade or f'id="suspension.{name}"' in facade, name
     analysis = (site / "api" / "analysis.html").read_text(encoding="utf-8")
     for name in ("main_effects", "pareto.pareto", "sensitivity.sensitivity", "interactions", "fit_surface",
-                 "replicate_summary"):
+                 "replicate_summary", "anova", "uncertainty_summary", "tolerance_contributions", "paired_difference"):
         assert f'id="suspension.analysis.{name}"' in analysis, name
     # a function that shares its module's name is the function, not the module's members
     assert 'id="suspension.analysis.pareto.non_dominated"' not in analysis
