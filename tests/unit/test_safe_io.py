@@ -71,7 +71,7 @@ def test_unlink_removes_a_symlink_itself_and_move_aside_keeps_the_bytes(tmp_path
 
 
 def test_the_working_folder_itself_can_be_the_base(tmp_path, monkeypatch):
-    # commands that rewrite a file beside the user (README.md in ".") go through SafeDir too
+    # commands that rewrite a file beside the user (claim's docs page under ".") go through SafeDir too
     monkeypatch.chdir(tmp_path)
     SafeDir(".").write_text("README.md", "new")
     SafeDir("sub/..").write_text("other.md", "x")
