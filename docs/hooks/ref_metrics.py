@@ -84,10 +84,12 @@ def exit_codes_section() -> str:
     missing = [n for n in ones if n not in EXIT_1]
     if missing:
         raise KeyError(f"docs: exit code 1 of {', '.join(missing)} has no meaning in docs/hooks/ref_metrics.py")
-    rows = ["| code | when |", "|---|---|", "| 0 | the command did what it was asked |"]
+    rows = ["| code | when |", "|---|---|", "| 0 | the command did what it was asked; for `run`, every row is `ok`, `infeasible` or `rejected`, "
+            "fresh or cached |"]
     rows += [f"| 1 | `suspension {n}`: {EXIT_1[n]} |" for n in ones]
     rows += ["| 2 | bad input of any kind: one line per problem (file, line, key), nothing half-written; "
-             "also an unreadable or full disk and a damaged run index |",
+             "also an unreadable or full disk, and a run index another process keeps locked "
+             "for more than 30 s (a damaged record is quarantined and run again, not an error) |",
              "| 130 | interrupted (Ctrl-C); what finished is stored |"]
     return "\n".join(rows) + "\n"
 
