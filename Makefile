@@ -66,7 +66,8 @@ report: $(STAMP)
 nightly: $(STAMP)
 	$(VENV)/bin/suspension nightly $(if $(TAG),--tag $(TAG)) $(ARGS)
 
-# The documentation site into site/ (offline, --strict: a broken link or reference fails).
+# The documentation site into site/, offline and strictly (a broken link, anchor or missing API page
+# fails); mkdocs comes with the dev extras.
 .PHONY: docs
-docs: $(STAMP)
+docs: $(DEV)
 	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --site-dir site
