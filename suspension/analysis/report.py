@@ -34,6 +34,7 @@ report (the PNGs are also left beside it). Labels come from :mod:`suspension.nam
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -278,7 +279,7 @@ def sobol_note(res: pd.DataFrame) -> str:
 
 def write_report(results_dir, responses=None, *, objectives: dict | None = None,
                  timeseries_runs: dict | None = None, series=None, points=None,
-                 reference: str | None = None) -> str:
+                 reference: str | None = None, progress=None) -> str:
     """Write ``results_dir/report/index.html`` (one file, images embedded); return its path.
 
     Parameters
@@ -303,6 +304,9 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         Design points shown in detail in the comparison (at most 4).
     reference : str, optional
         The suspension others are compared with (default ``reference``).
+    progress : file, optional
+        Where a line per section goes as it is drawn (a large study's report takes
+        tens of seconds); None: silent.
     """
     from .report_compare import comparison_section
     from .report_drive import drive_section
@@ -323,30 +327,50 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         if old.endswith(".png"):
             folder.unlink(f"{report_dir}/{old}" if report_dir else old)
     w = _Writer(out, runs, manifest, responses)
+    step = _Steps(Path(results_dir).name, progress)
+    step("the study's trials" if "trial" in runs.columns else f"{len(runs)} rows read")
     if optimisation_report(w, results_dir, curves, ts):  # an optimiser's trials are not a design: no DoE sections
         return _publish(out, w.page)
     several = BY in runs.columns and runs[BY].nunique() > 1
     if series is None and ts is not None:
         series = stored_series(ts)
     if several:
+        step("suspensions compared")
         comparison_section(w, series, points, reference)
+    step("study, mechanism, statuses")
     w.study_section()
     mechanism_section(w)
     drive_section(w)
     w.status_section()
     if uncertainty_section(w):  # a tolerance study's draws are not a design: no DoE sections
         return _publish(out, w.page)
+    step("analysis of variance and main effects")
     report_effects.main_effects_section(w)
+    step("interactions")
     report_effects.interactions_section(w)
+    step("response surfaces and sensitivity")
     w.surface_section()
     w.sensitivity_section()
+    step("Pareto front")
     report_pareto.pareto_section(w, objectives)
+    step("kinetostatic curves and time series")
     w.curves_section(curves)
     if not several:
         w.timeseries_section(ts, timeseries_runs)
     contact_map.add_section(w.page, out, runs)
     comfort_section(w, results_dir)  # replicated random-road studies only
     return _publish(out, w.page)
+
+
+class _Steps:
+    """``report NAME: <section> (<elapsed> s)`` lines on a stream, one as each section starts."""
+
+    def __init__(self, name: str, stream) -> None:
+        self.name, self.stream, self.t0 = name, stream, time.monotonic()
+
+    def __call__(self, what: str) -> None:
+        if self.stream is not None:
+            print(f"report {self.name}: {what} ({time.monotonic() - self.t0:.0f} s)", file=self.stream, flush=True)
 
 
 def _publish(out: Path, page) -> str:

@@ -309,7 +309,8 @@ def series_source(folder: Path):
 
 
 def report(study: str | Path, responses: list[str] | None = None, results: str | Path | None = None, *,
-           points: list[int] | None = None, reference: str | None = None) -> Path:
+           points: list[int] | None = None, reference: str | None = None,
+           progress: TextIO | None = None) -> Path:
     """Write the study's report, one HTML file (comparison, main effects, surfaces, sensitivity, Pareto, curves).
 
     Parameters
@@ -325,6 +326,9 @@ def report(study: str | Path, responses: list[str] | None = None, results: str |
     reference : str, optional
         The suspension the others are compared with (default ``reference``).
 
+    progress : file, optional
+        Where a line per section goes as it is drawn; default stderr.
+
     Returns
     -------
     Path
@@ -337,7 +341,10 @@ def report(study: str | Path, responses: list[str] | None = None, results: str |
     from ..analysis.report import write_report
 
     folder = existing_results(study, results)
-    return Path(write_report(folder, responses, series=series_source(folder), points=points, reference=reference))
+    import sys
+
+    return Path(write_report(folder, responses, series=series_source(folder), points=points, reference=reference,
+                             progress=sys.stderr if progress is None else progress))
 
 
 def compare(study: str | Path, reference: str | None = None, results: str | Path | None = None) -> "pd.DataFrame":
