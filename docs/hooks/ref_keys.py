@@ -53,6 +53,11 @@ STUDY_MEANINGS = {
     "nightly": "the nightly gate: {tolerances: {METRIC: '1%' or '0.5mm'}, default: '0.5%'}",
     "responses": "result columns `suspension report` analyses by default",
     "optimize": "an optimisation instead of a design (keys below)",
+    "analysis": "limits on what the analysis shows: `constraints:` as in `optimize.constraints` (fronts and "
+                "best points use only the rows that meet them; the report says how many each removed)",
+    "uncertainty": "a tolerance study: `samples`, `seed`, `method` (sobol or random), `inputs` (each key's "
+                   "scatter: normal, normal_pct, uniform, uniform_pct) and `limits`; every design point gets the "
+                   "same draws",
 }
 DESIGN_MEANINGS = {
     "method": "the design method (one of the methods listed below)",

@@ -58,6 +58,8 @@ def factor_names_section() -> str:
 
 #: What exit code 1 means for each command that can return it.
 EXIT_1 = {
+    "run": "some rows `failed` or `timeout`, fresh or cached: one line per status with its count and first "
+           "error, then the `--retry failed,timeout` command that runs them again",
     "check": "the worst link safety factor is not above the template's `structure.safety_factor_min`",
     "simulate": "the solver failed (its message is printed)",
     "animate": "the solver failed (its message is printed)",

@@ -112,7 +112,7 @@ def test_claim_refuses_a_name_that_is_a_path_a_study_of_another_shape_and_a_bina
     monkeypatch.chdir(tmp_path)
     (tmp_path / "README.md").write_text("intro\n<!-- paper_claim -->\n<!-- paper_claim -->\n")
     (tmp_path / "outside").mkdir()
-    base = ["claim", "--results", str(tmp_path / "res")]
+    base = ["claim", "--results", str(tmp_path / "res"), "--page", "README.md"]
     assert main([*base, "../../outside/x"]) == 2
     assert "claim: NAME '../../outside/x': must match" in one_line(capsys)
     assert not list((tmp_path / "outside").iterdir()) and not (tmp_path / "x.csv").exists()
@@ -120,12 +120,12 @@ def test_claim_refuses_a_name_that_is_a_path_a_study_of_another_shape_and_a_bina
     line = one_line(capsys)
     assert "not a paper_claim study" in line and "scenario.road.ramp_mm" in line
     (tmp_path / "bin.md").write_bytes(os.urandom(64) + b"\xff\xfe")
-    assert main([*base, "s", "--readme", "bin.md"]) == 2
-    assert "claim: --readme bin.md: not UTF-8 text" in one_line(capsys)
+    assert main([*base, "s", "--page", "bin.md"]) == 2
+    assert "claim: --page bin.md: not UTF-8 text" in one_line(capsys)
     real = tmp_path / "real.md"
     real.write_text("intro\n<!-- paper_claim -->\n<!-- paper_claim -->\n")
     os.symlink(real, tmp_path / "linked.md")
-    assert main([*base, "s", "--readme", "linked.md"]) == 2
+    assert main([*base, "s", "--page", "linked.md"]) == 2
     assert "linked.md: is a symlink" in one_line(capsys)
     assert (tmp_path / "linked.md").is_symlink() and real.read_text().count("paper_claim") == 2
 
