@@ -53,8 +53,8 @@ STUDY_MEANINGS = {
     "nightly": "the nightly gate: {tolerances: {METRIC: '1%' or '0.5mm'}, default: '0.5%'}",
     "responses": "result columns `suspension report` analyses by default",
     "optimize": "an optimisation instead of a design (keys below)",
-    "analysis": "{constraints: {COLUMN: '<= X' | '>= X' | 'LOW .. HIGH'}}: rows that break one are left off "
-                "Pareto fronts and best rows (the grammar of `optimize.constraints`)",
+    "analysis": "limits on what the analysis shows: `constraints:` as in `optimize.constraints` (fronts and "
+                "best points use only the rows that meet them; the report says how many each removed)",
     "uncertainty": "a tolerance study: inputs scattered around every design point (keys below)",
 }
 DESIGN_MEANINGS = {
