@@ -47,3 +47,31 @@ def value_key(value):
     if any(not SCALAR_TYPES.issuperset(map(type, v)) or negative_zero(v) for v in lists):
         return None
     return (tuple(value), lists, tuple(tuple(map(type, v)) for v in lists))
+
+
+class Memo:
+    """A bounded per-process memo of ``compute()`` by the value of ``value`` (and a hashable ``extra``).
+
+    What :func:`value_key` cannot key (a -0.0, nested data) is computed afresh,
+    never remembered. At ``limit`` entries the memo starts over: a sweep's
+    repeated geometries are few, and an unbounded memo would grow with a
+    100 000-run study.
+    """
+
+    def __init__(self, limit: int) -> None:
+        self.limit = limit
+        self._entries: dict = {}
+
+    def get(self, value, compute, extra=None):
+        key = value_key(value)
+        if key is None:
+            return compute()
+        key = (key, extra)
+        if key not in self._entries:
+            if len(self._entries) >= self.limit:
+                self._entries.clear()
+            self._entries[key] = compute()
+        return self._entries[key]
+
+    def clear(self) -> None:
+        self._entries.clear()

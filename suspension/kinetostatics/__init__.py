@@ -10,7 +10,7 @@ from typing import TypedDict, cast
 import numpy as np
 
 from ..errors import InfeasibleError
-from ..value_keys import value_key
+from ..value_keys import Memo
 from . import eccentric, reference, statics
 from .feasibility import Feasibility, assess
 from .shock_force import HingeLaw, shock_law
@@ -40,7 +40,7 @@ class KinematicSolution(TypedDict, total=False):
 _H_MM = 1e-3
 #: Sags remembered per process (:func:`sag_and_rate`).
 MEMO_SAGS = 1024
-_SAGS: dict = {}
+_SAGS = Memo(MEMO_SAGS)
 
 
 def travel_span_mm(params: dict) -> tuple[float, float]:
@@ -128,15 +128,7 @@ def sag_and_rate(params: dict, *, tol_rel: float = 1e-12) -> tuple[float, float]
     the run after it ask for the same sag, see ``study.worker_prepass``); a
     remembered answer is what the same params computed.
     """
-    key = value_key(params)
-    if key is None:
-        return _sag_and_rate(params, tol_rel)
-    key = (key, tol_rel)
-    if key not in _SAGS:
-        if len(_SAGS) >= MEMO_SAGS:
-            _SAGS.clear()
-        _SAGS[key] = _sag_and_rate(params, tol_rel)
-    return _SAGS[key]
+    return _SAGS.get(params, lambda: _sag_and_rate(params, tol_rel), tol_rel)
 
 
 def _sag_and_rate(params: dict, tol_rel: float) -> tuple[float, float]:

@@ -20,12 +20,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..value_keys import value_key
+from ..value_keys import Memo
 from . import positions
 
 #: Link tables remembered per process (:func:`link_properties`).
 MEMO_LINKS = 1024
-_LINKS: dict = {}
+_LINKS = Memo(MEMO_LINKS)
 from .sections import LINKS, Section, material, section
 
 # Joint points of each link (names of solve's points; "O" is the pivot at the origin).
@@ -95,15 +95,8 @@ def link_properties(params: dict, span_mm: tuple[float, float] | None = None) ->
     columns and the run's model ask for one geometry's table); each call gets
     its own copy, link by link (every value below is a float, str or tuple).
     """
-    key = value_key(params)
-    if key is None:
-        return _link_properties(params, span_mm)
-    key = (key, span_mm)
-    if key not in _LINKS:
-        if len(_LINKS) >= MEMO_LINKS:
-            _LINKS.clear()
-        _LINKS[key] = _link_properties(params, span_mm)
-    return {name: {**link, "points_mm": dict(link["points_mm"])} for name, link in _LINKS[key].items()}
+    table = _LINKS.get(params, lambda: _link_properties(params, span_mm), span_mm)
+    return {name: {**link, "points_mm": dict(link["points_mm"])} for name, link in table.items()}
 
 
 def forget() -> None:

@@ -19,13 +19,13 @@ from __future__ import annotations
 
 from typing import Any, Mapping, cast
 
-from ..value_keys import value_key
+from ..value_keys import Memo
 from . import curve_records, wheel_columns
 
 #: Geometries remembered per worker process.
 MAX_GEOMETRIES = 4096
 
-_judged: dict = {}
+_judged = Memo(MAX_GEOMETRIES)
 _wheel = wheel_columns.Cache()
 
 
@@ -41,15 +41,7 @@ def judged(params: dict) -> tuple[str | None, list | None]:
     (:func:`.curve_records.stored_text`): made once per geometry here, in
     parallel, instead of once per run in the driver (~0.5 ms each).
     """
-    key = value_key(params)
-    if key is None:
-        return _judged_text(params)
-    hit = _judged.get(key)
-    if hit is None:
-        if len(_judged) >= MAX_GEOMETRIES:
-            _judged.clear()
-        hit = _judged[key] = _judged_text(params)
-    return hit
+    return _judged.get(params, lambda: _judged_text(params))
 
 
 def run(spec: Mapping[str, Any]) -> dict[str, Any]:
