@@ -39,7 +39,8 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     import warnings
 
-    from ..api.studies import next_steps, run_study
+    from ..api.next_steps import next_steps
+    from ..api.studies import run_study
     from ..errors import RunsFailedWarning
 
     with warnings.catch_warnings():

@@ -90,3 +90,23 @@ def parse_analysis(study, value) -> None:
             bad = True
     if not bad:
         study.analysis = {"constraints": dict(limits)}
+
+
+def section_int(study, value: dict, key: str, low: int, high: int, section: str, *, default=None,
+                missing_at: str | None = None):
+    """``value[key]``, an integer in [low, high], or ``default`` with the problem added to ``study``.
+
+    A missing key is a problem only without a ``default`` (reported at
+    ``missing_at``, else ``section.key``); a present key of another type or
+    range always is. Shared by the optimize: and uncertainty: blocks.
+    """
+    where = f"{section}.{key}"
+    if key not in value:
+        if default is None:
+            study.problem("missing key", missing_at or where)
+        return default
+    v = value[key]
+    if isinstance(v, bool) or not isinstance(v, int) or not low <= v <= high:
+        study.problem(f"must be an integer in [{low}, {high}], got {v!r}", where)
+        return default
+    return v

@@ -23,7 +23,7 @@ from ..errors import UsageError
 from ..safe_io import check_name
 from ..folders import user_folder
 from . import code_version, design_check, executors, kinetostatic_run, plan as plans, plan_cache, prepass, spec_codec
-from . import uncertainty_plan, wheel_columns, worker_prepass
+from . import table_build, uncertainty_plan, wheel_columns, worker_prepass
 from .progress import Progress
 from .spool import Spool
 from .store import Store
@@ -36,8 +36,6 @@ RETRYABLE = frozenset({"failed", "timeout"})
 BATCH_S, BATCH_RUNS = 0.2, 256
 #: While planning, a line this often (s): the first output of a large study comes within it.
 PLANNING_LINE_S = 1.0
-#: Part of the tables' fingerprint: bump when the table layout changes.
-TABLES_FORMAT = 1
 
 
 def factor_names(study, points: list[dict]) -> list[str]:
@@ -189,7 +187,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
         progress.close()
     store.refuse_lost()  # runs kept in pending/ by a lock, or an index deleted under the run: exit 2
     # Also after Ctrl-C or a refusal: the table shows every run that finished.
-    table_status = _tables(study, store, plan, factors, (timeseries, spectra), plan_fp)
+    table_status = table_build.rebuild(study, store, plan, factors, (timeseries, spectra), plan_fp)
     executed = sum(counts.values())
     summary = {
         "study": study.name, "rows": len(plan), "runs_total": len(set(plan.cols["run_id"])),
@@ -326,63 +324,6 @@ def _spooled(row: dict, store: Store, wheel: wheel_columns.Cache, kits: dict) ->
         store.write_parts(parts)
     return {"run_id": row["run_id"], "status": row["status"], "error": row["error"], "spec_blob": blob,
             "wheel": wheel.of(spec) if row["status"] else {}}
-
-
-def _tables(study, store: Store, plan, factors, outputs: tuple[bool, bool], plan_fp: str | None):
-    """Rebuild the tables unless nothing they show changed since the last rebuild; their statuses.
-
-    The fingerprint covers the plan (its inputs' fingerprint, else its
-    columns), the index's change counter and the reference curve, so a cached
-    re-run of a large finished study costs neither planning nor a rebuild.
-    """
-    import hashlib
-
-    import pandas as pd
-
-    from . import kin_error
-
-    store.flush()
-    reference = kin_error.reference_curve(study)
-    h = hashlib.sha256()
-    if plan_fp is not None:
-        h.update(plan_fp.encode())
-    else:
-        for col in (*plan.cols.values(), *plan.replicated.values(), *(plan.values.get(f, ()) for f in factors)):
-            h.update("\x1f".join(map(repr, col)).encode())
-    h.update(repr((factors, outputs, reference, store.index.generation(), TABLES_FORMAT)).encode())
-    fingerprint = h.hexdigest()
-    timeseries, spectra = outputs
-    paths = [store.table_path, store.curves_path] + ([store.timeseries_path] if timeseries else []) \
-        + ([store.spectra_path] if spectra else [])
-    if store.index.get_meta("compacted") == fingerprint and all(p.is_file() for p in paths):
-        return pd.read_parquet(store.table_path, columns=["status"])["status"]
-    results = {kin_error.COLUMN: _kin_errors(study, store, plan, reference)}
-    table = store.compact(plan, factors, timeseries, results, spectra)
-    store.index.set_meta("compacted", fingerprint)
-    return table["status"]
-
-
-def _kin_errors(study, store: Store, plan, reference) -> dict:
-    """``{run_id: kin_max_error_pct}``: computed once per distinct stored curve."""
-    import math
-
-    from . import kin_error
-
-    kinds = {n: m.template.kind for n, m in study.members.items()}
-    digests = store.index.curve_digests()
-    per_digest: dict = {}
-    out = {}
-    for rid, suspension in zip(plan.cols["run_id"], plan.cols["suspension"]):
-        if rid in out:
-            continue
-        digest = digests.get(rid)
-        if kinds.get(suspension) == kin_error.REFERENCE_KIND or digest is None:
-            out[rid] = math.nan
-            continue
-        if digest not in per_digest:
-            per_digest[digest] = kin_error.max_error_pct(reference, store.index.curve_text(digest))
-        out[rid] = per_digest[digest]
-    return out
 
 
 def summary_line(s: dict) -> str:

@@ -41,6 +41,7 @@ import re
 from dataclasses import dataclass
 
 from ..config.schema import suggest
+from ..config.study_sections import section_int
 
 KEYS = ("samples", "seed", "method", "inputs", "limits")
 METHODS = ("sobol", "random")
@@ -112,8 +113,9 @@ def parse(study, max_runs: int | None = None) -> Uncertainty | None:
     for key in value:
         if key not in KEYS:
             study.problem(f"unknown key{suggest(str(key), list(KEYS))}", f"uncertainty.{key}")
-    samples = _int(study, value, "samples", 1, MAX_SAMPLES)
-    seed = _int(study, value, "seed", 0, 2**32 - 1)
+    # A missing or bad count is reported and taken as its lowest value, so that the rest still checks.
+    samples = section_int(study, value, "samples", 1, MAX_SAMPLES, "uncertainty") or 1
+    seed = section_int(study, value, "seed", 0, 2**32 - 1, "uncertainty") or 0
     method = value.get("method", "sobol")
     if method not in METHODS:
         study.problem(f"must be one of {' | '.join(METHODS)}, got {method!r}", "uncertainty.method")
@@ -133,17 +135,6 @@ def require(study) -> Uncertainty:
     if out is None:
         raise ValueError(f"{study.name}: no valid uncertainty block")  # a caller's bug: load() checks first
     return out
-
-
-def _int(study, value: dict, key: str, low: int, high: int) -> int:
-    if key not in value:
-        study.problem("missing key", f"uncertainty.{key}")
-        return low
-    v = value[key]
-    if isinstance(v, bool) or not isinstance(v, int) or not low <= v <= high:
-        study.problem(f"must be an integer in [{low}, {high}], got {v!r}", f"uncertainty.{key}")
-        return low
-    return v
 
 
 def _inputs(study, value) -> list[Input]:

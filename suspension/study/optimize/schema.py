@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from ...config.limits import FORMS, split_limit
 from ...config.responses import known_responses
 from ...config.schema import suggest
+from ...config.study_sections import section_int
 from .constraints import COLUMNS as PREPASS_COLUMNS
 
 KEYS = ("variables", "objectives", "constraints", "trials", "seed", "sampler", "population", "batch")
@@ -113,14 +114,14 @@ def parse(study) -> Optimization | None:
     member, variables = _variables(study, value.get("variables"))
     objectives = _objectives(study, value.get("objectives"))
     constraints = _constraints(study, value.get("constraints") or {}, member)
-    trials = _int(study, value, "trials", 1, MAX_TRIALS, None)
-    seed = _int(study, value, "seed", 0, 2**32 - 1, None)
+    trials = section_int(study, value, "trials", 1, MAX_TRIALS, "optimize", missing_at="optimize")
+    seed = section_int(study, value, "seed", 0, 2**32 - 1, "optimize")
     default_sampler = "nsga2" if len(objectives) > 1 else "tpe"
     sampler = value.get("sampler", default_sampler)
     if sampler not in SAMPLERS:
         study.problem(f"must be one of {' | '.join(SAMPLERS)}, got {sampler!r}", "optimize.sampler")
-    population = _int(study, value, "population", 2, 10_000, DEFAULT_POPULATION)
-    batch = _int(study, value, "batch", 1, 10_000, DEFAULT_BATCH)
+    population = section_int(study, value, "population", 2, 10_000, "optimize", default=DEFAULT_POPULATION)
+    batch = section_int(study, value, "batch", 1, 10_000, "optimize", default=DEFAULT_BATCH)
     if sampler == "nsga2" and "batch" in value:
         study.problem("not used by nsga2: a batch is one generation (population)", "optimize.batch")
     if sampler != "nsga2" and "population" in value:
@@ -141,18 +142,6 @@ def require(study) -> Optimization:
     if opt is None:
         raise ValueError(f"{study.name}: not a valid optimisation study")  # a caller's bug: load() checks first
     return opt
-
-
-def _int(study, value: dict, key: str, low: int, high: int, default):
-    if key not in value:
-        if default is None:
-            study.problem("missing key", f"optimize.{key}" if key != "trials" else "optimize")
-        return default
-    v = value[key]
-    if isinstance(v, bool) or not isinstance(v, int) or not low <= v <= high:
-        study.problem(f"must be an integer in [{low}, {high}], got {v!r}", f"optimize.{key}")
-        return default
-    return v
 
 
 def _variables(study, value) -> tuple[str | None, dict]:
