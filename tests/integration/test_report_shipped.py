@@ -8,6 +8,7 @@ The same reports feed the headless-browser test (test_report_browser.py).
 """
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -21,6 +22,9 @@ from suspension.folders import shipped
 from suspension.metrics import METRIC_NAMES
 from suspension.study import runner
 from suspension.study.series import run_signals, store_of
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from figure_text import texts_outside  # noqa: E402
 
 #: eccentric_sobol_10k is eccentric_sobol's report at 36 times the runs (9216, minutes here): left out.
 STUDIES = sorted(p.stem for p in shipped("studies").glob("*.yaml") if p.stem != "eccentric_sobol_10k")
@@ -66,28 +70,6 @@ def monkeypatch_session():
     mp = pytest.MonkeyPatch()
     yield mp
     mp.undo()
-
-
-def texts_outside(fig: Figure) -> list[str]:
-    """Every text drawn (ticks beyond the view are created, not drawn) that crosses the figure's edge."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.text import Text
-
-    drawn = []
-    draw = Text.draw
-
-    def record(self, renderer):
-        draw(self, renderer)
-        if self.get_visible() and self.get_text().strip():
-            drawn.append((self.get_text(), self.get_window_extent(renderer)))
-
-    Text.draw = record
-    try:
-        FigureCanvasAgg(fig).draw()
-    finally:
-        Text.draw = draw
-    w, h = fig.bbox.width, fig.bbox.height
-    return [text for text, e in drawn if e.x0 < -1 or e.y0 < -1 or e.x1 > w + 1 or e.y1 > h + 1]
 
 
 def test_no_text_leaves_its_figure(shipped_reports):

@@ -2,32 +2,17 @@
 and no text leaves the figure."""
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.text import Text
 
 from suspension.figures import dynamics
 
-
-def texts_outside(fig: Figure) -> list[str]:
-    """Every text drawn (not merely created: ticks beyond the view are not drawn) that crosses the figure edge."""
-    drawn = []
-    original = Text.draw
-
-    def record(self, renderer):
-        original(self, renderer)
-        if self.get_visible() and self.get_text().strip():
-            drawn.append((self.get_text(), self.get_window_extent(renderer)))
-
-    Text.draw = record
-    try:
-        FigureCanvasAgg(fig).draw()
-    finally:
-        Text.draw = original
-    w, h = fig.bbox.width, fig.bbox.height
-    return [text for text, e in drawn if e.x0 < -1 or e.y0 < -1 or e.x1 > w + 1 or e.y1 > h + 1]
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from figure_text import texts_outside  # noqa: E402
 
 
 def runs():
