@@ -20,8 +20,8 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
-from .errors import UsageError
-from .safe_io import SafeDir
+from suspension.errors import UsageError
+from suspension.safe_io import SafeDir
 
 #: Files that mark a folder as a study's store (see suspension.study.store); not ``.lock``,
 #: which other tools (pytest's temporary folders) use too.

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from ..errors import SuspensionError
+from suspension.errors import SuspensionError
 
 OK = "ok"
 STATUSES = ("ok", "failed", "infeasible", "timeout")

@@ -5,8 +5,8 @@ and sets its attribute, like the sections :mod:`.studies` parses itself.
 """
 from __future__ import annotations
 
-from .limits import FORMS, number, split_limit
-from .schema import suggest
+from suspension.config.limits import FORMS, number, split_limit
+from suspension.config.schema import suggest
 
 
 def parse_tags(study, value) -> None:
@@ -23,8 +23,8 @@ def parse_nightly(study, value) -> None:
     if not isinstance(value, dict):
         study.problem("must be a mapping with tolerances and default", "nightly")
         return
-    from ..metrics import METRIC_NAMES
-    from .tolerances import gate
+    from suspension.metrics import METRIC_NAMES
+    from suspension.config.tolerances import gate
 
     for key in value:
         if key not in ("tolerances", "default"):
@@ -64,7 +64,7 @@ def parse_analysis(study, value) -> None:
     if len(limits) > MAX_LIMITS:
         study.problem(f"at most {MAX_LIMITS} limits, got {len(limits)}", "analysis.constraints")
         return
-    from .responses import known_responses
+    from suspension.config.responses import known_responses
 
     known = known_responses()
     bad = False

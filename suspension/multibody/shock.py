@@ -20,9 +20,9 @@ from exudyn.advancedUtilities import CreateSymbolicUserFunction
 import exudyn.itemInterface as eii
 esym = exu.symbolic
 
-from ..kinetostatics.shock_force import hinge_coefficients
-from ..kinetostatics import shock_law
-from ..kinetostatics.damper import effective_curve
+from suspension.kinetostatics.shock_force import hinge_coefficients
+from suspension.kinetostatics import shock_law
+from suspension.kinetostatics.damper import effective_curve
 
 
 def _hinge(a, b, knots, changes, x, hinge_max):

@@ -32,9 +32,9 @@ import sqlite3
 import zlib
 from typing import Sequence
 
-from ..errors import UsageError
-from . import spec_codec
-from .index_lock import IndexLocked, is_lock_error, locked_message  # noqa: F401 -- a lock is not damage
+from suspension.errors import UsageError
+from suspension.study import spec_codec
+from suspension.study.index_lock import IndexLocked, is_lock_error, locked_message  # noqa: F401 -- a lock is not damage
 
 FILE = "index.sqlite"
 #: ``rejected``: an optimisation trial that breaks a cheap constraint (see .optimize.loop).

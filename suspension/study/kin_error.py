@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from . import curve_records as run_curves
+from suspension.study import curve_records as run_curves
 
 COLUMN = "kin_max_error_pct"  # one of config.responses.RESULT_COLUMNS
 REFERENCE_KIND = "reference"
@@ -33,7 +33,7 @@ def reference_template(study):
     for member in study.members.values():
         if member.template.kind == REFERENCE_KIND:
             return member.template
-    from ..config.templates import load_suspension
+    from suspension.config.templates import load_suspension
 
     return load_suspension(REFERENCE_KIND)
 
@@ -50,7 +50,7 @@ def _on(grid: np.ndarray, curve: dict) -> dict:
 
 def max_error_pct(reference: dict | None, curve: dict | None) -> float:
     """Max |relative wheel-load difference| of ``curve`` against ``reference`` (%), NaN without both."""
-    from ..kinetostatics.compare import wheel_load_error
+    from suspension.kinetostatics.compare import wheel_load_error
 
     if reference is None or curve is None:
         return math.nan

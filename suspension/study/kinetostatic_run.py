@@ -24,7 +24,7 @@ from __future__ import annotations
 import functools
 import hashlib
 
-from . import code_version
+from suspension.study import code_version
 
 MODULE = f"{code_version.PACKAGE}.study.kinetostatic_run"
 _PREFIX = "simulate_v"
@@ -68,8 +68,8 @@ def simulate(spec: dict) -> dict:
     The geometry was judged movable over its travel by the driver's pre-pass;
     one that is not raises InfeasibleError here (an ``infeasible`` row).
     """
-    from .. import kinetostatics
-    from ..kinetostatics.structure import worst_safety_factor
+    from suspension import kinetostatics
+    from suspension.kinetostatics.structure import worst_safety_factor
 
     params = spec["params"]
     sag_pct = 100.0 * kinetostatics.sag_mm(params) / float(params["travel.wheel_travel_mm"])

@@ -6,10 +6,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..folders import user_folder
-from ..safe_io import check_name
-from . import design_check, plan as plans
-from .store import Store
+from suspension.folders import user_folder
+from suspension.safe_io import check_name
+from suspension.study import design_check, plan as plans
+from suspension.study.store import Store
 
 
 def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:
@@ -18,7 +18,7 @@ def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | Non
     store = Store(user_folder("results", results_dir) / check_name(study.name))
     with store.lock():
         if study.optimize is not None:
-            from .optimize import loop
+            from suspension.study.optimize import loop
 
             keep = loop.kept_run_ids(study, store, _simulate)  # every trial of the stored history
         else:

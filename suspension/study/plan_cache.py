@@ -25,7 +25,7 @@ import sys
 import threading
 from pathlib import Path
 
-from . import code_version
+from suspension.study import code_version
 
 PLAN_FILE = "plan.parquet"
 
@@ -70,7 +70,7 @@ def _source_digest() -> str:
 
 def fingerprint(study, files: list[str], simulate: str | None) -> str:
     """Digest of everything a plan depends on (see module doc); ``files`` as recorded."""
-    from .. import folders
+    from suspension import folders
 
     h = hashlib.sha256()
     h.update(json.dumps([os.path.abspath(study.file), study.sha256, simulate, code_version.versions(),
@@ -104,7 +104,7 @@ def is_input(path: str) -> bool:
 
 def load(store, study, simulate):
     """The stored plan columns if their fingerprint still holds, else None; (columns, fingerprint)."""
-    from .tables import PlanColumns
+    from suspension.study.tables import PlanColumns
 
     try:
         files = json.loads(store.index.get_meta("plan_inputs") or "null")

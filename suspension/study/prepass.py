@@ -5,8 +5,8 @@ a run stored before curves existed gets its curves here, without a simulation.
 """
 from __future__ import annotations
 
-from . import curve_records
-from .plan import PLAN_CACHE
+from suspension.study import curve_records
+from suspension.study.plan import PLAN_CACHE
 
 
 def fill_curve(store, run_id: str, row: dict, solved: dict) -> None:

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .factors import is_int, plain
+from suspension.study.factors import is_int, plain
 
 
 def road_seed(base_seed: int, replicate_k: int) -> int:
@@ -65,7 +65,7 @@ def check(study) -> None:
     is an input error, not N copies. A factor on the road seed would fight the
     replicates for it, so it is one too.
     """
-    from ..config.schema import Field
+    from suspension.config.schema import Field
 
     n = count(study)
     if n is None:

@@ -6,7 +6,7 @@ study cost no rebuild.
 """
 from __future__ import annotations
 
-from .store import Store
+from suspension.study.store import Store
 
 #: Part of the tables' fingerprint: bump when the table layout changes.
 TABLES_FORMAT = 1
@@ -23,7 +23,7 @@ def rebuild(study, store: Store, plan, factors, outputs: tuple[bool, bool], plan
 
     import pandas as pd
 
-    from . import kin_error
+    from suspension.study import kin_error
 
     store.flush()
     reference = kin_error.reference_curve(study)
@@ -50,7 +50,7 @@ def kin_errors(study, store: Store, plan, reference) -> dict:
     """``{run_id: kin_max_error_pct}``: computed once per distinct stored curve."""
     import math
 
-    from . import kin_error
+    from suspension.study import kin_error
 
     kinds = {n: m.template.kind for n, m in study.members.items()}
     digests = store.index.curve_digests()

@@ -10,8 +10,8 @@ memory: at 100 000 rows it has 25.8 million.
 """
 from __future__ import annotations
 
-from ..config.responses import RESULT_COLUMNS
-from ..metrics import METRIC_NAMES
+from suspension.config.responses import RESULT_COLUMNS
+from suspension.metrics import METRIC_NAMES
 
 #: Table rows per row group of curves.parquet (~0.5 M long rows, ~25 MB in memory).
 CHUNK_ROWS = 2000
@@ -126,7 +126,7 @@ def _curves(store, frame, has_index: bool) -> None:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from .curve_records import COLUMNS, QUANTITIES
+    from suspension.study.curve_records import COLUMNS, QUANTITIES
 
     schema = pa.schema([("run_id", pa.string()), ("point", pa.int64()), ("suspension", pa.string()),
                         ("wt_mm", pa.float64()), ("quantity", pa.string()), ("value", pa.float64())])

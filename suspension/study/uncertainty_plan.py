@@ -14,8 +14,8 @@ from typing import Iterator
 
 import numpy as np
 
-from .design import unit_sample
-from .uncertainty import WIDTH_PREFIX, Uncertainty, require
+from suspension.study.design import unit_sample
+from suspension.study.uncertainty import WIDTH_PREFIX, Uncertainty, require
 
 #: Row key carrying (table factors, {suspension or "scenario": reason}) from :func:`planned` to :func:`finish`.
 DRAW = "_uncertainty_draw"

@@ -1,7 +1,7 @@
 """What ``suspension validate`` says about an optimisation: its trial budget and its problem."""
 from __future__ import annotations
 
-from . import loop, schema
+from suspension.study.optimize import loop, schema
 
 
 def budget_lines(study, store) -> list[str]:

@@ -10,13 +10,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ...config.templates import shipped
-from ...config.writer import emit, yaml_scalar
-from ...config.yamlio import unflatten
-from ...errors import UsageError
-from ...out_files import check_target, write_file
-from ..store import Store
-from . import loop, schema
+from suspension.config.templates import shipped
+from suspension.config.writer import emit, yaml_scalar
+from suspension.config.yamlio import unflatten
+from suspension.errors import UsageError
+from suspension.out_files import check_target, write_file
+from suspension.study.store import Store
+from suspension.study.optimize import loop, schema
 
 
 def trial_template(study, store: Store, number: int) -> tuple[str, str]:
