@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from suspension.errors import SuspensionError
+from suspension.core.errors import SuspensionError
 
 OK = "ok"
 STATUSES = ("ok", "failed", "infeasible", "timeout")

@@ -23,7 +23,7 @@ def parse_nightly(study, value) -> None:
     if not isinstance(value, dict):
         study.problem("must be a mapping with tolerances and default", "nightly")
         return
-    from suspension.metrics import METRIC_NAMES
+    from suspension.signals.metrics import METRIC_NAMES
     from suspension.config.tolerances import gate
 
     for key in value:

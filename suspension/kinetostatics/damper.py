@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from suspension.errors import InfeasibleError
+from suspension.core.errors import InfeasibleError
 
 MATCH_CHOICES = ("none", "wheel")
 

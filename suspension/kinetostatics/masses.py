@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from suspension.value_keys import Memo
+from suspension.core.value_keys import Memo
 from suspension.kinetostatics import positions
 
 #: Link tables remembered per process (:func:`link_properties`).

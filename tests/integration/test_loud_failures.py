@@ -1,6 +1,6 @@
 """A study whose runs fail or time out says so: exit 1, one line per status, the retry command, a warning.
 
-The contract (study/failures.py): ``suspension run`` exits 0 when every row is
+The contract (study/run/failures.py): ``suspension run`` exits 0 when every row is
 ok, infeasible or rejected, 1 when any row failed or timed out (fresh or
 cached), 2 on bad input; ``run_study`` warns with the same lines.
 """
@@ -13,7 +13,7 @@ import pytest
 
 import suspension as s
 from suspension.cli import main
-from suspension.folders import shipped
+from suspension.core.folders import shipped
 
 RETRY = "--retry failed,timeout"
 

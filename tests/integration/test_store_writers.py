@@ -18,7 +18,7 @@ import test_optimize_support as zdt
 import test_runner_support as fake
 
 from suspension.cli import main
-from suspension.study import runner
+from suspension.api.studies import execute
 from suspension.study.optimize.export import export
 
 STUDY = """\
@@ -56,7 +56,7 @@ def digest(path) -> str:
 def study(tmp_path):
     path = tmp_path / "s.yaml"
     path.write_text(STUDY)
-    runner.run(str(path), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
+    execute(str(path), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
                stream=io.StringIO())
     return path
 
@@ -79,7 +79,7 @@ def specials(tmp_path):
 def test_export_refuses_devices_fifos_symlinks_the_index_and_an_empty_name(tmp_path, capsys):
     path = tmp_path / "z.yaml"
     path.write_text(OPT)
-    runner.run(str(path), results_dir=tmp_path / "res", _simulate=zdt.TARGET, executor="serial",
+    execute(str(path), results_dir=tmp_path / "res", _simulate=zdt.TARGET, executor="serial",
                stream=io.StringIO())
     index = tmp_path / "res" / "z" / "index.sqlite"
     before = digest(index)
@@ -175,7 +175,7 @@ def test_temporaries_of_a_dead_writer_are_listed_by_gc_check_and_removed_by_the_
     out = capsys.readouterr().out
     assert "2 temporary file(s) (8 kB) left by a process that died" in out
     assert all(p.exists() for p in stale), "check changes nothing"
-    summary = runner.run(str(study), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
+    summary = execute(str(study), results_dir=tmp_path / "res", _simulate=fake.TARGET, executor="serial",
                          stream=io.StringIO())
     assert f"{folder}: 2 temporary file(s) (8 kB) left by a process that died -> removed" in summary["quarantined"]
     assert not any(p.exists() for p in stale) and live.exists()
@@ -197,11 +197,11 @@ def test_a_results_folder_given_with_a_tilde_is_the_same_for_the_writer_and_the_
     for given, env in (("~/sres", None), (None, "~")):
         if env:
             monkeypatch.setenv("SUSPENSION_RESULTS", env)
-        summary = runner.run(str(path), results_dir=given, _simulate=fake.TARGET, executor="serial",
+        summary = execute(str(path), results_dir=given, _simulate=fake.TARGET, executor="serial",
                              stream=io.StringIO())
         root = home / "sres" if given else home
         assert summary["table"] == str(root / "s" / "runs.parquet") and len(load_results("s", given)) == 2
-        again = runner.run(str(path), results_dir=given, _simulate=fake.TARGET, executor="serial",
+        again = execute(str(path), results_dir=given, _simulate=fake.TARGET, executor="serial",
                            stream=io.StringIO())
         assert again["runs_executed"] == 0
     assert not (work / "~").exists()

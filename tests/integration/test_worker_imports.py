@@ -13,7 +13,8 @@ import sys
 from suspension.config.runspec import resolve
 from suspension.config.scenarios import load_scenario
 from suspension.config.templates import load_suspension
-from suspension.study import code_version, worker
+from suspension.study.store import code_version
+from suspension.study.run import worker
 spec = resolve(load_suspension("eccentric"), load_scenario("leyni"))
 spec = {**spec, "params": {**spec["params"], "geometry.FG_mm": 8.71}}
 record = worker.execute({"run_id": "x", "spec": spec, "expect": code_version.versions(), "prepass": True})

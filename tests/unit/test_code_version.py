@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from suspension.study import code_version
+from suspension.study.store import code_version
 
 
 @pytest.fixture(scope="module")
@@ -46,9 +46,9 @@ def test_every_reachable_module_changes_the_version(package_copy, every):
     rel = {p.relative_to(package_copy).as_posix() for p in reached}
     # The stale-cache defect: the shock's hinge law came from a module outside the old folder list
     # (config/curves.py then; kinetostatics/shock_force.py and road.py now, found by the graph alone).
-    assert "multibody/simulate.py" in rel and "study/worker.py" in rel and "metrics.py" in rel
-    assert "kinetostatics/shock_force.py" in rel and "road.py" in rel
-    named = ("multibody/simulate.py", "study/worker.py", "metrics.py", "kinetostatics/shock_force.py", "road.py")
+    assert "multibody/simulate.py" in rel and "study/run/worker.py" in rel and "signals/metrics.py" in rel
+    assert "kinetostatics/shock_force.py" in rel and "road/profile.py" in rel
+    named = ("multibody/simulate.py", "study/run/worker.py", "signals/metrics.py", "kinetostatics/shock_force.py", "road/profile.py")
     for path in _sample(reached, every, named, package_copy):
         assert _edited(path, package_copy) != before, path
     assert code_version.digest(package_copy) == before
@@ -68,12 +68,12 @@ def test_commands_and_analysis_do_not_change_the_version(package_copy, every):
 
 def test_function_local_imports_and_data_files_count(tmp_path):
     pkg = tmp_path / code_version.PACKAGE
-    for folder in ("study", "multibody", "extra"):
+    for folder in ("study", "study/run", "multibody", "extra"):
         (pkg / folder).mkdir(parents=True)
         (pkg / folder / "__init__.py").write_text("")
     (pkg / "__init__.py").write_text("def __getattr__(n):\n    from .unused import x\n")
     (pkg / "unused.py").write_text("x = 1\n")
-    (pkg / "study" / "worker.py").write_text("def run():\n    from ..extra import law\n    return law\n")
+    (pkg / "study" / "run" / "worker.py").write_text("def run():\n    from ...extra import law\n    return law\n")
     (pkg / "multibody" / "simulate.py").write_text("import math\n")
     (pkg / "extra" / "law.py").write_text("K = 1\n")
     rel = {p.relative_to(pkg).as_posix() for p in code_version.reachable(pkg)}

@@ -4,7 +4,7 @@ Every import counts, including those written inside functions: a function-local
 import hides a cycle from Python's loader, not from a reader. Edges run from
 module to module (``from .. import kinetostatics`` is an edge to
 ``suspension.kinetostatics``; ``from . import store`` inside ``suspension.study``
-to ``suspension.study.store``). The root facade ``suspension/__init__.py`` is
+to ``suspension.study.store.store``). The root facade ``suspension/__init__.py`` is
 exempt: it re-exports from every floor by design.
 """
 from __future__ import annotations
@@ -24,12 +24,11 @@ FLOORS = (
     ("suspension.api",),  # the facade's implementation, re-exported lazily by suspension/__init__.py
     ("suspension.nightly",),
     ("suspension.analysis", "suspension.figures"),
-    ("suspension.study", "suspension.results", "suspension.kinetostatic_table"),
+    ("suspension.study",),  # design, store, run, optimize: one direction inside (test_no_package_cycles)
     ("suspension.multibody",),
     ("suspension.config",),
-    ("suspension.kinetostatics", "suspension.road", "suspension.road_spec", "suspension.metrics",
-     "suspension.spectra", "suspension.errors", "suspension.folders", "suspension.safe_io", "suspension.out_files", "suspension.names", "suspension.delta",
-     "suspension.value_keys"),
+    ("suspension.kinetostatics", "suspension.road", "suspension.signals"),
+    ("suspension.core",),  # errors, names, folders, safe writes: every floor may use them
 )
 
 
@@ -130,6 +129,62 @@ def cycles(edges) -> list[str]:
 
 def test_no_import_cycles():
     assert cycles(EDGES) == []
+
+
+def package_graph(edges, mods, package: str) -> dict[str, set[str]]:
+    """Imports between the parts of ``package``: each subpackage one node, its own modules together one.
+
+    A part is a direct subpackage (with everything below it) or ``package`` itself
+    (its own modules, not those of its subpackages): ``study`` importing
+    ``study.optimize`` while ``study.optimize`` imports a module of ``study`` is
+    the cycle ``study -> study.optimize -> study``, although no module imports
+    itself back.
+    """
+    subs = {m for m, (_, is_pkg) in mods.items() if is_pkg and m.rpartition(".")[0] == package}
+
+    def part(m: str) -> str | None:
+        if m != package and not m.startswith(package + "."):
+            return None
+        for sub in subs:
+            if m == sub or m.startswith(sub + "."):
+                return sub
+        return package
+
+    graph: dict[str, set[str]] = {}
+    for m, targets in edges.items():
+        if m == ROOT or part(m) is None:
+            continue
+        for t in targets:
+            if t != ROOT and part(t) is not None and part(t) != part(m):
+                graph.setdefault(part(m), set()).add(part(t))
+    return graph
+
+
+def package_cycles(edges, mods) -> list[str]:
+    """Cycles between the parts of every package (see :func:`package_graph`)."""
+    found = []
+    for name, (_, is_pkg) in sorted(mods.items()):
+        if is_pkg:
+            found += cycles(package_graph(edges, mods, name))
+    return found
+
+
+def test_no_package_cycles():
+    assert package_cycles(EDGES, MODS) == []
+
+
+def test_the_checker_sees_a_package_importing_its_subpackage_back():
+    # The layout before the house moves: study/runner.py ran optimisations (study.optimize.loop),
+    # whose loop planned with study/plan.py. No module cycle, a package cycle.
+    mods = {"suspension.study": (None, True), "suspension.study.runner": (None, False),
+            "suspension.study.plan": (None, False), "suspension.study.optimize": (None, True),
+            "suspension.study.optimize.loop": (None, False)}
+    edges = {"suspension.study.runner": {"suspension.study.optimize.loop", "suspension.study.plan"},
+             "suspension.study.optimize.loop": {"suspension.study.plan"}, "suspension.study.plan": set()}
+    assert cycles(edges) == []
+    assert package_cycles(edges, mods) == ["suspension.study -> suspension.study.optimize -> suspension.study"]
+    edges["suspension.study.runner"].discard("suspension.study.optimize.loop")
+    assert package_cycles(edges, mods) == []
 
 
 def test_no_private_names_across_modules():

@@ -13,9 +13,11 @@ import hashlib
 
 import pytest
 
-from suspension.study import code_version, design_check, plan
+from suspension.study.store import code_version
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
 
-from suspension.folders import shipped
+from suspension.core.folders import shipped
 
 #: study name -> (number of rows, sha256 of their run_ids one a line in plan order).
 PINNED = {

@@ -1,7 +1,8 @@
 """What ``suspension validate`` says about an optimisation: its trial budget and its problem."""
 from __future__ import annotations
 
-from suspension.study.optimize import loop, schema
+from suspension.study.optimize import loop
+from suspension.study.design import optimize_schema as schema
 
 
 def budget_lines(study, store) -> list[str]:

@@ -27,13 +27,16 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 import time
 from dataclasses import replace
 
-from suspension.errors import UsageError
-from suspension.study import kin_error, plan
-from suspension.study.optimize import constraints as cons
-from suspension.study.optimize import sampler, schema
+from suspension.core.errors import UsageError
+from suspension.study.store import kin_error
+from suspension.study.run import plan, runner
+from suspension.study.design import constraints as cons
+from suspension.study.optimize import sampler
+from suspension.study.design import optimize_schema as schema
 from suspension.study.optimize.evaluator import Evaluator
 from suspension.study.optimize.front import Front
 from suspension.study.optimize.progress import TrialProgress
@@ -95,18 +98,27 @@ def judge(opt, record: dict, reference: dict, params: dict) -> dict:
             "feasible": all(v <= 0 for v in violations)}
 
 
-def run_locked(study, pool, store, *, force, simulate, stream, manifest, line, now) -> dict:
-    """The runner's ``optimize:`` branch, under the study's lock: heal, :func:`run`, manifest, summary line.
+def run_study(study, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
+              results_dir=None, force: bool = False, stream=None, oversubscribe: bool = False,
+              simulate: str | None = None) -> dict:
+    """Run an ``optimize:`` study on the runner's session (store, lock, executor); return the summary.
 
-    ``manifest(summary, started)`` builds the manifest, ``line(summary)`` the
-    summary line and ``now()`` the time stamp, as for a design study (the runner's).
+    Heals the store, asks and tells the trials (:func:`run`), then writes the
+    manifest and the summary line as a design study does (``runner``).
     """
-    started = now()
+    stream = stream if stream is not None else sys.stderr
+    with runner.session(study, executor=executor, workers=workers, scheduler=scheduler, results_dir=results_dir,
+                        oversubscribe=oversubscribe, stream=stream) as (store, pool, exec_name):
+        return _run_locked(study, pool, store, force=force, simulate=simulate, stream=stream, exec_name=exec_name)
+
+
+def _run_locked(study, pool, store, *, force, simulate, stream, exec_name) -> dict:
+    started = runner.now()
     for text in store.heal():
         print(text, file=stream)
     summary = run(study, pool, store, force=force, simulate=simulate, stream=stream)
-    store.write_manifest(manifest(summary, started))
-    summary["line"] = line(summary)
+    store.write_manifest(runner.manifest(study, summary, started, exec_name))
+    summary["line"] = runner.summary_line(summary)
     if summary.get("note"):
         print(f"{study.name}: {summary['note']}", file=stream)
     if summary["interrupted"]:
