@@ -16,7 +16,7 @@ install: $(STAMP)
 install-dev: $(DEV)
 
 # What a study needs: the package and its runtime libraries.
-$(STAMP): setup.cfg pyproject.toml setup.py suspension/multibody/compiled_tire.c $(LOCK)
+$(STAMP): setup.cfg pyproject.toml setup.py suspension/tire/compiled_tire.c $(LOCK)
 	@echo "installing suspension and its libraries (exudyn, numpy, pandas, ...) into $(VENV): first time only, about 1-3 minutes" >&2
 	test -x $(PY) || python3 -m venv $(VENV)
 	$(PY) $(PIP) -e .

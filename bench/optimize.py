@@ -65,10 +65,10 @@ def per_trial_ms(sampler_name: str, trials: int) -> tuple[float, float]:
     import suspension.study.optimize.sampler as optuna_side
     from suspension.api.studies import execute
     from suspension.study.optimize import screen as prepass
-    from suspension.study.design import optimize_schema as schema
+    from suspension.core.folders import shipped
 
     with tempfile.TemporaryDirectory() as tmp:
-        text = Path(schema.__file__).parents[2].joinpath("data", "studies", "eccentric_optimum.yaml").read_text()
+        text = shipped("studies", "eccentric_optimum.yaml").read_text()
         # Whatever count the shipped study has (6000 since its hypervolume needed them): the goal is per trial
         # at ``trials``, and the optimiser's cost grows with the history.
         text, count = re.subn(r"(?m)^  trials: \d+$", f"  trials: {trials}", text)

@@ -12,7 +12,7 @@ from suspension.analysis import html as h
 
 def mechanism_section(w) -> None:
     """Add the section to the report writer ``w``; a template that no longer loads becomes a note."""
-    from suspension.config.scenarios import load_tire
+    from suspension.tire.file import load_tire
     from suspension.config.templates import load_suspension
     from suspension.core.errors import SuspensionError
     from suspension.figures.mechanism import mechanism_figure

@@ -36,7 +36,7 @@ def drive_curves_of(template: Template, sol: KinematicSolution) -> dict | None:
     """
     if not chain_drive.has_chain(template.params):
         return None
-    from suspension.config.scenarios import load_tire
+    from suspension.tire.file import load_tire
     from suspension.core.errors import ConfigError
 
     p = template.params
@@ -141,8 +141,8 @@ def wheel_numbers(template: Template, match_reference: dict | None = None) -> di
 
     ``match_reference``: the params ``damper.match: wheel`` copies (None: the shipped reference).
     """
-    from suspension.config.damper_curve import load_damper_curve
-    from suspension.config.scenarios import load_tire
+    from suspension.damper.curve_file import load_damper_curve
+    from suspension.tire.file import load_tire
     from suspension.kinetostatics.wheel_referenced import wheel_quantities
     from suspension.config.runspec import damper_match_k
 

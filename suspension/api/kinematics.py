@@ -103,11 +103,11 @@ def _scenario_keys(name: str) -> tuple[str, list[tuple]]:
 
 
 def _tire_keys(name: str) -> tuple[str, list[tuple]]:
-    from suspension.config.scenarios import TIRE_SCHEMA, load_tire
-    from suspension.config.templates import find
-    from suspension.config.yamlio import flatten, load_yaml
+    from suspension.tire.file import TIRE_SCHEMA, load_tire
+    from suspension.core.folders import find_template
+    from suspension.core.yamlio import flatten, load_yaml
 
-    path = find(name, "tires")
+    path = find_template(name, "tires")
     stem, values = load_tire(name)
     sources = flatten(load_yaml(path).get("sources") or {})
     rows = [(key, fld.unit or "-", fld.range_text(), values.get(key), str(sources.get(key, "")))
@@ -256,7 +256,7 @@ def fit(reference: str | Path = "reference", start: str | Path = "eccentric", *,
     >>> r.feasible, r.vary
     (True, ('geometry.FG_mm',))
     """
-    from suspension.config.schema import suggest
+    from suspension.core.fields import suggest
     from suspension.config.suspension_schema import SCHEMAS
     from suspension.config.writer import write_template
     from suspension.core.errors import InfeasibleError, UsageError

@@ -82,7 +82,7 @@ def run(args) -> int:
 
 def _mechanism_figure(templates, plot_path: str) -> None:
     """FILE_mechanism.png beside FILE.png: each linkage at full extension, sag and full bump."""
-    from suspension.config.scenarios import load_tire
+    from suspension.tire.file import load_tire
     from suspension.figures.mechanism import mechanism_figure
 
     path = Path(plot_path)

@@ -7,7 +7,7 @@ and the responses the driver derives (:data:`RESULT_COLUMNS`).
 """
 from __future__ import annotations
 
-from suspension.config.schema import suggest
+from suspension.core.fields import suggest
 
 from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from suspension.kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS

@@ -12,10 +12,11 @@ from pathlib import Path
 from typing import Any
 
 from suspension.core import folders
+from suspension.core.folders import find_template
 from suspension.core.errors import ConfigError, Problem
-from suspension.config.schema import raise_if, suggest, validate
+from suspension.core.fields import raise_if, validate
 from suspension.config.suspension_schema import SCHEMAS, cross_checks
-from suspension.config.yamlio import flatten, load_yaml
+from suspension.core.yamlio import flatten, load_yaml
 
 @dataclass
 class Template:
@@ -27,38 +28,6 @@ class Template:
     sources: dict[str, str] = field(default_factory=dict)
     file: str = ""
     lines: dict[str, int] = field(default_factory=dict)
-
-
-def shipped(category: str) -> list[str]:
-    """Names of the shipped templates of a category (e.g. 'suspensions')."""
-    folder = folders.shipped("templates", category)
-    return sorted(p.stem for p in folder.glob("*.yaml")) + sorted(p.stem for p in folder.glob("*.csv"))
-
-
-def is_file(path: Path) -> bool:
-    """``Path.is_file`` that is False, not an OSError, for names too long or otherwise unusable."""
-    try:
-        return path.is_file()
-    except (OSError, ValueError):
-        return False
-
-
-def find(name_or_path: str, category: str, *, near: str | Path | None = None, suffix: str = ".yaml") -> Path:
-    """Path of a template given by name or path; ConfigError naming the choices."""
-    given = Path(name_or_path)
-    if given.suffix and is_file(given):
-        return given
-    candidates = [folders.shipped("templates", category, f"{name_or_path}{suffix}")]
-    if near is not None:
-        candidates.append(Path(near).parent / f"{name_or_path}{suffix}")
-    for path in candidates:
-        if is_file(path):
-            return path
-    if given.suffix:
-        raise ConfigError(f"{name_or_path}: no such file")
-    names = shipped(category)
-    hint = suggest(name_or_path, names)
-    raise ConfigError(f"unknown {category[:-1]} template '{name_or_path}'{hint} (shipped: {', '.join(names)})")
 
 
 def _merged_params(path: Path, seen: tuple = ()) -> tuple[dict, dict, dict, dict]:
@@ -75,7 +44,7 @@ def _merged_params(path: Path, seen: tuple = ()) -> tuple[dict, dict, dict, dict
     if not isinstance(base_name, str):
         raise ConfigError([Problem("must be a template name", str(path), lines.get("extends"), "extends")])
     try:
-        base_path = find(base_name, "suspensions", near=path)
+        base_path = find_template(base_name, "suspensions", near=path)
     except ConfigError as err:
         raise ConfigError([Problem(p.message, str(path), lines.get("extends"), "extends")
                            for p in err.problems]) from None
@@ -98,7 +67,7 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
     their problems are reported at ``override_where`` (a file or '--set'), their
     keys with ``override_prefix`` in front (``eccentric.`` for ``--set eccentric.X``).
     """
-    path = find(name_or_path, "suspensions")
+    path = find_template(name_or_path, "suspensions")
     flat, sources, lines, files = _merged_params(path, (path.resolve(),))
     kind = flat.get("kind")
     if not isinstance(kind, str) or kind not in SCHEMAS:

@@ -78,7 +78,7 @@ def gate(spec: dict | None, metrics) -> tuple[dict[str, Tolerance], list[tuple[s
     out = {m: default for m in metrics}
     for metric, text in (spec.get("tolerances") or {}).items():
         if metric not in out:
-            from suspension.config.schema import suggest
+            from suspension.core.fields import suggest
 
             problems.append((f"nightly.tolerances.{metric}", f"unknown metric{suggest(metric, list(out))}"))
             continue

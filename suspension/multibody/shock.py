@@ -22,7 +22,7 @@ esym = exu.symbolic
 
 from suspension.kinetostatics.shock_force import hinge_coefficients
 from suspension.kinetostatics import shock_law
-from suspension.kinetostatics.damper import effective_curve
+from suspension.damper.law import effective_curve
 
 
 def _hinge(a, b, knots, changes, x, hinge_max):

@@ -1,4 +1,4 @@
-"""The compiled tire law (multibody/compiled_tire.c) is the Python law, bit for bit.
+"""The compiled tire law (tire/compiled_tire.c) is the Python law, bit for bit.
 
 Exact equality, not a tolerance: the C code repeats the Python arithmetic operation by
 operation (no fused multiply-add), so any difference is a transcription error -- and it
@@ -10,9 +10,11 @@ import shutil
 import numpy as np
 import pytest
 
-from suspension.config.scenarios import load_scenario, load_tire
-from suspension.multibody import tire as tire_module
-from suspension.multibody.tire import TireForce
+from suspension.config.scenarios import load_scenario
+
+from suspension.tire.file import load_tire
+from suspension.tire import law as tire_module
+from suspension.tire.law import TireForce
 from suspension.road.profile import build_road
 
 compiled = tire_module.compiled_tire
@@ -24,7 +26,7 @@ ARM_COM_M, AXLE_LOCAL_M = (0.12, 0.31), (0.38, -0.02)
 def test_built_where_a_compiler_is():
     """setup.py's extension is optional; on a machine with gcc a silent build failure is a bug."""
     if shutil.which("gcc") or shutil.which("cc"):
-        assert compiled is not None, "C compiler found but suspension.multibody.compiled_tire was not built"
+        assert compiled is not None, "C compiler found but suspension.tire.compiled_tire was not built"
 
 
 def _tire(model="tandem", damping=True):

@@ -7,19 +7,23 @@ import pytest
 
 from suspension import load_results
 from suspension.core import folders
-from suspension.config.studies import find_study, study_files
-from suspension.config.templates import find
+from suspension.config.study.parse import find_study, study_files
+from suspension.core.folders import find_template
 from suspension.study.store.reading import read_results, results_folder
 from suspension.study.store.store import Store
 
 
-def test_shipped_data_is_inside_the_package():
-    package = folders.shipped().parent
-    assert (package / "__init__.py").is_file()
+def test_shipped_data_is_the_checkouts_top_level_folders():
+    # This test runs from a checkout (editable install): the shipped data are studies/ and templates/
+    # beside suspension/, real folders (no links), the same files an installed copy has as package data.
+    top = Path(__file__).resolve().parents[2]
+    assert folders.data_root() == top
+    for kind in folders.SHIPPED:
+        assert (top / kind).is_dir() and not (top / kind).is_symlink()
     assert folders.shipped("studies", "leyni.yaml").is_file()
     for category, name in (("suspensions", "eccentric.yaml"), ("scenarios", "leyni.yaml"),
                            ("tires", "rear_190_55_17.yaml"), ("curves", "damper.csv")):
-        assert find(name.rsplit(".", 1)[0], category, suffix="." + name.rsplit(".", 1)[1]) == \
+        assert find_template(name.rsplit(".", 1)[0], category, suffix="." + name.rsplit(".", 1)[1]) == \
             folders.shipped("templates", category, name)
 
 

@@ -27,7 +27,7 @@ FLOORS = (
     ("suspension.study",),  # design, store, run, optimize: one direction inside (test_no_package_cycles)
     ("suspension.multibody",),
     ("suspension.config",),
-    ("suspension.kinetostatics", "suspension.road", "suspension.signals"),
+    ("suspension.kinetostatics", "suspension.road", "suspension.signals", "suspension.tire", "suspension.damper"),
     ("suspension.core",),  # errors, names, folders, safe writes: every floor may use them
 )
 

@@ -28,8 +28,8 @@ from dataclasses import dataclass
 
 from suspension.config.limits import FORMS, split_limit
 from suspension.config.responses import known_responses
-from suspension.config.schema import suggest
-from suspension.config.study_sections import section_int
+from suspension.core.fields import suggest
+from suspension.config.study.sections import section_int
 from suspension.study.design.constraints import COLUMNS as PREPASS_COLUMNS
 
 KEYS = ("variables", "objectives", "constraints", "trials", "seed", "sampler", "population", "batch")

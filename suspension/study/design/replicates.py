@@ -65,7 +65,7 @@ def check(study) -> None:
     is an input error, not N copies. A factor on the road seed would fight the
     replicates for it, so it is one too.
     """
-    from suspension.config.schema import Field
+    from suspension.core.fields import Field
 
     n = count(study)
     if n is None:

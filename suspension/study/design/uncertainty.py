@@ -40,8 +40,8 @@ import math
 import re
 from dataclasses import dataclass
 
-from suspension.config.schema import suggest
-from suspension.config.study_sections import section_int
+from suspension.core.fields import suggest
+from suspension.config.study.sections import section_int
 
 KEYS = ("samples", "seed", "method", "inputs", "limits")
 METHODS = ("sobol", "random")

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from suspension.config.templates import shipped
+from suspension.core.folders import shipped_names
 from suspension.config.writer import emit, yaml_scalar
-from suspension.config.yamlio import unflatten
+from suspension.core.yamlio import unflatten
 from suspension.core.errors import UsageError
 from suspension.core.out_files import check_target, write_file
 from suspension.study.store.store import Store
@@ -34,7 +34,7 @@ def trial_template(study, store: Store, number: int) -> tuple[str, str]:
     params = record["spec"]["params"]
     member = study.members[opt.member]
     template = member.template
-    base = template.name if template.name in shipped("suspensions") else str(Path(template.file).resolve())
+    base = template.name if template.name in shipped_names("suspensions") else str(Path(template.file).resolve())
     keys = list(member.overrides) + [v.partition(".")[2] for v in opt.variables
                                      if v.partition(".")[2] not in member.overrides]
     overrides = {k: params[k] for k in keys}

@@ -39,7 +39,7 @@ from suspension.study.optimize import sampler
 from suspension.study.design import optimize_schema as schema
 from suspension.study.optimize.evaluator import Evaluator
 from suspension.study.optimize.front import Front
-from suspension.study.optimize.progress import TrialProgress
+from suspension.study.run.progress import TrialProgress
 
 HISTORY = "optimization.json"
 #: Front members whose time series are kept for the report (the extremes and the knee).

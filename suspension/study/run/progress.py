@@ -1,4 +1,6 @@
-"""Progress of a study on stderr: a bar on a terminal, plain lines in a log.
+"""Progress on stderr: of a study's runs (:class:`Progress`) and of an optimisation's trials (:class:`TrialProgress`).
+
+A study shows a bar on a terminal, plain lines in a log.
 
 Both show finished/total, failures and an ETA. Plain lines are throttled (every
 10 % or 10 s, whichever comes first) so that a nightly log stays readable; the
@@ -71,3 +73,35 @@ class Progress:
         if self._bar is not None:
             self._bar.close()
             self._bar = None
+
+
+class TrialProgress:
+    """An optimisation's trials done, feasible share, front size and ETA: :meth:`batch` after each told batch.
+
+    One line per batch (a batch is told at once, so nothing changes in between),
+    throttled like a study's plain lines except the first and the last.
+    """
+
+    def __init__(self, total: int, label: str, stream=None):
+        self.total, self.label = total, label
+        self.stream = stream if stream is not None else sys.stderr
+        self.start = self._last = time.monotonic()
+        self.simulated = 0
+        self.text = ""
+
+    def ran(self) -> None:
+        """One multibody run finished (cached and rejected trials cost none)."""
+        self.simulated += 1
+
+    def batch(self, done: int, feasible: int, front: int) -> None:
+        now = time.monotonic()
+        elapsed = now - self.start
+        eta = elapsed / done * (self.total - done) if done else float("nan")
+        self.text = (f"{self.label}: {done}/{self.total} trials, {100.0 * feasible / done:.0f} % feasible, "
+                     f"front {front}, {self.simulated} simulated, {_clock(elapsed)} elapsed, ETA {_clock(eta)}")
+        if done == self.total or now - self._last >= _PLAIN_EVERY_S or done == 0:
+            self._last = now
+            print(self.text, file=self.stream, flush=True)
+
+    def close(self) -> None:
+        pass

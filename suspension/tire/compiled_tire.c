@@ -232,7 +232,7 @@ static PyMemberDef ArmTire_members[] = {
 
 static PyTypeObject ArmTireType = {
     PyVarObject_HEAD_INIT(NULL, 0)
-    .tp_name = "suspension.multibody.compiled_tire.ArmTire",
+    .tp_name = "suspension.tire.compiled_tire.ArmTire",
     .tp_doc = "ArmTire(w, s, constants): the tire's force on the swing arm and the wheel's spin, compiled.",
     .tp_basicsize = sizeof(ArmTire),
     .tp_flags = Py_TPFLAGS_DEFAULT,

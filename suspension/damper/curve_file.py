@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from suspension.core.errors import ConfigError, Problem
-from suspension.config.templates import find
-from suspension.config.yamlio import read_text
+from suspension.core.folders import find_template
+from suspension.core.yamlio import read_text
 
 COLUMNS = ("velocity_m_per_s", "force_N")
 
@@ -29,7 +29,7 @@ def load_damper_curve(name_or_path: str, *, near: str | None = None) -> dict:
     Parsed curves are kept by path and content: a study resolves the same
     curve for every run it plans, and an edited file is parsed again.
     """
-    path = find(name_or_path, "curves", near=near, suffix=".csv")
+    path = find_template(name_or_path, "curves", near=near, suffix=".csv")
     file = str(path)
     text = read_text(Path(path))
     curve = _parsed(file, text)

@@ -35,7 +35,7 @@ import numpy as np
 
 compiled_tire: ModuleType | None
 try:
-    from suspension.multibody import compiled_tire
+    from suspension.tire import compiled_tire
 except ImportError:  # built without a C compiler (setup.py's extension is optional)
     compiled_tire = None
 
@@ -177,7 +177,7 @@ class _Switch:
 class TireForce:
     """The tire's force on the wheel as a function of the wheel's planar state.
 
-    ``p`` is the flat tire template (see ``suspension.config.scenarios.TIRE_SCHEMA``).
+    ``p`` is the flat tire template (see ``suspension.tire.file.TIRE_SCHEMA``).
     Positions are world metres with the flat road at y = 0; X, the wheel
     centre's position along the road, is ``x_start_m + speed * t + (x - x_ref)``.
     """

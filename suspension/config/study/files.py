@@ -5,8 +5,8 @@ from pathlib import Path
 
 from suspension.core import folders
 from suspension.core.errors import UsageError
-from suspension.config.schema import suggest
-from suspension.config.templates import is_file
+from suspension.core.fields import suggest
+from suspension.core.folders import is_file
 
 
 def study_files() -> dict[str, Path]:

@@ -6,7 +6,7 @@ and sets its attribute, like the sections :mod:`.studies` parses itself.
 from __future__ import annotations
 
 from suspension.config.limits import FORMS, number, split_limit
-from suspension.config.schema import suggest
+from suspension.core.fields import suggest
 
 
 def parse_tags(study, value) -> None:

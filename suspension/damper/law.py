@@ -1,5 +1,8 @@
 """The damper curve a suspension actually runs: ``damper.scale`` and ``damper.match``.
 
+The damper's home: its curve file (:mod:`.curve_file`) and this law; k, the
+lever ratios' quotient at sag, is the kinetostatics' (``kinetostatics.damper_match``).
+
 A template names a force-velocity curve F(v) at the shaft (v > 0 bump, m/s;
 F in N). Two keys turn it into the curve G(v) the shock applies:
 
@@ -20,16 +23,9 @@ spec and stores it as a number (``damper_match_k``), the shock only reads it.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:  # the package imports this module's users; the type only for checkers
-    from suspension.kinetostatics import KinematicSolution
-
 import math
 
 import numpy as np
-
-from suspension.core.errors import InfeasibleError
 
 MATCH_CHOICES = ("none", "wheel")
 
@@ -74,51 +70,3 @@ def low_speed_slopes_N_s_per_m(velocity_m_per_s, force_N) -> tuple[float, float]
     bump = min(max(bump, 0), slopes.size - 1)
     rebound = min(max(rebound, 0), slopes.size - 1)
     return float(slopes[bump]), float(slopes[rebound])
-
-
-def at_sag(params: dict) -> tuple[float, KinematicSolution]:
-    """(sag WT in mm, ``solve`` at the sag) of a suspension; InfeasibleError without a sag."""
-    from suspension.kinetostatics import sag_mm, solve, travel_span_mm
-
-    sag = sag_mm(params)
-    if not math.isfinite(sag):
-        raise InfeasibleError("no static sag within the travel (the full travel does not carry the static load)")
-    # Finite: the sag's solve over the whole travel closed, so the sag's own solve follows its coarse curve.
-    return sag, solve(params, [sag], span_mm=travel_span_mm(params))
-
-
-def lever_ratio_at_sag(params: dict) -> tuple[float, float]:
-    """(sag WT in mm, lever ratio dWO/dl there) of a suspension; InfeasibleError without a sag."""
-    sag, sol = at_sag(params)
-    return sag, float(sol["lever_ratio"][0])
-
-
-def match_k(params: dict, reference_params: dict | None) -> float:
-    """k of ``damper.match`` for ``params``: 1 for ``none``, LR_this / LR_reference at sag for ``wheel``.
-
-    Raises
-    ------
-    InfeasibleError
-        ``wheel`` and either suspension has no static sag within its travel.
-    ValueError
-        ``wheel`` without a reference.
-    """
-    match = params.get("damper.match", "none")
-    if match == "none":
-        return 1.0
-    if match != "wheel":
-        raise ValueError(f"damper.match: must be one of {', '.join(MATCH_CHOICES)}; got {match!r}")
-    if reference_params is None:
-        raise ValueError("damper.match: wheel needs a reference suspension")
-    try:
-        _, lr_this = lever_ratio_at_sag(params)
-    except InfeasibleError as err:
-        raise InfeasibleError(f"damper.match: wheel: {err.reason}") from None
-    try:
-        _, lr_ref = lever_ratio_at_sag(reference_params)
-    except InfeasibleError as err:
-        raise InfeasibleError(f"damper.match: wheel: the reference has {err.reason}") from None
-    return lr_this / lr_ref
-
-
-__all__ = ["MATCH_CHOICES", "effective_curve", "low_speed_slopes_N_s_per_m", "at_sag", "lever_ratio_at_sag", "match_k"]
