@@ -83,7 +83,7 @@ def _temps(store) -> list:
 def _temp_folders() -> tuple[str, ...]:
     """Folders of a store where writers publish through temporaries (:meth:`.safe_io.SafeDir.open_write`)."""
     from suspension.study.store import pending
-    from suspension.study.store.tables import SPECTRA_DIR, TS_DIR
+    from suspension.study.store.files import SPECTRA_DIR, TS_DIR
 
     return ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
 
@@ -155,7 +155,7 @@ def _parts(store, parts: tuple) -> list:
 
     out = []
     for folder, what in parts:
-        for run_id in sorted(store._part_ids(folder)):
+        for run_id in sorted(store.part_ids(folder)):
             rel = f"{folder}/{run_id}.parquet"
             if os.path.islink(store.dir.path(rel)):  # never read through: the link itself goes
                 out.append((f"{store.root / rel}: {what} part is a symlink",

@@ -41,15 +41,16 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from suspension.core.errors import UsageError
-from suspension.core.safe_io import SafeDir, check_name
 from suspension.study.store import damage
 from suspension.study.store import index as run_index
 from suspension.study.store import pending
 from suspension.study.store import codec as spec_codec
+from suspension.study.store.files import StoreFiles
 
 from suspension.study.store.index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
 from suspension.study.store.part_files import long_form, spectra_form
-from suspension.study.store.tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
+from suspension.study.store.files import SPECTRA_DIR, TS_DIR
+from suspension.study.store.tables import REPLICATE_COLUMNS  # noqa: F401
 
 #: The per-run parts beside the index: (folder, what check/heal call an unreadable one).
 PARTS = ((TS_DIR, "time series"), (SPECTRA_DIR, "spectra"))
@@ -62,21 +63,16 @@ RETRY_S = 5.0
 MAX_KEPT = 4096
 
 
-class Store:
-    """Index, tables and manifest of one study, under ``root`` (its last component a valid name)."""
+class Store(StoreFiles):
+    """Index, tables and manifest of one study, under ``root`` (its last component a valid name).
+
+    What lies where (the folder, the index, the parts) is :class:`StoreFiles`,
+    the floor the store's helpers (:mod:`.damage`, :mod:`.tables`) work on;
+    this class writes runs, commits them, and calls those helpers.
+    """
 
     def __init__(self, root: str | Path):
-        self.root = Path(root)
-        check_name(self.root.name)
-        self.dir = SafeDir(self.root)
-        self.ts_dir = self.root / TS_DIR
-        self.curves_path = self.root / "curves.parquet"
-        self.table_path = self.root / "runs.parquet"
-        self.timeseries_path = self.root / "timeseries.parquet"
-        self.spectra_path = self.root / "spectra.parquet"
-        self.manifest_path = self.root / "manifest.json"
-        self.index_path = self.root / run_index.FILE
-        self._index: run_index.RunIndex | None = None
+        super().__init__(root)
         self._curve_text: tuple[int, str, str] | None = None
         self._curves: list[tuple[str, str, str]] = []
         self._parts: dict[str, str] = {}  # spec parts staged by write_parts, committed with the next batch
@@ -119,24 +115,6 @@ class Store:
                 fcntl.flock(fd, fcntl.LOCK_UN)
         finally:
             os.close(fd)
-
-    # --- the index -----------------------------------------------------------
-    @property
-    def index(self) -> run_index.RunIndex:
-        if self._index is None:
-            for name in (run_index.FILE, *run_index.SIDE_FILES):
-                self.dir.check_plain(name)  # sqlite would follow a planted symlink
-            try:
-                self._index = run_index.RunIndex(self.index_path)
-            except run_index.CorruptIndex as err:
-                raise UsageError(f"{self.index_path}: unreadable run index ({err}); "
-                                 f"`suspension run` moves it aside and runs the study again") from None
-        return self._index
-
-    def close(self) -> None:
-        if self._index is not None:
-            self._index.close()
-            self._index = None
 
     def stored_ids(self) -> set[str]:
         if self._index is None and not self.index_path.is_file():
@@ -318,15 +296,6 @@ class Store:
             return set()
         return self.index.curve_run_ids()
 
-    def timeseries_ids(self) -> set[str]:
-        return self._part_ids(TS_DIR)
-
-    def spectra_ids(self) -> set[str]:
-        return self._part_ids(SPECTRA_DIR)
-
-    def _part_ids(self, folder: str) -> set[str]:
-        return {n[:-8] for n in self.dir.listdir(folder) if n.endswith(".parquet") and not n.startswith(".")}
-
     # --- tables ------------------------------------------------------------
     def compact(self, rows, factors: list[str], timeseries: bool, results: dict | None = None,
                 spectra: bool = False):
@@ -334,6 +303,7 @@ class Store:
         from suspension.study.store.tables import PlanColumns, compact
 
         plan = rows if isinstance(rows, PlanColumns) else PlanColumns.of(rows)
+        self.flush()  # the curves and parts of the last batch are in the index before it is read
         return compact(self, plan, factors, timeseries, results or {}, spectra)
 
     # --- manifest and clean-up --------------------------------------------
@@ -358,7 +328,7 @@ class Store:
         self.notes += damage.clean_temps(self)
         parts, freed = set(), 0
         for folder, _ in PARTS:
-            mine = self._part_ids(folder) - keep
+            mine = self.part_ids(folder) - keep
             freed += sum(self.dir.unlink(f"{folder}/{i}.parquet") for i in mine)
             parts |= mine
         if gone:

@@ -10,8 +10,11 @@ memory: at 100 000 rows it has 25.8 million.
 """
 from __future__ import annotations
 
+
 from suspension.config.responses import RESULT_COLUMNS
 from suspension.signals.metrics import METRIC_NAMES
+
+from suspension.study.store.files import SPECTRA_DIR, TS_DIR, StoreFiles
 
 #: Table rows per row group of curves.parquet (~0.5 M long rows, ~25 MB in memory).
 CHUNK_ROWS = 2000
@@ -22,10 +25,6 @@ REPLICATE_COLUMNS = ("replicate", "road_seed")
 TRIAL_COLUMNS = ("trial",)
 #: A tolerance study's draw number, after ``suspension`` (-1 on the nominal rows; see .uncertainty_plan).
 SAMPLE_COLUMNS = ("sample",)
-#: Folder of the per-run time-series parts.
-TS_DIR = "timeseries"
-#: Folder of the per-run spectra parts (see suspension.signals.spectra).
-SPECTRA_DIR = "spectra"
 
 
 class PlanColumns:
@@ -76,9 +75,11 @@ class PlanColumns:
         return pd.DataFrame(data)
 
 
-def compact(store, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
+def compact(store: StoreFiles, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
             spectra: bool = False):
     """Rewrite the study's tables for the rows of ``plan`` that have a stored run; return runs.
+
+    ``store``'s runs are committed (the store flushes before it calls this).
 
     ``results`` maps some of :data:`RESULT_COLUMNS` to ``{run_id: value}`` or a
     Series indexed by run_id (missing: NaN); the others come from each
@@ -87,7 +88,6 @@ def compact(store, plan: PlanColumns, factors: list[str], timeseries: bool, resu
     import numpy as np
     import pandas as pd
 
-    store.flush()
     has_index = store.index_path.is_file()
     names = store.index.metric_names() if has_index else []
     metric_cols = list(METRIC_NAMES) + sorted(set(names) - set(METRIC_NAMES))
