@@ -9,7 +9,7 @@ removed too, counted as ``missing``.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import pandas as pd
@@ -63,7 +63,8 @@ def parse_limits(constraints: Mapping[str, str] | None) -> list[Limit]:
     return out
 
 
-def apply_limits(used: pd.DataFrame, limits) -> tuple[pd.DataFrame, dict[str, int], list[str]]:
+def apply_limits(used: pd.DataFrame, limits: Mapping[str, str] | Sequence[Limit]
+                 ) -> tuple[pd.DataFrame, dict[str, int], list[str]]:
     """The rows of ``used`` meeting every limit, the rows each limit removed, the limits' texts.
 
     Parameters

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from .. import names
-from .limits import apply_limits
+from .limits import Limit, apply_limits
 from .table import AnalysisError, split_usable, stamp
 
 
@@ -62,7 +62,7 @@ def senses(objectives: Sequence[str] | Mapping[str, str]) -> dict[str, str]:
 
 
 def pareto(df: pd.DataFrame, objectives: Sequence[str] | Mapping[str, str],
-           limits: Mapping[str, str] | None = None) -> pd.DataFrame:
+           limits: Mapping[str, str] | Sequence[Limit] | None = None) -> pd.DataFrame:
     """The non-dominated rows of ``df`` for ``objectives``, among the rows that meet ``limits``.
 
     Parameters
@@ -74,9 +74,10 @@ def pareto(df: pd.DataFrame, objectives: Sequence[str] | Mapping[str, str],
         At least two responses: ``["wheel_acc_max_ms2", "tire_load_min_ratio"]``
         (each one's direction from :func:`suspension.names.sense`), or
         ``{response: "min" | "max"}`` for responses without one.
-    limits : dict, optional
+    limits : dict or list of Limit, optional
         ``{column: "<= X" | ">= X" | "LOW .. HIGH"}`` (the grammar of a study's
-        ``analysis.constraints``): only rows meeting every limit compete.
+        ``analysis.constraints``) or :func:`.limits.parse_limits`' result: only
+        rows meeting every limit compete.
 
     Returns
     -------

@@ -60,7 +60,7 @@ class Surface:
 
 
 def _coding(used: pd.DataFrame, factors: list[str]) -> dict:
-    coding = {}
+    coding: dict[str, tuple] = {}
     for f in factors:
         s = used[f]
         if is_numeric(s):

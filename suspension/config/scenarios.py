@@ -9,7 +9,7 @@ whose problems are reported here with the scenario's file and line.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 from ..errors import ConfigError, Problem
 from ..road import bump_windows_m, course_length_m, road_section
@@ -154,7 +154,8 @@ def _course(road: dict, courses: dict | None) -> tuple[float, list]:
     return length_m, windows
 
 
-def _cross_checks(v: dict, where, courses: dict | None = None) -> list[Problem]:
+def _cross_checks(v: dict, where: Callable[[str | None], tuple[str | None, int | None, str | None]],
+                  courses: dict | None = None) -> list[Problem]:
     kind = v["kind"]
     road = road_section(v)
     if kind == "static_sweep":

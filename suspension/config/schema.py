@@ -10,7 +10,7 @@ from __future__ import annotations
 import difflib
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Mapping
 
 from ..errors import ConfigError, Problem
 
@@ -109,7 +109,7 @@ def suggest(key: str, known: list[str]) -> str:
 
 
 def validate(flat: dict[str, Any], schema: Schema, *, file: str | None = None,
-             lines: dict[str, int] | None = None, prefix: str = "",
+             lines: Mapping[str, int | None] | None = None, prefix: str = "",
              ignore: tuple[str, ...] = ()) -> tuple[dict[str, Any], list[Problem]]:
     """Check ``flat`` against ``schema``; return (values with defaults, problems).
 
@@ -148,7 +148,7 @@ def validate(flat: dict[str, Any], schema: Schema, *, file: str | None = None,
     return out, problems
 
 
-def _line_of(key: str, lines: dict[str, int]) -> int | None:
+def _line_of(key: str, lines: Mapping[str, int | None]) -> int | None:
     """Line of ``key`` or of its nearest parent present in the file."""
     while key:
         if key in lines:

@@ -110,7 +110,7 @@ def zoom_window(series: dict, signal: str, scenario: dict | None) -> tuple[float
     return max(float(t[0]), at - half), min(float(t[-1]), at + half)
 
 
-def overlay_figure(series: dict, scenario: dict, r0_mm: float, path, title: str,
+def overlay_figure(series: dict, scenario: dict | None, r0_mm: float | None, path, title: str,
                    signals=("wheel_y_mm", "wheel_ay_ms2")) -> str:
     """Fig. 10 and Fig. 11 of several runs overlaid: the whole run and a zoom on one bump.
 

@@ -36,7 +36,7 @@ class Loop:
         self.px, self.py = float(p["swingarm.C_x_mm"]), float(p["swingarm.C_y_mm"])
         self.branch = int(p["geometry.branch"])
         self.b0x, self.b0y = -np.sqrt(self.arm ** 2 - self.wo0 ** 2), self.wo0
-        self._tables = None
+        self._tables: tuple[np.ndarray, np.ndarray] | None = None
         #: Every number the scan depends on.
         self.key = (self.fx, self.fy, self.omega, self.fg, self.ef, self.de, self.cd, self.arm, self.wo0,
                     self.px, self.py, float(self.branch))

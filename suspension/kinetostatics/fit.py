@@ -24,6 +24,7 @@ penalised max error first, for starts far from any good design.
 from __future__ import annotations
 
 import time
+from typing import Any
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -208,7 +209,7 @@ def _local(prob: _Problem, z_start, maxiter: int):
         return e["rel"] if e["ok"] else np.full(prob.wt.size, np.nan)
 
     bounds = list(zip(prob.lo, prob.hi))
-    feas = {"type": "ineq", "fun": lambda z: _feasibility_rows(prob, z),
+    feas: dict[str, Any] = {"type": "ineq", "fun": lambda z: _feasibility_rows(prob, z),
             "jac": lambda z: prob.jacobian(lambda y: _feasibility_rows(prob, y), z)}
     opts = {"maxiter": maxiter, "ftol": 1e-9}
     if prob.objective == "max":
@@ -246,16 +247,17 @@ def _local(prob: _Problem, z_start, maxiter: int):
     ib = int(np.argmin(np.abs(prob.wt - prob.wt_break)))
     ends = [0, prob.wt.size - 1]
 
-    def f(z):
+    def f_break(z):
         r = rel(z)
         return float(r[ib] ** 2) if np.all(np.isfinite(r)) else 1e4
 
-    def g(z):
+    def g_break(z):
         r = rel(z)
         return 2.0 * r[ib] * prob.jacobian(rel, z)[ib] if np.all(np.isfinite(r)) else np.zeros(z.size)
     end_rows = {"type": "eq", "fun": lambda z: np.nan_to_num(rel(z)[ends], nan=-_VIOLATED),
                 "jac": lambda z: prob.jacobian(rel, z)[ends]}
-    res = minimize(f, z_start, jac=g, method="SLSQP", bounds=bounds, constraints=[feas, end_rows], options=opts)
+    res = minimize(f_break, z_start, jac=g_break, method="SLSQP", bounds=bounds, constraints=[feas, end_rows],
+                   options=opts)
     return res.x, res.nit, res.message
 
 

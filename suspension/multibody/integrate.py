@@ -59,7 +59,8 @@ def settings(solver: dict, *, end_s: float = 1.0) -> "exu.SimulationSettings":
     ss.staticSolver.newton.relativeTolerance = 1e-9
     ss.staticSolver.newton.absoluteTolerance = 1e-8
     ss.staticSolver.newton.maxIterations = 50
-    ss.linearSolverType = exu.LinearSolverType.EXUdense  # ~20 coordinates: dense is fastest
+    # linearSolverType is Exudyn's deprecated alias of linearSolver.solverType (same setting).
+    ss.linearSolver.solverType = exu.LinearSolverType.EXUdense  # ~20 coordinates: dense is fastest
     return ss
 
 
@@ -163,7 +164,8 @@ def segments(spans, end_s: float, step_s: float, fine_s: float, sample_s: float,
 
 def run_segments(mbs, ss, plan) -> dict:
     """Integrate with generalized-alpha through ``plan``; returns solver statistics."""
-    solver = exu.MainSolverImplicitSecondOrder()
+    # Any: Exudyn's stubs declare this class's methods without ``self``, so mypy miscounts every call.
+    solver: Any = exu.MainSolverImplicitSecondOrder()
     ss.timeIntegration.endTime = plan[-1][0]
     ss.timeIntegration.numberOfSteps = max(1, int(round(plan[0][0] / plan[0][1])))
     try:

@@ -133,7 +133,8 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
     l_ext = kinetostatic_cache.positions_mm(p, 0.0)[1] / 1000.0
     spring, damper = shock_coefficients(p, spec["damper_curve"], sc.get("model.damper_enabled", True) if bench else False,
                                         spec.get("damper_match_k", 1.0))
-    o_shock, handle = add_shock(mbs, *mech["shock_markers"], l_ext, spring, damper)
+    lower_eye, upper_eye = mech["shock_markers"]
+    o_shock, handle = add_shock(mbs, lower_eye, upper_eye, l_ext, spring, damper)
     model = Model(SC, mbs, pl, spec, frame_y_m, pts, l_ext, spring, damper, holds=holds, keep=[handle],
                   loop_markers=mech["loop"])
     model.parts_mass_kg = sum(b["mass"] for n, b in pl.bodies.items() if n != "frame")

@@ -13,17 +13,22 @@ log2(n) comparisons instead of n hinges (the shock was ~8 % of a Leyni run).
 """
 from __future__ import annotations
 
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Callable, Mapping
 
 import exudyn as exu
 from exudyn.advancedUtilities import CreateSymbolicUserFunction
 import exudyn.itemInterface as eii
-esym = exu.symbolic
+if TYPE_CHECKING:  # the stub Exudyn ships for its compiled symbolic module
+    import exudyn.symbolic as esym
+else:
+    esym = exu.symbolic
 
 from ..kinetostatics.shock_force import hinge_coefficients
 from ..kinetostatics import shock_law
 from ..kinetostatics.damper import effective_curve
 
+# A hinge sum's coefficients (a, b, knots, slope changes): f(x) = a + b x + sum c_i max(x - k_i, 0).
+Hinge = tuple[float, float, tuple, tuple]
 
 def _hinge(a, b, knots, changes, x, hinge_max):
     out = a + b * x
@@ -56,7 +61,8 @@ def _symbolic_hinge(a, b, knots, changes, x):
     return tree(0, len(pieces) - 1)
 
 
-def shock_coefficients(params: dict, curve: Mapping[str, Any], damper_on: bool = True, match_k: float = 1.0):
+def shock_coefficients(params: dict, curve: Mapping[str, Any], damper_on: bool = True,
+                       match_k: float = 1.0) -> tuple[Hinge, Hinge]:
     """(spring hinge in mm -> N, damper hinge in m/s -> N) coefficient tuples.
 
     The damper is the template curve with ``damper.scale`` and the resolved
@@ -70,12 +76,17 @@ def shock_coefficients(params: dict, curve: Mapping[str, Any], damper_on: bool =
     return spring, hinge_coefficients(run["velocity_m_per_s"], run["force_N"])
 
 
-def shock_force_N(spring, damper, s_mm, v_m_per_s, hinge_max=max):
-    """Force pushing the eyes apart at compression ``s_mm`` and compression speed ``v_m_per_s``."""
+def shock_force_N(spring: Hinge, damper: Hinge, s_mm: Any, v_m_per_s: Any,
+                  hinge_max: Callable[[Any, float], Any] = max) -> Any:
+    """Force pushing the eyes apart at compression ``s_mm`` and compression speed ``v_m_per_s``.
+
+    Floats, or arrays with ``hinge_max=np.maximum``.
+    """
     return _hinge(*spring, s_mm, hinge_max) + _hinge(*damper, v_m_per_s, hinge_max)
 
 
-def add_shock(mbs, marker_lower, marker_upper, extended_length_m: float, spring, damper):
+def add_shock(mbs: exu.MainSystem, marker_lower: int, marker_upper: int, extended_length_m: float,
+              spring: Hinge, damper: Hinge) -> tuple[Any, Any]:
     """Add the shock between its two eyes; returns (object index, keep-alive handle).
 
     Exudyn's spring-damper force is positive in tension with deltaL = L - L0;

@@ -55,7 +55,7 @@ def _module_name(package_dir: Path, file: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def _imported(package_dir: Path, file: Path, tree: ast.AST) -> set[str]:
+def _imported(package_dir: Path, file: Path, tree: ast.Module) -> set[str]:
     """Dotted names of every project module ``file`` may import (and their packages)."""
     name = _module_name(package_dir, file)
     package = name if file.name == "__init__.py" else name.rpartition(".")[0]

@@ -34,6 +34,7 @@ from __future__ import annotations
 import itertools
 import math
 import warnings
+from typing import Any
 
 import numpy as np
 from scipy.stats import qmc
@@ -148,7 +149,8 @@ def _classify(factors: dict) -> tuple[dict, list]:
         ``"categorical"`` with the list of levels; one sample dimension each,
         in factor order.
     """
-    constants, columns = {}, []
+    constants: dict[str, Any] = {}
+    columns: list[tuple[str, str, Any]] = []
     for name, spec in factors.items():
         spec = plain(spec)
         if isinstance(spec, dict) and set(spec) == {"low", "high"}:

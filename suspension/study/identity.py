@@ -110,7 +110,7 @@ _TEXTS: dict = {}
 def _freeze(value):
     """A hashable, type-tagged copy of plain data (1, 1.0 and True stay apart), or None if not plain."""
     if isinstance(value, dict):
-        items = []
+        items: list[tuple] = []
         for k, v in value.items():
             t = type(v)
             if t in SCALAR_TYPES:
@@ -129,8 +129,8 @@ def _freeze(value):
             if negative_zero(value):
                 return None
             return ("l", tuple(types), tuple((type(v), v) for v in value) if len(types) > 1 else tuple(value))
-        items = tuple(_freeze(v) for v in value)
-        return None if any(i is None for i in items) else ("n", items)
+        frozen = tuple(_freeze(v) for v in value)
+        return None if any(i is None for i in frozen) else ("n", frozen)
     if type(value) in SCALAR_TYPES and not is_negative_zero(value):
         return (type(value), value)
     return None

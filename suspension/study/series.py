@@ -62,7 +62,7 @@ def run_signals(store: Store, run_ids, timeseries: pd.DataFrame | None = None,
             continue
         specs[run_id] = spec
         cache = store.root / "rerun" / run_id / "timeseries.parquet"
-        if run_id in have:
+        if timeseries is not None and run_id in have:
             signals[run_id] = long_to_signals(timeseries[timeseries["run_id"] == run_id])
         elif cache.is_file():
             signals[run_id] = long_to_signals(pd.read_parquet(cache))

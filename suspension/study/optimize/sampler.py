@@ -14,7 +14,7 @@ feasible Pareto front (``best_trials``) see them.
 from __future__ import annotations
 
 import warnings
-from typing import TYPE_CHECKING, Any, Literal, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Literal, Mapping, Sequence
 
 if TYPE_CHECKING:
     import optuna
@@ -42,7 +42,7 @@ def create(opt: Optimization) -> optuna.Study:
     return optuna.create_study(directions=directions, sampler=sampler)
 
 
-def _nsga2_class() -> type[optuna.samplers.NSGAIISampler]:
+def _nsga2_class() -> Callable[..., optuna.samplers.NSGAIISampler]:
     """NSGA-II with two lookups of Optuna's done once instead of on every ask (same trials, same children).
 
     - ``get_parent_population`` scans every trial of the study for the cached
