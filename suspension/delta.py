@@ -20,14 +20,21 @@ imports, so every floor can use it.
 """
 from __future__ import annotations
 
+from typing import Iterable, overload
+
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 #: Name of the suspension the differences are taken against, unless told otherwise.
 REFERENCE = "reference"
 
 
-def delta_pct(x, x_ref):
+@overload
+def delta_pct(x: float, x_ref: float) -> float: ...
+@overload
+def delta_pct(x: ArrayLike, x_ref: ArrayLike) -> float | np.ndarray: ...
+def delta_pct(x: ArrayLike, x_ref: ArrayLike) -> float | np.ndarray:
     """Relative difference 100 (x - x_ref) / x_ref [%], NaN where x_ref is 0 or NaN.
 
     Parameters
@@ -45,7 +52,8 @@ def delta_pct(x, x_ref):
     return float(out) if out.ndim == 0 else out
 
 
-def delta_table(df: pd.DataFrame, columns, *, by=None, reference: str = REFERENCE,
+def delta_table(df: pd.DataFrame, columns: Iterable[str], *, by: str | Iterable[str] | None = None,
+                reference: str = REFERENCE,
                 suspension_col: str = "suspension") -> pd.DataFrame:
     """Δ % of ``columns`` for every row against the reference row at the same point.
 

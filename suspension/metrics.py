@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 # ISO 2631-1 Wk (vertical) parameters: corner frequencies [Hz] and quality factors.
 _WK = {"f1": 0.4, "f2": 100.0, "f3": 12.5, "f4": 12.5, "q4": 0.63,
@@ -70,7 +71,7 @@ def _wk_sections() -> list[tuple[np.ndarray, np.ndarray, float]]:
     ]
 
 
-def wk_response(f_hz) -> np.ndarray:
+def wk_response(f_hz: ArrayLike) -> np.ndarray:
     """Analytic ISO 2631-1 Wk frequency response H(j 2 pi f) (complex).
 
     Parameters
@@ -106,7 +107,7 @@ def wk_sos(fs_hz: float) -> np.ndarray:
     return np.array(rows)
 
 
-def wk_filter(a, fs_hz: float) -> np.ndarray:
+def wk_filter(a: ArrayLike, fs_hz: float) -> np.ndarray:
     """Weight an acceleration time history with ISO 2631-1 Wk.
 
     Parameters
@@ -130,13 +131,13 @@ def _nonempty(a, name: str) -> np.ndarray:
     return arr
 
 
-def rms(a) -> float:
+def rms(a: ArrayLike) -> float:
     """Root mean square of the samples of ``a``."""
     arr = _nonempty(a, "rms")
     return float(np.sqrt(np.mean(arr ** 2)))
 
 
-def vdv(a_w, dt_s: float) -> float:
+def vdv(a_w: ArrayLike, dt_s: float) -> float:
     """Vibration dose value (integral of a_w^4 dt)^(1/4) [m/s^1.75].
 
     Rectangle rule: each sample stands for one interval ``dt_s``.
@@ -145,7 +146,7 @@ def vdv(a_w, dt_s: float) -> float:
     return float((np.sum(arr ** 4) * dt_s) ** 0.25)
 
 
-def mtvv(a_w, dt_s: float, window_s: float = 1.0) -> float:
+def mtvv(a_w: ArrayLike, dt_s: float, window_s: float = 1.0) -> float:
     """Maximum transient vibration value: peak of the running RMS [m/s^2].
 
     Linear integration over the last ``window_s`` (ISO 2631-1 eq. 2), the signal
@@ -186,7 +187,7 @@ def _take_signals(signals: dict, names) -> dict[str, np.ndarray]:
     return out
 
 
-def liftoff_intervals_s(t_s, fz_N) -> list[tuple[float, float]]:
+def liftoff_intervals_s(t_s: ArrayLike, fz_N: ArrayLike) -> list[tuple[float, float]]:
     """Intervals with no tire load, from samples: each crossing of Fz = 0 placed linearly.
 
     A fallback for signals without a solver history (see ``compute_metrics``'s

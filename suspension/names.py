@@ -289,7 +289,7 @@ SUSPENSION_COLOURS = {"reference": "#1f77b4", "eccentric": "#ff7f0e"}
 _PALETTE = ("#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
 
 
-def colour(suspension) -> str:
+def colour(suspension: object) -> str:
     """The fixed colour of a suspension name (a stable pick from a palette for other names)."""
     key = str(suspension)
     if key in SUSPENSION_COLOURS:

@@ -9,6 +9,7 @@ signals can be re-analysed without Exudyn.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 #: Signals with a spectrum, and the part each one belongs to.
 SPECTRUM_SIGNALS = {"frame_ay_ms2": "frame", "wheel_ay_ms2": "wheel"}
@@ -65,7 +66,7 @@ def acceleration_psd(signals: dict, *, segment_s: float = SEGMENT_S, f_max_hz: f
     return {"f_hz": np.concatenate(f_parts), "signal": names, "psd": np.concatenate(psd_parts)}
 
 
-def peak_hz(f_hz, psd, band_hz: tuple[float, float]) -> float:
+def peak_hz(f_hz: ArrayLike, psd: ArrayLike, band_hz: tuple[float, float]) -> float:
     """Frequency of the largest PSD value inside ``band_hz`` [Hz] (NaN if the band is empty).
 
     Parabolic interpolation through the peak bin and its neighbours (on the

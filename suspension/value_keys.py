@@ -7,17 +7,20 @@ a -0.0 is never remembered, because it equals 0.0 as a key yet writes another te
 from __future__ import annotations
 
 import math
+from typing import Any, Callable, Collection, Hashable, TypeVar
 
 #: The types a key or a text is built from directly.
 SCALAR_TYPES = frozenset({str, int, float, bool, type(None)})
 
+T = TypeVar("T")
 
-def is_negative_zero(value) -> bool:
+
+def is_negative_zero(value: object) -> bool:
     """Whether ``value`` is the float -0.0 (equal to 0.0 as a key, yet another text)."""
     return type(value) is float and value == 0.0 and math.copysign(1.0, value) < 0
 
 
-def negative_zero(values) -> bool:
+def negative_zero(values: Collection[object]) -> bool:
     """Whether a -0.0 is among ``values``."""
     if 0.0 not in values:
         return False
@@ -25,7 +28,7 @@ def negative_zero(values) -> bool:
     return any(type(v) is float and v == 0.0 and math.copysign(1.0, v) < 0 for v in values)
 
 
-def value_key(value):
+def value_key(value: Any) -> tuple | None:
     """A typed by-value key (1, 1.0 and True stay apart) of an entry, or None when it is not remembered.
 
     Scalars; flat tables of scalars (a suspension's params, a tire, the solver, a
@@ -62,7 +65,7 @@ class Memo:
         self.limit = limit
         self._entries: dict = {}
 
-    def get(self, value, compute, extra=None):
+    def get(self, value: object, compute: Callable[[], T], extra: Hashable = None) -> T:
         key = value_key(value)
         if key is None:
             return compute()

@@ -8,6 +8,7 @@ from __future__ import annotations
 from typing import TypedDict, cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import InfeasibleError
 from ..value_keys import Memo
@@ -54,7 +55,7 @@ def travel_span_mm(params: dict) -> tuple[float, float]:
     return -_H_MM, float(params["travel.wheel_travel_mm"]) + _H_MM
 
 
-def positions(params: dict, wt_mm, span_mm: tuple[float, float] | None = None) -> dict:
+def positions(params: dict, wt_mm: ArrayLike, span_mm: tuple[float, float] | None = None) -> dict:
     """Mechanism points, shock length and dl/dWO at each wheel travel (mm).
 
     ``span_mm``: the eccentric follows its branch over this WT span as well as
@@ -66,7 +67,7 @@ def positions(params: dict, wt_mm, span_mm: tuple[float, float] | None = None) -
     return sol
 
 
-def solve(params: dict, wt_mm=None, *, step_mm: float = 1.0,
+def solve(params: dict, wt_mm: ArrayLike | None = None, *, step_mm: float = 1.0,
           span_mm: tuple[float, float] | None = None) -> KinematicSolution:
     """Positions, lever ratio, shock force, wheel load and wheel rate over the travel.
 

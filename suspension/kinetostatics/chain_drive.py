@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 #: The template keys the chain drive reads; a template sets all of them or none (schema).
 KEYS = ("chain.front_teeth", "chain.rear_teeth", "chain.pitch_mm", "chain.sprocket_x_mm",
@@ -77,7 +78,8 @@ def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
 
 
-def tension_run_mm(front_xy, front_r_mm: float, rear_xy, rear_r_mm: float) -> tuple[np.ndarray, np.ndarray]:
+def tension_run_mm(front_xy: ArrayLike, front_r_mm: float, rear_xy: ArrayLike,
+                   rear_r_mm: float) -> tuple[np.ndarray, np.ndarray]:
     """Tangent points (front, rear) of the upper common external tangent of two circles.
 
     The tangent line has the unit normal m pointing up with both centres on
@@ -118,7 +120,7 @@ def tension_run_mm(front_xy, front_r_mm: float, rear_xy, rear_r_mm: float) -> tu
     return f + front_r_mm * m, r + rear_r_mm * m
 
 
-def open_belt_length_mm(front_xy, front_r_mm: float, rear_xy, rear_r_mm: float) -> np.ndarray:
+def open_belt_length_mm(front_xy: ArrayLike, front_r_mm: float, rear_xy: ArrayLike, rear_r_mm: float) -> np.ndarray:
     """Length of a closed open belt around two circles: 2 sqrt(d^2 - dr^2) + pi (R + r) + 2 dr asin(dr / d).
 
     dr = R - r (either sign); the chain's pitch line around both sprockets.
@@ -138,7 +140,7 @@ def _meeting(pivot, axle, t_front, t_rear):
     return _cross(a, c), _cross(tf - o, c), a, o, np.hypot(*a.T) * np.hypot(*c.T)
 
 
-def squat_point_mm(pivot_xy, axle_xy, t_front, t_rear) -> np.ndarray:
+def squat_point_mm(pivot_xy: ArrayLike, axle_xy: ArrayLike, t_front: np.ndarray, t_rear: np.ndarray) -> np.ndarray:
     """Where the tension run's line meets the swing-arm line, (n, 2) [mm]; NaN where they are parallel."""
     den, num, a, o, scale = _meeting(pivot_xy, axle_xy, t_front, t_rear)
     parallel = np.abs(den) <= PARALLEL_SIN * scale
@@ -146,7 +148,8 @@ def squat_point_mm(pivot_xy, axle_xy, t_front, t_rear) -> np.ndarray:
     return np.where(parallel[:, None], np.nan, o + t[:, None] * a)
 
 
-def anti_squat_pct(contact_xy, pivot_xy, axle_xy, t_front, t_rear, cg_height_mm: float,
+def anti_squat_pct(contact_xy: ArrayLike, pivot_xy: ArrayLike, axle_xy: ArrayLike, t_front: np.ndarray,
+                   t_rear: np.ndarray, cg_height_mm: float,
                    wheelbase_mm: float) -> np.ndarray:
     """Anti-squat [%]: 100 (slope of contact -> squat point) / (cg height / wheelbase).
 
@@ -163,7 +166,7 @@ def anti_squat_pct(contact_xy, pivot_xy, axle_xy, t_front, t_rear, cg_height_mm:
     return 100.0 * slope * wheelbase_mm / cg_height_mm
 
 
-def progression_pct(lever_ratio) -> float:
+def progression_pct(lever_ratio: ArrayLike) -> float:
     """100 (LR at full extension - LR at full bump) / LR at full extension, from a curve over the travel."""
     lr = np.asarray(lever_ratio, dtype=float)
     return float(100.0 * (lr[0] - lr[-1]) / lr[0])
@@ -177,7 +180,7 @@ def loaded_radius_mm(params: dict, tire: dict) -> float:
         tire["vertical.stiffness_N_per_m"])
 
 
-def drive_curves(params: dict, axle_xy, loaded_radius: float) -> dict[str, np.ndarray]:
+def drive_curves(params: dict, axle_xy: ArrayLike, loaded_radius: float) -> dict[str, np.ndarray]:
     """:data:`CURVE_COLUMNS` at the axle positions ``axle_xy`` (chain growth from the axle at full extension).
 
     Parameters

@@ -28,13 +28,15 @@ if TYPE_CHECKING:  # the package imports this module's users; the type only for 
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import InfeasibleError
 
 MATCH_CHOICES = ("none", "wheel")
 
 
-def effective_curve(velocity_m_per_s, force_N, scale: float = 1.0, match_k: float = 1.0) -> dict:
+def effective_curve(velocity_m_per_s: ArrayLike, force_N: ArrayLike, scale: float = 1.0,
+                    match_k: float = 1.0) -> dict:
     """Points of G(v) = scale * k * F(k v) from the points of F.
 
     Parameters
@@ -58,7 +60,7 @@ def effective_curve(velocity_m_per_s, force_N, scale: float = 1.0, match_k: floa
     return {"velocity_m_per_s": v.tolist(), "force_N": f.tolist()}
 
 
-def low_speed_slopes_N_s_per_m(velocity_m_per_s, force_N) -> tuple[float, float]:
+def low_speed_slopes_N_s_per_m(velocity_m_per_s: ArrayLike, force_N: ArrayLike) -> tuple[float, float]:
     """(bump, rebound) slopes of a piecewise-linear curve just above and just below v = 0.
 
     Returns

@@ -28,6 +28,7 @@ hold the curves within 1e-9 of it and the shipped designs' verdicts equal.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import InfeasibleError
 from ..value_keys import negative_zero
@@ -41,7 +42,7 @@ MEMO_SPANS = 256
 _MEMO: dict = {}
 
 
-def points(p: dict, wo_mm, psi):
+def points(p: dict, wo_mm: ArrayLike, psi: np.ndarray) -> dict[str, np.ndarray]:
     """All mechanism points for wheel ordinate(s) and eccentric angle(s)."""
     f = np.array([p["frame.F_x_mm"], p["frame.F_y_mm"]])
     omega = np.deg2rad(p["geometry.omega_deg"])
@@ -55,13 +56,13 @@ def points(p: dict, wo_mm, psi):
     return {"C": c, "D": d, "E": e, "F": np.broadcast_to(f, np.shape(c)), "G": g, "H": h}
 
 
-def closure(p, wo_mm, psi):
+def closure(p: dict, wo_mm: ArrayLike, psi: np.ndarray) -> np.ndarray:
     """Rod-length residual |E - D| - DE in mm (zero when the loop is closed)."""
     pts = points(p, wo_mm, psi)
     return norm(pts["E"] - pts["D"]) - p["geometry.DE_mm"]
 
 
-def sin_transmission(p, pts):
+def sin_transmission(p: dict, pts: dict[str, np.ndarray]) -> np.ndarray:
     """sin of the angle between the crank FE and the rod ED, signed."""
     return cross(pts["E"] - pts["F"], pts["D"] - pts["E"]) / (p["geometry.EF_mm"] * p["geometry.DE_mm"])
 

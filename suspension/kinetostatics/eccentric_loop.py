@@ -41,7 +41,7 @@ class Loop:
         self.key = (self.fx, self.fy, self.omega, self.fg, self.ef, self.de, self.cd, self.arm, self.wo0,
                     self.px, self.py, float(self.branch))
 
-    def c(self, wo):
+    def c(self, wo: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """C at wheel ordinate ``wo`` and dC/dWO, as (cx, cy, dcx, dcy) (see swingarm.rotate_with_arm)."""
         l2 = self.arm ** 2
         bx = -np.sqrt(l2 - wo ** 2)
@@ -53,11 +53,11 @@ class Loop:
         return (cos * self.px - sin * self.py, sin * self.px + cos * self.py,
                 dcos * self.px - dsin * self.py, dsin * self.px + dcos * self.py)
 
-    def residual(self, cx, cy, psi):
+    def residual(self, cx: np.ndarray, cy: np.ndarray, psi: np.ndarray) -> np.ndarray:
         """|E - D| - DE for C at (cx, cy) and angle psi (broadcasting), mm."""
         return self._residual(cx, cy, np.cos(psi), np.sin(psi), np.cos(psi + self.omega), np.sin(psi + self.omega))
 
-    def residual_on_grid(self, cx, cy, k):
+    def residual_on_grid(self, cx: np.ndarray, cy: np.ndarray, k: np.ndarray) -> np.ndarray:
         """:meth:`residual` at the scan grid's angles ``GRID[k mod 720]`` (their trigonometry tabled)."""
         if self._tables is None:
             self._tables = (np.cos(GRID + self.omega), np.sin(GRID + self.omega))
@@ -71,7 +71,7 @@ class Loop:
         rx, ry = self.fx + self.ef * cos_e - (cx + k * ux), self.fy + self.ef * sin_e - (cy + k * uy)
         return np.sqrt(rx * rx + ry * ry) - self.de
 
-    def state(self, cx, cy, psi) -> dict:
+    def state(self, cx: np.ndarray, cy: np.ndarray, psi: np.ndarray) -> dict[str, np.ndarray]:
         """Points and derivatives at (C, psi): what Newton and the lever need."""
         cos, sin = np.cos(psi), np.sin(psi)
         cos_e, sin_e = np.cos(psi + self.omega), np.sin(psi + self.omega)
@@ -93,13 +93,13 @@ class Loop:
                 "dx": dx, "dy": dy, "tx": tx, "ty": ty, "residual": rod - self.de, "slope": slope,
                 "dgx": dgx, "dgy": dgy}
 
-    def sin_transmission(self, s: dict):
+    def sin_transmission(self, s: dict[str, np.ndarray]) -> np.ndarray:
         """As :func:`sin_transmission`, from a :meth:`state`."""
         return ((s["ex"] - self.fx) * (s["dy"] - s["ey"]) - (s["ey"] - self.fy) * (s["dx"] - s["ex"])) \
             / (self.ef * self.de)
 
 
-    def d_residual_dwo(self, s: dict, dcx, dcy):
+    def d_residual_dwo(self, s: dict[str, np.ndarray], dcx: np.ndarray, dcy: np.ndarray) -> np.ndarray:
         """d(residual)/dWO with psi held, from a :meth:`state` and dC/dWO."""
         # C moves by dC, u turns by dC's part across u over the length C-G.
         ux, uy = s["ux"], s["uy"]
@@ -107,7 +107,8 @@ class Loop:
         return -(s["tx"] * (dcx + self.cd * across * -uy) + s["ty"] * (dcy + self.cd * across * ux))
 
 
-def newton(loop: Loop, cx, cy, psi, iterations: int = 30):
+def newton(loop: Loop, cx: np.ndarray, cy: np.ndarray, psi: np.ndarray,
+           iterations: int = 30) -> tuple[np.ndarray, dict[str, np.ndarray], np.ndarray]:
     """Vectorised Newton on the closure; returns (psi, the state there, converged mask).
 
     Stops when every step is below :data:`NEWTON_TOL_RAD`, without taking

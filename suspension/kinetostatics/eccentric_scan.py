@@ -24,7 +24,7 @@ _WINDOW_OFFSETS = np.arange(-_WINDOW_CELLS, _WINDOW_CELLS + 1)
 _ALL_NODES = np.arange(SCAN_POINTS)[None, :]
 
 
-def branch_roots(loop: Loop, wt_c, first: float | None = None) -> np.ndarray:
+def branch_roots(loop: Loop, wt_c: np.ndarray, first: float | None = None) -> np.ndarray:
     """Closure roots on the template's branch at each coarse WT, followed in WT (see :func:`scanned_roots`).
 
     :func:`windowed_roots` when it can vouch for giving the same roots, else
@@ -52,7 +52,7 @@ def _on_branch_cells(loop: Loop, cx, cy, k):
     return rows, cand, on_branch
 
 
-def windowed_roots(loop: Loop, wt_c, first: float | None = None) -> np.ndarray | None:
+def windowed_roots(loop: Loop, wt_c: np.ndarray, first: float | None = None) -> np.ndarray | None:
     """The full scan's roots, from a fraction of its residuals; None where it cannot vouch for them.
 
     The scan follows, from WT row to WT row, the branch's closure nearest the
@@ -99,7 +99,7 @@ def windowed_roots(loop: Loop, wt_c, first: float | None = None) -> np.ndarray |
     return psi
 
 
-def scanned_roots(loop: Loop, wt_c, psi_grid):
+def scanned_roots(loop: Loop, wt_c: np.ndarray, psi_grid: np.ndarray) -> np.ndarray:
     """Closure roots on the template's branch at each coarse WT, followed in WT.
 
     One vectorised evaluation of the residual over (WT, psi) brackets every

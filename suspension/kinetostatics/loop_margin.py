@@ -20,6 +20,7 @@ the branch in WT, so it cannot see a branch change between two closing WTs;
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .eccentric import closure, points, sin_transmission
 from .swingarm import complex_step
@@ -29,7 +30,7 @@ _SCAN_POINTS = 361
 _NEWTON_STEPS = 4
 
 
-def transmission_margin_deg(p: dict, wt_mm) -> np.ndarray:
+def transmission_margin_deg(p: dict, wt_mm: ArrayLike) -> np.ndarray:
     """Signed transmission angle (deg) at each WT; negative where the loop does not close."""
     wt = np.atleast_1d(np.asarray(wt_mm, dtype=float))
     wo = p["travel.wo_extended_mm"] + wt

@@ -6,6 +6,7 @@ need no solver. Paper section 2, the Ducati Multistrada MY2010 layout.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .swingarm import axle_mm, complex_step, norm, rotate_with_arm
 
@@ -19,7 +20,7 @@ def _lower_mount(p: dict, wo_mm):
     return rotate_with_arm(c0, p["swingarm.length_mm"], p["travel.wo_extended_mm"], wo_mm)
 
 
-def shock_length_mm(p: dict, wo_mm):
+def shock_length_mm(p: dict, wo_mm: ArrayLike) -> np.ndarray:
     """Eye-to-eye length A-C at wheel ordinate ``wo_mm``."""
     return norm(_frame_mount(p) - _lower_mount(p, wo_mm))
 

@@ -12,9 +12,12 @@ so kinetostatics and multibody use one law by construction.
 """
 from __future__ import annotations
 
+from typing import Sequence
+
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 @dataclass(frozen=True)
@@ -26,14 +29,14 @@ class HingeLaw:
     knots_mm: tuple[float, ...]
     slope_changes_N_per_mm: tuple[float, ...]
 
-    def force_N(self, s_mm):
+    def force_N(self, s_mm: ArrayLike) -> np.ndarray:
         s = np.asarray(s_mm, dtype=float)
         f = self.a_N + self.b_N_per_mm * s
         for s_i, c_i in zip(self.knots_mm, self.slope_changes_N_per_mm):
             f = f + c_i * np.maximum(s - s_i, 0.0)
         return f
 
-    def rate_N_per_mm(self, s_mm):
+    def rate_N_per_mm(self, s_mm: ArrayLike) -> np.ndarray:
         """dF/ds; at a knot the rate of the stiffer (compressed) side."""
         s = np.asarray(s_mm, dtype=float)
         k = np.full_like(s, self.b_N_per_mm)
@@ -41,7 +44,7 @@ class HingeLaw:
             k = k + c_i * (s >= s_i)
         return k
 
-    def energy_J(self, s0_mm, s1_mm):
+    def energy_J(self, s0_mm: ArrayLike, s1_mm: ArrayLike) -> np.ndarray:
         """Work done on the shock compressing it from s0 to s1 (N mm / 1000)."""
         def prim(s):
             p = self.a_N * s + 0.5 * self.b_N_per_mm * s * s
@@ -81,7 +84,7 @@ def shock_law(params: dict) -> HingeLaw:
     return _law(k * params["spring.preload_mm"] + gas, [k], [], stroke, topout, bump)
 
 
-def hinge_coefficients(v, f) -> tuple[float, float, tuple, tuple]:
+def hinge_coefficients(v: ArrayLike, f: ArrayLike) -> tuple[float, float, tuple, tuple]:
     """(a, b, knots, slope changes) of the piecewise-linear curve through (v, f).
 
     The damper curve's hinge sum (v in m/s, f in N), beside the spring's so that
@@ -94,7 +97,7 @@ def hinge_coefficients(v, f) -> tuple[float, float, tuple, tuple]:
     return a, b, tuple(float(x) for x in v[1:-1]), tuple(float(x) for x in np.diff(slopes))
 
 
-def hinge_eval(coeffs, x):
+def hinge_eval(coeffs: tuple[float, float, Sequence[float], Sequence[float]], x: ArrayLike) -> np.ndarray:
     """Evaluate a hinge sum (numpy) -- the reference for the compiled version."""
     a, b, knots, changes = coeffs
     x = np.asarray(x, float)

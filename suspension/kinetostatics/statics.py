@@ -7,6 +7,7 @@ of small increments). The lever ratio is the paper's dWO/dl.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 G_M_PER_S2 = 9.81
 
@@ -37,11 +38,11 @@ def suspension_static_load_N(p: dict) -> float:
     return rear_static_load_N(p) - unsprung_weight_N(p)
 
 
-def wheel_load_N(force_N, dl_dwo):
+def wheel_load_N(force_N: ArrayLike, dl_dwo: ArrayLike) -> np.ndarray:
     """Eq. 1: axle force in equilibrium with the shock force."""
     return np.asarray(force_N) * np.abs(dl_dwo)
 
 
-def lever_ratio(dl_dwo):
+def lever_ratio(dl_dwo: ArrayLike) -> np.ndarray:
     """dWO/dl as the paper defines it (magnitude)."""
     return 1.0 / np.abs(dl_dwo)

@@ -31,6 +31,7 @@ yield / max stress, or P_cr / compression where that is smaller.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import solve
 from .sections import LINKS, Section, material, section
@@ -78,7 +79,8 @@ def _eccentric_unknowns(pts, w):
     return np.linalg.solve(a, rhs[..., None])[..., 0], u, ed, nv
 
 
-def joint_forces(params: dict, wt_mm=None, *, load_factor: float = 1.0, step_mm: float = 1.0) -> dict:
+def joint_forces(params: dict, wt_mm: ArrayLike | None = None, *, load_factor: float = 1.0,
+                 step_mm: float = 1.0) -> dict:
     """Forces in every joint over the travel, under the wheel load times ``load_factor``.
 
     Returns ``wt_mm``, ``wheel_load_N``, ``shock_force_N`` (from equilibrium),
@@ -131,7 +133,7 @@ def free_bodies(jf: dict) -> dict:
     return bodies
 
 
-def beam_stress_MPa(axial_N, moment_Nmm, sec: Section):
+def beam_stress_MPa(axial_N: np.ndarray, moment_Nmm: np.ndarray, sec: Section) -> np.ndarray:
     """Largest normal stress of a straight beam: |N| / A + |M| c / I (tension and compression alike)."""
     return np.abs(axial_N) / sec.area_mm2 + np.abs(moment_Nmm) * sec.extreme_fibre_mm / sec.second_moment_mm4
 

@@ -9,7 +9,10 @@ exact to round-off, instead of finite differences.
 """
 from __future__ import annotations
 
+from typing import Callable, Sequence
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 def axle_extended_mm(length_mm: float, wo_extended_mm: float) -> np.ndarray:
@@ -17,13 +20,14 @@ def axle_extended_mm(length_mm: float, wo_extended_mm: float) -> np.ndarray:
     return np.array([-np.sqrt(length_mm**2 - wo_extended_mm**2), wo_extended_mm])
 
 
-def axle_mm(length_mm: float, wo_mm):
+def axle_mm(length_mm: float, wo_mm: ArrayLike) -> np.ndarray:
     """Axle position (x, y) at wheel ordinate ``wo_mm`` (arrays along axis 0)."""
     wo = np.asarray(wo_mm)
     return np.stack([-np.sqrt(length_mm**2 - wo**2), wo], axis=-1)
 
 
-def rotate_with_arm(point_extended_mm, length_mm: float, wo_extended_mm: float, wo_mm):
+def rotate_with_arm(point_extended_mm: Sequence[float] | np.ndarray, length_mm: float, wo_extended_mm: float,
+                    wo_mm: ArrayLike) -> np.ndarray:
     """Position at ``wo_mm`` of a swing-arm point given at full extension."""
     b0 = axle_extended_mm(length_mm, wo_extended_mm)
     b = axle_mm(length_mm, wo_mm)
@@ -34,15 +38,15 @@ def rotate_with_arm(point_extended_mm, length_mm: float, wo_extended_mm: float, 
     return np.stack([c * px - s * py, s * px + c * py], axis=-1)
 
 
-def norm(v):
+def norm(v: np.ndarray) -> np.ndarray:
     """Euclidean length over the last axis, complex-step safe (no abs)."""
     return np.sqrt(v[..., 0] ** 2 + v[..., 1] ** 2)
 
 
-def cross(u, v):
+def cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
     return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
 
 
-def complex_step(fun, x, h: float = 1e-30):
+def complex_step(fun: Callable[[np.ndarray], np.ndarray], x: ArrayLike, h: float = 1e-30) -> np.ndarray:
     """df/dx of a real-analytic ``fun`` at real ``x``, exact to round-off."""
     return np.imag(fun(np.asarray(x, dtype=complex) + 1j * h)) / h
