@@ -29,9 +29,12 @@ import json
 import os
 import sqlite3
 import stat
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 from . import index as run_index
+
+if TYPE_CHECKING:
+    from .store import Store
 
 QUARANTINE = "quarantine"
 #: Tables the store rebuilds from the index and its parts (never the only copy of anything).
@@ -41,7 +44,7 @@ REBUILT = "removed, rebuilt from the index"
 REFETCHED = "dropped, the curve is computed again"
 
 
-def problems(store, specs: bool, parts: tuple) -> list[tuple[str, Callable[[], object], str]]:
+def problems(store: Store, specs: bool, parts: tuple) -> list[tuple[str, Callable[[], object], str]]:
     """(line, fix, outcome) per problem in ``store``; ``specs``: also decode every stored spec (slow)."""
     out: list[tuple[str, Callable[[], object], str]] = []
     if store.index_path.is_file() and store._index is None:
@@ -88,7 +91,7 @@ def _temp_folders() -> tuple[str, ...]:
     return ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
 
 
-def clean_temps(store) -> list[str]:
+def clean_temps(store: Store) -> list[str]:
     """Remove the temporaries a writer killed mid-write left in ``store`` (their PID dead); one line if any."""
     files = freed = 0
     for folder in _temp_folders():
@@ -121,7 +124,7 @@ def _index_damage(store) -> str | None:
         idx.close()
 
 
-def index_damage(idx) -> str | None:
+def index_damage(idx: run_index.RunIndex) -> str | None:
     """What is wrong with an index SQLite opens, in a few words; None when it is whole.
 
     ``PRAGMA quick_check`` (pages and indexes, ~O(size), no table scans of the
@@ -195,7 +198,7 @@ def _derived(store) -> list:
     return out
 
 
-def bad_meta(idx) -> list[str]:
+def bad_meta(idx: run_index.RunIndex) -> list[str]:
     """meta keys whose value the store cannot parse (junk written by hand or by a bad disk)."""
     bad = []
     for key, value in idx.db.execute("SELECT key, value FROM meta"):
@@ -209,7 +212,7 @@ def bad_meta(idx) -> list[str]:
     return sorted(bad)
 
 
-def lost_curves(idx) -> list[str]:
+def lost_curves(idx: run_index.RunIndex) -> list[str]:
     """Digests runs refer to whose curve text is not stored (a deleted ``curve_texts`` row)."""
     return sorted({d for (d,) in idx.db.execute(
         "SELECT r.digest FROM run_curves r LEFT JOIN curve_texts c ON c.digest = r.digest WHERE c.digest IS NULL")})

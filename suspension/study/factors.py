@@ -6,6 +6,8 @@ and the replicate checks, so none of them imports another's helpers.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import math
 import numbers
 
@@ -17,22 +19,22 @@ SAMPLING_METHODS = ("latin_hypercube", "sobol", "random")
 _STEP_TOL = 1e-9
 
 
-def is_int(x) -> bool:
+def is_int(x: object) -> bool:
     """True for integers, excluding ``bool`` (YAML ``true`` is not a level 1)."""
     return isinstance(x, numbers.Integral) and not isinstance(x, (bool, np.bool_))
 
 
-def is_number(x) -> bool:
+def is_number(x: object) -> bool:
     """True for real numbers, excluding ``bool``."""
     return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
 
 
-def is_scalar(x) -> bool:
+def is_scalar(x: object) -> bool:
     """True for values allowed as a level: numbers, strings and booleans."""
     return isinstance(x, (numbers.Real, str, bool, np.bool_))
 
 
-def plain(x):
+def plain(x: Any) -> Any:
     """Convert a numpy scalar to the matching Python scalar.
 
     Downstream code serialises points (YAML/CSV/JSON), which chokes on
@@ -41,7 +43,7 @@ def plain(x):
     return x.item() if isinstance(x, np.generic) else x
 
 
-def finite(name: str, key: str, x) -> float:
+def finite(name: str, key: str, x: Any) -> float:
     """Return ``x`` as a float, or raise if it is not a finite number."""
     if not is_number(x) or not math.isfinite(float(x)):
         raise ValueError(f"factor {name!r}: {key} must be a finite number, got {x!r}")
@@ -96,7 +98,7 @@ def _linspace_levels(name: str, spec: dict) -> list:
     return [float(v) for v in np.linspace(start, stop, int(num))]
 
 
-def factor_levels(spec, name: str = "?") -> list:
+def factor_levels(spec: Any, name: str = "?") -> list:
     """Levels of one grid factor.
 
     Parameters
@@ -140,7 +142,7 @@ def factor_levels(spec, name: str = "?") -> list:
     raise ValueError(f"factor {name!r}: unsupported specification {spec!r}")
 
 
-def level_count(spec) -> int:
+def level_count(spec: Any) -> int:
     """Levels of one factor from its spec's arithmetic, without making them (1 if malformed)."""
     spec = plain(spec)
     if isinstance(spec, (list, tuple)):

@@ -22,7 +22,7 @@ _FLOAT_LISTS: dict = {}
 _FLAT_DICTS: dict = {}
 
 
-def canonical(value):
+def canonical(value: Any) -> Any:
     """JSON-able form in which equal values are equal text (30 and 30.0 alike)."""
     if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
         value = value.tolist()
@@ -139,7 +139,7 @@ def _freeze(value):
 _str_text = json.encoder.encode_basestring_ascii  # what json.dumps does with a str (ensure_ascii), in C
 
 
-def scalar_text(v) -> str:
+def scalar_text(v: Any) -> str:
     """``json.dumps(canonical(v))`` of one scalar, without building the canonical form."""
     t = type(v)
     if t is float:

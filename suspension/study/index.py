@@ -30,11 +30,14 @@ import math
 import os
 import sqlite3
 import zlib
-from typing import Sequence
+from typing import TYPE_CHECKING, Iterable, Sequence
 
 from ..errors import UsageError
 from . import spec_codec
 from .index_lock import IndexLocked, is_lock_error, locked_message  # noqa: F401 -- a lock is not damage
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 FILE = "index.sqlite"
 #: ``rejected``: an optimisation trial that breaks a cheap constraint (see .optimize.loop).
@@ -234,7 +237,7 @@ class RunIndex:
         return dict(zip([d[0] for d in cur.description], row)) if row is not None else None
 
     @_writes
-    def delete(self, run_ids) -> None:
+    def delete(self, run_ids: Iterable[str]) -> None:
         """Forget runs (and which curves they had); a curve no run refers to any more goes too."""
         ids = [(i,) for i in run_ids]
         with self.db:
@@ -247,7 +250,7 @@ class RunIndex:
     def metric_names(self) -> list[str]:
         return sorted(n for (n,) in self.db.execute("SELECT name FROM metric_names"))
 
-    def records_frame(self, metrics: list[str], wheel: Sequence[str] = ()):
+    def records_frame(self, metrics: list[str], wheel: Sequence[str] = ()) -> pd.DataFrame:
         """Every stored run as a DataFrame: run_id, status, error, wall_s, ``metrics`` and ``wheel``.
 
         ``wheel`` columns come from the record's ``wheel`` entry (.wheel_columns).
@@ -329,7 +332,7 @@ class RunIndex:
         return bad
 
     @_writes
-    def forget_curve_refs(self, digests) -> None:
+    def forget_curve_refs(self, digests: Iterable[str]) -> None:
         """Drop the runs' references to curves that are not stored: the runner computes them again."""
         with self.db:
             self.db.execute("BEGIN")
@@ -337,7 +340,7 @@ class RunIndex:
             self._bump()
 
     @_writes
-    def delete_curves(self, digests) -> None:
+    def delete_curves(self, digests: Iterable[str]) -> None:
         """Forget curves; the runs that had them get them computed again (the runner's first pass)."""
         ds = [(d,) for d in digests]
         with self.db:
@@ -364,7 +367,7 @@ class RunIndex:
         return row[0] if row else None
 
     @_writes
-    def reset_meta(self, keys) -> None:
+    def reset_meta(self, keys: Iterable[str]) -> None:
         """Forget junk meta values and every fingerprint with them: the plan cache and tables are rebuilt."""
         with self.db:
             self.db.execute("BEGIN")

@@ -18,17 +18,23 @@ which is exact where the grids coincide, i.e. always for equal travels).
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Callable
+
 import math
 
 import numpy as np
 
 from . import curve_records as run_curves
 
+if TYPE_CHECKING:
+    from ..config.studies import Study
+    from ..config.templates import Template
+
 COLUMN = "kin_max_error_pct"  # one of config.responses.RESULT_COLUMNS
 REFERENCE_KIND = "reference"
 
 
-def reference_template(study):
+def reference_template(study: Study) -> Template:
     """The template the errors are measured against (see module doc)."""
     for member in study.members.values():
         if member.template.kind == REFERENCE_KIND:
@@ -38,7 +44,7 @@ def reference_template(study):
     return load_suspension(REFERENCE_KIND)
 
 
-def reference_curve(study) -> dict | None:
+def reference_curve(study: Study) -> dict | None:
     """The reference's stored-form curve (lists), or None if it cannot be solved."""
     return run_curves.solve_curves(reference_template(study).params)
 
@@ -62,7 +68,7 @@ def max_error_pct(reference: dict | None, curve: dict | None) -> float:
     return 100.0 * wheel_load_error(_on(grid, reference), _on(grid, curve))["max_rel"]
 
 
-def errors(rows_by_id: dict, reference: dict | None, read_curve) -> dict[str, float]:
+def errors(rows_by_id: dict, reference: dict | None, read_curve: Callable[[str], dict | None]) -> dict[str, float]:
     """``{run_id: kin_max_error_pct}`` for planned rows; ``read_curve(run_id)`` gives a stored curve or None."""
     out = {}
     for run_id, row in rows_by_id.items():

@@ -18,6 +18,8 @@ A re-run whose fingerprint matches reads the columns instead of planning.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import hashlib
 import json
 import os
@@ -26,6 +28,11 @@ import threading
 from pathlib import Path
 
 from . import code_version
+
+if TYPE_CHECKING:
+    from ..config.studies import Study
+    from .store import Store
+    from .tables import PlanColumns
 
 PLAN_FILE = "plan.parquet"
 
@@ -68,7 +75,7 @@ def _source_digest() -> str:
     return h.hexdigest()
 
 
-def fingerprint(study, files: list[str], simulate: str | None) -> str:
+def fingerprint(study: Study, files: list[str], simulate: str | None) -> str:
     """Digest of everything a plan depends on (see module doc); ``files`` as recorded."""
     from .. import folders
 
@@ -102,7 +109,7 @@ def is_input(path: str) -> bool:
             and not path.startswith(("/proc/", "/sys/", "/dev/")) and os.path.isfile(path))
 
 
-def load(store, study, simulate):
+def load(store: Store, study: Study, simulate: str | None) -> tuple[PlanColumns | None, str | None]:
     """The stored plan columns if their fingerprint still holds, else None; (columns, fingerprint)."""
     from .tables import PlanColumns
 
@@ -132,7 +139,7 @@ def load(store, study, simulate):
     return plan, stored_fp
 
 
-def save(store, study, simulate, plan, files: set) -> str | None:
+def save(store: Store, study: Study, simulate: str | None, plan: PlanColumns, files: set) -> str | None:
     """Store the plan's columns and fingerprint; the fingerprint (None if the columns cannot be stored)."""
     inputs = sorted(p for p in files if is_input(p) and not p.startswith(str(store.root.absolute())))
     fp = fingerprint(study, inputs, simulate)

@@ -213,7 +213,7 @@ class ProcessPool:
         finally:
             self.close(graceful=finished)
 
-    def run_kept(self, tasks):
+    def run_kept(self, tasks: Iterable[Task]) -> Generator[RunRecord, None, None]:
         """:meth:`run`, keeping the workers for the next call (serial and Dask reuse one pool)."""
         pending = _Lazy(tasks)
         while pending or any(s.queue for s in self._slots):

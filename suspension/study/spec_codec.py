@@ -17,6 +17,8 @@ byte ``x``); :func:`decode` reads them too.
 """
 from __future__ import annotations
 
+from typing import Any, Callable
+
 import hashlib
 import json
 import zlib
@@ -30,7 +32,7 @@ SHARED, PART_CHARS = frozenset({"params", "damper_curve", "tire", "solver"}), 16
 _TEXTS: dict = {}
 
 
-def json_default(value):
+def json_default(value: Any) -> list:
     """Arrays (anything with ``tolist``) as lists; anything else is not plain data."""
     if hasattr(value, "tolist"):
         return value.tolist()
@@ -41,7 +43,7 @@ def json_default(value):
 _ENCODER = json.JSONEncoder(default=json_default, allow_nan=True)
 
 
-def dumps(value) -> str:
+def dumps(value: Any) -> str:
     return _ENCODER.encode(value)
 
 
@@ -108,7 +110,7 @@ def part_digests(blob: bytes) -> dict[str, str]:
     return json.loads(blob[1:blob.index(b"\n")])
 
 
-def wire(blob: bytes, part_text, memo: dict | None = None) -> bytes:
+def wire(blob: bytes, part_text: Callable[[str], str], memo: dict | None = None) -> bytes:
     """The spec's JSON text from its stored form; ``part_text(digest)`` gives a part's text (KeyError if lost).
 
     ``memo``: a dict the caller keeps while wiring many specs (bounded here):

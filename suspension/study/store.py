@@ -32,6 +32,8 @@ appear in the tables; :meth:`Store.gc` deletes them.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Iterable, Iterator
+
 import fcntl
 import hashlib
 import json
@@ -47,6 +49,11 @@ from . import damage, index as run_index, pending, spec_codec
 from .index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
 from .part_files import long_form, spectra_form
 from .tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from .tables import PlanColumns
 
 #: The per-run parts beside the index: (folder, what check/heal call an unreadable one).
 PARTS = ((TS_DIR, "time series"), (SPECTRA_DIR, "spectra"))
@@ -87,7 +94,7 @@ class Store:
 
     # --- locking -----------------------------------------------------------
     @contextmanager
-    def lock(self):
+    def lock(self) -> Iterator[None]:
         """Hold the study's lock; a second run of the same study is refused at once.
 
         ``flock``: the kernel drops it when its holder dies, so a study killed
@@ -325,8 +332,8 @@ class Store:
         return {n[:-8] for n in self.dir.listdir(folder) if n.endswith(".parquet") and not n.startswith(".")}
 
     # --- tables ------------------------------------------------------------
-    def compact(self, rows, factors: list[str], timeseries: bool, results: dict | None = None,
-                spectra: bool = False):
+    def compact(self, rows: PlanColumns | Iterable[dict], factors: list[str], timeseries: bool,
+                results: dict | None = None, spectra: bool = False) -> pd.DataFrame:
         """Rewrite the tables from the index for ``rows`` (the current design); see .tables."""
         from .tables import PlanColumns, compact
 

@@ -6,13 +6,22 @@ study cost no rebuild.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from .store import Store
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from ..config.studies import Study
+    from .tables import PlanColumns
 
 #: Part of the tables' fingerprint: bump when the table layout changes.
 TABLES_FORMAT = 1
 
 
-def rebuild(study, store: Store, plan, factors, outputs: tuple[bool, bool], plan_fp: str | None):
+def rebuild(study: Study, store: Store, plan: PlanColumns, factors: list[str], outputs: tuple[bool, bool],
+            plan_fp: str | None) -> pd.Series:
     """Rebuild the tables unless nothing they show changed since the last rebuild; their statuses.
 
     The fingerprint covers the plan (its inputs' fingerprint, else its
@@ -46,7 +55,7 @@ def rebuild(study, store: Store, plan, factors, outputs: tuple[bool, bool], plan
     return table["status"]
 
 
-def kin_errors(study, store: Store, plan, reference) -> dict:
+def kin_errors(study: Study, store: Store, plan: PlanColumns, reference: dict | None) -> dict:
     """``{run_id: kin_max_error_pct}``: computed once per distinct stored curve."""
     import math
 

@@ -10,8 +10,15 @@ memory: at 100 000 rows it has 25.8 million.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Iterable
+
 from ..config.responses import RESULT_COLUMNS
 from ..metrics import METRIC_NAMES
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from .store import Store
 
 #: Table rows per row group of curves.parquet (~0.5 M long rows, ~25 MB in memory).
 CHUNK_ROWS = 2000
@@ -62,13 +69,13 @@ class PlanColumns:
             self.values[f].append(factors.get(f))
 
     @classmethod
-    def of(cls, rows) -> "PlanColumns":
+    def of(cls, rows: Iterable[dict]) -> "PlanColumns":
         out = cls()
         for row in rows:
             out.add(row)
         return out
 
-    def frame(self, factors: list[str]):
+    def frame(self, factors: list[str]) -> pd.DataFrame:
         import pandas as pd
 
         data = {**self.cols, **self.replicated}
@@ -76,8 +83,8 @@ class PlanColumns:
         return pd.DataFrame(data)
 
 
-def compact(store, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
-            spectra: bool = False):
+def compact(store: Store, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
+            spectra: bool = False) -> pd.DataFrame:
     """Rewrite the study's tables for the rows of ``plan`` that have a stored run; return runs.
 
     ``results`` maps some of :data:`RESULT_COLUMNS` to ``{run_id: value}`` or a

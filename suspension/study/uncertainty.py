@@ -36,12 +36,17 @@ design's; the draws and the rows are made by :mod:`.uncertainty_plan`.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import math
 import re
 from dataclasses import dataclass
 
 from ..config.schema import suggest
 from ..config.study_sections import section_int
+
+if TYPE_CHECKING:
+    from ..config.studies import Study
 
 KEYS = ("samples", "seed", "method", "inputs", "limits")
 METHODS = ("sobol", "random")
@@ -98,7 +103,7 @@ class Uncertainty:
     limits: tuple
 
 
-def parse(study, max_runs: int | None = None) -> Uncertainty | None:
+def parse(study: Study, max_runs: int | None = None) -> Uncertainty | None:
     """The study's uncertainty block, its problems added to ``study`` (None when absent or broken).
 
     ``max_runs``: the study's bound on rows (``design_check`` passes it), checked before anything is drawn.
@@ -129,7 +134,7 @@ def parse(study, max_runs: int | None = None) -> Uncertainty | None:
     return Uncertainty(samples, seed, method, tuple(inputs), tuple(limits))
 
 
-def require(study) -> Uncertainty:
+def require(study: Study) -> Uncertainty:
     """The uncertainty of a study that ``design_check.load`` accepted."""
     out = parse(study)
     if out is None:
@@ -168,7 +173,7 @@ def _inputs(study, value) -> list[Input]:
     return out
 
 
-def width_problem(width) -> str | None:
+def width_problem(width: object) -> str | None:
     """Why ``width`` cannot be a distribution's width (standard deviation or half-width), or None."""
     if isinstance(width, bool) or not isinstance(width, (int, float)) or not math.isfinite(width):
         return f"the width must be a finite number, got {width!r}"
@@ -245,7 +250,7 @@ def _limits(study, value) -> list[Limit]:
     return out
 
 
-def parse_limit(response: str, text) -> Limit | None:
+def parse_limit(response: str, text: object) -> Limit | None:
     """``"<= 3.8"`` or ``">= 3"`` as a :class:`Limit` on ``response``; None when malformed."""
     m = _LIMIT.match(text) if isinstance(text, str) else None
     bound = _float(m.group(2)) if m else None
@@ -295,6 +300,6 @@ def _size(study, samples: int, limit: int) -> None:
                       f"{members} suspensions); execution.max_runs is {limit}", "uncertainty.samples")
 
 
-def width_levels_problem(name: str, value) -> str | None:
+def width_levels_problem(name: str, value: object) -> str | None:
     """Why ``value`` cannot be a level of the width factor ``name`` (design_check calls this), or None."""
     return width_problem(value) if name.startswith(WIDTH_PREFIX) else None

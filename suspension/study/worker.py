@@ -17,7 +17,7 @@ import os
 import socket
 import threading
 import time
-from typing import Any, TypedDict
+from typing import Any, Callable, TypedDict
 
 import numpy as np
 
@@ -74,7 +74,7 @@ class RunRecord(_RecordRequired, total=False):
     _rss_mb: float                  # the worker's memory after the run (process pool), read by the pool
 
 
-def load_callable(target: str):
+def load_callable(target: str) -> Callable[..., Any]:
     """``"package.module:function"`` -> the function (imported once per process)."""
     if target not in _loaded:
         module, _, name = target.partition(":")

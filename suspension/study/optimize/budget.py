@@ -1,10 +1,16 @@
 """What ``suspension validate`` says about an optimisation: its trial budget and its problem."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from . import loop, schema
 
+if TYPE_CHECKING:
+    from ...config.studies import Study
+    from ..store import Store
 
-def budget_lines(study, store) -> list[str]:
+
+def budget_lines(study: Study, store: Store) -> list[str]:
     """Lines: the budget (trials, batches, reference runs, stored trials), then one per variable and goal."""
     opt = schema.require(study)
     stored = len(loop.read_history(store).get("trials", []))

@@ -11,10 +11,15 @@ whose geometry cannot move violates everything by :data:`INFEASIBLE`.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Iterable, Sequence
+
 import math
 
 from ...delta import delta_pct
 from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
+
+if TYPE_CHECKING:
+    from .schema import Constraint, Quantity
 
 #: Columns the pre-pass adds to an optimisation's rows (beside the metrics; see .prepass).
 COLUMNS = ("safety_factor_worst", "sag_travel_pct")
@@ -27,7 +32,7 @@ CHEAP = ("kin_max_error_pct", *COLUMNS, *DRIVE_COLUMNS)
 INFEASIBLE = 100.0
 
 
-def value_of(quantity, values: dict, reference: dict) -> float:
+def value_of(quantity: Quantity, values: dict, reference: dict) -> float:
     """A quantity of a trial from its column ``values`` and the reference row's."""
     x = float(values.get(quantity.column, math.nan))
     if not quantity.delta:
@@ -35,11 +40,11 @@ def value_of(quantity, values: dict, reference: dict) -> float:
     return delta_pct(x, float(reference.get(quantity.column, math.nan)))
 
 
-def bound_of(constraint, params: dict) -> float:
+def bound_of(constraint: Constraint, params: dict) -> float:
     return constraint.bound if isinstance(constraint.bound, float) else float(params[constraint.bound])
 
 
-def violation(constraint, values: dict, reference: dict, params: dict) -> float:
+def violation(constraint: Constraint, values: dict, reference: dict, params: dict) -> float:
     """Relative violation (<= 0: satisfied); 0 for a quantity the trial has not got."""
     x = value_of(constraint.quantity, values, reference)
     if math.isnan(x):
@@ -49,12 +54,12 @@ def violation(constraint, values: dict, reference: dict, params: dict) -> float:
     return excess / abs(b) if b != 0 else excess
 
 
-def cheap(constraint) -> bool:
+def cheap(constraint: Constraint) -> bool:
     """Known in the pre-pass (no Exudyn run needed)."""
     return constraint.quantity.column in CHEAP
 
 
-def broken(constraints, values: dict, reference: dict, params: dict) -> list[str]:
+def broken(constraints: Iterable[Constraint], values: dict, reference: dict, params: dict) -> list[str]:
     """Texts of the constraints ``values`` break, e.g. ``kin_max_error_pct 4.21 > 3.8``."""
     out = []
     for c in constraints:
@@ -64,13 +69,14 @@ def broken(constraints, values: dict, reference: dict, params: dict) -> list[str
     return out
 
 
-def violations(constraints, values: dict, reference: dict, params: dict, feasible: bool = True) -> list[float]:
+def violations(constraints: Sequence[Constraint], values: dict, reference: dict, params: dict,
+               feasible: bool = True) -> list[float]:
     if not feasible:
         return [INFEASIBLE] * len(constraints)
     return [violation(c, values, reference, params) for c in constraints]
 
 
-def as_data(constraints, params: dict, reference: dict) -> list[dict]:
+def as_data(constraints: Iterable[Constraint], params: dict, reference: dict) -> list[dict]:
     """Constraints as plain data for a worker (:func:`.prepass.task`): bounds resolved, Δ's reference value."""
     return [{"column": c.quantity.column, "delta": c.quantity.delta, "op": c.op, "bound": bound_of(c, params),
              "reference": float(reference.get(c.quantity.column, math.nan))} for c in constraints]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Any
+from typing import Any, Iterator
 
 from ...errors import UsageError
 from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
@@ -67,7 +67,7 @@ class Evaluator:
         by_task = {record["run_id"]: prepass.from_record(record) for record in self.pool_run(tasks)}
         return [by_task[t["run_id"]] for t in tasks]
 
-    def pool_run(self, tasks: list[dict]):
+    def pool_run(self, tasks: list[dict]) -> Iterator[dict]:
         if not self.started:
             self.pool.start(self.simulate)
             self.started = True

@@ -8,6 +8,8 @@ rounded one of ``config.writer``): a rounded value would be another design.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from pathlib import Path
 
 from ...config.templates import shipped
@@ -18,8 +20,11 @@ from ...out_files import check_target, write_file
 from ..store import Store
 from . import loop, schema
 
+if TYPE_CHECKING:
+    from ...config.studies import Study
 
-def trial_template(study, store: Store, number: int) -> tuple[str, str]:
+
+def trial_template(study: Study, store: Store, number: int) -> tuple[str, str]:
     """(YAML text, run_id) of trial ``number`` of ``study`` stored in ``store``."""
     opt = schema.require(study)
     trials = {t["trial"]: t for t in loop.read_history(store).get("trials", [])}
@@ -48,7 +53,7 @@ def trial_template(study, store: Store, number: int) -> tuple[str, str]:
     return "\n".join(lines) + "\n", run_id
 
 
-def export(study, store: Store, number: int, out: str | Path) -> str:
+def export(study: Study, store: Store, number: int, out: str | Path) -> str:
     """Write trial ``number`` to ``out``; returns its run_id."""
     check_target(out)  # refused before the store is read: a device, FIFO, symlink, the store's own files
     text, run_id = trial_template(study, store, number)

@@ -25,6 +25,8 @@ templates, code): the history is replaced from there on, and the line says so.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any, Callable, TextIO
+
 import json
 import math
 import time
@@ -38,12 +40,16 @@ from .evaluator import Evaluator
 from .front import Front
 from .progress import TrialProgress
 
+if TYPE_CHECKING:
+    from ...config.studies import Study
+    from ..store import Store
+
 HISTORY = "optimization.json"
 #: Front members whose time series are kept for the report (the extremes and the knee).
 BEST = 3
 
 
-def read_history(store) -> dict:
+def read_history(store: Store) -> dict:
     try:
         data = store.dir.read_bytes(HISTORY)
         return json.loads(data) if data is not None else {}
@@ -51,7 +57,7 @@ def read_history(store) -> dict:
         return {}
 
 
-def reference_rows(study, opt, simulate) -> list[dict]:
+def reference_rows(study: Study, opt: schema.Optimization, simulate: str | None) -> list[dict]:
     """Rows of the suspensions the variables do not address, run once (point and trial -1)."""
     others = {n: m for n, m in study.members.items() if n != opt.member}
     rows = plan.plan(replace(study, members=others), [{}], simulate)
@@ -60,7 +66,8 @@ def reference_rows(study, opt, simulate) -> list[dict]:
     return rows
 
 
-def trial_row(design_study, values: dict, number: int, simulate, memo: dict | None = None) -> dict:
+def trial_row(design_study: Study, values: dict, number: int, simulate: str | None,
+              memo: dict | None = None) -> dict:
     """The planned row of trial ``number`` with variable values ``values`` (study keys)."""
     row = next(plan.iter_plan(design_study, [values], simulate, memo))
     row.update(point=number, trial=number)
@@ -76,7 +83,7 @@ def row_values(record: dict) -> dict:
     return {**(record.get("wheel") or {}), **record.get("metrics", {}), **record.get("prepass", {})}
 
 
-def judge(opt, record: dict, reference: dict, params: dict) -> dict:
+def judge(opt: schema.Optimization, record: dict, reference: dict, params: dict) -> dict:
     """What the sampler is told about one trial: state, objective values, violations, feasibility."""
     status = record["status"]
     values = row_values(record)
@@ -95,7 +102,8 @@ def judge(opt, record: dict, reference: dict, params: dict) -> dict:
             "feasible": all(v <= 0 for v in violations)}
 
 
-def run_locked(study, pool, store, *, force, simulate, stream, manifest, line, now) -> dict:
+def run_locked(study: Study, pool: Any, store: Store, *, force: bool, simulate: str | None, stream: TextIO | None,
+               manifest: Callable[[dict, str], dict], line: Callable[[dict], str], now: Callable[[], str]) -> dict:
     """The runner's ``optimize:`` branch, under the study's lock: heal, :func:`run`, manifest, summary line.
 
     ``manifest(summary, started)`` builds the manifest, ``line(summary)`` the
@@ -116,7 +124,8 @@ def run_locked(study, pool, store, *, force, simulate, stream, manifest, line, n
     return summary
 
 
-def run(study, pool, store, *, force: bool = False, simulate: str | None = None, stream=None) -> dict:
+def run(study: Study, pool: Any, store: Store, *, force: bool = False, simulate: str | None = None,
+        stream: TextIO | None = None) -> dict:
     """Run (or resume) the optimisation of ``study``; returns the runner's summary dict."""
     opt = schema.require(study)
     t0 = time.monotonic()
@@ -237,7 +246,8 @@ def _keep_signals(ev: Evaluator, rows: list[dict]) -> None:
         ev.store.write({**stored, "signals": record.get("signals")}, spec)
 
 
-def write_history(store, opt, ref_rows, trials, front, best, encoded: list | None = None) -> None:
+def write_history(store: Store, opt: schema.Optimization, ref_rows: list[dict], trials: list[dict], front: list[int],
+                  best: list[int], encoded: list | None = None) -> None:
     """Write ``optimization.json``: the study's settings, the front, the best designs and every trial.
 
     ``encoded`` (kept by the caller from batch to batch) holds the JSON of the
@@ -297,7 +307,7 @@ def _summary(study, ev, ref_rows, trials, table, interrupted, t0, front, store) 
     }
 
 
-def kept_run_ids(study, store, simulate: str | None = None) -> set[str]:
+def kept_run_ids(study: Study, store: Store, simulate: str | None = None) -> set[str]:
     """What ``gc`` keeps of an optimisation: the reference rows and every trial in the stored history."""
     opt = schema.require(study)
     history = read_history(store)

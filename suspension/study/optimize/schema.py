@@ -23,6 +23,8 @@ Every problem is added to the study with its key, as for ``design:``.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import re
 from dataclasses import dataclass
 
@@ -31,6 +33,9 @@ from ...config.responses import known_responses
 from ...config.schema import suggest
 from ...config.study_sections import section_int
 from .constraints import COLUMNS as PREPASS_COLUMNS
+
+if TYPE_CHECKING:
+    from ...config.studies import Study
 
 KEYS = ("variables", "objectives", "constraints", "trials", "seed", "sampler", "population", "batch")
 SAMPLERS = ("nsga2", "tpe", "random")
@@ -97,7 +102,7 @@ def columns() -> list[str]:
     return [*known_responses(), *PREPASS_COLUMNS]
 
 
-def parse(study) -> Optimization | None:
+def parse(study: Study) -> Optimization | None:
     """The study's optimisation, problems added to ``study`` (None when it has none or is broken)."""
     value = study.optimize
     if value is None:
@@ -136,7 +141,7 @@ def parse(study) -> Optimization | None:
                         population, population if sampler == "nsga2" else batch)
 
 
-def require(study) -> Optimization:
+def require(study: Study) -> Optimization:
     """The optimisation of a study that ``design_check.load`` accepted (its problems were raised there)."""
     opt = parse(study)
     if opt is None:
@@ -205,7 +210,7 @@ def _float_keys(study, head: str) -> list[str]:
     return [k for k, f in SCHEMAS[study.members[head].template.kind].items() if f.type is float]
 
 
-def quantity(text, study, key: str) -> Quantity | None:
+def quantity(text: object, study: Study, key: str) -> Quantity | None:
     """Parse ``COLUMN`` or ``delta_pct(COLUMN)``; problem and None when unknown."""
     if not isinstance(text, str):
         study.problem("must be a result column name or delta_pct(COLUMN)", key)
