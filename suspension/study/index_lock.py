@@ -28,7 +28,7 @@ def is_lock_error(err: BaseException) -> bool:
     return "locked" in text or "busy" in text
 
 
-def lock_holders(path) -> list[str]:
+def lock_holders(path: str | os.PathLike) -> list[str]:
     """Other processes with the index (or its WAL side files) open, as ``pid N (command)``; [] if unknown.
 
     Read from ``/proc/*/fd`` (Linux); a process of another user is not visible
@@ -56,7 +56,7 @@ def lock_holders(path) -> list[str]:
     return found
 
 
-def locked_message(path, waited_s: float, what: str = "nothing was changed") -> str:
+def locked_message(path: str | os.PathLike, waited_s: float, what: str = "nothing was changed") -> str:
     """The one line a refused open or commit prints: which file, who holds it (if known), how long we waited."""
     holders = lock_holders(path)
     who = f"held by {', '.join(holders)}" if holders else "held by another process"

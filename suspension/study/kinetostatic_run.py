@@ -21,16 +21,21 @@ with that error instead of storing numbers under the wrong id.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import functools
 import hashlib
 
 from . import code_version
 
+if TYPE_CHECKING:
+    from ..config.studies import Study
+
 MODULE = f"{code_version.PACKAGE}.study.kinetostatic_run"
 _PREFIX = "simulate_v"
 
 
-def check(study) -> None:
+def check(study: Study) -> None:
     """Problems of ``outputs.multibody: false`` combined with what needs a multibody run."""
     if study.outputs.get("multibody", True):
         return
@@ -52,7 +57,7 @@ def code_digest() -> str:
     return h.hexdigest()[:16]
 
 
-def target(study) -> str | None:
+def target(study: Study) -> str | None:
     """The simulate target of a kinetostatic-only study (None: the multibody model)."""
     if study.outputs.get("multibody", True):
         return None

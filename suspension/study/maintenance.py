@@ -4,6 +4,8 @@ Kept apart from :mod:`.runner`, which is the run loop only.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from pathlib import Path
 
 from ..folders import user_folder
@@ -11,8 +13,11 @@ from ..safe_io import check_name
 from . import design_check, plan as plans
 from .store import Store
 
+if TYPE_CHECKING:
+    from ..config.studies import Study
 
-def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:
+
+def gc(study_ref: str | Path | tuple[Study, list[dict]], *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:
     """Delete the stored runs of a study that its current design does not have (``_simulate``: see :func:`.runner.run`)."""
     study, points = design_check.load(str(study_ref)) if isinstance(study_ref, (str, Path)) else study_ref
     store = Store(user_folder("results", results_dir) / check_name(study.name))
@@ -28,7 +33,7 @@ def gc(study_ref, *, results_dir: str | Path | None = None, _simulate: str | Non
     return {"study": study.name, "deleted": deleted, "bytes": freed, "kept": kept, "notes": list(store.notes)}
 
 
-def check(study_ref, *, results_dir: str | Path | None = None) -> list[str]:
+def check(study_ref: str | Path, *, results_dir: str | Path | None = None) -> list[str]:
     """Unreadable records of a study's store, one line each (nothing is changed)."""
     name = Path(study_ref).stem if str(study_ref).endswith(".yaml") else str(study_ref)
     store = Store(user_folder("results", results_dir) / check_name(name))

@@ -11,6 +11,8 @@ must never run code.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import base64
 import json
 import os
@@ -18,6 +20,9 @@ import secrets
 import time
 
 from . import index as run_index
+
+if TYPE_CHECKING:
+    from .store import Store
 
 FOLDER = "pending"
 #: Largest spool file read back (a spool holds records without their series: ~1-3 kB each).
@@ -60,7 +65,7 @@ def name() -> str:
     return f"{FOLDER}/{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}-{secrets.token_hex(3)}.json"
 
 
-def take(store, committed: list | None = None) -> list[str]:
+def take(store: Store, committed: list | None = None) -> list[str]:
     """Commit the spool files in ``store``'s ``pending/`` and delete them; one line per file.
 
     ``committed``: the records stored are appended to it (the runner counts

@@ -7,6 +7,8 @@ scenario) carries its status instead of a spec.
 """
 from __future__ import annotations
 
+from typing import Iterator
+
 import json
 from dataclasses import replace
 
@@ -54,7 +56,8 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
     return list(iter_plan(study, points, simulate))
 
 
-def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | None = None):
+def iter_plan(study: Study, points: list[dict], simulate: str | None = None,
+              memo: dict | None = None) -> Iterator[dict]:
     """One row per (point, [replicate,] suspension), in point-major order, one at a time.
 
     A generator, so that a study of a million runs is planned without holding

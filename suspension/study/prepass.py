@@ -5,11 +5,16 @@ a run stored before curves existed gets its curves here, without a simulation.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from . import curve_records
 from .plan import PLAN_CACHE
 
+if TYPE_CHECKING:
+    from .store import Store
 
-def fill_curve(store, run_id: str, row: dict, solved: dict) -> None:
+
+def fill_curve(store: Store, run_id: str, row: dict, solved: dict) -> None:
     """Store the curves of a planned, stored run that lacks them; ``solved`` keeps each geometry's (bounded)."""
     params = curve_records.params_of(row)
     key = curve_records.geometry_key(params)

@@ -1,9 +1,14 @@
 """Replicates with common random numbers: the same road in replicate k at every point."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from .factors import is_int, plain
+
+if TYPE_CHECKING:
+    from ..config.studies import Study
 
 
 def road_seed(base_seed: int, replicate_k: int) -> int:
@@ -52,12 +57,12 @@ RANDOM_ROADS = ("iso8608",)
 SEED_FACTOR = "scenario.road.seed"
 
 
-def count(study) -> int | None:
+def count(study: Study) -> int | None:
     """``design.replicates`` of a study, or None when the design has none."""
     return (study.design or {}).get("replicates")
 
 
-def check(study) -> None:
+def check(study: Study) -> None:
     """Add the problems of ``design.replicates`` to ``study.problems``.
 
     A replicate differs from another only by its road seed, so a study on a
@@ -80,8 +85,9 @@ def check(study) -> None:
             study.problem(f"needs a random road (road.kind: {' | '.join(RANDOM_ROADS)}), but scenario "
                           f"'{study.scenario.name}' drives a {kind!r} road: every replicate would be the "
                           "same run", "design.replicates")
-    design = study.design
-    rows = design.get("rows") if isinstance(design.get("rows"), list) else []
+    design = study.design or {}  # not None: it has replicates
+    rows = design.get("rows")
+    rows = rows if isinstance(rows, list) else []
     keys = [f"design.factors.{SEED_FACTOR}"] if SEED_FACTOR in (design.get("factors") or {}) else []
     keys += [f"design.rows[{i}].{SEED_FACTOR}" for i, r in enumerate(rows) if isinstance(r, dict) and SEED_FACTOR in r]
     for key in keys:
@@ -89,7 +95,7 @@ def check(study) -> None:
                       "drop this factor or the replicates", key)
 
 
-def planned(study, points: list[dict]) -> list[tuple[int, dict, dict, dict]]:
+def planned(study: Study, points: list[dict]) -> list[tuple[int, dict, dict, dict]]:
     """What :func:`suspension.study.plan.plan` makes rows of, point-major.
 
     Returns ``(point index, point, scenario overrides, row keys)``: without

@@ -17,7 +17,7 @@ import socket
 import sys
 import time
 from pathlib import Path
-from typing import Generator, Iterable
+from typing import TYPE_CHECKING, Generator, Iterable, TextIO
 
 from ..errors import UsageError
 from ..safe_io import check_name
@@ -30,6 +30,9 @@ from .store import Store
 from .tables import PlanColumns
 from .worker import RunRecord, Task, base_record
 
+if TYPE_CHECKING:
+    from ..config.studies import Study
+
 #: Statuses ``--retry`` can ask for.
 RETRYABLE = frozenset({"failed", "timeout"})
 #: Commit the records in hand when the last commit is this old (s) or this many wait.
@@ -38,14 +41,14 @@ BATCH_S, BATCH_RUNS = 0.2, 256
 PLANNING_LINE_S = 1.0
 
 
-def factor_names(study, points: list[dict]) -> list[str]:
+def factor_names(study: Study, points: list[dict]) -> list[str]:
     """Factor columns, named as in the study, in file order (then a tolerance study's inputs)."""
     return list(dict.fromkeys([*(k for p in points for k in p), *uncertainty_plan.input_columns(study)]))
 
 
-def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
+def run(study_ref: str | Path | tuple[Study, list[dict]], *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
         results_dir: str | Path | None = None, force: bool = False, retry: Iterable[str] | str = (),
-        stream=None, oversubscribe: bool = False, _simulate: str | None = None) -> dict:
+        stream: TextIO | None = None, oversubscribe: bool = False, _simulate: str | None = None) -> dict:
     """Run a study (a name, a path, or a ``(Study, points)`` pair); return the summary.
 
     ``retry`` names stored statuses to run again (``failed``, ``timeout``);

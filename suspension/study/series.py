@@ -8,6 +8,8 @@ where ``suspension rerun`` writes too, so it is computed once.
 """
 from __future__ import annotations
 
+from typing import Iterable
+
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +34,7 @@ def _signals_frame(run_id: str, signals: dict) -> pd.DataFrame:
                          "value": np.concatenate([np.asarray(signals[k], dtype=float) for k in keys])})
 
 
-def run_signals(store: Store, run_ids, timeseries: pd.DataFrame | None = None,
+def run_signals(store: Store, run_ids: Iterable[str], timeseries: pd.DataFrame | None = None,
                 simulate: str | None = None) -> tuple[dict, dict]:
     """Signals and specs of ``run_ids``: stored, cached from a rerun, or repeated now.
 

@@ -10,12 +10,15 @@ suspension's row ``infeasible`` with the reason, not a crash (:func:`finish`).
 """
 from __future__ import annotations
 
-from typing import Iterator
+from typing import TYPE_CHECKING, Iterator
 
 import numpy as np
 
 from .design import unit_sample
 from .uncertainty import WIDTH_PREFIX, Uncertainty, require
+
+if TYPE_CHECKING:
+    from ..config.studies import Study
 
 #: Row key carrying (table factors, {suspension or "scenario": reason}) from :func:`planned` to :func:`finish`.
 DRAW = "_uncertainty_draw"
@@ -44,7 +47,7 @@ def deviates(u: Uncertainty) -> np.ndarray:
     return z
 
 
-def nominal(study, key: str, point: dict) -> float:
+def nominal(study: Study, key: str, point: dict) -> float:
     """The value ``key`` has at ``point`` before any scatter: the point's level, else the study's template's."""
     if key in point:
         return float(point[key])
@@ -59,7 +62,7 @@ def scattered(nominal_value: float, width: float, relative: bool, z: float) -> f
     return nominal_value * (1.0 + width / 100.0 * z) if relative else nominal_value + width * z
 
 
-def planned(study, points: list[dict]) -> Iterator[tuple[int, dict, dict, dict]]:
+def planned(study: Study, points: list[dict]) -> Iterator[tuple[int, dict, dict, dict]]:
     """``(point index, run point, scenario overrides, row keys)`` per design point and sample, point-major.
 
     The run point is the design point without its width factors and with the
@@ -98,7 +101,7 @@ def finish(row: dict) -> dict:
     return row
 
 
-def input_columns(study) -> list[str]:
+def input_columns(study: Study) -> list[str]:
     """The inputs' factor columns (none without an uncertainty block)."""
     if getattr(study, "uncertainty", None) is None:
         return []
