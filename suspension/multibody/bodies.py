@@ -7,7 +7,10 @@ eccentric starts exactly as the kinetostatics closed it.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 import exudyn as exu
 import exudyn.itemInterface as eii
 
@@ -21,7 +24,7 @@ class Planar:
         self.ground_node = mbs.AddNode(eii.NodePointGround(referenceCoordinates=[0.0, 0.0, 0.0]))
         self.bodies: dict[str, dict] = {}
 
-    def body(self, name: str, com_m, mass_kg: float, inertia_kg_m2: float, *, weight: bool = True):
+    def body(self, name: str, com_m: ArrayLike, mass_kg: float, inertia_kg_m2: float, *, weight: bool = True) -> dict:
         """A rigid body with its node at ``com_m``; gravity added when ``weight``."""
         com = np.asarray(com_m, float)
         node = self.mbs.AddNode(eii.NodeRigidBody2D(referenceCoordinates=[com[0], com[1], 0.0],
@@ -35,7 +38,7 @@ class Planar:
         self.bodies[name] = {"node": node, "object": obj, "com": com, "mass": mass_kg, "inertia": inertia_kg_m2}
         return self.bodies[name]
 
-    def spin(self, name: str, point_m, inertia_kg_m2: float):
+    def spin(self, name: str, point_m: ArrayLike, inertia_kg_m2: float) -> dict:
         """A part that only turns about ``point_m`` of another body: one coordinate, its angle.
 
         For the wheel: its centre is carried by the swing arm (its mass is part of the
@@ -50,7 +53,7 @@ class Planar:
                              "inertia": inertia_kg_m2, "spin": True}
         return self.bodies[name]
 
-    def fixed(self, name: str, origin_m):
+    def fixed(self, name: str, origin_m: ArrayLike) -> dict:
         """A part held still: a ground object at ``origin_m`` (no coordinates, no constraints).
 
         Cheaper than a body held by three coordinate constraints: on the Leyni bench
@@ -78,20 +81,20 @@ class Planar:
                 q[self.mbs.GetNodeODE2Index(body["node"]) + 1] += dy_m
         sd.SetODE2Coordinates(q, configuration=initial)
 
-    def local(self, name: str, point_m):
+    def local(self, name: str, point_m: ArrayLike) -> list[float]:
         return (np.asarray(point_m, float) - self.bodies[name]["com"]).tolist() + [0.0]
 
-    def marker(self, name: str, point_m, rigid: bool = False):
+    def marker(self, name: str, point_m: ArrayLike, rigid: bool = False) -> Any:
         cls = eii.MarkerBodyRigid if rigid else eii.MarkerBodyPosition
         return self.mbs.AddMarker(cls(bodyNumber=self.bodies[name]["object"], localPosition=self.local(name, point_m)))
 
-    def revolute(self, name0: str, name1: str, point_m):
+    def revolute(self, name0: str, name1: str, point_m: ArrayLike) -> tuple[Any, Any]:
         """Hinge of two bodies at a world point; returns its two markers."""
         m0, m1 = self.marker(name0, point_m), self.marker(name1, point_m)
         self.mbs.AddObject(eii.ObjectJointRevolute2D(markerNumbers=[m0, m1]))
         return m0, m1
 
-    def prismatic(self, name0: str, point0_m, name1: str, point1_m):
+    def prismatic(self, name0: str, point0_m: ArrayLike, name1: str, point1_m: ArrayLike) -> tuple[Any, Any]:
         """Slider: body 1's point stays on the line of body 0 through both points, rotation locked."""
         p0, p1 = np.asarray(point0_m, float), np.asarray(point1_m, float)
         u = (p1 - p0) / np.linalg.norm(p1 - p0)
@@ -100,7 +103,7 @@ class Planar:
                                                       normalMarker1=[-u[1], u[0], 0.0], constrainRotation=True))
         return m0, m1
 
-    def hold(self, name: str, coordinate: int, offset: float = 0.0, active: bool = True):
+    def hold(self, name: str, coordinate: int, offset: float = 0.0, active: bool = True) -> Any:
         """Constrain one coordinate of a body's (or a spin's) node to ``offset`` (its displacement)."""
         m_ground = self.mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.ground_node, coordinate=0))
         m_body = self.mbs.AddMarker(eii.MarkerNodeCoordinate(nodeNumber=self.bodies[name]["node"],

@@ -18,9 +18,10 @@ Pure numpy; the tire force is passed in as a function of the wheel state.
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 #: Sub-points per step interval where a peak is refined. No parabola through the best
 #: three: peaks sit at kinks (a cam's contact point jumping, lift-off), where one overshoots.
@@ -54,11 +55,11 @@ class Dense:
         self._cols = [np.ascontiguousarray(c) for c in (self.q[:, 0], self.q[:, 1], self.v[:, 0], self.v[:, 1],
                                                         self.a[:, 0], self.a[:, 1])]
 
-    def interval(self, t):
+    def interval(self, t: np.ndarray) -> np.ndarray:
         """Index i of the step interval [t_i, t_{i+1}] holding each time (clipped)."""
         return np.clip(np.searchsorted(self.t, t, side="right") - 1, 0, self.t.size - 2)
 
-    def state(self, t):
+    def state(self, t: ArrayLike) -> tuple[np.ndarray, ...]:
         """(x, y, vx, vy, ax, ay, wz) at times ``t`` (array), interpolated within steps."""
         t = np.atleast_1d(np.asarray(t, float))
         i = self.interval(t)
@@ -124,7 +125,7 @@ def _contact_changes(in_contact, t_lo, t_hi):
     return 0.5 * (t_lo + t_hi)
 
 
-def refine(dense: Dense, fz_at, samples: dict) -> dict:
+def refine(dense: Dense, fz_at: Callable[..., np.ndarray], samples: dict) -> dict:
     """Peaks and lift-off intervals from the dense solution.
 
     Parameters

@@ -15,7 +15,7 @@ through the segments, so sensor histories and the integrator state carry over.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 import exudyn as exu
@@ -111,7 +111,7 @@ def _cam_reach_m(tire: dict, road: dict) -> float:
     return 0.5 * tire["contact.cam_spacing_m"] + u
 
 
-def segments(spans, end_s: float, step_s: float, fine_s: float, sample_s: float,
+def segments(spans: Iterable[tuple[float, float, float]], end_s: float, step_s: float, fine_s: float, sample_s: float,
              rest_s: float | None = None, tail_s: float | None = None) -> list[tuple[float, float]]:
     """[(segment end time, step)] covering [0, end_s].
 
@@ -162,7 +162,7 @@ def segments(spans, end_s: float, step_s: float, fine_s: float, sample_s: float,
     return out
 
 
-def run_segments(mbs, ss, plan) -> dict:
+def run_segments(mbs: exu.MainSystem, ss: exu.SimulationSettings, plan: Sequence[tuple[float, float]]) -> dict:
     """Integrate with generalized-alpha through ``plan``; returns solver statistics."""
     # Any: Exudyn's stubs declare this class's methods without ``self``, so mypy miscounts every call.
     solver: Any = exu.MainSolverImplicitSecondOrder()

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 import exudyn as exu
@@ -54,14 +54,14 @@ class Model:
     parts_mass_kg: float = 0.0
     frame_mass_kg: float = 0.0
 
-    def node(self, name):
+    def node(self, name: str) -> Any:
         return self.planar.bodies[name]["node"]
 
     def axle_local_m(self) -> list:
         """The axle B in the swing arm's body coordinates (the wheel's centre rides there)."""
         return self.planar.local("swingarm", self.points_m["B"])
 
-    def axle_position_m(self, configuration=exu.ConfigurationType.Current):
+    def axle_position_m(self, configuration: exu.ConfigurationType = exu.ConfigurationType.Current) -> list[float]:
         """(x, y) of the wheel centre B [m]."""
         arm = self.planar.bodies["swingarm"]["object"]
         return self.mbs.GetObjectOutputBody(arm, OVT.Position, localPosition=self.axle_local_m(),
@@ -82,7 +82,7 @@ def world_points(params: dict, wt_mm: float, frame_y_m: float) -> dict:
 
 
 @contextmanager
-def freeing_systems():
+def freeing_systems() -> Iterator[None]:
     """Empty every system built inside the block when it ends (``SystemContainer.Reset``).
 
     A system holds our Python user functions, and they hold the model that

@@ -25,6 +25,8 @@ Formula (Pacejka, pure longitudinal slip), proportional to the normal load.
 """
 from __future__ import annotations
 
+from typing import Any, Sequence
+
 import hashlib
 import math
 from functools import lru_cache
@@ -32,6 +34,7 @@ from pathlib import Path
 from types import ModuleType
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 compiled_tire: ModuleType | None
 try:
@@ -80,7 +83,7 @@ def _cam_dg(u, a, c):
     return -np.sign(u) / a * r ** (c - 1.0) * (1.0 - r ** c) ** (1.0 / c - 1.0)
 
 
-def cam_height_exact(x_m, y_m, xc: float, a: float, b: float, c: float) -> float:
+def cam_height_exact(x_m: np.ndarray, y_m: np.ndarray, xc: float, a: float, b: float, c: float) -> float:
     """Height of one cam's base (centre height - b) resting on the road at ``xc``.
 
     Reference implementation by brute force over a dense sampling of the cam
@@ -91,7 +94,8 @@ def cam_height_exact(x_m, y_m, xc: float, a: float, b: float, c: float) -> float
     return float(np.max(road + b * _cam_g(xs - xc, a, c)) - b)
 
 
-def cam_envelope(x_m: np.ndarray, y_m: np.ndarray, xc: np.ndarray, a: float, b: float, c: float):
+def cam_envelope(x_m: np.ndarray, y_m: np.ndarray, xc: np.ndarray, a: float, b: float,
+                 c: float) -> tuple[np.ndarray, np.ndarray]:
     """Cam base height w(xc) and its derivative dw/dxc for an array of cam positions.
 
     w(xc) = max over road points x in the cam window of road(x) + b g(x - xc) - b.
@@ -210,7 +214,7 @@ class TireForce:
     moving = _Switch("The road moves under the wheel at the bench speed (off in statics).")
     slip_on = _Switch("The Magic Formula's longitudinal force is on (off in statics).")
 
-    def road_at(self, X: float):
+    def road_at(self, X: float) -> tuple[float, float, float, float]:
         """Effective height w [m], slope s [-], dw/dX [-] and ds/dX [1/m] at road position X.
 
         Linear between the table's grid points, the derivatives each cell's difference
@@ -228,11 +232,13 @@ class TireForce:
         dw, ds = self.w[i + 1] - w0, self.s[i + 1] - s0
         return w0 + f * dw, s0 + f * ds, dw * self.inv_dx, ds * self.inv_dx
 
-    def force(self, t, x, y, vx, vy, wz):
+    def force(self, t: float, x: float, y: float, vx: float, vy: float,
+              wz: float) -> tuple[float, float, float, float, float]:
         """(Fx, Fy, Mz, Fn, rho): road force on the wheel (world), torque, normal load, deflection."""
         return self._law(t, x, y, vx, vy, wz)
 
-    def force_array(self, t, x, y, vx, vy, wz):
+    def force_array(self, t: ArrayLike, x: ArrayLike, y: ArrayLike, vx: ArrayLike, vy: ArrayLike,
+                    wz: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`force` for arrays of states (post-processing: signals, peaks, lift-off).
 
         The same law, vectorised; the solver calls the scalar one (tests keep both equal).
@@ -277,7 +283,8 @@ class TireForce:
         """Spin rate wz [rad/s] (negative = rolling forward) for zero slip."""
         return -v_x / (self.r0 - rho / 3.0)
 
-    def user_function(self, arm_com_m, axle_local_m, *, python: bool = False):
+    def user_function(self, arm_com_m: Sequence[float], axle_local_m: Sequence[float], *,
+                      python: bool = False) -> Any:
         """The force user function of an ``ObjectGenericODE2`` on the swing arm's node and the wheel's spin.
 
         The wheel's centre B rides on the arm (``linkages``): Exudyn passes the arm
