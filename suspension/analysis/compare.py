@@ -7,6 +7,8 @@ metric's accuracy (the solver's step-convergence error) is "≈", not a win.
 """
 from __future__ import annotations
 
+from typing import Any, Iterable, Mapping
+
 import math
 from numbers import Real
 
@@ -57,7 +59,7 @@ def verdict(metric: str, value: float, ref: float) -> str:
     return BETTER if lower == (direction == "lower") else WORSE
 
 
-def compare(runs: pd.DataFrame, metrics=None, *, reference: str | None = None) -> pd.DataFrame:
+def compare(runs: pd.DataFrame, metrics: Iterable[str] | None = None, *, reference: str | None = None) -> pd.DataFrame:
     """Long table: one row per (point, metric, suspension other than the reference).
 
     Parameters
@@ -121,7 +123,7 @@ def _fmt_delta(d: float, verdict_: str) -> str:
     return f"{d:+.2f} %" if abs(d) < 1.0 else f"{d:+.1f} %"
 
 
-def point_table(cmp: pd.DataFrame, point) -> pd.DataFrame:
+def point_table(cmp: pd.DataFrame, point: object) -> pd.DataFrame:
     """Display table of one point: metric label, each suspension's value, Δ % per other one.
 
     The better value carries ``▲``/``▼`` (the direction that is better), a value
@@ -147,7 +149,7 @@ def point_table(cmp: pd.DataFrame, point) -> pd.DataFrame:
     return pd.DataFrame(table)
 
 
-def describe_point(cmp: pd.DataFrame, point) -> list[str]:
+def describe_point(cmp: pd.DataFrame, point: object) -> list[str]:
     """One plain sentence per non-reference suspension at ``point``."""
     ref = cmp.attrs["reference"]
     sub = cmp[cmp["point"] == point]
@@ -169,7 +171,7 @@ def describe_point(cmp: pd.DataFrame, point) -> list[str]:
     return lines
 
 
-def conditions_text(row, factors) -> str:
+def conditions_text(row: Mapping[str, Any] | pd.Series, factors: Iterable[str]) -> str:
     """``" (Bench speed 45 km/h, ...)"`` of a comparison row; "" without factors."""
     bits = []
     for f in factors:

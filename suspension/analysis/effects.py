@@ -13,6 +13,8 @@ binned mean for a grid level.
 """
 from __future__ import annotations
 
+from typing import Any, Iterable
+
 import itertools
 
 import numpy as np
@@ -39,12 +41,12 @@ def _sorted(frame: pd.DataFrame, keys) -> pd.DataFrame:
         return frame.reset_index(drop=True)
 
 
-def by_keys(by) -> list[str]:
+def by_keys(by: str | None) -> list[str]:
     """``[by]``, or ``[]`` without a split column."""
     return [] if by is None else [by]
 
 
-def factor_levels(used: pd.DataFrame, factors, bins: int, max_levels: int) -> tuple[dict, list[str]]:
+def factor_levels(used: pd.DataFrame, factors: Iterable[str], bins: int, max_levels: int) -> tuple[dict, list[str]]:
     """Level of every row for each factor (NaN where it has none) and the binned factors."""
     levels, binned = {}, []
     for f in factors:
@@ -56,7 +58,7 @@ def factor_levels(used: pd.DataFrame, factors, bins: int, max_levels: int) -> tu
     return levels, binned
 
 
-def split_groups(used: pd.DataFrame, by):
+def split_groups(used: pd.DataFrame, by: str | None) -> list[tuple[Any, pd.DataFrame]]:
     """``[(key, rows)]`` per ``by`` group, or one ``(None, rows)``."""
     return [(None, used)] if by is None else list(used.groupby(by, sort=True))
 
@@ -74,12 +76,12 @@ def _model(sub: pd.DataFrame, response: str, levels: dict, focus, factors, cache
     return cache[key], rows
 
 
-def group_name(key) -> str:
+def group_name(key: object) -> str:
     """The key of a group in ``attrs`` records (``"all"`` without a split)."""
     return "all" if key is None else str(key)
 
 
-def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None = None,
+def main_effects(df: pd.DataFrame, response: str, factors: str | Iterable[str] | None = None, by: str | None = None,
                  *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
     """Least-squares (adjusted) mean response per level of each factor, and the plain mean.
 
@@ -148,7 +150,7 @@ def main_effects(df: pd.DataFrame, response: str, factors=None, by: str | None =
                  binned=binned, response=response, r2=r2, models=models)
 
 
-def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None = None,
+def interactions(df: pd.DataFrame, response: str, factors: str | Iterable[str] | None = None, by: str | None = None,
                  *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
     """Least-squares mean response per pair of levels of every pair of factors.
 
@@ -197,7 +199,7 @@ def interactions(df: pd.DataFrame, response: str, factors=None, by: str | None =
                  binned=sorted(binned), response=response, r2=r2)
 
 
-def failure_rates(df: pd.DataFrame, factors=None, by: str | None = None,
+def failure_rates(df: pd.DataFrame, factors: str | Iterable[str] | None = None, by: str | None = None,
                   *, bins: int = 5, max_levels: int = 12) -> pd.DataFrame:
     """Run counts by status and the fraction not ok, per factor level.
 
@@ -319,7 +321,7 @@ def curve_spread(ceff: pd.DataFrame) -> float:
     return float(gaps.max()) / span if len(gaps) and span > 0 else 0.0
 
 
-def level_label(value) -> str:
+def level_label(value: object) -> str:
     """Short text of a level for legends and tables."""
     if isinstance(value, (float, np.floating)):
         return format(float(value), ".4g")

@@ -9,6 +9,8 @@ numeric columns that are neither factors nor bookkeeping (``run_id``,
 """
 from __future__ import annotations
 
+from typing import Collection, Iterable
+
 import pandas as pd
 
 from ..metrics import METRIC_NAMES
@@ -50,12 +52,12 @@ def is_numeric(series: pd.Series) -> bool:
     return pd.api.types.is_numeric_dtype(series) and not pd.api.types.is_bool_dtype(series)
 
 
-def varying(df: pd.DataFrame, factors) -> list[str]:
+def varying(df: pd.DataFrame, factors: Iterable[str]) -> list[str]:
     """Those of ``factors`` taking more than one non-NaN value in ``df``."""
     return [f for f in factors if df[f].dropna().nunique() > 1]
 
 
-def resolve_factors(df: pd.DataFrame, factors=None, exclude=()) -> list[str]:
+def resolve_factors(df: pd.DataFrame, factors: str | Iterable[str] | None = None, exclude: Collection[str] = ()) -> list[str]:
     """The factors an analysis uses.
 
     Given explicitly, they are checked to exist and used as given (a constant

@@ -29,7 +29,7 @@ code{background:#f3f5f8;padding:0 .25em}.tbl{overflow-x:auto;max-width:100%}
 """
 
 
-def esc(text) -> str:
+def esc(text: object) -> str:
     """HTML-escaped ``str(text)``."""
     return html.escape(str(text), quote=True)
 
@@ -51,7 +51,7 @@ def para(text: str, cls: str | None = None) -> str:
     return f'<p{f" class={chr(34)}{cls}{chr(34)}" if cls else ""}>{esc(text)}</p>'
 
 
-def image(path, alt: str) -> str:
+def image(path: str | Path, alt: str) -> str:
     """A PNG embedded as a data URI, so the page is one file that works offline."""
     data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
     return f'<img src="data:image/png;base64,{data}" alt="{esc(alt)}">'

@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 import pandas as pd
 from scipy import stats
 
@@ -38,7 +39,7 @@ REFERENCE = "reference"
 CONFIDENCE = 0.95
 
 
-def t_interval(values, confidence: float = CONFIDENCE) -> tuple[float, float, float, float, int]:
+def t_interval(values: ArrayLike, confidence: float = CONFIDENCE) -> tuple[float, float, float, float, int]:
     """``mean, std, ci_low, ci_high, n`` of ``values`` with a Student-t interval of the mean.
 
     ``std`` is the sample standard deviation (ddof 1); with fewer than two
@@ -56,7 +57,7 @@ def t_interval(values, confidence: float = CONFIDENCE) -> tuple[float, float, fl
     return mean, std, mean - half, mean + half, n
 
 
-def welch_half_width(a, b, confidence: float = CONFIDENCE) -> float:
+def welch_half_width(a: ArrayLike, b: ArrayLike, confidence: float = CONFIDENCE) -> float:
     """Half width of Welch's t interval for mean(a) - mean(b) (NaN under two values each)."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if a.size < 2 or b.size < 2:

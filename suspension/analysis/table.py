@@ -24,9 +24,13 @@ counts next to every table and figure.
 """
 from __future__ import annotations
 
+from typing import Any, Iterable, TypeVar
+
 import pandas as pd
 
 from ..errors import SuspensionError
+
+T = TypeVar("T", pd.DataFrame, pd.Series)
 
 OK = "ok"
 STATUSES = ("ok", "failed", "infeasible", "timeout")
@@ -38,7 +42,7 @@ class AnalysisError(SuspensionError):
     """A table cannot support the analysis asked for (wrong design, lost runs, ...)."""
 
 
-def require(df: pd.DataFrame, columns) -> None:
+def require(df: pd.DataFrame, columns: Iterable[str]) -> None:
     """Raise AnalysisError naming every column of ``columns`` the table lacks."""
     missing = [c for c in columns if c not in df.columns]
     if missing:
@@ -46,7 +50,7 @@ def require(df: pd.DataFrame, columns) -> None:
                             f"columns are {', '.join(map(str, df.columns))}")
 
 
-def split_usable(df: pd.DataFrame, needed) -> tuple[pd.DataFrame, dict]:
+def split_usable(df: pd.DataFrame, needed: Iterable[str]) -> tuple[pd.DataFrame, dict]:
     """Rows with status ok and a value in every column of ``needed``.
 
     Returns
@@ -115,7 +119,7 @@ def dedupe_shared(df: pd.DataFrame) -> tuple[pd.DataFrame, int]:
     return (df[~dup], int(dup.sum())) if dup.any() else (df, 0)
 
 
-def stamp(result, excluded: dict, n_used: int, **extra):
+def stamp(result: T, excluded: dict, n_used: int, **extra: Any) -> T:
     """Attach the exclusion record to ``result`` and return it."""
     result.attrs["excluded"] = dict(excluded)
     result.attrs["n_used"] = int(n_used)

@@ -25,7 +25,7 @@ is asked for; failed and timed-out runs are excluded and counted.
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from typing import TYPE_CHECKING, Iterable, Mapping
 
 import numpy as np
 import pandas as pd
@@ -34,6 +34,9 @@ from scipy import stats
 from .replicates import CONFIDENCE, t_interval, welch_half_width
 from .table import OK, AnalysisError, require, stamp
 
+if TYPE_CHECKING:
+    from ..study.uncertainty import Limit
+
 SAMPLE = "sample"
 GROUP = ("point", "suspension")
 INFEASIBLE = "infeasible"
@@ -41,7 +44,7 @@ INFEASIBLE = "infeasible"
 PERCENTILES = (5, 50, 95)
 
 
-def limits_of(spec) -> list:
+def limits_of(spec: Mapping[str, str] | Iterable[Limit] | None) -> list[Limit]:
     """Limits from ``{response: "<= X"}`` (a study's ``uncertainty.limits``) or a list of Limit objects."""
     from ..study.uncertainty import Limit, parse_limit
 
@@ -83,7 +86,8 @@ def _groups(df: pd.DataFrame, by) -> list[str]:
     return [c for c in cols if c in df.columns]
 
 
-def uncertainty_summary(df: pd.DataFrame, by=None, *, responses=None, limits=None,
+def uncertainty_summary(df: pd.DataFrame, by: str | list[str] | None = None, *, responses: Iterable[str] | None = None,
+                        limits: Mapping[str, str] | Iterable[Limit] | None = None,
                         confidence: float = CONFIDENCE, infeasible: str = "breaks") -> pd.DataFrame:
     """Scatter of each response per design point, and the probability of breaking its limits.
 
@@ -185,7 +189,8 @@ def _probability(text: str, broken: np.ndarray, judged: np.ndarray, confidence: 
             "p_break_low": low, "p_break_high": high}
 
 
-def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs=None, by=None,
+def tolerance_contributions(df: pd.DataFrame, response: str, *, inputs: Iterable[str] | None = None,
+                            by: str | list[str] | None = None,
                             confidence: float = CONFIDENCE) -> pd.DataFrame:
     """Which scattered input drives a response's spread: standardised regression coefficients.
 
@@ -313,7 +318,7 @@ def _first_order(x: np.ndarray, y: np.ndarray, confidence: float) -> tuple[float
     return est, est - half, est + half
 
 
-def paired_difference(df: pd.DataFrame, response: str, a, b, *, column: str = "point",
+def paired_difference(df: pd.DataFrame, response: str, a: object, b: object, *, column: str = "point",
                       suspension: str | None = None, confidence: float = CONFIDENCE) -> dict:
     """Mean of ``response`` at ``a`` minus at ``b``, paired by draw, with its interval.
 
