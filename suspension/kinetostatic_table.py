@@ -4,6 +4,7 @@ from __future__ import annotations
 from typing import Any, Mapping
 
 import numpy as np
+from numpy.typing import ArrayLike
 import pandas as pd
 
 from . import kinetostatics
@@ -14,7 +15,7 @@ CURVE_COLUMNS = ("suspension", "wt_mm", "wo_mm", "shock_length_mm", "lever_ratio
                  "wheel_load_N", "wheel_rate_N_per_mm", "transmission_deg")
 
 
-def curve_frame(template: Template, step_mm: float = 1.0, wt_mm=None) -> tuple[pd.DataFrame, KinematicSolution]:
+def curve_frame(template: Template, step_mm: float = 1.0, wt_mm: ArrayLike | None = None) -> tuple[pd.DataFrame, KinematicSolution]:
     """Table of one template's curves, and the raw solution it came from."""
     sol = kinetostatics.solve(template.params, wt_mm, step_mm=step_mm)
     table: Mapping[str, Any] = sol

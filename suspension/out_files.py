@@ -13,6 +13,8 @@ Standard library, :mod:`suspension.errors` and :mod:`suspension.safe_io` only (l
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Iterator
+
 import io
 import os
 import stat
@@ -22,6 +24,9 @@ from pathlib import Path
 
 from .errors import UsageError
 from .safe_io import SafeDir
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 #: Files that mark a folder as a study's store (see suspension.study.store); not ``.lock``,
 #: which other tools (pytest's temporary folders) use too.
@@ -81,7 +86,7 @@ def write_file(path: str | Path, data: bytes, what: str = "--out") -> Path:
     return folder.path(rel)
 
 
-def write_figure(fig, path: str | Path, dpi: int, what: str = "figure") -> str:
+def write_figure(fig: Figure, path: str | Path, dpi: int, what: str = "figure") -> str:
     """Save a Matplotlib figure through :func:`write_file` (PNG unless the name says otherwise)."""
     buf = io.BytesIO()
     buf.name = str(path)  # what the figure is for, to whoever looks (tests record it); never opened
@@ -121,7 +126,7 @@ def check_target(path: str | Path, what: str = "--out") -> Path:
 
 
 @contextmanager
-def written(path: str | Path, what: str = "--out"):
+def written(path: str | Path, what: str = "--out") -> Iterator[Path]:
     """A path in a fresh private folder, for a library that writes only to a path (Matplotlib's animations).
 
     When the block ends without error, the file's bytes go through :func:`write_file` to ``path``.

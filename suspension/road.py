@@ -19,9 +19,12 @@ A spec is the plain dict of a scenario's ``road`` section, keys carrying units::
 """
 from __future__ import annotations
 
+from typing import overload
+
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from suspension.road_spec import (  # noqa: F401  (the schema's names, re-exported for callers)
     ISO8608_BAND_CYCLES_PER_M, ISO8608_GD_N0_M3, MAX_COUNTS, MAX_COURSE_M, MAX_ROAD_POINTS, ROAD_KINDS, STEP_RISE_M,
@@ -63,11 +66,19 @@ class Road:
         """Length of the polyline along x [m]."""
         return float(self.x_m[-1] - self.x_m[0])
 
-    def height_m(self, x):
+    @overload
+    def height_m(self, x: float) -> float: ...
+    @overload
+    def height_m(self, x: np.ndarray) -> np.ndarray: ...
+    def height_m(self, x: float | np.ndarray) -> float | np.ndarray:
         """Road height at ``x`` [m] (scalar or array); flat beyond the ends."""
         return np.interp(x, self.x_m, self.y_m)
 
-    def slope(self, x):
+    @overload
+    def slope(self, x: float) -> float: ...
+    @overload
+    def slope(self, x: np.ndarray) -> np.ndarray: ...
+    def slope(self, x: float | np.ndarray) -> float | np.ndarray:
         """Road slope dy/dx at ``x`` (scalar or array); 0 beyond the ends.
 
         At a vertex the slope of the segment starting there is returned, so a
@@ -144,8 +155,8 @@ def _sine_vertices(s: dict):
     return xs, ys
 
 
-def iso8608_gd_m3(n_cycles_per_m, road_class: str, n0_cycles_per_m: float = 0.1,
-                  waviness: float = 2.0):
+def iso8608_gd_m3(n_cycles_per_m: ArrayLike, road_class: str, n0_cycles_per_m: float = 0.1,
+                  waviness: float = 2.0) -> np.ndarray:
     """ISO 8608 displacement PSD Gd(n) = Gd(n0) (n / n0)^-w [m^3], one-sided."""
     gd0 = ISO8608_GD_N0_M3[road_class.upper()]
     return gd0 * (np.asarray(n_cycles_per_m, dtype=float) / n0_cycles_per_m) ** -waviness

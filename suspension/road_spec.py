@@ -49,7 +49,7 @@ def _is_number(value) -> bool:
     return isinstance(value, Real) and not isinstance(value, bool)
 
 
-def check_spec(spec, where: str) -> dict:
+def check_spec(spec: object, where: str) -> dict:
     """Validate a road spec; return it with defaults filled in and numbers as floats.
 
     Collects every problem first so the user fixes the spec in one pass.

@@ -26,6 +26,8 @@ lowest floor so that every layer can use it.
 """
 from __future__ import annotations
 
+from typing import BinaryIO, Iterator
+
 import errno
 import os
 import re
@@ -115,7 +117,7 @@ class SafeDir:
             os.close(pfd)
 
     @contextmanager
-    def dir_fd(self, rel: str = "", create: bool = True):
+    def dir_fd(self, rel: str = "", create: bool = True) -> Iterator[int]:
         """Descriptor of folder ``rel`` below the base (``a/b``), every component unfollowed."""
         fd = self._base_fd(create)
         try:
@@ -134,7 +136,7 @@ class SafeDir:
 
     # --- writing -------------------------------------------------------------
     @contextmanager
-    def open_write(self, rel: str):
+    def open_write(self, rel: str) -> Iterator[BinaryIO]:
         """A binary file object whose contents replace ``rel`` when the block ends without error."""
         folder, _, name = rel.rpartition("/")
         _parts(rel)

@@ -8,7 +8,7 @@ import io
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable, TextIO
+from typing import TYPE_CHECKING, Any, Callable, Iterable, TextIO
 
 from .simulation import Run
 from .study_results import Results, open_results
@@ -261,7 +261,7 @@ def existing_results(study: str | Path, results: str | Path | None = None) -> Pa
     return folder
 
 
-def series_source(folder: Path):
+def series_source(folder: Path) -> Callable[[Iterable[str]], tuple[dict, dict]]:
     """``run_ids -> (signals, specs)``: stored series, else the runs repeated (``rerun``'s cache)."""
     import pandas as pd
 

@@ -13,7 +13,7 @@ _BETWEEN = re.compile(r"^\s*(\S+)\s*\.\.\s*(\S+)\s*$")
 FORMS = '"<= X", ">= X" or "LOW .. HIGH"'
 
 
-def split_limit(text) -> tuple[list[tuple[str, str]], bool] | None:
+def split_limit(text: object) -> tuple[list[tuple[str, str]], bool] | None:
     """``([(op, bound text), ...], between)`` of a limit, or None when it is not one of the forms.
 
     ``"30 .. 60"`` gives ``([(">=", "30"), ("<=", "60")], True)``; a bare

@@ -9,7 +9,7 @@ Pure: no Exudyn here.
 from __future__ import annotations
 
 import json
-from typing import Any, Mapping, TypedDict
+from typing import Any, Iterable, Mapping, TypedDict
 
 from .damper_curve import load_damper_curve
 from .scenarios import Scenario, load_tire
@@ -151,7 +151,7 @@ def damper_match_k(params: dict, match_reference: dict | None = None) -> float:
     return _MATCH_K[key]
 
 
-def match_reference_of(templates) -> dict | None:
+def match_reference_of(templates: Iterable[Template]) -> dict | None:
     """The params ``damper.match: wheel`` copies among ``templates``: the first reference-kind one, else None."""
     for t in templates:
         if t.kind == "reference":
@@ -159,7 +159,7 @@ def match_reference_of(templates) -> dict | None:
     return None
 
 
-def parse_value(text: str, key: str | None = None):
+def parse_value(text: str, key: str | None = None) -> Any:
     """A --set value as a study file would read it (YAML 1.2 core): 95 -> int, 1e-4 -> float,
     true -> bool, [1, 2] -> list; ``yes``, ``0x10``, ``1:30`` are errors with a hint."""
     return yaml_value(text, "--set", key)

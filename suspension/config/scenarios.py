@@ -92,7 +92,7 @@ def load_scenario(name_or_path: str, overrides: dict | None = None, override_whe
     return scenario_overrider(name_or_path, override_where)(overrides)
 
 
-def scenario_overrider(name_or_path: str, override_where: str = "--set"):
+def scenario_overrider(name_or_path: str, override_where: str = "--set") -> Callable[[dict | None], Scenario]:
     """The scenario file read and checked once: a function ``overrides -> Scenario``.
 
     For a design that sets scenario keys at every point: each call checks only

@@ -20,7 +20,7 @@ import hashlib
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..errors import ConfigError, Problem
 from .responses import check_responses
@@ -32,6 +32,9 @@ from .suspension_schema import SCHEMAS
 from .references import FILE_KEYS, referenced_files
 from .templates import Template, is_file, load_suspension
 from .yamlio import flatten, load_yaml, without_echoes
+
+if TYPE_CHECKING:
+    from .scenarios import Scenario
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
             "nightly", "responses", "optimize", "analysis", "uncertainty")
@@ -112,7 +115,7 @@ class Study:
             return SCHEMAS[self.failed_kinds[head]].get(rest)
         return None
 
-    def check_value(self, factor: str, value) -> str | None:
+    def check_value(self, factor: str, value: object) -> str | None:
         """Why ``value`` is not allowed for ``factor``, or None (the templates' own checks)."""
         fld = self.field_of(factor)
         if fld is not None:
@@ -132,7 +135,7 @@ class Study:
             return "; ".join(p.message for p in err.problems)
         return None
 
-    def scenario_with(self, overrides: dict):
+    def scenario_with(self, overrides: dict) -> Scenario:
         """The study's scenario with ``overrides`` on top of its own (flat keys, no 'scenario.').
 
         The scenario file is read and checked once per study, then only the

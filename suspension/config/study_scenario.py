@@ -6,11 +6,17 @@ gives every run a new run_id; these two only serve reading a study file.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .scenarios import Scenario
+    from .studies import Study
+
 #: Keys a factor may not vary: they change what a template *is*, not a value in it.
 NOT_FACTORS = ("kind", "description")
 
 
-def scenario_keys(study) -> list[str]:
+def scenario_keys(study: Study) -> list[str]:
     """Keys a scenario factor of ``study`` (a :class:`.studies.Study`) may address.
 
     Returns
@@ -24,7 +30,7 @@ def scenario_keys(study) -> list[str]:
     return [k for k in SCENARIO_SCHEMA if k not in NOT_FACTORS] + road
 
 
-def load_scenario_with(name: str, overrides: dict, where: str):
+def load_scenario_with(name: str, overrides: dict, where: str) -> Scenario:
     """``load_scenario`` with overrides, called the way its signature allows.
 
     Parameters

@@ -5,18 +5,23 @@ and sets its attribute, like the sections :mod:`.studies` parses itself.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 from .limits import FORMS, number, split_limit
 from .schema import suggest
 
+if TYPE_CHECKING:
+    from .studies import Study
 
-def parse_tags(study, value) -> None:
+
+def parse_tags(study: Study, value: object) -> None:
     if not isinstance(value, list) or not all(isinstance(t, str) and t for t in value):
         study.problem("must be a list of names", "tags")
         return
     study.tags = list(value)
 
 
-def parse_nightly(study, value) -> None:
+def parse_nightly(study: Study, value: object) -> None:
     """The nightly gate's tolerances: ``{tolerances: {metric: '1%' | '0.5mm'}, default: '0.5%'}``."""
     if value is None:
         return
@@ -41,7 +46,7 @@ def parse_nightly(study, value) -> None:
 MAX_LIMITS = 50
 
 
-def parse_analysis(study, value) -> None:
+def parse_analysis(study: Study, value: object) -> None:
     """``analysis: {constraints: {column: "<= X" | ">= X" | "LOW .. HIGH"}}``, X a number.
 
     The grammar of ``optimize.constraints`` (:mod:`.limits`); the report keeps
@@ -92,8 +97,8 @@ def parse_analysis(study, value) -> None:
         study.analysis = {"constraints": dict(limits)}
 
 
-def section_int(study, value: dict, key: str, low: int, high: int, section: str, *, default=None,
-                missing_at: str | None = None):
+def section_int(study: Any, value: dict, key: str, low: int, high: int, section: str, *, default: Any = None,
+                missing_at: str | None = None) -> Any:
     """``value[key]``, an integer in [low, high], or ``default`` with the problem added to ``study``.
 
     A missing key is a problem only without a ``default`` (reported at

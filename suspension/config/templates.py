@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Mapping
 
 from .. import folders
 from ..errors import ConfigError, Problem
@@ -124,7 +124,9 @@ def load_suspension(name_or_path: str, overrides: dict[str, Any] | None = None, 
     return Template(name=path.stem, kind=kind, params=values, sources=sources, file=str(path), lines=lines)
 
 
-def apply_overrides(values, overrides, schema, where, lines=None, prefix="", passthrough: tuple = ()):
+def apply_overrides(values: Mapping[str, Any], overrides: Mapping[str, Any], schema: Mapping[str, Any], where: str,
+                    lines: Mapping[str, int] | None = None, prefix: str = "",
+                    passthrough: tuple = ()) -> tuple[dict[str, Any], list[Problem]]:
     """(values with overrides, problems): each override checked against ``schema``.
 
     Keys starting with one of ``passthrough`` are taken unchecked (a scenario's

@@ -6,6 +6,8 @@ a mistake instead of silently compared.
 """
 from __future__ import annotations
 
+from typing import Collection
+
 import math
 import re
 from dataclasses import dataclass
@@ -41,7 +43,7 @@ def metric_unit(metric: str) -> str:
     return metric.rsplit("_", 1)[-1] if "_" in metric else ""
 
 
-def parse(text, metric: str | None = None) -> Tolerance:
+def parse(text: object, metric: str | None = None) -> Tolerance:
     """Parse ``'1%'``, ``'0.5mm'`` or a bare number (relative fraction); ValueError if malformed."""
     if isinstance(text, (int, float)) and not isinstance(text, bool):
         if text < 0:
@@ -60,7 +62,7 @@ def parse(text, metric: str | None = None) -> Tolerance:
     return Tolerance(absolute=value)
 
 
-def gate(spec: dict | None, metrics) -> tuple[dict[str, Tolerance], list[tuple[str, str]]]:
+def gate(spec: dict | None, metrics: Collection[str]) -> tuple[dict[str, Tolerance], list[tuple[str, str]]]:
     """Tolerance per metric from a study's ``nightly`` block, and the problems found.
 
     ``spec`` is ``{tolerances: {metric: tol}, default: tol}`` (all optional).

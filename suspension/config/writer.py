@@ -21,7 +21,7 @@ _PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_./-]*")
 _YAML_WORDS = {"true", "false", "yes", "no", "on", "off", "null", "y", "n"}
 
 
-def yaml_scalar(value, decimals: int | None = DECIMALS) -> str:
+def yaml_scalar(value: object, decimals: int | None = DECIMALS) -> str:
     """One YAML scalar; floats rounded to ``decimals`` places (None: their full repr)."""
     if isinstance(value, bool):
         return "true" if value else "false"

@@ -212,7 +212,7 @@ def parse_yaml(text: str, file: str, problems: list | None = None) -> Located:
     return doc
 
 
-def parse_value(text: str, where: str = "--set", key: str | None = None):
+def parse_value(text: str, where: str = "--set", key: str | None = None) -> Any:
     """One value (a ``--set`` value) read by the rules of a file: ``95``, ``1e-4``, ``true``, ``[1, 2]``.
 
     Text that is not one YAML value stays text; YAML 1.1 look-alikes, huge
