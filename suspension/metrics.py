@@ -95,7 +95,7 @@ def wk_sos(fs_hz: float) -> np.ndarray:
     if not fs_hz > 2.0 * _WK["f2"]:
         raise ValueError(f"wk_sos: fs_hz must exceed {2 * _WK['f2']:g} Hz "
                          f"(twice the Wk band limit), got {fs_hz}")
-    from scipy import signal  # here, not at import: it brings scipy.stats (~1 s), and only comfort runs filter
+    from scipy import signal  # here, not at import: it brings scipy.stats (a slow import), and only comfort runs filter
 
     rows = []
     for b, a, f_warp in _wk_sections():

@@ -46,7 +46,7 @@ def acceleration_psd(signals: dict, *, segment_s: float = SEGMENT_S, f_max_hz: f
         [(m/s^2)^2/Hz, one-sided: its integral over f is the variance].
         Empty columns when the run has none of the signals.
     """
-    from scipy import signal  # here, not at import: it brings scipy.stats (~1 s a worker), and few studies ask
+    from scipy import signal  # here, not at import: it brings scipy.stats (a slow import in every worker), and few studies ask
 
     t = np.asarray(signals["t_s"], dtype=float)
     if t.ndim != 1 or t.size < 16:

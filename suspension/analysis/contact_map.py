@@ -27,7 +27,7 @@ from ..out_files import write_figure
 RAMP = "scenario.road.ramp_mm"
 SPEED = "scenario.speed_kmh"
 RATIO = "tire_load_min_ratio"
-#: Minimum tire load the bench must keep, as a share of the static load (issue 10).
+#: Minimum tire load the bench must keep, as a share of the static load.
 CONTACT_RATIO = 0.15
 BENCH_SPEED_KMH = 45.0
 

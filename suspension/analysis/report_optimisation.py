@@ -8,8 +8,8 @@ optimisation loop), ``curves.parquet`` and ``timeseries.parquet``.
 Hypervolume (2 objectives): the area the feasible front dominates up to a
 fixed reference point, the worst feasible value of each objective over the
 whole run (and the reference suspension's), so the curve over trials is
-comparable from start to end; it is the convergence measure the issue asks
-for (< 1 % change over the last 20 % of the trials).
+comparable from start to end; it is the convergence measure the report prints (its
+change over the last 20 % of the trials; converged below 1 %).
 """
 from __future__ import annotations
 

@@ -56,7 +56,7 @@ class Run:
         from ..study.wheel_columns import COLUMNS, of_spec
 
         values = {k: (math.nan if v is None else float(v)) for k, v in (self.result.get("metrics") or {}).items()}
-        if "wheel" not in self.result:  # ~0.1 s of kinetostatics: once per run
+        if "wheel" not in self.result:  # a kinetostatic solve: once per run, when first asked
             self.result["wheel"] = of_spec(dict(self.spec))
         values.update({c: float(self.result["wheel"].get(c, math.nan)) for c in (*COLUMNS, *DRIVE_COLUMNS)})
         return pd.Series(values, name=self.name, dtype=float)
@@ -271,7 +271,7 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
     slow_motion : bool
         Slow down while the tire passes an obstacle (else about one frame per bump).
     progress : file, optional
-        Where the run's start and a bar of frames written go; default stderr (drawing takes ~10-30 s).
+        Where the run's start and a bar of frames written go; default stderr (drawing takes tens of seconds).
 
     Returns
     -------

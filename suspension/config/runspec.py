@@ -128,7 +128,7 @@ def in_scenario(kit: dict, scenario: Scenario) -> RunSpec:
 
 
 #: Resolved k by (params, reference params): a study plans one suspension at many
-#: speeds or road seeds, and each k costs two sag solves (~0.1 s for an eccentric).
+#: speeds or road seeds, and each k costs two sag solves (loop closures for an eccentric).
 _MATCH_K: dict[str, float] = {}
 _MATCH_K_MAX = 1024
 

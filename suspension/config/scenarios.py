@@ -98,8 +98,8 @@ def scenario_overrider(name_or_path: str, override_where: str = "--set") -> Call
     For a design that sets scenario keys at every point: each call checks only
     the overridden keys, then the cross-checks of the whole (they depend on
     the new values), with the same messages :func:`load_scenario` gives.
-    Reading and validating the file per point cost ~2 ms of a study's ~3 ms
-    planning per row.
+    Reading and validating the file per point was most of a study's planning
+    cost per row.
     """
     path = find(name_or_path, "scenarios")
     doc = load_yaml(path)

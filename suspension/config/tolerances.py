@@ -12,7 +12,7 @@ import math
 import re
 from dataclasses import dataclass
 
-DEFAULT_RELATIVE = 0.005  # 0.5 %: the default, a little above solver noise
+DEFAULT_RELATIVE = 0.005  # 0.5 %: a little above solver noise
 
 _PATTERN = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(%|[A-Za-z][A-Za-z0-9_^/]*)?\s*$")
 

@@ -179,7 +179,7 @@ def animate_run(spec: dict, signals: dict, path: str, *, slow_motion: bool = Tru
     slow_motion : bool
         Slow down inside bump passages (see module doc).
     progress : file, optional
-        Where a bar of frames written / total goes (drawing takes ~10-30 s); None: none.
+        Where a bar of frames written / total goes (drawing takes tens of seconds); None: none.
     """
     import matplotlib
 

@@ -11,8 +11,8 @@ Convention: E lies omega counter-clockwise from G about F (seen with x forward,
 y up). ``geometry.branch`` picks the assembly closure by the sign of the
 transmission: +1 when the rod's pull on E turns the eccentric counter-clockwise.
 
-How :func:`solve` finds psi (issue 24: a new geometry in a few ms instead of
-~25, the same answers): the rod-length residual bracketed over 721 angles at
+How :func:`solve` finds psi (cheaply, because a sweep solves many new geometries,
+and with the answers of the full scan): the rod-length residual bracketed over 721 angles at
 coarse wheel travels 5 mm apart, the branch's root followed from full extension
 (``eccentric_scan``: a window of those angles around the previous root where
 that provably gives the full scan's roots, the full scan otherwise), then

@@ -3,7 +3,8 @@
 The same formulas as ``eccentric.points`` and ``eccentric.closure`` (the
 readable definition), written out with their intermediate quantities kept, so
 that Newton's slope d(residual)/dpsi and the lever's dl/dWO come from one
-evaluation each, with no point dictionaries and no complex steps (issue 24).
+evaluation each, with no point dictionaries and no complex steps (the solve of a new geometry is
+on the path of every run, see ``eccentric``).
 """
 from __future__ import annotations
 

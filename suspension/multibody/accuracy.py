@@ -6,7 +6,8 @@ larger peak at another) on one shared output grid: forces and accelerations with
 1 %, displacements within 0.2 mm of a 10x finer step. ``metric_errors`` compares
 what a result table holds -- peak metrics and each lift-off interval -- against a
 run with the fine step at ``REFERENCE_BUMP_STEP_S`` sampled at ``REFERENCE_SAMPLE_HZ``,
-so a peak missed between output samples shows (issue 10: within 0.3 % and 0.2 ms).
+so a peak missed between output samples shows (the accuracy asked of the default settings:
+metrics within 0.3 %, lift-off edges within 0.2 ms of simulated time).
 Pure numpy.
 """
 from __future__ import annotations

@@ -8,8 +8,8 @@ the ring-down tail after it (``event_tail_s``: the free wheel-hop oscillation, n
 contact event, where a lift-off ends by landing between steps and its edge is
 found by root-finding), ``step_s`` between and after the obstacles, and
 ``rest_step_s`` before the first one: there the bench rolls on the flat road in the
-static equilibrium it started from, so no step size changes the solution (a Leyni
-run spends 0.78 s of its 2.8 s there). One solver is initialised once and stepped
+static equilibrium it started from, so no step size changes the solution (and a
+bench's run-in is a large share of its simulated time). One solver is initialised once and stepped
 through the segments, so sensor histories and the integrator state carry over.
 """
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Every run asks for the feasibility over the travel, the static sag, the
 positions at the start and the links' masses; for the eccentric that was four
-loop-closure solves (~25 ms beside a ~30 ms run; a few ms since issue 24), and a study's runs, a bench's
+loop-closure solves (a cost of the same order as a short run), and a study's runs, a bench's
 repetitions and a worker's queue share them whenever only the scenario, the
 solver or the damper changes. Each answer is cached keyed on the *whole*
 parameter dict (every key, exact values), so a different value of any
@@ -119,7 +119,7 @@ def link_properties(params: dict) -> dict[str, Any]:
 
     ``span`` as in :func:`positions_mm`: the full travel's for a geometry that
     closes over it, so the table and the wheel columns' share one solve. Copied
-    level by level, not deep-copied (a deep copy was ~1 ms of every build).
+    level by level, not deep-copied (a deep copy would be paid on every build).
     """
     return _link_properties(params, kinetostatics.travel_span_mm(params) if feasibility(params).feasible else None)
 

@@ -9,7 +9,7 @@ with ``exudyn.symbolic`` (20-40 % faster than a Python callback, identical
 results to round-off) -- so it may only use the operations that module converts.
 Compiled, each hinge sum is a balanced tree of ``IfThenElse`` over its linear
 pieces: ``exudyn.symbolic`` evaluates only the branch taken, so a call costs
-log2(n) comparisons instead of n hinges (the shock was ~8 % of a Leyni run).
+log2(n) comparisons instead of n hinges (the shock law runs at every residual).
 """
 from __future__ import annotations
 

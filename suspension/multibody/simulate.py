@@ -54,7 +54,7 @@ def static_sweep(spec: RunSpec) -> dict:
     out-of-balance torque of shock force against axle load -- is driven to zero
     by a bracketing root finder over the travel.
     """
-    from scipy.optimize import brentq  # here, not at import: only this scenario needs it (~0.5 s a worker)
+    from scipy.optimize import brentq  # here, not at import: only this scenario needs it (and every worker would pay)
 
     p = spec["params"]
     travel = p["travel.wheel_travel_mm"]

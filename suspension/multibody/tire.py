@@ -153,7 +153,7 @@ def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float
         wr, _ = cam_envelope(x_m, y_m, grid - 0.5 * ls, a, b, c)
         w, s = 0.5 * (wf + wr), (wf - wr) / ls
     w.flags.writeable = s.flags.writeable = False  # shared by every tire on this road
-    # Lists of Python floats for the solver's scalar law (numpy scalars are ~10x slower per
+    # Lists of Python floats for the solver's scalar law (numpy scalars are far slower per
     # operation), arrays for the vectorised post-processing: both once per road.
     return float(grid[0]), w.tolist(), s.tolist(), w, s
 
@@ -293,8 +293,8 @@ class TireForce:
         ``axle_local_m`` in the arm's body coordinates. The road force (Fx, Fy) acts at
         B, so the arm gets it and its moment about the arm's centre of mass; the
         rolling torque Mz acts on the spin. Two short lists cross from C++ per call
-        instead of a connector's twelve arguments (two 6x6 and two 3x3 matrices):
-        ~3x cheaper a call. Compiled unless ``python`` (or the build had no compiler).
+        instead of a connector's twelve arguments (two 6x6 and two 3x3 matrices),
+        which makes each call cheaper. Compiled unless ``python`` (or the build had no compiler).
         """
         x0, y0 = float(arm_com_m[0]), float(arm_com_m[1])
         ax, ay = float(axle_local_m[0]), float(axle_local_m[1])
@@ -321,7 +321,7 @@ class TireForce:
 def _scalar_law(tire: TireForce):
     """:meth:`TireForce.force` as one closure over the tire's constants.
 
-    The solver calls it several times a step (it was ~40 % of a Leyni run), so
+    The solver calls it several times a step (a large share of a bench run), so
     the table look-up and the Magic Formula are written out inline on local
     names: no attribute look-ups or nested calls. Only ``moving`` and ``slip_on``
     are read at call time (the simulation switches them after statics). The

@@ -6,9 +6,9 @@ of :func:`suspension.kinetostatics.solve` over the travel in long form
 number of runs stack in one table and ``analysis.curve_effects`` can average
 them per factor level.
 
-A curve is a function of the suspension params alone (~1 ms with numpy), not
+A curve is a function of the suspension params alone (cheap with numpy), not
 of the dynamic run. A run's curve comes from the solve that judged its
-geometry, on the worker (:mod:`.worker_prepass`, since issue 24; this module is
+geometry, on the worker (:mod:`.worker_prepass`; this module is
 therefore part of the model's hash); the driver computes it from the stored
 params for runs stored before curves existed and for runs whose record came
 back without it (a timeout, a dead worker). Infeasible runs have no curves:

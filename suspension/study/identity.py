@@ -169,7 +169,7 @@ def _key_order(keys: tuple) -> list:
 
 
 _STR = frozenset({str})
-#: A flat table up to this many entries is written afresh (~5 us), never remembered: a
+#: A flat table up to this many entries is written afresh (cheap at that size), never remembered: a
 #: sweep's scenario is new in every run, and a key for the cache cost as much as the text.
 _SMALL_FLAT = 32
 

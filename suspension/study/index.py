@@ -3,11 +3,10 @@
 One row per finished run (its record and its spec); kinetostatic curves once
 per distinct curve, referenced by each run that has it (a speed sweep of one
 geometry stores one curve, not one per run). Why SQLite rather than a JSON fragment per run
-(the store before issue 11), measured on this 2-core machine under load
-(``bench/scale.py``, 20 000 records): writing a fragment (mkstemp, write,
-rename) cost ~1.1 ms per run and re-reading all of them 10.6 s; an SQLite
-insert ~0.6 ms (autocommit; far less batched) and reading all back 2.9 s,
-one file instead of 10^6 in one folder. Size: ~2.2 kB per record of the
+(the earlier store; ``bench/scale.py`` measures both at 20 000 records): writing a
+fragment (mkstemp, write, rename) costs more per run than an SQLite insert (and a
+batched insert far less), re-reading every fragment several times more than reading
+the index back, and the index is one file instead of 10^6 in one folder. Size: ~2.2 kB per record of the
 ``scale`` bench (its wheel columns ~0.5 kB, its scenario ~0.5 kB, the rest of
 its spec ~0.3 kB, metrics; pages are not full), down from ~4.2 kB when every
 record held its whole spec compressed (~1.5 kB), which made a record
@@ -275,11 +274,11 @@ class RunIndex:
     def unparsable(self, specs: bool = True) -> list[str]:
         """run_ids whose stored record is not whole (metrics, static or wheel not a JSON object, bad status).
 
-        SQLite screens every row in C (``json_valid``: ~1 s per million rows,
-        so every ``run`` can afford it) and Python decides on the few it
+        SQLite screens every row in C (``json_valid``, cheap enough that every
+        ``run`` can afford it) and Python decides on the few it
         flags (SQLite's JSON has no NaN, which ``static`` may hold).
         ``specs`` also decompresses and parses every stored spec in Python
-        (~0.1 ms a row), which only ``rerun`` reads: ``gc --check`` does, ``run`` not.
+        (Python's cost per row), which only ``rerun`` reads: ``gc --check`` does, ``run`` not.
         """
         objects = " AND ".join(f"CASE WHEN json_valid({c}) THEN json_type({c}) END IS 'object'"
                                for c in ("metrics", "static", "wheel"))

@@ -7,8 +7,8 @@ driver's pre-pass, as for every study), the wheel-referenced columns at sag
 :mod:`.wheel_columns`) and, from this module's run on the workers,
 ``safety_factor_worst`` (the weakest link's safety factor over the travel,
 :func:`suspension.kinetostatics.structure.worst_safety_factor`). The multibody
-metrics are NaN. A worker spends ~70 ms on a draw instead of a multibody run's ~240 ms
-(``bench/tolerance.py``); the driver's pre-pass and wheel columns (~80 ms) are the same either way.
+metrics are NaN. A draw costs a worker a fraction of a multibody run (``bench/tolerance.py``
+measures it); the driver's pre-pass and wheel columns are the same either way.
 
 Identity: the workers run :func:`simulate` under the target name
 ``suspension.study.kinetostatic_run:simulate_v<digest>``, where the digest

@@ -118,7 +118,7 @@ class _Kits:
     """The suspension kits of one plan (``config.runspec.resolve_kit``), each resolved and encoded once.
 
     A sweep over scenario keys changes only a spec's ``scenario``: its kit
-    (params, damper curve, tire, solver: ~0.2 ms to resolve and encode) is
+    (params, damper curve, tire, solver: the costly part to resolve and encode) is
     shared, by reference, by every spec of that suspension and tire, and its
     entries' run_id texts are computed once (``identity.entry_texts``). Keyed
     by the suspension's own key (name, overrides, solver, and the reference's

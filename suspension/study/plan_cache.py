@@ -1,7 +1,6 @@
 """A study's planned table columns, kept while nothing they were made from changed.
 
-Planning resolves every row's spec and hashes it (~1-4 ms a row on a busy
-2-core machine), so re-planning a finished 100 000-row study would take
+Planning resolves every row's spec and hashes it (milliseconds a row), so re-planning a finished 100 000-row study would take
 minutes just to find that every run is cached. The plan's columns (run_id,
 point, suspension, replicate, factors) are therefore stored beside the index
 (``plan.parquet``) with a fingerprint of everything the plan was made from:

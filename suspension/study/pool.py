@@ -185,8 +185,8 @@ class ProcessPool:
         if start_method == "forkserver":
             # The server imports the model and hashes its code once; each worker is
             # then a fork of a clean, single-threaded process (not of the driver)
-            # that is ready in milliseconds. Hashing in each worker cost ~0.4 s of
-            # CPU per worker start, which recycling repeats every RECYCLE_RUNS runs.
+            # that is ready at once. Hashing in each worker would cost CPU at every
+            # worker start, which recycling repeats every RECYCLE_RUNS runs.
             warm = __name__.rpartition(".")[0] + ".warm"
             self._ctx.set_forkserver_preload([worker.DEFAULT_SIMULATE.partition(":")[0], warm])
         self._slots: list[_Slot] = []

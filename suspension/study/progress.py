@@ -4,7 +4,7 @@ Both show finished/total, failures and an ETA. Plain lines are throttled (every
 10 % or 10 s, whichever comes first) so that a nightly log stays readable; the
 first finished run and the :data:`EARLY_LINE_AT`-th always get one, so that a log shows
 an ETA within seconds. From the second finished run on, the ETA is the pace since the
-first one: the workers' start (~1-2 s, before any run can finish) is not a run's cost.
+first one: the workers' start (before any run can finish) is not a run's cost.
 """
 from __future__ import annotations
 

@@ -169,7 +169,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     interrupted, refused = False, None
     try:
         if todo:
-            # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
+            # Workers start (spawn, import Exudyn: slow) while the driver runs the pre-pass.
             pool.start(simulate, todo)
         inflight: dict = {}  # the stored spec of each run handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
@@ -214,7 +214,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
 class _Batch:
     """Records on their way to the store: committed together, then counted.
 
-    A commit per record costs ~0.1-0.6 ms; the batch is committed when the
+    A commit per record would cost a disk sync each; the batch is committed when the
     last commit is :data:`BATCH_S` old (slow runs: each at once) or holds
     :data:`BATCH_RUNS`. Progress counts a run only after its commit, so every
     run shown as finished survives a kill -9 of the driver.
@@ -270,7 +270,7 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
             batch.add(base_record(stub, row["status"], row["error"]), blob, row["wheel"])
             continue
         inflight[row["run_id"]] = blob
-        # The spec's JSON text, from its stored form: the worker decodes it (the driver would spend ~0.1 ms a run).
+        # The spec's JSON text, from its stored form: the worker decodes it (in parallel, not the driver per run).
         yield {"run_id": row["run_id"], "spec_blob": spec_codec.wire(blob, store.part_text, wired), "expect": expect,
                "simulate": simulate, "prepass": True,
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}

@@ -10,7 +10,7 @@ non-text keys, so the decoded spec equals the planned one):
   digest of their text, a newline, and the JSON object of the other entries. The index keeps each part's text once (a sweep shares one
   suspension's params, ~2 kB, across all its runs), so a run's record is
   ~0.6 kB instead of ~1.5 kB compressed; encoding costs a lookup of texts
-  remembered by value instead of JSON and zlib of the whole spec (~0.25 ms).
+  remembered by value instead of JSON and zlib of the whole spec.
 
 Index records written before parts existed are zlib-compressed JSON (first
 byte ``x``); :func:`decode` reads them too.

@@ -51,7 +51,7 @@ class Cache:
             return {}
         curve = spec["damper_curve"]
         try:
-            # By value, built in C (~10 us; the JSON text of the params cost ~0.1 ms a run).
+            # By value, built in C (far cheaper than the JSON text of the params, which every run paid).
             # Equal keys may conflate 1 with 1.0 or -0.0 with 0.0: the same wheel numbers.
             key: Any = (tuple(spec["params"].items()), tuple(curve["velocity_m_per_s"]), tuple(curve["force_N"]),
                            spec.get("damper_match_k", 1.0), spec["tire"].get("vertical.stiffness_N_per_m"))

@@ -2,7 +2,7 @@
 
 A study's kinetostatic pre-pass (can the geometry move over its travel, its
 stored curves, its wheel-referenced columns) used to be a serial loop in the
-driver: ~25 ms a geometry, one core, before the first run finished. Here it
+driver: every geometry on one core, before the first run finished. Here it
 is part of the task (``task["prepass"]``, :func:`.worker.execute`), so it runs
 in parallel wherever the executor puts the run, and the progress and its ETA
 count it. The verdict and the curve are :func:`.curve_records.judged_curve`'s
@@ -39,7 +39,7 @@ def judged(params: dict) -> tuple[str | None, list | None]:
 
     :func:`.curve_records.judged_curve`, its curve in the text the store keeps
     (:func:`.curve_records.stored_text`): made once per geometry here, in
-    parallel, instead of once per run in the driver (~0.5 ms each).
+    parallel, instead of once per run in the driver.
     """
     return _judged.get(params, lambda: _judged_text(params))
 

@@ -138,7 +138,7 @@ class Evaluator:
             record["metrics"] = {**record["metrics"], **{c: values[c] for c in prepass.COLUMNS}}
             record["wheel"] = wheel
             arrived.append((record, rows[first]))
-            # Committed when the last commit is COMMIT_S old (a ~0.3 s run: each at once), as the runner
+            # Committed when the last commit is COMMIT_S old (a slow run: each at once), as the runner
             # does: a kill -9 loses only what arrived since, and fast runs share a transaction.
             if time.monotonic() - last >= COMMIT_S:
                 self._keep(arrived)

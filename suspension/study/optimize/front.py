@@ -1,7 +1,7 @@
 """The feasible Pareto front, kept as trials are told (progress, history after each batch, the end).
 
-Optuna's ``best_trials`` deep-copies every trial on each call (about 2 s at
-3000 trials, 0.6 ms a trial even once at the end), so the front is kept here
+Optuna's ``best_trials`` deep-copies every trial on each call (a cost that grows
+with the study, even once at the end), so the front is kept here
 as trials are told, by Optuna's definition (a test holds the two equal): a
 feasible trial no other feasible trial dominates (no worse in every
 objective, better in one); equal values are both kept.

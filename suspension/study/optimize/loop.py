@@ -252,8 +252,7 @@ def write_history(store: Store, opt: schema.Optimization, ref_rows: list[dict], 
 
     ``encoded`` (kept by the caller from batch to batch) holds the JSON of the
     trials already written: a told trial never changes, and encoding the whole
-    history after every batch made the history quadratic in the trials (0.25 ms
-    a trial at 3000 random trials, batches of 16). The text is what
+    history after every batch made the history quadratic in the trials. The text is what
     ``json.dumps(doc)`` writes, with the trials last.
     """
     encoded = [] if encoded is None else encoded

@@ -5,7 +5,7 @@ study pre-pass of :mod:`..runner`), and if so its curves (stored like every
 study run's), its wheel-load error against the study's reference
 (``kin_max_error_pct``, the function of :mod:`..kin_error`), its sag as a share
 of the travel and its worst link safety factor (:mod:`suspension.kinetostatics.structure`).
-Milliseconds to a few hundred of them, against ~1 s for a multibody run:
+A small fraction of a multibody run's cost:
 a trial that breaks a constraint on these is rejected here.
 """
 from __future__ import annotations
@@ -71,7 +71,7 @@ def task(spec: dict) -> dict:
     values come back as metrics, the curve as signals (float arrays) and the
     run spec's wheel-referenced columns (:mod:`..wheel_columns`) as static; an
     infeasible geometry as :class:`InfeasibleError` (the worker's
-    ``infeasible`` record). The wheel columns cost ~45 ms, half the pre-pass:
+    ``infeasible`` record). The wheel columns are about half the pre-pass:
     they are computed here, on the workers, and only for a trial that meets
     the cheap constraints ``cheap`` (:func:`.constraints.as_data`), the rest
     being rejected without them.
