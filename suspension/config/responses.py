@@ -7,15 +7,12 @@ and the responses the driver derives (:data:`RESULT_COLUMNS`).
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Any
 
 from .schema import suggest
 
 from ..kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from ..kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
-
-if TYPE_CHECKING:
-    from .studies import Study
 
 #: Responses the study driver computes beside the metrics (suspension.study.kin_error,
 #: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``, then the chain drive's);
@@ -31,7 +28,7 @@ def known_responses() -> list[str]:
     return [*METRIC_NAMES, *RESULT_COLUMNS, *KINETOSTATIC_COLUMNS]
 
 
-def check_responses(study: Study, value: object) -> list[str]:
+def check_responses(study: Any, value: object) -> list[str]:
     """The validated list (problems added to ``study``); [] when absent."""
     if value is None:
         return []

@@ -6,17 +6,16 @@ gives every run a new run_id; these two only serve reading a study file.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from .scenarios import Scenario
-    from .studies import Study
 
 #: Keys a factor may not vary: they change what a template *is*, not a value in it.
 NOT_FACTORS = ("kind", "description")
 
 
-def scenario_keys(study: Study) -> list[str]:
+def scenario_keys(study: Any) -> list[str]:
     """Keys a scenario factor of ``study`` (a :class:`.studies.Study`) may address.
 
     Returns

@@ -5,23 +5,20 @@ and sets its attribute, like the sections :mod:`.studies` parses itself.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from .limits import FORMS, number, split_limit
 from .schema import suggest
 
-if TYPE_CHECKING:
-    from .studies import Study
 
-
-def parse_tags(study: Study, value: object) -> None:
+def parse_tags(study: Any, value: object) -> None:
     if not isinstance(value, list) or not all(isinstance(t, str) and t for t in value):
         study.problem("must be a list of names", "tags")
         return
     study.tags = list(value)
 
 
-def parse_nightly(study: Study, value: object) -> None:
+def parse_nightly(study: Any, value: object) -> None:
     """The nightly gate's tolerances: ``{tolerances: {metric: '1%' | '0.5mm'}, default: '0.5%'}``."""
     if value is None:
         return
@@ -46,7 +43,7 @@ def parse_nightly(study: Study, value: object) -> None:
 MAX_LIMITS = 50
 
 
-def parse_analysis(study: Study, value: object) -> None:
+def parse_analysis(study: Any, value: object) -> None:
     """``analysis: {constraints: {column: "<= X" | ">= X" | "LOW .. HIGH"}}``, X a number.
 
     The grammar of ``optimize.constraints`` (:mod:`.limits`); the report keeps

@@ -29,12 +29,9 @@ import json
 import os
 import sqlite3
 import stat
-from typing import TYPE_CHECKING, Callable
+from typing import Any, Callable
 
 from . import index as run_index
-
-if TYPE_CHECKING:
-    from .store import Store
 
 QUARANTINE = "quarantine"
 #: Tables the store rebuilds from the index and its parts (never the only copy of anything).
@@ -44,7 +41,7 @@ REBUILT = "removed, rebuilt from the index"
 REFETCHED = "dropped, the curve is computed again"
 
 
-def problems(store: Store, specs: bool, parts: tuple) -> list[tuple[str, Callable[[], object], str]]:
+def problems(store: Any, specs: bool, parts: tuple) -> list[tuple[str, Callable[[], object], str]]:
     """(line, fix, outcome) per problem in ``store``; ``specs``: also decode every stored spec (slow)."""
     out: list[tuple[str, Callable[[], object], str]] = []
     if store.index_path.is_file() and store._index is None:
@@ -91,7 +88,7 @@ def _temp_folders() -> tuple[str, ...]:
     return ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
 
 
-def clean_temps(store: Store) -> list[str]:
+def clean_temps(store: Any) -> list[str]:
     """Remove the temporaries a writer killed mid-write left in ``store`` (their PID dead); one line if any."""
     files = freed = 0
     for folder in _temp_folders():

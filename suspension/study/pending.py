@@ -11,7 +11,7 @@ must never run code.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Any
 
 import base64
 import json
@@ -20,9 +20,6 @@ import secrets
 import time
 
 from . import index as run_index
-
-if TYPE_CHECKING:
-    from .store import Store
 
 FOLDER = "pending"
 #: Largest spool file read back (a spool holds records without their series: ~1-3 kB each).
@@ -65,7 +62,7 @@ def name() -> str:
     return f"{FOLDER}/{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}-{secrets.token_hex(3)}.json"
 
 
-def take(store: Store, committed: list | None = None) -> list[str]:
+def take(store: Any, committed: list | None = None) -> list[str]:
     """Commit the spool files in ``store``'s ``pending/`` and delete them; one line per file.
 
     ``committed``: the records stored are appended to it (the runner counts

@@ -10,15 +10,13 @@ memory: at 100 000 rows it has 25.8 million.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Iterable
+from typing import TYPE_CHECKING, Any, Iterable
 
 from ..config.responses import RESULT_COLUMNS
 from ..metrics import METRIC_NAMES
 
 if TYPE_CHECKING:
     import pandas as pd
-
-    from .store import Store
 
 #: Table rows per row group of curves.parquet (~0.5 M long rows, ~25 MB in memory).
 CHUNK_ROWS = 2000
@@ -83,7 +81,7 @@ class PlanColumns:
         return pd.DataFrame(data)
 
 
-def compact(store: Store, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
+def compact(store: Any, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
             spectra: bool = False) -> pd.DataFrame:
     """Rewrite the study's tables for the rows of ``plan`` that have a stored run; return runs.
 

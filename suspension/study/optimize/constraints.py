@@ -11,15 +11,12 @@ whose geometry cannot move violates everything by :data:`INFEASIBLE`.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Iterable, Sequence
+from typing import Any, Iterable, Sequence
 
 import math
 
 from ...delta import delta_pct
 from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
-
-if TYPE_CHECKING:
-    from .schema import Constraint, Quantity
 
 #: Columns the pre-pass adds to an optimisation's rows (beside the metrics; see .prepass).
 COLUMNS = ("safety_factor_worst", "sag_travel_pct")
@@ -32,7 +29,7 @@ CHEAP = ("kin_max_error_pct", *COLUMNS, *DRIVE_COLUMNS)
 INFEASIBLE = 100.0
 
 
-def value_of(quantity: Quantity, values: dict, reference: dict) -> float:
+def value_of(quantity: Any, values: dict, reference: dict) -> float:
     """A quantity of a trial from its column ``values`` and the reference row's."""
     x = float(values.get(quantity.column, math.nan))
     if not quantity.delta:
@@ -40,11 +37,11 @@ def value_of(quantity: Quantity, values: dict, reference: dict) -> float:
     return delta_pct(x, float(reference.get(quantity.column, math.nan)))
 
 
-def bound_of(constraint: Constraint, params: dict) -> float:
+def bound_of(constraint: Any, params: dict) -> float:
     return constraint.bound if isinstance(constraint.bound, float) else float(params[constraint.bound])
 
 
-def violation(constraint: Constraint, values: dict, reference: dict, params: dict) -> float:
+def violation(constraint: Any, values: dict, reference: dict, params: dict) -> float:
     """Relative violation (<= 0: satisfied); 0 for a quantity the trial has not got."""
     x = value_of(constraint.quantity, values, reference)
     if math.isnan(x):
@@ -54,12 +51,12 @@ def violation(constraint: Constraint, values: dict, reference: dict, params: dic
     return excess / abs(b) if b != 0 else excess
 
 
-def cheap(constraint: Constraint) -> bool:
+def cheap(constraint: Any) -> bool:
     """Known in the pre-pass (no Exudyn run needed)."""
     return constraint.quantity.column in CHEAP
 
 
-def broken(constraints: Iterable[Constraint], values: dict, reference: dict, params: dict) -> list[str]:
+def broken(constraints: Iterable[Any], values: dict, reference: dict, params: dict) -> list[str]:
     """Texts of the constraints ``values`` break, e.g. ``kin_max_error_pct 4.21 > 3.8``."""
     out = []
     for c in constraints:
@@ -69,14 +66,14 @@ def broken(constraints: Iterable[Constraint], values: dict, reference: dict, par
     return out
 
 
-def violations(constraints: Sequence[Constraint], values: dict, reference: dict, params: dict,
+def violations(constraints: Sequence[Any], values: dict, reference: dict, params: dict,
                feasible: bool = True) -> list[float]:
     if not feasible:
         return [INFEASIBLE] * len(constraints)
     return [violation(c, values, reference, params) for c in constraints]
 
 
-def as_data(constraints: Iterable[Constraint], params: dict, reference: dict) -> list[dict]:
+def as_data(constraints: Iterable[Any], params: dict, reference: dict) -> list[dict]:
     """Constraints as plain data for a worker (:func:`.prepass.task`): bounds resolved, Δ's reference value."""
     return [{"column": c.quantity.column, "delta": c.quantity.delta, "op": c.op, "bound": bound_of(c, params),
              "reference": float(reference.get(c.quantity.column, math.nan))} for c in constraints]
