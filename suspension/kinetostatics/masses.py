@@ -18,7 +18,7 @@ of them. Inertias are about the centre of mass, about the out-of-plane axis.
 """
 from __future__ import annotations
 
-from typing import Iterable
+from typing import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -58,7 +58,7 @@ def bar_properties(length_mm: float, sec: Section, density_kg_per_m3: float) -> 
     return mass, inertia
 
 
-def combine(parts: Iterable[tuple[float, ArrayLike, float]]) -> tuple[float, np.ndarray, float]:
+def combine(parts: Sequence[tuple[float, ArrayLike, float]]) -> tuple[float, np.ndarray, float]:
     """(mass, cg, inertia about cg) of rigidly joined parts [(m kg, cg mm, I kg m^2 about own cg)]."""
     m = float(sum(p[0] for p in parts))
     cg = np.sum([p[0] * np.asarray(p[1], float) for p in parts], axis=0) / m

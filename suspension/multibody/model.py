@@ -61,7 +61,7 @@ class Model:
         """The axle B in the swing arm's body coordinates (the wheel's centre rides there)."""
         return self.planar.local("swingarm", self.points_m["B"])
 
-    def axle_position_m(self, configuration: exu.ConfigurationType = exu.ConfigurationType.Current) -> list[float]:
+    def axle_position_m(self, configuration: exu.ConfigurationType = exu.ConfigurationType.Current) -> np.ndarray:
         """(x, y) of the wheel centre B [m]."""
         arm = self.planar.bodies["swingarm"]["object"]
         return self.mbs.GetObjectOutputBody(arm, OVT.Position, localPosition=self.axle_local_m(),

@@ -32,7 +32,7 @@ SHARED, PART_CHARS = frozenset({"params", "damper_curve", "tire", "solver"}), 16
 _TEXTS: dict = {}
 
 
-def json_default(value: Any) -> list:
+def json_default(value: Any) -> Any:
     """Arrays (anything with ``tolist``) as lists; anything else is not plain data."""
     if hasattr(value, "tolist"):
         return value.tolist()
