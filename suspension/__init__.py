@@ -43,14 +43,14 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS) + ["__version__"]
 
 if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ imports lazily
-    from .api.kinematics import Check, check, curves, describe, fit, load_template
-    from .api.optimisation import export_trial
-    from .api.simulation import Run, Runs, animate, simulate
-    from .api.studies import (Night, Validation, accept_baselines, compare, gc, list_studies, report, rerun,
+    from suspension.api.kinematics import Check, check, curves, describe, fit, load_template
+    from suspension.api.optimisation import export_trial
+    from suspension.api.simulation import Run, Runs, animate, simulate
+    from suspension.api.studies import (Night, Validation, accept_baselines, compare, gc, list_studies, report, rerun,
                               run_nightly, run_study, validate)
-    from .api.study_results import Results, open_results
-    from .errors import ConfigError, InfeasibleError, RunsFailedWarning, SuspensionError, UsageError
-    from .results import load_results
+    from suspension.api.study_results import Results, open_results
+    from suspension.errors import ConfigError, InfeasibleError, RunsFailedWarning, SuspensionError, UsageError
+    from suspension.results import load_results
 
 
 def __getattr__(name: str) -> Any:

@@ -11,7 +11,7 @@ import os
 import sqlite3
 import sys
 
-from .errors import SuspensionError, UsageError
+from suspension.errors import SuspensionError, UsageError
 
 
 class _Parser(argparse.ArgumentParser):
@@ -49,7 +49,7 @@ SUSPENSION_DEBUG=1 shows the traceback. 'suspension COMMAND --help' for a comman
 def _version() -> str:
     from importlib import metadata
 
-    from . import __version__
+    from suspension import __version__
 
     try:  # the installed Exudyn, without importing it (that takes a second)
         exudyn = metadata.version("exudyn")
@@ -59,7 +59,7 @@ def _version() -> str:
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    from .commands import COMMANDS
+    from suspension.commands import COMMANDS
 
     parser = _Parser(prog="suspension", description=DESCRIPTION, epilog=EPILOG,
                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -83,7 +83,7 @@ def os_error_line(err: OSError) -> str:
 def main(argv: list[str] | None = None) -> int:
     try:
         args = _build_parser().parse_args(argv)
-        from .commands import COMMANDS
+        from suspension.commands import COMMANDS
 
         return int(COMMANDS[args.command].run(args) or 0)
     except SuspensionError as err:

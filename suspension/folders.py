@@ -19,7 +19,7 @@ import os
 from importlib import resources
 from pathlib import Path
 
-from .errors import UsageError
+from suspension.errors import UsageError
 
 #: The user's folders and the environment variable that may name each.
 USER_FOLDERS = {"studies": None, "results": "SUSPENSION_RESULTS", "baselines": None}

@@ -7,9 +7,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 import pandas as pd
 
-from . import kinetostatics
-from .kinetostatics import KinematicSolution, chain_drive
-from .config.templates import Template
+from suspension import kinetostatics
+from suspension.kinetostatics import KinematicSolution, chain_drive
+from suspension.config.templates import Template
 
 CURVE_COLUMNS = ("suspension", "wt_mm", "wo_mm", "shock_length_mm", "lever_ratio", "spring_force_N",
                  "wheel_load_N", "wheel_rate_N_per_mm", "transmission_deg")
@@ -37,8 +37,8 @@ def drive_curves_of(template: Template, sol: KinematicSolution) -> dict | None:
     """
     if not chain_drive.has_chain(template.params):
         return None
-    from .config.scenarios import load_tire
-    from .errors import ConfigError
+    from suspension.config.scenarios import load_tire
+    from suspension.errors import ConfigError
 
     p = template.params
     _, tire = load_tire(p["tire"], near=template.file)
@@ -142,10 +142,10 @@ def wheel_numbers(template: Template, match_reference: dict | None = None) -> di
 
     ``match_reference``: the params ``damper.match: wheel`` copies (None: the shipped reference).
     """
-    from .config.damper_curve import load_damper_curve
-    from .config.scenarios import load_tire
-    from .kinetostatics.wheel_referenced import wheel_quantities
-    from .config.runspec import damper_match_k
+    from suspension.config.damper_curve import load_damper_curve
+    from suspension.config.scenarios import load_tire
+    from suspension.kinetostatics.wheel_referenced import wheel_quantities
+    from suspension.config.runspec import damper_match_k
 
     p = template.params
     curve = load_damper_curve(p["damper.curve"], near=template.file)

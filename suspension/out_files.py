@@ -22,8 +22,8 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
-from .errors import UsageError
-from .safe_io import SafeDir
+from suspension.errors import UsageError
+from suspension.safe_io import SafeDir
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

@@ -20,8 +20,8 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     import pandas as pd
 
-from .errors import UsageError
-from .folders import user_folder
+from suspension.errors import UsageError
+from suspension.folders import user_folder
 
 
 def results_folder(name_or_path: str | Path, results_dir: str | Path | None = None) -> Path:

@@ -36,7 +36,7 @@ import stat
 from contextlib import contextmanager
 from pathlib import Path
 
-from .errors import UsageError
+from suspension.errors import UsageError
 
 #: Names of studies (and so of their result and baseline folders).
 NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")

@@ -11,15 +11,15 @@ report in :mod:`.report`, imported on demand so that the analyses need no matplo
 """
 from __future__ import annotations
 
-from .variance import anova
-from .effects import curve_effects, failure_rates, interactions, main_effects
-from .factors import factor_columns, response_columns
-from .pareto import pareto
-from .replicates import replicate_summary
-from .sensitivity import sensitivity
-from .surface import Surface, fit_surface
-from .table import AnalysisError
-from .uncertainty import paired_difference, tolerance_contributions, uncertainty_summary
+from suspension.analysis.variance import anova
+from suspension.analysis.effects import curve_effects, failure_rates, interactions, main_effects
+from suspension.analysis.factors import factor_columns, response_columns
+from suspension.analysis.pareto import pareto
+from suspension.analysis.replicates import replicate_summary
+from suspension.analysis.sensitivity import sensitivity
+from suspension.analysis.surface import Surface, fit_surface
+from suspension.analysis.table import AnalysisError
+from suspension.analysis.uncertainty import paired_difference, tolerance_contributions, uncertainty_summary
 
 __all__ = ["AnalysisError", "Surface", "anova", "curve_effects", "factor_columns",
            "failure_rates", "fit_surface", "interactions", "main_effects", "paired_difference", "pareto",

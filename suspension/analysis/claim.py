@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..delta import delta_table
-from .table import OK
+from suspension.delta import delta_table
+from suspension.analysis.table import OK
 
 MARKER = "<!-- paper_claim -->"
 #: The peak metrics whose Δ % the claim is about, and their headings in the block.
@@ -40,9 +40,9 @@ def pair_error_pct(reference_over: dict, eccentric_over: dict) -> float:
 
     The 1 mm grid of ``suspension curves`` over the common travel, relative to the reference.
     """
-    from ..config.templates import load_suspension
-    from ..kinetostatics import solve
-    from ..kinetostatics.compare import wheel_load_error
+    from suspension.config.templates import load_suspension
+    from suspension.kinetostatics import solve
+    from suspension.kinetostatics.compare import wheel_load_error
 
     ref = load_suspension("reference", reference_over).params
     ecc = load_suspension("eccentric", eccentric_over).params

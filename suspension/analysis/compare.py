@@ -15,10 +15,10 @@ from numbers import Real
 import numpy as np
 import pandas as pd
 
-from .. import names
-from ..delta import delta_pct
-from .factors import factor_columns, response_columns, varying
-from .table import OK, AnalysisError, mask_foreign_factors
+from suspension import names
+from suspension.delta import delta_pct
+from suspension.analysis.factors import factor_columns, response_columns, varying
+from suspension.analysis.table import OK, AnalysisError, mask_foreign_factors
 
 BY = "suspension"
 SAME, BETTER, WORSE = "≈", "better", "worse"

@@ -20,9 +20,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .. import names as display
-from .table import OK, mask_foreign_factors
-from ..out_files import write_figure
+from suspension import names as display
+from suspension.analysis.table import OK, mask_foreign_factors
+from suspension.out_files import write_figure
 
 RAMP = "scenario.road.ramp_mm"
 SPEED = "scenario.speed_kmh"
@@ -137,7 +137,7 @@ def contact_map_plot(table: pd.DataFrame, path, ratio: float = CONTACT_RATIO) ->
 
 def add_section(page, out, runs: pd.DataFrame) -> None:
     """The report's "Tire contact" section (figure, map table, chosen ramp), when the study is a map."""
-    from . import html as h
+    from suspension.analysis import html as h
 
     if not applies(runs):
         return

@@ -20,8 +20,8 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from .factors import is_numeric, resolve_factors
-from .table import (OK, SHARED, STATUSES, AnalysisError, dedupe_shared, mask_foreign_factors, require,
+from suspension.analysis.factors import is_numeric, resolve_factors
+from suspension.analysis.table import (OK, SHARED, STATUSES, AnalysisError, dedupe_shared, mask_foreign_factors, require,
                     split_usable, stamp)
 
 
@@ -65,7 +65,7 @@ def split_groups(used: pd.DataFrame, by: str | None) -> list[tuple[Any, pd.DataF
 
 def _model(sub: pd.DataFrame, response: str, levels: dict, focus, factors, cache: dict, pairs=()):
     """The model of ``sub`` (rows with every ``focus`` factor) over the factors complete there."""
-    from .linear_model import Model
+    from suspension.analysis.linear_model import Model
 
     rows = sub.index[np.all([levels[f].loc[sub.index].notna() for f in focus], axis=0)] \
         if focus else sub.index

@@ -13,8 +13,8 @@ from typing import Collection, Iterable
 
 import pandas as pd
 
-from ..metrics import METRIC_NAMES
-from .table import AnalysisError, require
+from suspension.metrics import METRIC_NAMES
+from suspension.analysis.table import AnalysisError, require
 
 #: Columns the runner/store adds that are neither factors nor responses.
 BOOKKEEPING = frozenset({"run_id", "point", "suspension", "status", "error", "wall_s",

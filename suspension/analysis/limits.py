@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import pandas as pd
 
-from ..config.limits import FORMS, number, split_limit
-from .table import AnalysisError, require
+from suspension.config.limits import FORMS, number, split_limit
+from suspension.analysis.table import AnalysisError, require
 
 
 @dataclass(frozen=True)

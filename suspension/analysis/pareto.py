@@ -15,9 +15,9 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from .. import names
-from .limits import Limit, apply_limits
-from .table import AnalysisError, split_usable, stamp
+from suspension import names
+from suspension.analysis.limits import Limit, apply_limits
+from suspension.analysis.table import AnalysisError, split_usable, stamp
 
 
 def non_dominated(f: np.ndarray, chunk: int = 512) -> np.ndarray:

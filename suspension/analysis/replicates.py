@@ -30,9 +30,9 @@ from numpy.typing import ArrayLike
 import pandas as pd
 from scipy import stats
 
-from ..delta import delta_pct  # the project's one Δ % (NaN against a zero reference)
-from .factors import factor_columns
-from .table import OK, STATUSES, AnalysisError, mask_foreign_factors, require, stamp
+from suspension.delta import delta_pct  # the project's one Δ % (NaN against a zero reference)
+from suspension.analysis.factors import factor_columns
+from suspension.analysis.table import OK, STATUSES, AnalysisError, mask_foreign_factors, require, stamp
 
 #: Name of the suspension every other one is compared with.
 REFERENCE = "reference"

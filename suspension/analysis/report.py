@@ -39,20 +39,20 @@ from pathlib import Path
 
 import pandas as pd
 
-from .. import names
-from ..out_files import user_target, write_file
-from ..results import read_results, results_folder
-from . import contact_map, html as h
-from . import plots, report_effects, report_pareto
-from .effects import curve_effects, curve_spread, failure_rates
-from .linear_model import one_to_one
-from .factors import default_responses, factor_columns, is_numeric, varying
-from .report_comfort import comfort_section
-from .report_optimisation import optimisation_report
-from .report_uncertainty import uncertainty_section
-from .sensitivity import sensitivity
-from .surface import fit_surface
-from .table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
+from suspension import names
+from suspension.out_files import user_target, write_file
+from suspension.results import read_results, results_folder
+from suspension.analysis import contact_map, html as h
+from suspension.analysis import plots, report_effects, report_pareto
+from suspension.analysis.effects import curve_effects, curve_spread, failure_rates
+from suspension.analysis.linear_model import one_to_one
+from suspension.analysis.factors import default_responses, factor_columns, is_numeric, varying
+from suspension.analysis.report_comfort import comfort_section
+from suspension.analysis.report_optimisation import optimisation_report
+from suspension.analysis.report_uncertainty import uncertainty_section
+from suspension.analysis.sensitivity import sensitivity
+from suspension.analysis.surface import fit_surface
+from suspension.analysis.table import OK, AnalysisError, dedupe_shared, describe_excluded, mask_foreign_factors, split_usable
 
 BY = "suspension"
 #: A curve gap below this share of the curves' range is round-off: the factor changes no curve.
@@ -240,7 +240,7 @@ class _Writer:
 
 def stored_series(ts: pd.DataFrame):
     """``run_ids -> (signals, {})`` from a study's ``timeseries.parquet`` alone (no run specs)."""
-    from ..study.series import long_to_signals
+    from suspension.study.series import long_to_signals
 
     def series(run_ids):
         have = set(ts["run_id"].unique())
@@ -308,9 +308,9 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         Where a line per section goes as it is drawn (a large study's report takes
         tens of seconds); None: silent.
     """
-    from .report_compare import comparison_section
-    from .report_drive import drive_section
-    from .report_mechanism import mechanism_section
+    from suspension.analysis.report_compare import comparison_section
+    from suspension.analysis.report_drive import drive_section
+    from suspension.analysis.report_mechanism import mechanism_section
 
     runs, manifest, curves, ts = read_results(results_dir)
     results_dir = results_folder(results_dir)

@@ -18,12 +18,12 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .. import names
-from . import html as h
-from .replicates import REFERENCE, replicate_summary
-from .spectra_plots import mean_spectra, spectra_plot
-from .table import AnalysisError, describe_excluded
-from ..out_files import write_figure
+from suspension import names
+from suspension.analysis import html as h
+from suspension.analysis.replicates import REFERENCE, replicate_summary
+from suspension.analysis.spectra_plots import mean_spectra, spectra_plot
+from suspension.analysis.table import AnalysisError, describe_excluded
+from suspension.out_files import write_figure
 
 #: Responses of the section (display names and units from suspension.names).
 COMFORT_RESPONSES = ("frame_acc_wk_rms_ms2", "frame_vdv_ms175", "tire_load_dlc", "shock_travel_max_mm")

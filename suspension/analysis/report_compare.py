@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import pandas as pd
 
-from . import html as h
-from .compare import (BY, compare, conditions_text, default_points, delta_overview, describe_point,
+from suspension.analysis import html as h
+from suspension.analysis.compare import (BY, compare, conditions_text, default_points, delta_overview, describe_point,
                       point_table)
-from .table import AnalysisError
+from suspension.analysis.table import AnalysisError
 
 #: Per-point tables and figures are drawn for at most this many points.
 MAX_POINTS = 4
@@ -72,7 +72,7 @@ def comparison_section(w, series=None, points=None, reference: str | None = None
 
 
 def _figure(w, s: list, point, ref: str, series, conditions: str = "") -> None:
-    from ..figures.dynamics import overlay_figure
+    from suspension.figures.dynamics import overlay_figure
 
     rows = w.runs[(w.runs["point"] == point) & (w.runs["status"].astype(str) == "ok")]
     if "replicate" in rows.columns and rows["replicate"].notna().any():

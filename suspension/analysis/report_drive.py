@@ -14,10 +14,10 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .. import names
-from ..kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
-from . import html as h
-from .table import OK, dedupe_shared
+from suspension import names
+from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
+from suspension.analysis import html as h
+from suspension.analysis.table import OK, dedupe_shared
 
 X = "anti_squat_sag_pct"
 BY = "suspension"

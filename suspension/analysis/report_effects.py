@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import names
-from . import html as h
-from . import plots
-from .effects import interactions, level_label, main_effects
-from .linear_model import SHARED
-from .table import describe_excluded
-from .variance import anova
+from suspension import names
+from suspension.analysis import html as h
+from suspension.analysis import plots
+from suspension.analysis.effects import interactions, level_label, main_effects
+from suspension.analysis.linear_model import SHARED
+from suspension.analysis.table import describe_excluded
+from suspension.analysis.variance import anova
 
 BY = "suspension"
 

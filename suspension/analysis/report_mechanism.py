@@ -7,15 +7,15 @@ not drawn: one picture per suspension as the study defines it.
 """
 from __future__ import annotations
 
-from . import html as h
+from suspension.analysis import html as h
 
 
 def mechanism_section(w) -> None:
     """Add the section to the report writer ``w``; a template that no longer loads becomes a note."""
-    from ..config.scenarios import load_tire
-    from ..config.templates import load_suspension
-    from ..errors import SuspensionError
-    from ..figures.mechanism import mechanism_figure
+    from suspension.config.scenarios import load_tire
+    from suspension.config.templates import load_suspension
+    from suspension.errors import SuspensionError
+    from suspension.figures.mechanism import mechanism_figure
 
     members = w.study.get("suspensions") or {}
     if not isinstance(members, dict) or not members:

@@ -21,10 +21,10 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .. import names
-from ..delta import delta_pct
-from . import html as h
-from ..out_files import write_figure
+from suspension import names
+from suspension.delta import delta_pct
+from suspension.analysis import html as h
+from suspension.out_files import write_figure
 
 HISTORY = "optimization.json"
 
@@ -207,7 +207,7 @@ def optimisation_report(w, results_dir, curves, ts) -> bool:
     constraints that rejected them (a table per distinct error or per factor
     level would have a row per trial), then :func:`optimisation_section`.
     """
-    from .report_mechanism import mechanism_section
+    from suspension.analysis.report_mechanism import mechanism_section
 
     runs = w.runs
     history = read_history(results_dir)

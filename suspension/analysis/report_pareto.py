@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import pandas as pd
 
-from .. import names
-from . import html as h
-from . import plots
-from .limits import Limit, apply_limits, parse_limits
-from .pareto import pareto
-from .table import AnalysisError, describe_excluded, split_usable
+from suspension import names
+from suspension.analysis import html as h
+from suspension.analysis import plots
+from suspension.analysis.limits import Limit, apply_limits, parse_limits
+from suspension.analysis.pareto import pareto
+from suspension.analysis.table import AnalysisError, describe_excluded, split_usable
 
 BY = "suspension"
 #: Two responses ranking the runs this alike (|Spearman|) are one question asked twice: a front of

@@ -15,11 +15,11 @@ import math
 
 import pandas as pd
 
-from .. import names
-from . import html as h
-from .table import AnalysisError, describe_excluded
-from .uncertainty import SAMPLE, limits_of, paired_difference, tolerance_contributions, uncertainty_summary
-from .uncertainty_plots import contributions_plot, ecdf_plot, input_label
+from suspension import names
+from suspension.analysis import html as h
+from suspension.analysis.table import AnalysisError, describe_excluded
+from suspension.analysis.uncertainty import SAMPLE, limits_of, paired_difference, tolerance_contributions, uncertainty_summary
+from suspension.analysis.uncertainty_plots import contributions_plot, ecdf_plot, input_label
 
 TITLE = "Tolerances"
 

@@ -31,9 +31,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..study.salib_designs import salib_matrix, second_order
-from .factors import factor_columns, varying
-from .table import OK, AnalysisError, mask_foreign_factors, require, split_usable, stamp
+from suspension.study.salib_designs import salib_matrix, second_order
+from suspension.analysis.factors import factor_columns, varying
+from suspension.analysis.table import OK, AnalysisError, mask_foreign_factors, require, split_usable, stamp
 
 _DESIGN_FOR = {"sobol": "saltelli", "morris": "morris"}
 

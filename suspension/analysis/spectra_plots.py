@@ -13,11 +13,11 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .. import names
-from ..metrics import wk_response
-from ..spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, peak_hz
-from .table import OK, AnalysisError, require
-from ..out_files import write_figure
+from suspension import names
+from suspension.metrics import wk_response
+from suspension.spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, peak_hz
+from suspension.analysis.table import OK, AnalysisError, require
+from suspension.out_files import write_figure
 
 #: The stored spectra drawn, in panel-row order (display names from suspension.names).
 SIGNALS = ("frame_ay_ms2", "wheel_ay_ms2")

@@ -25,8 +25,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from .factors import is_numeric, resolve_factors, varying
-from .table import AnalysisError, split_usable
+from suspension.analysis.factors import is_numeric, resolve_factors, varying
+from suspension.analysis.table import AnalysisError, split_usable
 
 _LEVERAGE_ONE = 1.0 - 1e-10
 

@@ -28,7 +28,7 @@ from typing import Any, Iterable, TypeVar
 
 import pandas as pd
 
-from ..errors import SuspensionError
+from suspension.errors import SuspensionError
 
 T = TypeVar("T", pd.DataFrame, pd.Series)
 

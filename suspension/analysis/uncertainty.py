@@ -31,11 +31,11 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from .replicates import CONFIDENCE, t_interval, welch_half_width
-from .table import OK, AnalysisError, require, stamp
+from suspension.analysis.replicates import CONFIDENCE, t_interval, welch_half_width
+from suspension.analysis.table import OK, AnalysisError, require, stamp
 
 if TYPE_CHECKING:
-    from ..study.uncertainty import Limit
+    from suspension.study.uncertainty import Limit
 
 SAMPLE = "sample"
 GROUP = ("point", "suspension")
@@ -46,7 +46,7 @@ PERCENTILES = (5, 50, 95)
 
 def limits_of(spec: Mapping[str, str] | Iterable[Limit] | None) -> list[Limit]:
     """Limits from ``{response: "<= X"}`` (a study's ``uncertainty.limits``) or a list of Limit objects."""
-    from ..study.uncertainty import Limit, parse_limit
+    from suspension.study.uncertainty import Limit, parse_limit
 
     if spec is None:
         return []

@@ -13,9 +13,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from .. import names
-from .table import OK
-from .uncertainty import SAMPLE
+from suspension import names
+from suspension.analysis.table import OK
+from suspension.analysis.uncertainty import SAMPLE
 
 #: Lines per ECDF panel before the rest are left out (a legend of more is unreadable).
 MAX_LINES = 8

@@ -10,9 +10,9 @@ import itertools
 
 import pandas as pd
 
-from .effects import by_keys, group_name, split_groups, factor_levels
-from .factors import resolve_factors
-from .table import split_usable, stamp
+from suspension.analysis.effects import by_keys, group_name, split_groups, factor_levels
+from suspension.analysis.factors import resolve_factors
+from suspension.analysis.table import split_usable, stamp
 
 
 def _crossed(levels: dict, a: str, b: str, rows) -> bool:
@@ -54,7 +54,7 @@ def anova(df: pd.DataFrame, response: str, factors=None, by: str | None = None, 
         ``attrs``: ``excluded``, ``n_used``, ``binned``, ``r2`` ``{group: R²}``,
         ``interactions`` ``{group: bool}``.
     """
-    from .linear_model import Model
+    from suspension.analysis.linear_model import Model
 
     used, excluded = split_usable(df, [response] + by_keys(by))
     used = used.reset_index(drop=True)

@@ -10,9 +10,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
-from ..config.templates import Template
-from ..kinetostatics.feasibility import Feasibility
-from ..kinetostatics.fit import DEFAULT_OBJECTIVE, RELATIVE_SPAN, FitResult
+from suspension.config.templates import Template
+from suspension.kinetostatics.feasibility import Feasibility
+from suspension.kinetostatics.fit import DEFAULT_OBJECTIVE, RELATIVE_SPAN, FitResult
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -42,7 +42,7 @@ def load_template(name_or_path: str | Path, overrides: Mapping[str, Any] | None 
     >>> t.kind, t.params["geometry.FG_mm"]
     ('eccentric', 8.8)
     """
-    from ..config.templates import load_suspension
+    from suspension.config.templates import load_suspension
 
     return load_suspension(str(name_or_path), dict(overrides) if overrides else None)
 
@@ -70,7 +70,7 @@ def describe(name: str | Path, kind: str = "suspension") -> "pd.DataFrame":
     """
     import pandas as pd
 
-    from ..errors import UsageError
+    from suspension.errors import UsageError
 
     readers = {"suspension": _suspension_keys, "scenario": _scenario_keys, "tire": _tire_keys}
     if kind not in readers:
@@ -82,7 +82,7 @@ def describe(name: str | Path, kind: str = "suspension") -> "pd.DataFrame":
 
 
 def _suspension_keys(name: str) -> tuple[str, list[tuple]]:
-    from ..config.suspension_schema import SCHEMAS
+    from suspension.config.suspension_schema import SCHEMAS
 
     t = load_template(name)
     rows = [(key, fld.unit or "-", fld.range_text(), t.params.get(key),
@@ -91,7 +91,7 @@ def _suspension_keys(name: str) -> tuple[str, list[tuple]]:
 
 
 def _scenario_keys(name: str) -> tuple[str, list[tuple]]:
-    from ..config.scenarios import SCENARIO_SCHEMA, load_scenario
+    from suspension.config.scenarios import SCENARIO_SCHEMA, load_scenario
 
     sc = load_scenario(name)
     rows = [(key, fld.unit or "-", fld.range_text(), sc.params[key], "file" if key in sc.lines else "default")
@@ -103,9 +103,9 @@ def _scenario_keys(name: str) -> tuple[str, list[tuple]]:
 
 
 def _tire_keys(name: str) -> tuple[str, list[tuple]]:
-    from ..config.scenarios import TIRE_SCHEMA, load_tire
-    from ..config.templates import find
-    from ..config.yamlio import flatten, load_yaml
+    from suspension.config.scenarios import TIRE_SCHEMA, load_tire
+    from suspension.config.templates import find
+    from suspension.config.yamlio import flatten, load_yaml
 
     path = find(name, "tires")
     stem, values = load_tire(name)
@@ -123,7 +123,7 @@ def _unit(key: str) -> str:
 
 
 def _step(step_mm: float) -> None:
-    from ..errors import UsageError
+    from suspension.errors import UsageError
 
     if not step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {step_mm:g}")
@@ -153,7 +153,7 @@ def curves(*templates: str | Path | Template, step_mm: float = 1.0) -> "pd.DataF
     """
     import pandas as pd
 
-    from ..kinetostatic_table import curve_frame
+    from suspension.kinetostatic_table import curve_frame
 
     _step(step_mm)
     loaded = [t if isinstance(t, Template) else load_template(t) for t in templates]
@@ -215,8 +215,8 @@ def check(template: str | Path | Template, *, load_factor: float = 1.0, step_mm:
     """
     import pandas as pd
 
-    from ..errors import UsageError
-    from ..kinetostatics import check as feasibility, structure
+    from suspension.errors import UsageError
+    from suspension.kinetostatics import check as feasibility, structure
 
     # Bounded: a factor of 1e308 overflows the forces to inf (and the stresses to nan).
     if not (math.isfinite(load_factor) and 0 < load_factor <= MAX_LOAD_FACTOR):
@@ -256,11 +256,11 @@ def fit(reference: str | Path = "reference", start: str | Path = "eccentric", *,
     >>> r.feasible, r.vary
     (True, ('geometry.FG_mm',))
     """
-    from ..config.schema import suggest
-    from ..config.suspension_schema import SCHEMAS
-    from ..config.writer import write_template
-    from ..errors import InfeasibleError, UsageError
-    from ..kinetostatics.fit import fit as run_fit
+    from suspension.config.schema import suggest
+    from suspension.config.suspension_schema import SCHEMAS
+    from suspension.config.writer import write_template
+    from suspension.errors import InfeasibleError, UsageError
+    from suspension.kinetostatics.fit import fit as run_fit
 
     if out is not None and Path(out).suffix not in (".yaml", ".yml"):
         raise UsageError(f"--out: must end in .yaml, got {out}")

@@ -34,12 +34,12 @@ def export_trial(study: str | Path, trial: int, out: str | Path, results: str | 
     ...
     suspension.errors.UsageError: leyni: not an optimisation study (it has no optimize: block)
     """
-    from ..errors import UsageError
-    from ..folders import user_folder
-    from ..safe_io import check_name
-    from ..study import design_check
-    from ..study.optimize.export import export
-    from ..study.store import Store
+    from suspension.errors import UsageError
+    from suspension.folders import user_folder
+    from suspension.safe_io import check_name
+    from suspension.study import design_check
+    from suspension.study.optimize.export import export
+    from suspension.study.store import Store
 
     spec, _ = design_check.load(str(study))
     if spec.optimize is None:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterator, Mapping, TextIO
 
-from ..config.runspec import RunSpec
+from suspension.config.runspec import RunSpec
 
 if TYPE_CHECKING:  # pandas only when a table is asked for
     import pandas as pd
@@ -52,8 +52,8 @@ class Run:
         """
         import pandas as pd
 
-        from ..kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
-        from ..study.wheel_columns import COLUMNS, of_spec
+        from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
+        from suspension.study.wheel_columns import COLUMNS, of_spec
 
         values = {k: (math.nan if v is None else float(v)) for k, v in (self.result.get("metrics") or {}).items()}
         if "wheel" not in self.result:  # a kinetostatic solve: once per run, when first asked
@@ -96,7 +96,7 @@ class Run:
         """
         import pandas as pd
 
-        from .. import kinetostatics
+        from suspension import kinetostatics
 
         rows = []
         for row in self.result.get("sweep") or ():
@@ -179,10 +179,10 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     >>> specs["eccentric"]["params"]["spring.rate_N_per_mm"] == 95
     True
     """
-    from ..config.runspec import match_reference_of, resolve, split_overrides
-    from ..config.scenarios import load_scenario
-    from ..config.templates import load_suspension
-    from ..errors import ConfigError, SuspensionError, UsageError
+    from suspension.config.runspec import match_reference_of, resolve, split_overrides
+    from suspension.config.scenarios import load_scenario
+    from suspension.config.templates import load_suspension
+    from suspension.errors import ConfigError, SuspensionError, UsageError
 
     if not templates:
         raise UsageError("simulate: name at least one suspension template")
@@ -243,8 +243,8 @@ def simulate(*templates: str | Path, scenario: str | Path = "leyni",
     """
     specs = resolve_specs(templates, scenario, overrides, where)
 
-    from ..multibody.integrate import SolverFailure
-    from ..multibody.simulate import simulate as run_model
+    from suspension.multibody.integrate import SolverFailure
+    from suspension.multibody.simulate import simulate as run_model
 
     runs = []
     for name, spec in specs.items():
@@ -283,12 +283,12 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
     >>> s.animate("eccentric", "film.gif", overrides=one_bump) > 10
     True
     """
-    from ..errors import UsageError
-    from ..figures.animation import animate_run, writer_for
-    from ..multibody.integrate import SolverFailure
-    from ..multibody.simulate import simulate as run_model
+    from suspension.errors import UsageError
+    from suspension.figures.animation import animate_run, writer_for
+    from suspension.multibody.integrate import SolverFailure
+    from suspension.multibody.simulate import simulate as run_model
 
-    from ..out_files import check_target, written
+    from suspension.out_files import check_target, written
 
     path = Path(out).expanduser()
     writer_for(str(path))  # a bad suffix or a missing ffmpeg fails before the run

@@ -10,13 +10,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Iterable, TextIO
 
-from .simulation import Run
-from .study_results import Results, open_results
+from suspension.api.simulation import Run
+from suspension.api.study_results import Results, open_results
 
 if TYPE_CHECKING:
     import pandas as pd
 
-    from ..nightly.night import StudyNight
+    from suspension.nightly.night import StudyNight
 
 
 def run_study(study: str | Path, workers: int | None = None, executor: str | None = None,
@@ -60,9 +60,9 @@ def run_study(study: str | Path, workers: int | None = None, executor: str | Non
     """
     import warnings
 
-    from ..errors import RunsFailedWarning
-    from ..study.failures import failure_lines
-    from ..study.runner import run
+    from suspension.errors import RunsFailedWarning
+    from suspension.study.failures import failure_lines
+    from suspension.study.runner import run
 
     summary = run(str(study), executor=executor, workers=workers, scheduler=scheduler, results_dir=results,
                   force=force, retry=retry, stream=progress, oversubscribe=oversubscribe)
@@ -116,14 +116,14 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
     """
     import pandas as pd
 
-    from ..folders import user_folder
-    from ..study import design_check, plan
-    from ..study.store import Store
+    from suspension.folders import user_folder
+    from suspension.study import design_check, plan
+    from suspension.study.store import Store
 
     spec, points = design_check.load(str(study))
     store = Store(user_folder("results", results) / spec.name)
     if spec.optimize is not None:  # trials are asked as it runs, not planned: its budget instead
-        from ..study.optimize.budget import budget_lines
+        from suspension.study.optimize.budget import budget_lines
 
         return Validation(file=str(spec.file), method="optimize", replicates=None, suspensions=list(spec.members),
                           points=pd.DataFrame(), rows=0, runs=0, known=0, stored=0, design=[],
@@ -143,8 +143,8 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
 def _state(root: Path, file: Path) -> str:
     import hashlib
 
-    from ..errors import UsageError
-    from ..study.store import Store
+    from suspension.errors import UsageError
+    from suspension.study.store import Store
 
     try:
         store = Store(root)
@@ -172,8 +172,8 @@ def list_studies(results: str | Path | None = None) -> "pd.DataFrame":
     """
     import pandas as pd
 
-    from ..config.studies import study_files
-    from ..folders import user_folder
+    from suspension.config.studies import study_files
+    from suspension.folders import user_folder
 
     root = user_folder("results", results)
     return pd.DataFrame([{"study": name, "file": str(file), "state": _state(root / name, file)}
@@ -187,8 +187,8 @@ def gc(study: str | Path, results: str | Path | None = None) -> dict[str, Any]:
     >>> s.gc("leyni")["deleted"]
     0
     """
-    from ..folders import user_folder
-    from ..study.maintenance import gc as collect
+    from suspension.folders import user_folder
+    from suspension.study.maintenance import gc as collect
 
     return collect(str(study), results_dir=user_folder("results", results))
 
@@ -212,11 +212,11 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     """
     import pandas as pd
 
-    from ..errors import UsageError
-    from ..folders import user_folder
-    from ..out_files import check_target, write_file
-    from ..study.store import Store, long_form
-    from ..study.worker import DEFAULT_SIMULATE, load_callable
+    from suspension.errors import UsageError
+    from suspension.folders import user_folder
+    from suspension.out_files import check_target, write_file
+    from suspension.study.store import Store, long_form
+    from suspension.study.worker import DEFAULT_SIMULATE, load_callable
 
     store = Store(user_folder("results", results) / Path(str(study)).stem)
     if not store.stored_ids():
@@ -235,7 +235,7 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     # A kinetostatic-only study's rows (outputs.multibody: false) are repeated as they ran: no Exudyn run.
     outputs = ((store.manifest() or {}).get("resolved_study") or {}).get("outputs") or {}
     if outputs.get("multibody", True) is False:
-        from ..study.kinetostatic_run import simulate as kinetostatic_simulate
+        from suspension.study.kinetostatic_run import simulate as kinetostatic_simulate
 
         result = kinetostatic_simulate(spec)
     else:
@@ -252,8 +252,8 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
 
 def existing_results(study: str | Path, results: str | Path | None = None) -> Path:
     """The results folder of a study (:func:`suspension.results.results_folder`); UsageError without a table."""
-    from ..errors import UsageError
-    from ..results import results_folder
+    from suspension.errors import UsageError
+    from suspension.results import results_folder
 
     folder = results_folder(study, results)
     if not (folder / "runs.parquet").is_file():
@@ -265,7 +265,7 @@ def series_source(folder: Path) -> Callable[[Iterable[str]], tuple[dict, dict]]:
     """``run_ids -> (signals, specs)``: stored series, else the runs repeated (``rerun``'s cache)."""
     import pandas as pd
 
-    from ..study.series import run_signals, store_of
+    from suspension.study.series import run_signals, store_of
 
     ts_path = folder / "timeseries.parquet"
     stored = pd.read_parquet(ts_path) if ts_path.exists() else None
@@ -303,7 +303,7 @@ def report(study: str | Path, responses: list[str] | None = None, results: str |
     >>> s.report("leyni").name
     'index.html'
     """
-    from ..analysis.report import write_report
+    from suspension.analysis.report import write_report
 
     folder = existing_results(study, results)
     import sys
@@ -324,8 +324,8 @@ def compare(study: str | Path, reference: str | None = None, results: str | Path
     """
     import pandas as pd
 
-    from ..analysis.compare import compare as compare_runs
-    from ..errors import UsageError
+    from suspension.analysis.compare import compare as compare_runs
+    from suspension.errors import UsageError
 
     folder = existing_results(study, results)
     cmp = compare_runs(pd.read_parquet(folder / "runs.parquet"), reference=reference)
@@ -358,10 +358,10 @@ def run_nightly(tag: str = "nightly", results: str | Path | None = None, baselin
     >>> [(n.name, n.executed, n.regressed) for n in night.studies]
     [('leyni', 0, False)]
     """
-    from ..errors import UsageError
-    from ..folders import user_folder
-    from ..nightly import night as nights
-    from ..nightly import summary
+    from suspension.errors import UsageError
+    from suspension.folders import user_folder
+    from suspension.nightly import night as nights
+    from suspension.nightly import summary
 
     if workers is not None and workers < 1:
         raise UsageError(f"--workers: must be >= 1, got {workers}")
@@ -384,8 +384,8 @@ def accept_baselines(studies: list[str] | None = None, tag: str = "nightly", res
     >>> s.accept_baselines(["leyni"], executor="serial")[0].startswith("leyni: baseline of 2 rows")
     True
     """
-    from ..errors import UsageError
-    from ..nightly import night as nights
+    from suspension.errors import UsageError
+    from suspension.nightly import night as nights
 
     if workers is not None and workers < 1:
         raise UsageError(f"--workers: must be >= 1, got {workers}")

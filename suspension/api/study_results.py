@@ -94,7 +94,7 @@ class Results:
         ... except s.UsageError as err:      # xarray not installed, or not a grid
         ...     ds = str(err)
         """
-        from ..errors import UsageError
+        from suspension.errors import UsageError
 
         design = (self.manifest.get("resolved_study") or {}).get("design") or {}
         method = design.get("method", "full_factorial") if design else "single point"
@@ -134,7 +134,7 @@ def open_results(study_or_path: str | Path, results: str | Path | None = None) -
     """
     import pandas as pd
 
-    from ..results import read_results, results_folder
+    from suspension.results import read_results, results_folder
 
     runs, manifest, curves, timeseries = read_results(study_or_path, results)
     return Results(folder=results_folder(study_or_path, results), table=runs, manifest=manifest,

@@ -1,9 +1,9 @@
 """One module per subcommand, each with HELP, add_arguments(parser) and run(args)."""
 from __future__ import annotations
 
-from . import (animate, check, claim, compare, curves, describe, export, fit, gc, nightly, report, rerun, run,
+from suspension.commands import (animate, check, claim, compare, curves, describe, export, fit, gc, nightly, report, rerun, run,
                simulate, validate)
-from . import list as list_
+from suspension.commands import list as list_
 
 COMMANDS = {
     "curves": curves, "describe": describe, "fit": fit, "check": check,            # kinetostatics

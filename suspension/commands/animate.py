@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import sys
-from ..errors import UsageError
+from suspension.errors import UsageError
 
 HELP = "draw one suspension's multibody run (linkage, tire, road) as a GIF or MP4, slow motion on the bumps"
 
@@ -18,9 +18,9 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.simulation import animate
-    from ..config.runspec import parse_assignments
-    from ..multibody.integrate import SolverFailure
+    from suspension.api.simulation import animate
+    from suspension.config.runspec import parse_assignments
+    from suspension.multibody.integrate import SolverFailure
 
     overrides = parse_assignments(args.set)
     try:

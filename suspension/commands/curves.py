@@ -4,7 +4,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..errors import UsageError
+from suspension.errors import UsageError
 
 HELP = ("kinetostatic curves (positions, lever ratio, wheel load, wheel rate) of suspension templates, "
         "and their wheel-referenced rate, damping, frequencies and unsprung mass at sag")
@@ -21,9 +21,9 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     import pandas as pd
 
-    from ..config.templates import load_suspension
-    from ..kinetostatic_table import curve_frame, drive_line, summary, wheel_line, wheel_numbers
-    from ..kinetostatics.compare import wheel_load_error
+    from suspension.config.templates import load_suspension
+    from suspension.kinetostatic_table import curve_frame, drive_line, summary, wheel_line, wheel_numbers
+    from suspension.kinetostatics.compare import wheel_load_error
 
     if not args.step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
@@ -44,7 +44,7 @@ def run(args) -> int:
         lines.append(f"{t.name}: static rear load {s['rear_static_load_N']:.0f} N, suspension share "
                      f"{s['suspension_static_load_N']:.0f} N, kinetostatic sag {s['sag_mm']:.1f} mm ({s['sag_pct']:.0f} % of "
                      f"travel), lever ratio at sag {s['lever_ratio_at_sag']:.3f}; {drive_line(s)}")
-    from ..config.runspec import match_reference_of
+    from suspension.config.runspec import match_reference_of
 
     reference = match_reference_of(templates)
     lines += [wheel_line(t, wheel_numbers(t, reference)) for t in templates]
@@ -52,14 +52,14 @@ def run(args) -> int:
         common = _common_grid(templates[0], t, args.step_mm)
         if common is None:
             continue
-        from .. import kinetostatics
+        from suspension import kinetostatics
 
         err = wheel_load_error(kinetostatics.solve(templates[0].params, common),
                                kinetostatics.solve(t.params, common))
         lines.append(f"{t.name} vs {templates[0].name}: max wheel-load error {100 * err['max_rel']:.2f} % "
                      f"at WT {err['at_wt_mm']:.0f} mm, RMS {100 * err['rms_rel']:.2f} %")
     if args.out:
-        from ..out_files import write_file
+        from suspension.out_files import write_file
 
         if args.out.endswith(".csv"):
             write_file(args.out, table.to_csv(index=False, float_format="%.17g").encode())
@@ -69,9 +69,9 @@ def run(args) -> int:
         with pd.option_context("display.max_rows", None, "display.max_columns", None, "display.width", 200):
             print(table.to_string(index=False))
     if args.plot:
-        from ..figures.kinetostatics import curves_figure
+        from suspension.figures.kinetostatics import curves_figure
 
-        from ..kinetostatic_table import chain_at_sag, drive_curves_of
+        from suspension.kinetostatic_table import chain_at_sag, drive_curves_of
 
         curves_figure(templates, sols, args.plot, drives=[drive_curves_of(t, s) for t, s in zip(templates, sols)],
                       chains=[chain_at_sag(t) for t in templates])
@@ -82,8 +82,8 @@ def run(args) -> int:
 
 def _mechanism_figure(templates, plot_path: str) -> None:
     """FILE_mechanism.png beside FILE.png: each linkage at full extension, sag and full bump."""
-    from ..config.scenarios import load_tire
-    from ..figures.mechanism import mechanism_figure
+    from suspension.config.scenarios import load_tire
+    from suspension.figures.mechanism import mechanism_figure
 
     path = Path(plot_path)
     out = path.with_name(f"{path.stem}_mechanism.png")

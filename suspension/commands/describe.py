@@ -12,7 +12,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.kinematics import describe
+    from suspension.api.kinematics import describe
 
     table = describe(args.name, args.kind)
     rows = [("key", "unit", "range", "value", "source"),
@@ -22,7 +22,7 @@ def run(args) -> int:
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r[:4], widths)) + "  " + r[4])
     if args.kind == "suspension":
-        from ..config.templates import load_suspension
+        from suspension.config.templates import load_suspension
 
         _wheel(load_suspension(args.name))
     return 0
@@ -34,8 +34,8 @@ def _text(value) -> str:
 
 def _wheel(t) -> None:
     """The wheel-referenced numbers at the kinetostatic sag (damper.match against the shipped reference)."""
-    from ..kinetostatic_table import WHEEL_UNITS, wheel_numbers
-    from ..errors import InfeasibleError
+    from suspension.kinetostatic_table import WHEEL_UNITS, wheel_numbers
+    from suspension.errors import InfeasibleError
 
     print("\nat the kinetostatic sag (damper.match against the shipped reference):")
     try:

@@ -14,7 +14,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.optimisation import export_trial
+    from suspension.api.optimisation import export_trial
 
     run_id = export_trial(args.name, args.trial, args.out, args.results)
     print(f"{args.out}: trial {args.trial} of {args.name} (run_id {run_id})", file=sys.stderr)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ..errors import UsageError
+from suspension.errors import UsageError
 
 #: The fit's objectives and default bounds, as kinetostatics.fit defines them (a test holds them
 #: equal): written here so that building the CLI's help does not import numpy and scipy.
@@ -34,9 +34,9 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.kinematics import fit
-    from ..config.templates import load_suspension
-    from ..kinetostatics import check
+    from suspension.api.kinematics import fit
+    from suspension.config.templates import load_suspension
+    from suspension.kinetostatics import check
 
     if args.plot and Path(args.plot).suffix != ".png":
         raise UsageError(f"--plot: must end in .png, got {args.plot}")
@@ -63,8 +63,8 @@ def run(args) -> int:
         print(f"  {key.ljust(width)}  {start.params[key]:>10.4g}  {value:>10.4g}  [{lo:.4g}, {hi:.4g}]{at}")
     print(f"wrote {args.out}")
     if args.plot:
-        from ..figures.kinetostatics import curves_figure
-        from ..kinetostatics import solve
+        from suspension.figures.kinetostatics import curves_figure
+        from suspension.kinetostatics import solve
 
         shown = [ref, fitted] + ([start] if start_state.feasible else [])
         curves_figure(shown, [solve(t.params) for t in shown], args.plot)

@@ -9,7 +9,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.studies import list_studies
+    from suspension.api.studies import list_studies
 
     table = list_studies(args.results)
     width = max((len(n) for n in table.study), default=4)

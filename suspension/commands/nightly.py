@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import sys
 
-from .run import positive_int
+from suspension.commands.run import positive_int
 
 HELP = "run every tagged study incrementally and compare it with its accepted baseline (exit 1 on regression)"
 
@@ -20,7 +20,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.studies import accept_baselines, run_nightly
+    from suspension.api.studies import accept_baselines, run_nightly
 
     if args.accept is not None:
         for line in accept_baselines(args.accept or None, args.tag, args.results, args.baselines, args.executor,

@@ -20,7 +20,7 @@ def add_arguments(p) -> None:
 
 def run(args) -> int:
     # Imported here so the CLI starts without pandas/matplotlib for other commands.
-    from ..api.studies import report
+    from suspension.api.studies import report
 
     print(report(args.name, args.response, args.results, points=args.point, reference=args.reference))
     return 0

@@ -11,8 +11,8 @@ import sys
 import traceback
 from pathlib import Path
 
-from ..errors import UsageError
-from ..out_files import write_figure
+from suspension.errors import UsageError
+from suspension.out_files import write_figure
 
 HELP = "reproduce one row of a study's results (NAME RUN_ID), writing its metrics, time series and figures"
 
@@ -26,7 +26,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.studies import rerun
+    from suspension.api.studies import rerun
 
     try:
         again = rerun(args.name, args.run_id, args.out, args.results)
@@ -56,7 +56,7 @@ def run(args) -> int:
 def _plot(signals: dict, path: Path, title: str) -> None:
     from matplotlib.figure import Figure
 
-    from .. import names
+    from suspension import names
 
     keys = [k for k in signals if k != "t_s"]
     fig = Figure(figsize=(8, 1.9 * len(keys) + 0.4))

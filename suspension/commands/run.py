@@ -3,13 +3,13 @@ from __future__ import annotations
 
 import sys
 
-from ..errors import UsageError
+from suspension.errors import UsageError
 
 HELP = "run a study (a path or a name under studies/): only the runs not yet stored, in parallel"
 
 
 def positive_int(text: str) -> int:
-    from ..config.studies import MAX_WORKERS
+    from suspension.config.studies import MAX_WORKERS
 
     shown = text if len(text) <= 20 else text[:17] + "..."
     try:
@@ -39,9 +39,9 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     import warnings
 
-    from ..api.next_steps import next_steps
-    from ..api.studies import run_study
-    from ..errors import RunsFailedWarning
+    from suspension.api.next_steps import next_steps
+    from suspension.api.studies import run_study
+    from suspension.errors import RunsFailedWarning
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RunsFailedWarning)  # printed below as lines, not as a warning

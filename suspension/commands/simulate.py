@@ -6,7 +6,7 @@ from pathlib import Path
 
 from typing import TYPE_CHECKING
 
-from ..errors import UsageError
+from suspension.errors import UsageError
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -16,7 +16,7 @@ HELP = "run suspension templates in a scenario (default leyni) and print the met
 
 def shipped_scenarios() -> list[str]:
     """The scenario templates shipped with the package, by name (read from the folder, not parsed)."""
-    from ..folders import shipped
+    from suspension.folders import shipped
 
     return sorted(p.stem for p in shipped("templates", "scenarios").glob("*.yaml"))
 
@@ -34,9 +34,9 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     import pandas as pd
 
-    from ..api.simulation import Runs, simulate
-    from ..config.runspec import parse_assignments
-    from ..multibody.integrate import SolverFailure
+    from suspension.api.simulation import Runs, simulate
+    from suspension.config.runspec import parse_assignments
+    from suspension.multibody.integrate import SolverFailure
 
     if args.plot and not args.out:
         raise UsageError("--plot: needs --out DIR (the figures are written there)")
@@ -55,7 +55,7 @@ def run(args) -> int:
         _print_comparison(table)
     elif not static:
         # One run: a metric per line, named for people (the CSV keeps the column names).
-        from .. import names
+        from suspension import names
 
         for col in table.columns[1:]:
             value = table[col].iloc[0]
@@ -66,14 +66,14 @@ def run(args) -> int:
                                "display.float_format", "{:.4g}".format):
             print(table.to_string(index=False))
     if args.out:
-        from ..out_files import write_file
+        from suspension.out_files import write_file
 
         folder = Path(args.out).expanduser()
         write_file(folder / "metrics.csv", table.to_csv(index=False, float_format="%.10g").encode())
         if not static:
             write_file(folder / "timeseries.parquet", runs.timeseries.to_parquet(index=False))
         if args.plot and not static:
-            from ..figures.dynamics import dynamics_figures
+            from suspension.figures.dynamics import dynamics_figures
 
             results = {r.name: r.result for r in runs}
             specs = {r.name: r.spec for r in runs}
@@ -84,8 +84,8 @@ def run(args) -> int:
 
 def _print_comparison(table: "pd.DataFrame") -> None:
     """Two or more suspensions: the metrics side by side with Δ %, as ``suspension compare`` prints them."""
-    from ..analysis.compare import compare
-    from .compare import print_comparison
+    from suspension.analysis.compare import compare
+    from suspension.commands.compare import print_comparison
 
     runs = table.assign(point=0, run_id=table["suspension"], status="ok")
     print_comparison(compare(runs))

@@ -10,7 +10,7 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ..api.studies import validate
+    from suspension.api.studies import validate
 
     v = validate(args.study, args.results)
     print(v.line)

@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ConfigError, Problem
-from .templates import find
-from .yamlio import read_text
+from suspension.errors import ConfigError, Problem
+from suspension.config.templates import find
+from suspension.config.yamlio import read_text
 
 COLUMNS = ("velocity_m_per_s", "force_N")
 

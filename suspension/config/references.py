@@ -6,9 +6,9 @@ when a run is resolved, so a bad one would otherwise turn every row into a
 """
 from __future__ import annotations
 
-from ..errors import ConfigError, Problem
-from .damper_curve import load_damper_curve
-from .scenarios import load_tire
+from suspension.errors import ConfigError, Problem
+from suspension.config.damper_curve import load_damper_curve
+from suspension.config.scenarios import load_tire
 
 #: Template keys that name another file, which must load and pass its own schema.
 FILE_KEYS = ("tire", "damper.curve")

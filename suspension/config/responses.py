@@ -9,10 +9,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from .schema import suggest
+from suspension.config.schema import suggest
 
-from ..kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
-from ..kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
+from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
+from suspension.kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
 
 #: Responses the study driver computes beside the metrics (suspension.study.kin_error,
 #: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``, then the chain drive's);
@@ -23,7 +23,7 @@ KINETOSTATIC_COLUMNS = ("safety_factor_worst", "sag_travel_pct")
 
 
 def known_responses() -> list[str]:
-    from ..metrics import METRIC_NAMES
+    from suspension.metrics import METRIC_NAMES
 
     return [*METRIC_NAMES, *RESULT_COLUMNS, *KINETOSTATIC_COLUMNS]
 

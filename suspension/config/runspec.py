@@ -11,14 +11,14 @@ from __future__ import annotations
 import json
 from typing import Any, Iterable, Mapping, TypedDict
 
-from .damper_curve import load_damper_curve
-from .scenarios import Scenario, load_tire
-from .templates import Template
-from .schema import raise_if, suggest
-from .solver import solver_settings
-from .yamlio import parse_value as yaml_value
-from ..errors import ConfigError, Problem, UsageError
-from ..kinetostatics import statics
+from suspension.config.damper_curve import load_damper_curve
+from suspension.config.scenarios import Scenario, load_tire
+from suspension.config.templates import Template
+from suspension.config.schema import raise_if, suggest
+from suspension.config.solver import solver_settings
+from suspension.config.yamlio import parse_value as yaml_value
+from suspension.errors import ConfigError, Problem, UsageError
+from suspension.kinetostatics import statics
 
 
 
@@ -135,12 +135,12 @@ _MATCH_K_MAX = 1024
 
 def damper_match_k(params: dict, match_reference: dict | None = None) -> float:
     """k of ``damper.match`` (kinetostatics.damper.match_k), the shipped reference standing in for None."""
-    from ..kinetostatics.damper import match_k
+    from suspension.kinetostatics.damper import match_k
 
     if params.get("damper.match", "none") != "wheel":
         return match_k(params, None)
     if match_reference is None:
-        from .templates import load_suspension
+        from suspension.config.templates import load_suspension
 
         match_reference = load_suspension("reference").params
     key = json.dumps([params, match_reference], sort_keys=True, default=str)

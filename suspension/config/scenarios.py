@@ -11,12 +11,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-from ..errors import ConfigError, Problem
-from ..road import bump_windows_m, course_length_m, road_section
-from ..value_keys import value_key
-from .schema import Field, raise_if, validate
-from .templates import apply_overrides, find
-from .yamlio import flatten, load_yaml
+from suspension.errors import ConfigError, Problem
+from suspension.road import bump_windows_m, course_length_m, road_section
+from suspension.value_keys import value_key
+from suspension.config.schema import Field, raise_if, validate
+from suspension.config.templates import apply_overrides, find
+from suspension.config.yamlio import flatten, load_yaml
 
 KINDS = ("leyni", "quarter_vehicle", "static_sweep")
 #: The flat road a bench needs before the first obstacle, whatever the speed.

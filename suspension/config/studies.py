@@ -22,19 +22,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ..errors import ConfigError, Problem
-from .responses import check_responses
-from .schema import Field, suggest, validate
-from .study_files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
-from .study_scenario import NOT_FACTORS, load_scenario_with, scenario_keys
-from .study_sections import parse_analysis, parse_nightly, parse_tags
-from .suspension_schema import SCHEMAS
-from .references import FILE_KEYS, referenced_files
-from .templates import Template, is_file, load_suspension
-from .yamlio import flatten, load_yaml, without_echoes
+from suspension.errors import ConfigError, Problem
+from suspension.config.responses import check_responses
+from suspension.config.schema import Field, suggest, validate
+from suspension.config.study_files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
+from suspension.config.study_scenario import NOT_FACTORS, load_scenario_with, scenario_keys
+from suspension.config.study_sections import parse_analysis, parse_nightly, parse_tags
+from suspension.config.suspension_schema import SCHEMAS
+from suspension.config.references import FILE_KEYS, referenced_files
+from suspension.config.templates import Template, is_file, load_suspension
+from suspension.config.yamlio import flatten, load_yaml, without_echoes
 
 if TYPE_CHECKING:
-    from .scenarios import Scenario
+    from suspension.config.scenarios import Scenario
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
             "nightly", "responses", "optimize", "analysis", "uncertainty")
@@ -142,7 +142,7 @@ class Study:
         overridden keys and the cross-checks per call: a design point costs
         that, not a file parse (see ``config.scenarios.scenario_overrider``).
         """
-        from .scenarios import scenario_overrider
+        from suspension.config.scenarios import scenario_overrider
 
         if self._scenario_overrider is None:
             self._scenario_overrider = scenario_overrider(self.scenario_name, self.file)
@@ -160,7 +160,7 @@ def line_of(key: str, lines: dict[str, int]) -> int | None:
 
 def solver_schema() -> dict[str, Field]:
     """Solver keys without their ``solver.`` prefix (from :data:`.solver.SOLVER_SCHEMA`)."""
-    from .solver import SOLVER_SCHEMA
+    from suspension.config.solver import SOLVER_SCHEMA
 
     return {_solver_key(k): f for k, f in SOLVER_SCHEMA.items()}
 

@@ -3,10 +3,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .. import folders
-from ..errors import UsageError
-from .schema import suggest
-from .templates import is_file
+from suspension import folders
+from suspension.errors import UsageError
+from suspension.config.schema import suggest
+from suspension.config.templates import is_file
 
 
 def study_files() -> dict[str, Path]:

@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from .scenarios import Scenario
+    from suspension.config.scenarios import Scenario
 
 #: Keys a factor may not vary: they change what a template *is*, not a value in it.
 NOT_FACTORS = ("kind", "description")
@@ -23,7 +23,7 @@ def scenario_keys(study: Any) -> list[str]:
     list of str
         The scenario schema's keys, then the ``road.*`` keys of this study's scenario.
     """
-    from .scenarios import SCENARIO_SCHEMA
+    from suspension.config.scenarios import SCENARIO_SCHEMA
 
     road = [k for k in getattr(study.scenario, "params", {}) if k.startswith("road.")]
     return [k for k in SCENARIO_SCHEMA if k not in NOT_FACTORS] + road
@@ -41,6 +41,6 @@ def load_scenario_with(name: str, overrides: dict, where: str) -> Scenario:
     where : str
         The study file, named in the override problems.
     """
-    from .scenarios import load_scenario
+    from suspension.config.scenarios import load_scenario
 
     return load_scenario(name, overrides or None, override_where=where)

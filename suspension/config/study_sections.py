@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from .limits import FORMS, number, split_limit
-from .schema import suggest
+from suspension.config.limits import FORMS, number, split_limit
+from suspension.config.schema import suggest
 
 
 def parse_tags(study: Any, value: object) -> None:
@@ -25,8 +25,8 @@ def parse_nightly(study: Any, value: object) -> None:
     if not isinstance(value, dict):
         study.problem("must be a mapping with tolerances and default", "nightly")
         return
-    from ..metrics import METRIC_NAMES
-    from .tolerances import gate
+    from suspension.metrics import METRIC_NAMES
+    from suspension.config.tolerances import gate
 
     for key in value:
         if key not in ("tolerances", "default"):
@@ -66,7 +66,7 @@ def parse_analysis(study: Any, value: object) -> None:
     if len(limits) > MAX_LIMITS:
         study.problem(f"at most {MAX_LIMITS} limits, got {len(limits)}", "analysis.constraints")
         return
-    from .responses import known_responses
+    from suspension.config.responses import known_responses
 
     known = known_responses()
     bad = False

@@ -11,11 +11,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from .. import folders
-from ..errors import ConfigError, Problem
-from .schema import raise_if, suggest, validate
-from .suspension_schema import SCHEMAS, cross_checks
-from .yamlio import flatten, load_yaml
+from suspension import folders
+from suspension.errors import ConfigError, Problem
+from suspension.config.schema import raise_if, suggest, validate
+from suspension.config.suspension_schema import SCHEMAS, cross_checks
+from suspension.config.yamlio import flatten, load_yaml
 
 @dataclass
 class Template:

@@ -12,8 +12,8 @@ import json
 import re
 from pathlib import Path
 
-from .suspension_schema import SCHEMAS
-from .yamlio import unflatten
+from suspension.config.suspension_schema import SCHEMAS
+from suspension.config.yamlio import unflatten
 
 DECIMALS = 6
 _TOP_LEVEL_FIRST = ("kind", "description")
@@ -70,6 +70,6 @@ def template_yaml(params: dict, sources: dict, *, header: str = "", default_sour
 
 def write_template(path: str | Path, params: dict, sources: dict, *, header: str = "") -> Path:
     """Write :func:`template_yaml` to ``path`` (parents created); returns the path."""
-    from ..out_files import write_file
+    from suspension.out_files import write_file
 
     return write_file(path, template_yaml(params, sources, header=header).encode("utf-8"))

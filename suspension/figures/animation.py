@@ -20,11 +20,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import kinetostatics
-from ..errors import UsageError
-from ..names import label
-from ..road import build_road, bump_windows_m, road_section
-from .mechanism import LinkageArtist, frame_points, points_at
+from suspension import kinetostatics
+from suspension.errors import UsageError
+from suspension.names import label
+from suspension.road import build_road, bump_windows_m, road_section
+from suspension.figures.mechanism import LinkageArtist, frame_points, points_at
 
 #: Playback rate of the film [frames per second of film].
 FPS = 25

@@ -16,9 +16,9 @@ from typing import Callable
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import names
-from ..road import bump_windows_m, build_road, road_section
-from ..out_files import write_figure
+from suspension import names
+from suspension.road import bump_windows_m, build_road, road_section
+from suspension.out_files import write_figure
 
 
 def _road(scenario: dict) -> tuple[dict, list, Callable[[np.ndarray], np.ndarray] | None]:

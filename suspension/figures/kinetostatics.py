@@ -2,14 +2,14 @@
 from __future__ import annotations
 
 import matplotlib
-from ..out_files import write_figure
+from suspension.out_files import write_figure
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .. import names  # noqa: E402
-from .mechanism import LINKS  # noqa: E402
+from suspension import names  # noqa: E402
+from suspension.figures.mechanism import LINKS  # noqa: E402
 
 
 def curves_figure(templates, sols, path: str, n_positions: int = 5, drives=None, chains=None) -> None:

@@ -10,11 +10,11 @@ from typing import TypedDict, cast
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InfeasibleError
-from ..value_keys import Memo
-from . import eccentric, reference, statics
-from .feasibility import Feasibility, assess
-from .shock_force import HingeLaw, shock_law
+from suspension.errors import InfeasibleError
+from suspension.value_keys import Memo
+from suspension.kinetostatics import eccentric, reference, statics
+from suspension.kinetostatics.feasibility import Feasibility, assess
+from suspension.kinetostatics.shock_force import HingeLaw, shock_law
 
 POINTS = {"reference": ("B", "C", "A"), "eccentric": ("B", "C", "D", "E", "F", "G", "H")}
 

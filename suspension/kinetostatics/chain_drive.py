@@ -174,7 +174,7 @@ def progression_pct(lever_ratio: ArrayLike) -> float:
 
 def loaded_radius_mm(params: dict, tire: dict) -> float:
     """Tire radius under the static rear load (paper Eq. 2): R0 - F / k_t [mm]."""
-    from .statics import rear_static_load_N
+    from suspension.kinetostatics.statics import rear_static_load_N
 
     return 1000.0 * float(tire["radius_m"]) - 1000.0 * rear_static_load_N(params) / float(
         tire["vertical.stiffness_N_per_m"])
@@ -199,7 +199,7 @@ def drive_curves(params: dict, axle_xy: ArrayLike, loaded_radius: float) -> dict
     tf, tr = tension_run_mm(s, r_front, b, r_rear)
     contact = b - np.array([0.0, loaded_radius])
     squat = squat_point_mm(np.zeros(2), b, tf, tr)
-    from .swingarm import axle_extended_mm
+    from suspension.kinetostatics.swingarm import axle_extended_mm
 
     length = open_belt_length_mm(s, r_front, b, r_rear)
     extended = open_belt_length_mm(s, r_front, axle_extended_mm(params["swingarm.length_mm"],
@@ -232,7 +232,7 @@ def drive_quantities(params: dict, tire: dict, sag_mm: float, step_mm: float = 2
     dict
         Floats keyed by :data:`COLUMNS`. Raises InfeasibleError when the loop does not close.
     """
-    from . import solve
+    from suspension.kinetostatics import solve
 
     travel = float(params["travel.wheel_travel_mm"])
     n = max(int(math.ceil(travel / step_mm - 1e-9)), 1)

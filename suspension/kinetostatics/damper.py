@@ -23,14 +23,14 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:  # the package imports this module's users; the type only for checkers
-    from . import KinematicSolution
+    from suspension.kinetostatics import KinematicSolution
 
 import math
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InfeasibleError
+from suspension.errors import InfeasibleError
 
 MATCH_CHOICES = ("none", "wheel")
 
@@ -80,7 +80,7 @@ def low_speed_slopes_N_s_per_m(velocity_m_per_s: ArrayLike, force_N: ArrayLike) 
 
 def at_sag(params: dict) -> tuple[float, KinematicSolution]:
     """(sag WT in mm, ``solve`` at the sag) of a suspension; InfeasibleError without a sag."""
-    from . import sag_mm, solve, travel_span_mm
+    from suspension.kinetostatics import sag_mm, solve, travel_span_mm
 
     sag = sag_mm(params)
     if not math.isfinite(sag):

@@ -30,11 +30,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import InfeasibleError
-from ..value_keys import negative_zero
-from .eccentric_loop import Loop, newton
-from .eccentric_scan import branch_roots
-from .swingarm import axle_mm, cross, norm, rotate_with_arm
+from suspension.errors import InfeasibleError
+from suspension.value_keys import negative_zero
+from suspension.kinetostatics.eccentric_loop import Loop, newton
+from suspension.kinetostatics.eccentric_scan import branch_roots
+from suspension.kinetostatics.swingarm import axle_mm, cross, norm, rotate_with_arm
 
 _COARSE_STEP_MM = 5.0
 #: Coarse curves remembered per process (a few hundred bytes each; see :func:`_coarse`).

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import InfeasibleError
-from .eccentric_loop import GRID, SCAN_POINTS, STEP_RAD, Loop
+from suspension.errors import InfeasibleError
+from suspension.kinetostatics.eccentric_loop import GRID, SCAN_POINTS, STEP_RAD, Loop
 
 MAX_JUMP_RAD = np.deg2rad(20.0)
 #: The windowed scan: its predictor scans every 8th angle (4 deg), whose linear

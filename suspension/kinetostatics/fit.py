@@ -30,10 +30,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq, differential_evolution, minimize
 
-from ..errors import InfeasibleError, UsageError
-from . import check, solve
-from .compare import wheel_load_error
-from .loop_margin import transmission_margin_deg
+from suspension.errors import InfeasibleError, UsageError
+from suspension.kinetostatics import check, solve
+from suspension.kinetostatics.compare import wheel_load_error
+from suspension.kinetostatics.loop_margin import transmission_margin_deg
 
 DEFAULT_VARY = ("geometry.CH_mm", "geometry.DH_mm", "geometry.DE_mm", "geometry.EF_mm", "geometry.FG_mm",
                 "geometry.omega_deg", "spring.rate_N_per_mm", "spring.preload_mm")

@@ -22,8 +22,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .eccentric import closure, points, sin_transmission
-from .swingarm import complex_step
+from suspension.kinetostatics.eccentric import closure, points, sin_transmission
+from suspension.kinetostatics.swingarm import complex_step
 
 GAP_DEG_PER_MM = 5.0  # weight of a rod-length gap against a transmission deficit
 _SCAN_POINTS = 361

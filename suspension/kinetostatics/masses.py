@@ -23,13 +23,13 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..value_keys import Memo
-from . import positions
+from suspension.value_keys import Memo
+from suspension.kinetostatics import positions
 
 #: Link tables remembered per process (:func:`link_properties`).
 MEMO_LINKS = 1024
 _LINKS = Memo(MEMO_LINKS)
-from .sections import LINKS, Section, material, section
+from suspension.kinetostatics.sections import LINKS, Section, material, section
 
 # Joint points of each link (names of solve's points; "O" is the pivot at the origin).
 LINK_POINTS = {

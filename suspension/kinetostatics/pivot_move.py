@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 
-from .swingarm import axle_extended_mm
+from suspension.kinetostatics.swingarm import axle_extended_mm
 
 
 def moved_pivot(params: dict, raise_mm: float) -> dict[str, float]:

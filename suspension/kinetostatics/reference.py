@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .swingarm import axle_mm, complex_step, norm, rotate_with_arm
+from suspension.kinetostatics.swingarm import axle_mm, complex_step, norm, rotate_with_arm
 
 
 def _frame_mount(p: dict) -> np.ndarray:

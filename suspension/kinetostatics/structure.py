@@ -33,9 +33,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import solve
-from .sections import LINKS, Section, material, section
-from .swingarm import cross
+from suspension.kinetostatics import solve
+from suspension.kinetostatics.sections import LINKS, Section, material, section
+from suspension.kinetostatics.swingarm import cross
 
 _Y = np.array([0.0, 1.0])
 
@@ -210,8 +210,8 @@ def report(params: dict, *, load_factor: float = 1.0, step_mm: float = 1.0) -> t
     travel; ``max_force_N`` is the largest force in any joint of the link.
     Joint rows also give the force at static sag (the 2700 N rear load case).
     """
-    from . import sag_mm
-    from .masses import link_properties
+    from suspension.kinetostatics import sag_mm
+    from suspension.kinetostatics.masses import link_properties
 
     jf = joint_forces(params, load_factor=load_factor, step_mm=step_mm)
     stresses, props, wt = link_stresses(params, jf), link_properties(params), jf["wt_mm"]

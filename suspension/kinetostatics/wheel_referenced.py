@@ -25,9 +25,9 @@ import math
 
 import numpy as np
 
-from . import positions, statics, travel_span_mm
-from .damper import at_sag, effective_curve, low_speed_slopes_N_s_per_m
-from .masses import SHOCK_LOWER_SHARE, link_properties
+from suspension.kinetostatics import positions, statics, travel_span_mm
+from suspension.kinetostatics.damper import at_sag, effective_curve, low_speed_slopes_N_s_per_m
+from suspension.kinetostatics.masses import SHOCK_LOWER_SHARE, link_properties
 
 #: Result columns, in the order the tables show them.
 COLUMNS = ("sag_kin_mm", "lever_ratio_sag", "wheel_rate_sag_N_per_mm", "damping_wheel_bump_Ns_per_m",

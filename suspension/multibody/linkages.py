@@ -18,9 +18,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kinetostatics.masses import SHOCK_LOWER_SHARE
-from .bodies import Planar
-from .kinetostatic_cache import link_properties
+from suspension.kinetostatics.masses import SHOCK_LOWER_SHARE
+from suspension.multibody.bodies import Planar
+from suspension.multibody.kinetostatic_cache import link_properties
 
 
 def _carried_cg_m(props: dict, pts: dict) -> np.ndarray:

@@ -21,14 +21,14 @@ import numpy as np
 import exudyn as exu
 import exudyn.itemInterface as eii
 
-from ..config.runspec import RunSpec
-from ..errors import ConfigError
-from . import kinetostatic_cache
-from .bodies import Planar
-from .linkages import BUILDERS
-from ..road import build_road, road_section
-from .shock import add_shock, shock_coefficients
-from .tire import TireForce
+from suspension.config.runspec import RunSpec
+from suspension.errors import ConfigError
+from suspension.multibody import kinetostatic_cache
+from suspension.multibody.bodies import Planar
+from suspension.multibody.linkages import BUILDERS
+from suspension.road import build_road, road_section
+from suspension.multibody.shock import add_shock, shock_coefficients
+from suspension.multibody.tire import TireForce
 
 G_M_PER_S2 = 9.81
 OVT = exu.OutputVariableType

@@ -23,9 +23,9 @@ if TYPE_CHECKING:  # the stub Exudyn ships for its compiled symbolic module
 else:
     esym = exu.symbolic
 
-from ..kinetostatics.shock_force import hinge_coefficients
-from ..kinetostatics import shock_law
-from ..kinetostatics.damper import effective_curve
+from suspension.kinetostatics.shock_force import hinge_coefficients
+from suspension.kinetostatics import shock_law
+from suspension.kinetostatics.damper import effective_curve
 
 # A hinge sum's coefficients (a, b, knots, slope changes): f(x) = a + b x + sum c_i max(x - k_i, 0).
 Hinge = tuple[float, float, tuple, tuple]

@@ -11,15 +11,15 @@ import math
 import numpy as np
 import exudyn as exu
 
-from .. import kinetostatics
-from ..config.runspec import RunSpec
-from ..errors import InfeasibleError
-from ..kinetostatics import shock_law
-from ..metrics import compute_metrics
-from . import kinetostatic_cache
-from .extremes import Dense, refine
-from .integrate import SolverFailure, event_spans_s, quiet, run_segments, segments, settings, unique_history
-from .model import G_M_PER_S2, OVT, build, freeing_systems
+from suspension import kinetostatics
+from suspension.config.runspec import RunSpec
+from suspension.errors import InfeasibleError
+from suspension.kinetostatics import shock_law
+from suspension.metrics import compute_metrics
+from suspension.multibody import kinetostatic_cache
+from suspension.multibody.extremes import Dense, refine
+from suspension.multibody.integrate import SolverFailure, event_spans_s, quiet, run_segments, segments, settings, unique_history
+from suspension.multibody.model import G_M_PER_S2, OVT, build, freeing_systems
 
 INITIAL = exu.ConfigurationType.Initial
 #: Largest WT change of one static solve in the sweep [mm].

@@ -38,7 +38,7 @@ from numpy.typing import ArrayLike
 
 compiled_tire: ModuleType | None
 try:
-    from . import compiled_tire
+    from suspension.multibody import compiled_tire
 except ImportError:  # built without a C compiler (setup.py's extension is optional)
     compiled_tire = None
 

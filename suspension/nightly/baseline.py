@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..analysis.factors import factor_columns
-from ..folders import user_folder
-from ..errors import UsageError
-from ..metrics import METRIC_NAMES
+from suspension.analysis.factors import factor_columns
+from suspension.folders import user_folder
+from suspension.errors import UsageError
+from suspension.metrics import METRIC_NAMES
 
 def metric_columns(df: pd.DataFrame) -> list[str]:
     return [m for m in METRIC_NAMES if m in df.columns]
@@ -30,8 +30,8 @@ def effect_sizes(df: pd.DataFrame) -> dict[str, dict[str, float]]:
     ``suspension`` counts as a factor like any other. Metrics that are NaN on
     every row, and designs with fewer than two factors, give no ranking.
     """
-    from ..analysis import main_effects
-    from ..analysis.table import AnalysisError
+    from suspension.analysis import main_effects
+    from suspension.analysis.table import AnalysisError
 
     # suspension ranks like any factor, but only when the study has more than one
     factors = [f for f in factor_columns(df) if f != "suspension" or df["suspension"].nunique() > 1]
@@ -59,7 +59,7 @@ def effect_accuracies(df: pd.DataFrame) -> dict[str, float]:
     value, not of an effect (a difference of means, often far smaller than
     the values it is a difference of). Metrics with no known accuracy are left out.
     """
-    from .. import names
+    from suspension import names
 
     ok = df[df["status"] == "ok"]
     out = {}
@@ -79,7 +79,7 @@ def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = N
     from an exclusive temporary; the three are published one after another
     once all are written, so a failure while writing leaves the old baseline.
     """
-    from ..safe_io import SafeDir, check_name
+    from suspension.safe_io import SafeDir, check_name
 
     folder = SafeDir(user_folder("baselines", root) / check_name(name))
     cols = [*factor_columns(table), "status", *metric_columns(table)]

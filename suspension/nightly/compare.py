@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import pandas as pd
 
-from ..config.tolerances import Tolerance
+from suspension.config.tolerances import Tolerance
 
 
 @dataclass(frozen=True)

@@ -6,8 +6,8 @@ import html
 import math
 from pathlib import Path
 
-from ..safe_io import SafeDir
-from .night import StudyNight
+from suspension.safe_io import SafeDir
+from suspension.nightly.night import StudyNight
 
 
 def _relative_move(f) -> float:

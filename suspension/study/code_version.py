@@ -170,7 +170,7 @@ def git_commit() -> str | None:
 
 
 def package_version() -> str:
-    from .. import __version__
+    from suspension import __version__
     return __version__
 
 

@@ -28,7 +28,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..kinetostatics import KinematicSolution
+from suspension.kinetostatics import KinematicSolution
 
 #: Curve quantities stored per run, as named in the kinetostatics solution.
 QUANTITIES = ("lever_ratio", "wheel_load_N", "wheel_rate_N_per_mm")
@@ -95,7 +95,7 @@ def solve_curves(params: dict) -> dict | None:
     suspension whose curves cannot be computed must not fail the study; its
     row simply has none (``curve_effects`` counts such runs as excluded).
     """
-    from .. import kinetostatics
+    from suspension import kinetostatics
 
     try:
         return curve_of(kinetostatics.solve(params, step_mm=STEP_MM))
@@ -110,7 +110,7 @@ def judged_curve(params: dict) -> tuple[str | None, dict | None]:
     judged it. The curve is None when infeasible, and also when a feasible
     solution is not finite (:func:`curve_of`); callers decide what that means.
     """
-    from .. import kinetostatics
+    from suspension import kinetostatics
 
     verdict, sol = kinetostatics.check_with_curves(params, step_mm=STEP_MM)
     if not verdict.feasible:

@@ -31,7 +31,7 @@ import sqlite3
 import stat
 from typing import Any, Callable
 
-from . import index as run_index
+from suspension.study import index as run_index
 
 QUARANTINE = "quarantine"
 #: Tables the store rebuilds from the index and its parts (never the only copy of anything).
@@ -82,8 +82,8 @@ def _temps(store) -> list:
 
 def _temp_folders() -> tuple[str, ...]:
     """Folders of a store where writers publish through temporaries (:meth:`.safe_io.SafeDir.open_write`)."""
-    from . import pending
-    from .tables import SPECTRA_DIR, TS_DIR
+    from suspension.study import pending
+    from suspension.study.tables import SPECTRA_DIR, TS_DIR
 
     return ("", TS_DIR, SPECTRA_DIR, QUARANTINE, pending.FOLDER, "report")
 
@@ -99,7 +99,7 @@ def clean_temps(store: Any) -> list[str]:
 
 
 def _pending(store) -> list:
-    from . import pending
+    from suspension.study import pending
 
     files = [n for n in store.dir.listdir(pending.FOLDER) if n.endswith(".json") and not n.startswith(".")]
     if not files:

@@ -39,9 +39,9 @@ from typing import Any
 import numpy as np
 from scipy.stats import qmc
 
-from .factors import (SAMPLING_METHODS, factor_bounds, factor_levels, is_int, is_number, is_scalar, level_count,
+from suspension.study.factors import (SAMPLING_METHODS, factor_bounds, factor_levels, is_int, is_number, is_scalar, level_count,
                       plain)
-from .salib_designs import salib_points
+from suspension.study.salib_designs import salib_points
 
 GRID_METHODS = ("full_factorial", "zip")
 #: Sensitivity designs, built by SALib in :mod:`suspension.study.salib_designs`.

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import re
 
-from ..config.studies import Study, parse_study, raise_problems
-from . import design, factors, kinetostatic_run, replicates, uncertainty
+from suspension.config.studies import Study, parse_study, raise_problems
+from suspension.study import design, factors, kinetostatic_run, replicates, uncertainty
 
 _FACTOR_IN_MESSAGE = re.compile(r"factor '([^']+)'")
 _FACTOR_PREFIX = re.compile(r"^factor '[^']+':\s*")
@@ -27,7 +27,7 @@ def load(name_or_path: str) -> tuple[Study, list[dict]]:
     """Parse, check and expand a study: (study, design points). ConfigError lists all problems."""
     study = parse_study(name_or_path)
     if study.optimize is not None:
-        from .optimize import schema
+        from suspension.study.optimize import schema
 
         schema.parse(study)  # its problems join the file's; trials are asked, not planned
         uncertainty.parse(study)  # refused beside optimize: (yet), and said so
@@ -124,7 +124,7 @@ def _too_large(study: Study, spec: dict) -> bool:
 
 
 def _check(value, typ, **kw) -> str | None:
-    from ..config.schema import Field
+    from suspension.config.schema import Field
 
     return Field(typ, **kw).check(value)
 

@@ -14,11 +14,11 @@ import time
 import uuid
 from typing import Any, Generator, Iterable, Protocol
 
-from ..errors import UsageError
-from . import worker
-from .main_guard import without_user_main
-from .pool import ProcessPool
-from .worker import RunRecord, Task
+from suspension.errors import UsageError
+from suspension.study import worker
+from suspension.study.main_guard import without_user_main
+from suspension.study.pool import ProcessPool
+from suspension.study.worker import RunRecord, Task
 
 EXECUTORS = ("serial", "process", "dask")
 

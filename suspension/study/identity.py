@@ -12,9 +12,9 @@ import json
 import math
 from typing import Any, Mapping
 
-from ..value_keys import SCALAR_TYPES, is_negative_zero, negative_zero, value_key
-from . import code_version
-from .worker import DEFAULT_SIMULATE
+from suspension.value_keys import SCALAR_TYPES, is_negative_zero, negative_zero, value_key
+from suspension.study import code_version
+from suspension.study.worker import DEFAULT_SIMULATE
 
 
 #: Canonical texts of float lists already seen: every spec of a plan repeats the same damper curve.

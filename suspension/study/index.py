@@ -31,9 +31,9 @@ import sqlite3
 import zlib
 from typing import TYPE_CHECKING, Iterable, Sequence
 
-from ..errors import UsageError
-from . import spec_codec
-from .index_lock import IndexLocked, is_lock_error, locked_message  # noqa: F401 -- a lock is not damage
+from suspension.errors import UsageError
+from suspension.study import spec_codec
+from suspension.study.index_lock import IndexLocked, is_lock_error, locked_message  # noqa: F401 -- a lock is not damage
 
 if TYPE_CHECKING:
     import pandas as pd

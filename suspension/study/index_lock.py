@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 import sqlite3
 
-from ..errors import UsageError
+from suspension.errors import UsageError
 
 
 class IndexLocked(UsageError):

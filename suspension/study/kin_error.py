@@ -24,11 +24,11 @@ import math
 
 import numpy as np
 
-from . import curve_records as run_curves
+from suspension.study import curve_records as run_curves
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
-    from ..config.templates import Template
+    from suspension.config.studies import Study
+    from suspension.config.templates import Template
 
 COLUMN = "kin_max_error_pct"  # one of config.responses.RESULT_COLUMNS
 REFERENCE_KIND = "reference"
@@ -39,7 +39,7 @@ def reference_template(study: Study) -> Template:
     for member in study.members.values():
         if member.template.kind == REFERENCE_KIND:
             return member.template
-    from ..config.templates import load_suspension
+    from suspension.config.templates import load_suspension
 
     return load_suspension(REFERENCE_KIND)
 
@@ -56,7 +56,7 @@ def _on(grid: np.ndarray, curve: dict) -> dict:
 
 def max_error_pct(reference: dict | None, curve: dict | None) -> float:
     """Max |relative wheel-load difference| of ``curve`` against ``reference`` (%), NaN without both."""
-    from ..kinetostatics.compare import wheel_load_error
+    from suspension.kinetostatics.compare import wheel_load_error
 
     if reference is None or curve is None:
         return math.nan

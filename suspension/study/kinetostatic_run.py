@@ -26,10 +26,10 @@ from typing import TYPE_CHECKING
 import functools
 import hashlib
 
-from . import code_version
+from suspension.study import code_version
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
+    from suspension.config.studies import Study
 
 MODULE = f"{code_version.PACKAGE}.study.kinetostatic_run"
 _PREFIX = "simulate_v"
@@ -73,8 +73,8 @@ def simulate(spec: dict) -> dict:
     The geometry was judged movable over its travel by the driver's pre-pass;
     one that is not raises InfeasibleError here (an ``infeasible`` row).
     """
-    from .. import kinetostatics
-    from ..kinetostatics.structure import worst_safety_factor
+    from suspension import kinetostatics
+    from suspension.kinetostatics.structure import worst_safety_factor
 
     params = spec["params"]
     sag_pct = 100.0 * kinetostatics.sag_mm(params) / float(params["travel.wheel_travel_mm"])

@@ -8,13 +8,13 @@ from typing import TYPE_CHECKING
 
 from pathlib import Path
 
-from ..folders import user_folder
-from ..safe_io import check_name
-from . import design_check, plan as plans
-from .store import Store
+from suspension.folders import user_folder
+from suspension.safe_io import check_name
+from suspension.study import design_check, plan as plans
+from suspension.study.store import Store
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
+    from suspension.config.studies import Study
 
 
 def gc(study_ref: str | Path | tuple[Study, list[dict]], *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:
@@ -23,7 +23,7 @@ def gc(study_ref: str | Path | tuple[Study, list[dict]], *, results_dir: str | P
     store = Store(user_folder("results", results_dir) / check_name(study.name))
     with store.lock():
         if study.optimize is not None:
-            from .optimize import loop
+            from suspension.study.optimize import loop
 
             keep = loop.kept_run_ids(study, store, _simulate)  # every trial of the stored history
         else:

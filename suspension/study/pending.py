@@ -19,7 +19,7 @@ import os
 import secrets
 import time
 
-from . import index as run_index
+from suspension.study import index as run_index
 
 FOLDER = "pending"
 #: Largest spool file read back (a spool holds records without their series: ~1-3 kB each).

@@ -12,12 +12,12 @@ from typing import Iterator
 import json
 from dataclasses import replace
 
-from ..config.studies import Study
-from ..config.suspension_schema import cross_checks
-from ..errors import ConfigError, InfeasibleError
-from . import replicates, uncertainty_plan
-from ..value_keys import SCALAR_TYPES
-from .identity import canonical, entry_texts, run_id, scalar_text
+from suspension.config.studies import Study
+from suspension.config.suspension_schema import cross_checks
+from suspension.errors import ConfigError, InfeasibleError
+from suspension.study import replicates, uncertainty_plan
+from suspension.value_keys import SCALAR_TYPES
+from suspension.study.identity import canonical, entry_texts, run_id, scalar_text
 
 
 def _split(study: Study, point: dict) -> tuple[dict, dict, dict]:
@@ -132,7 +132,7 @@ class _Kits:
     def get(self, member, overrides, scenario, solver, match_reference):
         """(kit, its texts, params, clashes, None, "") or (None, None, params, clashes, status, error)
         when it cannot be resolved; ``params``: the member's with ``overrides``, ``clashes``: their cross-checks."""
-        from ..config.runspec import resolve_kit
+        from suspension.config.runspec import resolve_kit
 
         hit = self.cache.get(self.key)
         if hit is None:
@@ -151,7 +151,7 @@ class _Kits:
 
 
 def _resolve(member, overrides, scenario, scen_error, solver, simulate, match_reference, kits: _Kits) -> dict:
-    from ..config.runspec import in_scenario
+    from suspension.config.runspec import in_scenario
 
     spec, kit, known = None, None, None
     if scen_error:

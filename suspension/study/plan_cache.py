@@ -26,12 +26,12 @@ import sys
 import threading
 from pathlib import Path
 
-from . import code_version
+from suspension.study import code_version
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
-    from .store import Store
-    from .tables import PlanColumns
+    from suspension.config.studies import Study
+    from suspension.study.store import Store
+    from suspension.study.tables import PlanColumns
 
 PLAN_FILE = "plan.parquet"
 
@@ -76,7 +76,7 @@ def _source_digest() -> str:
 
 def fingerprint(study: Study, files: list[str], simulate: str | None) -> str:
     """Digest of everything a plan depends on (see module doc); ``files`` as recorded."""
-    from .. import folders
+    from suspension import folders
 
     h = hashlib.sha256()
     h.update(json.dumps([os.path.abspath(study.file), study.sha256, simulate, code_version.versions(),
@@ -110,7 +110,7 @@ def is_input(path: str) -> bool:
 
 def load(store: Store, study: Study, simulate: str | None) -> tuple[PlanColumns | None, str | None]:
     """The stored plan columns if their fingerprint still holds, else None; (columns, fingerprint)."""
-    from .tables import PlanColumns
+    from suspension.study.tables import PlanColumns
 
     try:
         files = json.loads(store.index.get_meta("plan_inputs") or "null")

@@ -22,9 +22,9 @@ from typing import Generator, Iterable
 from multiprocessing.connection import wait
 from multiprocessing.reduction import ForkingPickler
 
-from . import worker
-from .main_guard import without_user_main
-from .worker import RunRecord, Task
+from suspension.study import worker
+from suspension.study.main_guard import without_user_main
+from suspension.study.worker import RunRecord, Task
 
 #: Longest the driver sleeps between checks; bounds how late a timeout is seen.
 _POLL_S = 0.5

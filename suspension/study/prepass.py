@@ -7,11 +7,11 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from . import curve_records
-from .plan import PLAN_CACHE
+from suspension.study import curve_records
+from suspension.study.plan import PLAN_CACHE
 
 if TYPE_CHECKING:
-    from .store import Store
+    from suspension.study.store import Store
 
 
 def fill_curve(store: Store, run_id: str, row: dict, solved: dict) -> None:

@@ -5,10 +5,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .factors import is_int, plain
+from suspension.study.factors import is_int, plain
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
+    from suspension.config.studies import Study
 
 
 def road_seed(base_seed: int, replicate_k: int) -> int:
@@ -70,7 +70,7 @@ def check(study: Study) -> None:
     is an input error, not N copies. A factor on the road seed would fight the
     replicates for it, so it is one too.
     """
-    from ..config.schema import Field
+    from suspension.config.schema import Field
 
     n = count(study)
     if n is None:

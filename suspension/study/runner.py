@@ -19,19 +19,19 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Generator, Iterable, TextIO
 
-from ..errors import UsageError
-from ..safe_io import check_name
-from ..folders import user_folder
-from . import code_version, design_check, executors, kinetostatic_run, plan as plans, plan_cache, prepass, spec_codec
-from . import table_build, uncertainty_plan, wheel_columns, worker_prepass
-from .progress import Progress
-from .spool import Spool
-from .store import Store
-from .tables import PlanColumns
-from .worker import RunRecord, Task, base_record
+from suspension.errors import UsageError
+from suspension.safe_io import check_name
+from suspension.folders import user_folder
+from suspension.study import code_version, design_check, executors, kinetostatic_run, plan as plans, plan_cache, prepass, spec_codec
+from suspension.study import table_build, uncertainty_plan, wheel_columns, worker_prepass
+from suspension.study.progress import Progress
+from suspension.study.spool import Spool
+from suspension.study.store import Store
+from suspension.study.tables import PlanColumns
+from suspension.study.worker import RunRecord, Task, base_record
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
+    from suspension.config.studies import Study
 
 #: Statuses ``--retry`` can ask for.
 RETRYABLE = frozenset({"failed", "timeout"})
@@ -76,7 +76,7 @@ def run(study_ref: str | Path | tuple[Study, list[dict]], *, executor: str | Non
         print(f"{study.name}: {pool.note}", file=stream)
     with store.lock():
         if study.optimize is not None:  # trials asked in batches, each an ordinary row (.optimize.loop)
-            from .optimize import loop
+            from suspension.study.optimize import loop
 
             return loop.run_locked(study, pool, store, force=force, simulate=_simulate, stream=stream,
                                    manifest=lambda s, started: _manifest(study, s, started, exec_name),

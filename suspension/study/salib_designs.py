@@ -27,7 +27,7 @@ import warnings
 
 import numpy as np
 
-from .factors import factor_bounds, factor_levels, is_int, plain
+from suspension.study.factors import factor_bounds, factor_levels, is_int, plain
 
 
 

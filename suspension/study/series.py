@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .store import Store
+from suspension.study.store import Store
 
 
 def long_to_signals(frame: pd.DataFrame) -> dict:
@@ -54,7 +54,7 @@ def run_signals(store: Store, run_ids: Iterable[str], timeseries: pd.DataFrame |
         ``run_id -> signals`` and ``run_id -> spec``; a run without a spec
         (infeasible) is left out of both.
     """
-    from .worker import DEFAULT_SIMULATE, load_callable
+    from suspension.study.worker import DEFAULT_SIMULATE, load_callable
 
     signals, specs = {}, {}
     have = set(timeseries["run_id"].unique()) if timeseries is not None and len(timeseries) else set()

@@ -23,7 +23,7 @@ import hashlib
 import json
 import zlib
 
-from ..value_keys import value_key
+from suspension.value_keys import value_key
 
 #: Entries stored as parts when their JSON text is at least PART_CHARS long: the
 #: suspension and its equipment, which a sweep over the scenario or the solver

@@ -42,18 +42,18 @@ import time
 from contextlib import contextmanager
 from pathlib import Path
 
-from ..errors import UsageError
-from ..safe_io import SafeDir, check_name
-from . import damage, index as run_index, pending, spec_codec
+from suspension.errors import UsageError
+from suspension.safe_io import SafeDir, check_name
+from suspension.study import damage, index as run_index, pending, spec_codec
 
-from .index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
-from .part_files import long_form, spectra_form
-from .tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
+from suspension.study.index import STATUSES  # noqa: F401 -- the statuses a row can have, for users of the store
+from suspension.study.part_files import long_form, spectra_form
+from suspension.study.tables import REPLICATE_COLUMNS, SPECTRA_DIR, TS_DIR  # noqa: F401
 
 if TYPE_CHECKING:
     import pandas as pd
 
-    from .tables import PlanColumns
+    from suspension.study.tables import PlanColumns
 
 #: The per-run parts beside the index: (folder, what check/heal call an unreadable one).
 PARTS = ((TS_DIR, "time series"), (SPECTRA_DIR, "spectra"))
@@ -335,7 +335,7 @@ class Store:
     def compact(self, rows: PlanColumns | Iterable[dict], factors: list[str], timeseries: bool,
                 results: dict | None = None, spectra: bool = False) -> pd.DataFrame:
         """Rewrite the tables from the index for ``rows`` (the current design); see .tables."""
-        from .tables import PlanColumns, compact
+        from suspension.study.tables import PlanColumns, compact
 
         plan = rows if isinstance(rows, PlanColumns) else PlanColumns.of(rows)
         return compact(self, plan, factors, timeseries, results or {}, spectra)

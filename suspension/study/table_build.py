@@ -8,13 +8,13 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from .store import Store
+from suspension.study.store import Store
 
 if TYPE_CHECKING:
     import pandas as pd
 
-    from ..config.studies import Study
-    from .tables import PlanColumns
+    from suspension.config.studies import Study
+    from suspension.study.tables import PlanColumns
 
 #: Part of the tables' fingerprint: bump when the table layout changes.
 TABLES_FORMAT = 1
@@ -32,7 +32,7 @@ def rebuild(study: Study, store: Store, plan: PlanColumns, factors: list[str], o
 
     import pandas as pd
 
-    from . import kin_error
+    from suspension.study import kin_error
 
     store.flush()
     reference = kin_error.reference_curve(study)
@@ -59,7 +59,7 @@ def kin_errors(study: Study, store: Store, plan: PlanColumns, reference: dict | 
     """``{run_id: kin_max_error_pct}``: computed once per distinct stored curve."""
     import math
 
-    from . import kin_error
+    from suspension.study import kin_error
 
     kinds = {n: m.template.kind for n, m in study.members.items()}
     digests = store.index.curve_digests()

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any, Iterable
 
-from ..config.responses import RESULT_COLUMNS
-from ..metrics import METRIC_NAMES
+from suspension.config.responses import RESULT_COLUMNS
+from suspension.metrics import METRIC_NAMES
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -131,7 +131,7 @@ def _curves(store, frame, has_index: bool) -> None:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from .curve_records import COLUMNS, QUANTITIES
+    from suspension.study.curve_records import COLUMNS, QUANTITIES
 
     schema = pa.schema([("run_id", pa.string()), ("point", pa.int64()), ("suspension", pa.string()),
                         ("wt_mm", pa.float64()), ("quantity", pa.string()), ("value", pa.float64())])

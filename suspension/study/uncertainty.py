@@ -42,11 +42,11 @@ import math
 import re
 from dataclasses import dataclass
 
-from ..config.schema import suggest
-from ..config.study_sections import section_int
+from suspension.config.schema import suggest
+from suspension.config.study_sections import section_int
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
+    from suspension.config.studies import Study
 
 KEYS = ("samples", "seed", "method", "inputs", "limits")
 METHODS = ("sobol", "random")
@@ -188,7 +188,7 @@ def _numeric_key(study, name: str, key: str) -> bool:
     if head in study.members:
         fld = study.field_of(name)
         if fld is None:
-            from ..config.suspension_schema import SCHEMAS
+            from suspension.config.suspension_schema import SCHEMAS
 
             schema = SCHEMAS[study.members[head].template.kind]
             study.problem(f"unknown parameter{suggest(rest, list(schema))}", key)
@@ -232,8 +232,8 @@ def _limits(study, value) -> list[Limit]:
     if len(value) > MAX_LIMITS:
         study.problem(f"at most {MAX_LIMITS} limits, got {len(value)}", where)
         return []
-    from ..config.responses import known_responses
-    from .optimize.constraints import COLUMNS as PREPASS_COLUMNS
+    from suspension.config.responses import known_responses
+    from suspension.study.optimize.constraints import COLUMNS as PREPASS_COLUMNS
 
     known = [*known_responses(), *PREPASS_COLUMNS]
     out = []
@@ -291,7 +291,7 @@ def _conflicts(study) -> None:
 
 def _size(study, samples: int, limit: int) -> None:
     """Problem when the draws make more rows than ``limit`` (``execution.max_runs``), counted before any is drawn."""
-    from .design import size
+    from suspension.study.design import size
 
     points, members = size(study.design), max(1, len(study.members))
     rows = points * (samples + 1) * members

@@ -14,11 +14,11 @@ from typing import TYPE_CHECKING, Iterator
 
 import numpy as np
 
-from .design import unit_sample
-from .uncertainty import WIDTH_PREFIX, Uncertainty, require
+from suspension.study.design import unit_sample
+from suspension.study.uncertainty import WIDTH_PREFIX, Uncertainty, require
 
 if TYPE_CHECKING:
-    from ..config.studies import Study
+    from suspension.config.studies import Study
 
 #: Row key carrying (table factors, {suspension or "scenario": reason}) from :func:`planned` to :func:`finish`.
 DRAW = "_uncertainty_draw"

@@ -6,6 +6,6 @@ They describe the modules the server imported, which is the code its workers
 run: a file edited after the server started makes its workers refuse the
 driver's tasks rather than compute them with the old code under a new run_id.
 """
-from . import code_version
+from suspension.study import code_version
 
 code_version.versions()

@@ -18,8 +18,8 @@ import json
 import math
 from typing import Any, Mapping
 
-from ..kinetostatics.chain_drive import drive_quantities
-from ..kinetostatics.wheel_referenced import COLUMNS, wheel_quantities
+from suspension.kinetostatics.chain_drive import drive_quantities
+from suspension.kinetostatics.wheel_referenced import COLUMNS, wheel_quantities
 
 
 def of_spec(spec: Mapping[str, Any]) -> dict:

@@ -21,10 +21,10 @@ from typing import Any, Callable, TypedDict
 
 import numpy as np
 
-from ..config.runspec import RunSpec
-from ..spectra import acceleration_psd
+from suspension.config.runspec import RunSpec
+from suspension.spectra import acceleration_psd
 
-from . import code_version, spec_codec
+from suspension.study import code_version, spec_codec
 
 #: The production simulate; tests pass another importable target (see runner.run).
 DEFAULT_SIMULATE = "suspension.multibody.simulate:simulate"
@@ -112,13 +112,13 @@ def execute(task: Task) -> RunRecord:
     why = code_version.mismatch(task["expect"])
     if why:
         return base_record(task, "refused", f"{socket.gethostname()}: {why}")
-    from ..errors import InfeasibleError
+    from suspension.errors import InfeasibleError
 
     pre = None
     try:
         spec = task["spec"] if "spec" in task else spec_codec.decode(task["spec_blob"])
         if task.get("prepass"):
-            from . import worker_prepass
+            from suspension.study import worker_prepass
 
             pre = worker_prepass.run(spec)
             if pre["reason"] is not None:

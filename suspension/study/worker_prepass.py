@@ -19,8 +19,8 @@ from __future__ import annotations
 
 from typing import Any, Mapping, cast
 
-from ..value_keys import Memo
-from . import curve_records, wheel_columns
+from suspension.value_keys import Memo
+from suspension.study import curve_records, wheel_columns
 
 #: Geometries remembered per worker process.
 MAX_GEOMETRIES = 4096

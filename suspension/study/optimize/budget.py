@@ -3,11 +3,11 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from . import loop, schema
+from suspension.study.optimize import loop, schema
 
 if TYPE_CHECKING:
-    from ...config.studies import Study
-    from ..store import Store
+    from suspension.config.studies import Study
+    from suspension.study.store import Store
 
 
 def budget_lines(study: Study, store: Store) -> list[str]:

@@ -15,8 +15,8 @@ from typing import Any, Iterable, Sequence
 
 import math
 
-from ...delta import delta_pct
-from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
+from suspension.delta import delta_pct
+from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 
 #: Columns the pre-pass adds to an optimisation's rows (beside the metrics; see .prepass).
 COLUMNS = ("safety_factor_worst", "sag_travel_pct")

@@ -11,12 +11,12 @@ import math
 import time
 from typing import Any, Iterator
 
-from ...errors import UsageError
-from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
-from .. import code_version, kin_error, wheel_columns
-from ..worker import Task, base_record
-from . import constraints as cons
-from . import prepass
+from suspension.errors import UsageError
+from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
+from suspension.study import code_version, kin_error, wheel_columns
+from suspension.study.worker import Task, base_record
+from suspension.study.optimize import constraints as cons
+from suspension.study.optimize import prepass
 
 #: Longest a finished run waits for its commit to the run index (s).
 COMMIT_S = 0.2

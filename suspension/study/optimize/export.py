@@ -12,16 +12,16 @@ from typing import TYPE_CHECKING
 
 from pathlib import Path
 
-from ...config.templates import shipped
-from ...config.writer import emit, yaml_scalar
-from ...config.yamlio import unflatten
-from ...errors import UsageError
-from ...out_files import check_target, write_file
-from ..store import Store
-from . import loop, schema
+from suspension.config.templates import shipped
+from suspension.config.writer import emit, yaml_scalar
+from suspension.config.yamlio import unflatten
+from suspension.errors import UsageError
+from suspension.out_files import check_target, write_file
+from suspension.study.store import Store
+from suspension.study.optimize import loop, schema
 
 if TYPE_CHECKING:
-    from ...config.studies import Study
+    from suspension.config.studies import Study
 
 
 def trial_template(study: Study, store: Store, number: int) -> tuple[str, str]:

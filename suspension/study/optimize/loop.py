@@ -32,17 +32,17 @@ import math
 import time
 from dataclasses import replace
 
-from ...errors import UsageError
-from .. import kin_error, plan
-from . import constraints as cons
-from . import sampler, schema
-from .evaluator import Evaluator
-from .front import Front
-from .progress import TrialProgress
+from suspension.errors import UsageError
+from suspension.study import kin_error, plan
+from suspension.study.optimize import constraints as cons
+from suspension.study.optimize import sampler, schema
+from suspension.study.optimize.evaluator import Evaluator
+from suspension.study.optimize.front import Front
+from suspension.study.optimize.progress import TrialProgress
 
 if TYPE_CHECKING:
-    from ...config.studies import Study
-    from ..store import Store
+    from suspension.config.studies import Study
+    from suspension.study.store import Store
 
 HISTORY = "optimization.json"
 #: Front members whose time series are kept for the report (the extremes and the knee).

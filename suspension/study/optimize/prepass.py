@@ -12,12 +12,12 @@ from __future__ import annotations
 
 import math
 
-from ... import kinetostatics
-from ...kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS, drive_quantities
-from ...kinetostatics.structure import worst_safety_factor
-from .. import curve_records as curves, kin_error
+from suspension import kinetostatics
+from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS, drive_quantities
+from suspension.kinetostatics.structure import worst_safety_factor
+from suspension.study import curve_records as curves, kin_error
 
-from .constraints import CHEAP, COLUMNS  # noqa: F401 -- the pre-pass's columns, named where judged
+from suspension.study.optimize.constraints import CHEAP, COLUMNS  # noqa: F401 -- the pre-pass's columns, named where judged
 
 
 def evaluate(params: dict, reference_curve: dict | None, tire: dict | None = None) -> dict:
@@ -76,10 +76,10 @@ def task(spec: dict) -> dict:
     the cheap constraints ``cheap`` (:func:`.constraints.as_data`), the rest
     being rejected without them.
     """
-    from ...errors import InfeasibleError
-    from ..wheel_columns import of_spec
-    from .constraints import broken
-    from .schema import Constraint, Quantity
+    from suspension.errors import InfeasibleError
+    from suspension.study.wheel_columns import of_spec
+    from suspension.study.optimize.constraints import broken
+    from suspension.study.optimize.schema import Constraint, Quantity
 
     run_spec = spec.get("run_spec")
     out = evaluate(spec["params"], spec["reference_curve"], run_spec["tire"] if run_spec is not None else None)

@@ -28,14 +28,14 @@ from typing import TYPE_CHECKING
 import re
 from dataclasses import dataclass
 
-from ...config.limits import FORMS, split_limit
-from ...config.responses import known_responses
-from ...config.schema import suggest
-from ...config.study_sections import section_int
-from .constraints import COLUMNS as PREPASS_COLUMNS
+from suspension.config.limits import FORMS, split_limit
+from suspension.config.responses import known_responses
+from suspension.config.schema import suggest
+from suspension.config.study_sections import section_int
+from suspension.study.optimize.constraints import COLUMNS as PREPASS_COLUMNS
 
 if TYPE_CHECKING:
-    from ...config.studies import Study
+    from suspension.config.studies import Study
 
 KEYS = ("variables", "objectives", "constraints", "trials", "seed", "sampler", "population", "batch")
 SAMPLERS = ("nsga2", "tpe", "random")
@@ -205,7 +205,7 @@ def _named_suspensions(study) -> list[str]:
 
 
 def _float_keys(study, head: str) -> list[str]:
-    from ...config.suspension_schema import SCHEMAS
+    from suspension.config.suspension_schema import SCHEMAS
 
     return [k for k, f in SCHEMAS[study.members[head].template.kind].items() if f.type is float]
 
