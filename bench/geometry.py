@@ -138,7 +138,7 @@ def _study(folder: Path, text: str, name: str) -> str:
 
 def sweeps(rounds: int = 2) -> None:
     """The two sweeps alternating, ``rounds`` times each, speed first (the first study after the warm-up runs slower)."""
-    from suspension.study import runner
+    from suspension.study.run import runner
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -189,7 +189,7 @@ def simulate_times(against: Path | None, repeat: int = 5, rounds: int = 3) -> No
 
 def saltelli(samples: int) -> None:
     from suspension.api.studies import report
-    from suspension.study import runner
+    from suspension.study.run import runner
 
     text = (ROOT / "studies" / "eccentric_sobol_10k.yaml").read_text()
     if samples != 1024:

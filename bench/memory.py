@@ -21,8 +21,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from suspension.study import design_check, plan  # noqa: E402
-from suspension.study.worker import rss_mb  # noqa: E402
+from suspension.study.design import check as design_check
+from suspension.study.run import plan  # noqa: E402
+from suspension.study.run.worker import rss_mb  # noqa: E402
 
 STUDY = """\
 suspensions: [{suspension}]
@@ -60,8 +61,8 @@ def _slope(points: list[tuple[int, float]]) -> float:
 
 def pool_memory(runs: int, recycle: bool, folder: Path) -> list[str]:
     """Per-worker RSS figures of ``runs`` real runs on a 2-worker pool."""
-    from suspension.study import code_version
-    from suspension.study.pool import RECYCLE_RSS_MB, RECYCLE_RUNS, ProcessPool
+    from suspension.study.store import code_version
+    from suspension.study.run.pool import RECYCLE_RSS_MB, RECYCLE_RUNS, ProcessPool
 
     path = folder / "pool.yaml"
     path.write_text(STUDY.format(scenario="leyni", suspension="eccentric"))

@@ -63,8 +63,9 @@ def prepass_stand_in(spec: dict) -> dict:
 def per_trial_ms(sampler_name: str, trials: int) -> tuple[float, float]:
     """(CPU ms per trial of everything but the stand-ins, of it in Optuna's ask/suggest/tell)."""
     import suspension.study.optimize.sampler as optuna_side
-    from suspension.study import runner
-    from suspension.study.optimize import prepass, schema
+    from suspension.study.run import runner
+    from suspension.study.optimize import screen as prepass
+    from suspension.study.design import optimize_schema as schema
 
     with tempfile.TemporaryDirectory() as tmp:
         text = Path(schema.__file__).parents[2].joinpath("data", "studies", "eccentric_optimum.yaml").read_text()
@@ -118,8 +119,9 @@ def main() -> None:
     import optuna  # noqa: F401
     import pyarrow.parquet  # noqa: F401
 
-    from suspension.study import design_check
-    from suspension.study.optimize import loop, schema  # noqa: F401
+    from suspension.study.design import check as design_check
+    from suspension.study.optimize import loop
+    from suspension.study.design import optimize_schema as schema  # noqa: F401
 
     study, _ = design_check.load("eccentric_optimum")
     _BOX.update(schema.parse(study).variables)

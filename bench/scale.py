@@ -47,7 +47,7 @@ execution: {{workers: 2}}
 """
 DRIVER = """\
 import resource, sys, time
-from suspension.study.runner import run
+from suspension.study.run.runner import run
 t0, c0 = time.perf_counter(), time.process_time()
 s = run(sys.argv[1], results_dir=sys.argv[2], executor="process", workers=2, _simulate="scale:instant")
 print("RESULT", time.perf_counter() - t0, s["runs_executed"], s["rows"],
@@ -110,7 +110,7 @@ def _drive(study: Path, results: Path) -> tuple[float, int, int, float, float, f
 def _prepass_s() -> float:
     from suspension import kinetostatics
     from suspension.config.templates import load_suspension
-    from suspension.study import curve_records
+    from suspension.study.store import curve_records
 
     params = load_suspension("eccentric").params
     t0 = time.perf_counter()
@@ -134,7 +134,7 @@ def _kill_and_resume(study: Path, results: Path, runs: int) -> str:
     proc.wait()
     proc.stderr.close()
     sys.path.insert(0, str(REPO))
-    from suspension.study.store import Store
+    from suspension.study.store.store import Store
 
     store = Store(results / study.stem)
     stored = len(store.stored_ids())

@@ -27,8 +27,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from suspension.study import design_check, plan, runner  # noqa: E402
-from suspension.study.worker import DEFAULT_SIMULATE, load_callable  # noqa: E402
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
+from suspension.study.run import runner  # noqa: E402
+from suspension.study.run.worker import DEFAULT_SIMULATE, load_callable  # noqa: E402
 
 SWEEP = """\
 suspensions: [reference, eccentric]

@@ -21,8 +21,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from suspension.study import curve_records, design_check, kinetostatic_run, plan, runner, wheel_columns  # noqa: E402
-from suspension.study.worker import DEFAULT_SIMULATE, load_callable  # noqa: E402
+from suspension.study.store import curve_records
+from suspension.study.design import check as design_check
+from suspension.study.run import kinetostatic_run
+from suspension.study.run import plan
+from suspension.study.run import runner
+from suspension.study.store import wheel_columns  # noqa: E402
+from suspension.study.run.worker import DEFAULT_SIMULATE, load_callable  # noqa: E402
 
 STUDY = """\
 suspensions: [eccentric]

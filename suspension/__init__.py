@@ -33,11 +33,11 @@ _EXPORTS = {
     "run_nightly": "suspension.api.studies", "accept_baselines": "suspension.api.studies",
     "Validation": "suspension.api.studies", "Night": "suspension.api.studies",
     "export_trial": "suspension.api.optimisation",
-    "open_results": "suspension.api.study_results", "Results": "suspension.api.study_results",
-    "load_results": "suspension.results",
-    "SuspensionError": "suspension.errors", "UsageError": "suspension.errors",
-    "ConfigError": "suspension.errors", "InfeasibleError": "suspension.errors",
-    "RunsFailedWarning": "suspension.errors",
+    "open_results": "suspension.study.store.results", "Results": "suspension.study.store.results",
+    "load_results": "suspension.study.store.reading",
+    "SuspensionError": "suspension.core.errors", "UsageError": "suspension.core.errors",
+    "ConfigError": "suspension.core.errors", "InfeasibleError": "suspension.core.errors",
+    "RunsFailedWarning": "suspension.core.errors",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
@@ -48,9 +48,9 @@ if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ im
     from suspension.api.simulation import Run, Runs, animate, simulate
     from suspension.api.studies import (Night, Validation, accept_baselines, compare, gc, list_studies, report, rerun,
                               run_nightly, run_study, validate)
-    from suspension.api.study_results import Results, open_results
-    from suspension.errors import ConfigError, InfeasibleError, RunsFailedWarning, SuspensionError, UsageError
-    from suspension.results import load_results
+    from suspension.study.store.results import Results, open_results
+    from suspension.core.errors import ConfigError, InfeasibleError, RunsFailedWarning, SuspensionError, UsageError
+    from suspension.study.store.reading import load_results
 
 
 def __getattr__(name: str) -> Any:

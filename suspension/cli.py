@@ -1,6 +1,6 @@
 """The ``suspension`` command line: every subcommand parsed and its errors reported one way.
 
-Bad input of any kind is a :class:`~suspension.errors.SuspensionError`: we
+Bad input of any kind is a :class:`~suspension.core.errors.SuspensionError`: we
 print its lines (one per problem) and exit 2. A traceback is shown only with
 ``SUSPENSION_DEBUG=1``, because users fix inputs, not code.
 """
@@ -11,7 +11,7 @@ import os
 import sqlite3
 import sys
 
-from suspension.errors import SuspensionError, UsageError
+from suspension.core.errors import SuspensionError, UsageError
 
 
 class _Parser(argparse.ArgumentParser):

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from suspension.errors import InfeasibleError
+from suspension.core.errors import InfeasibleError
 
 _NEWTON_TOL_RAD = 1e-13
 _COARSE_STEP_MM = 5.0

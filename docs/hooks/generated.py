@@ -4,7 +4,7 @@ A page asks for a table with a line ``<!-- generated: NAME -->``; the hook
 replaces it with the markdown of ``NAME`` (see :data:`SECTIONS`). An unknown
 name fails the build, so a page cannot ask for a table that is not made.
 The tables come from the schema objects, the argparse parsers and
-``suspension.names`` (the ``ref_*`` modules beside this one), so they cannot
+``suspension.core.names`` (the ``ref_*`` modules beside this one), so they cannot
 drift from what the package accepts and prints.
 """
 from __future__ import annotations

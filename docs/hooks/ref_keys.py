@@ -129,8 +129,8 @@ def scenario_section() -> str:
 def road_section() -> str:
     # road_spec holds the road schema as two tables (required keys, optional keys with defaults) that
     # check_spec reads; the page reads the same tables, so a new road key appears here by itself.
-    from suspension import road_spec
-    from suspension.names import split_unit
+    from suspension.road import spec as road_spec
+    from suspension.core.names import split_unit
 
     rows = ["| road kind | key | unit | default |", "|---|---|---|---|"]
     for kind in road_spec.ROAD_KINDS:
@@ -159,9 +159,9 @@ def solver_section() -> str:
 
 def study_section() -> str:
     from suspension.config.studies import DESIGN_KEYS, EXECUTION_SCHEMA, OUTPUTS_SCHEMA, TOP_KEYS
-    from suspension.study.design import METHODS
-    from suspension.study.optimize.schema import KEYS as OPTIMIZE_KEYS
-    from suspension.study.uncertainty import KEYS as UNCERTAINTY_KEYS
+    from suspension.study.design.points import METHODS
+    from suspension.study.design.optimize_schema import KEYS as OPTIMIZE_KEYS
+    from suspension.study.design.uncertainty import KEYS as UNCERTAINTY_KEYS
 
     return ("### Sections\n\n" + _name_table(TOP_KEYS, STUDY_MEANINGS, "study")
             + "\n### `design:`\n\nMethods: " + ", ".join(f"`{m}`" for m in METHODS) + ".\n\n"

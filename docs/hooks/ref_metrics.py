@@ -1,4 +1,4 @@
-"""The metric and column reference from :mod:`suspension.names`, and the exit codes.
+"""The metric and column reference from :mod:`suspension.core.names`, and the exit codes.
 
 Every quantity a figure, report or table shows is one entry of ``names``
 (display name, unit, better direction, accuracy); the page prints those tables
@@ -31,25 +31,25 @@ def _table(entries, with_merit: bool) -> str:
 
 
 def results_section() -> str:
-    from suspension.names import RESULTS
+    from suspension.core.names import RESULTS
 
     return _table(RESULTS, True)
 
 
 def signals_section() -> str:
-    from suspension.names import SIGNALS
+    from suspension.core.names import SIGNALS
 
     return _table(SIGNALS, False)
 
 
 def curves_section() -> str:
-    from suspension.names import CURVES
+    from suspension.core.names import CURVES
 
     return _table(CURVES, False)
 
 
 def factor_names_section() -> str:
-    from suspension.names import KEYS, factor
+    from suspension.core.names import KEYS, factor
 
     rows = ["| key | display name | unit |", "|---|---|---|"]
     rows += [f"| `{k}` | {name} | {factor('x.' + k).unit or '-'} |" for k, name in KEYS.items()]

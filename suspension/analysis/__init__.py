@@ -13,9 +13,9 @@ from __future__ import annotations
 
 from suspension.analysis.variance import anova
 from suspension.analysis.effects import curve_effects, failure_rates, interactions, main_effects
-from suspension.analysis.factors import factor_columns, response_columns
+from suspension.analysis.columns import factor_columns, response_columns
 from suspension.analysis.pareto import pareto
-from suspension.analysis.replicates import replicate_summary
+from suspension.analysis.replicate_stats import replicate_summary
 from suspension.analysis.sensitivity import sensitivity
 from suspension.analysis.surface import Surface, fit_surface
 from suspension.analysis.table import AnalysisError

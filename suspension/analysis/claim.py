@@ -5,7 +5,7 @@ row per design point: the point's assumptions (bump, the reference's rate change
 extra unsprung mass on the eccentric, the eccentric's damper), the wheel-load
 error of that point's pair (the refitted reference against the eccentric), the
 eccentric's Δ % of every peak metric against the reference at the same point
-(:func:`suspension.delta.delta_table`) and both suspensions' road holding.
+(:func:`suspension.core.delta.delta_table`) and both suspensions' road holding.
 :func:`markdown_block` writes it for the docs page (docs/explanations/paper-claim.md), :func:`replace_block` puts it
 between the ``<!-- paper_claim -->`` markers.
 """
@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from suspension.delta import delta_table
+from suspension.core.delta import delta_table
 from suspension.analysis.table import OK
 
 MARKER = "<!-- paper_claim -->"
@@ -42,7 +42,7 @@ def pair_error_pct(reference_over: dict, eccentric_over: dict) -> float:
     """
     from suspension.config.templates import load_suspension
     from suspension.kinetostatics import solve
-    from suspension.kinetostatics.compare import wheel_load_error
+    from suspension.kinetostatics.curve_error import wheel_load_error
 
     ref = load_suspension("reference", reference_over).params
     ecc = load_suspension("eccentric", eccentric_over).params

@@ -20,9 +20,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from suspension import names as display
+from suspension.core import names as display
 from suspension.analysis.table import OK, mask_foreign_factors
-from suspension.out_files import write_figure
+from suspension.core.out_files import write_figure
 
 RAMP = "scenario.road.ramp_mm"
 SPEED = "scenario.speed_kmh"

@@ -20,7 +20,7 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from suspension.analysis.factors import is_numeric, resolve_factors
+from suspension.analysis.columns import is_numeric, resolve_factors
 from suspension.analysis.table import (OK, SHARED, STATUSES, AnalysisError, dedupe_shared, mask_foreign_factors, require,
                     split_usable, stamp)
 

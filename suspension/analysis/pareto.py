@@ -3,7 +3,7 @@
 A row dominates another when it is at least as good in every objective and
 strictly better in one. Rows that tie in every objective do not dominate each
 other, so duplicates on the front are all kept. Which way is better comes from
-one table, :mod:`suspension.names` (``better``); a response it gives no
+one table, :mod:`suspension.core.names` (``better``); a response it gives no
 direction (the sag, a shock travel) must be given one explicitly.
 Limits (``{"kin_max_error_pct": "<= 3.8"}``, see :mod:`.limits`) keep rows
 that break them off the front, and the exclusion record says how many each removed.
@@ -15,7 +15,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis.limits import Limit, apply_limits
 from suspension.analysis.table import AnalysisError, split_usable, stamp
 
@@ -39,7 +39,7 @@ def senses(objectives: Sequence[str] | Mapping[str, str]) -> dict[str, str]:
     Raises
     ------
     AnalysisError
-        A listed response without a direction in :mod:`suspension.names`, or a
+        A listed response without a direction in :mod:`suspension.core.names`, or a
         dict value other than ``"min"`` / ``"max"``.
     """
     if isinstance(objectives, str):
@@ -52,7 +52,7 @@ def senses(objectives: Sequence[str] | Mapping[str, str]) -> dict[str, str]:
         for name in objectives:
             sense = names.sense(name)
             if sense is None:
-                raise AnalysisError(f"pareto: {name!r} has no better direction in suspension/names.py; "
+                raise AnalysisError(f"pareto: {name!r} has no better direction in suspension/core/names.py; "
                                     f"give it explicitly, e.g. {{{name!r}: 'min'}}")
             out[name] = sense
     for name, sense in out.items():
@@ -72,7 +72,7 @@ def pareto(df: pd.DataFrame, objectives: Sequence[str] | Mapping[str, str],
         for a front per suspension).
     objectives : list of str or dict
         At least two responses: ``["wheel_acc_max_ms2", "tire_load_min_ratio"]``
-        (each one's direction from :func:`suspension.names.sense`), or
+        (each one's direction from :func:`suspension.core.names.sense`), or
         ``{response: "min" | "max"}`` for responses without one.
     limits : dict or list of Limit, optional
         ``{column: "<= X" | ">= X" | "LOW .. HIGH"}`` (the grammar of a study's

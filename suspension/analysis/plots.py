@@ -17,10 +17,10 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis.effects import level_label
 from suspension.analysis.table import describe_excluded
-from suspension.out_files import write_figure
+from suspension.core.out_files import write_figure
 
 #: A legend longer than this covers the plot: levels of a numeric factor get a colour bar instead.
 MAX_LEGEND = 10

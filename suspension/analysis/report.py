@@ -29,7 +29,7 @@ A section that cannot be computed (an :class:`AnalysisError`: too few runs,
 lost Sobol blocks, ...) shows the reason instead of numbers. A response that
 is constant (or NaN) in every ok run is listed as "constant (value)" and not
 analysed. Images are embedded as data URIs, so ``index.html`` alone is the
-report (the PNGs are also left beside it). Labels come from :mod:`suspension.names`.
+report (the PNGs are also left beside it). Labels come from :mod:`suspension.core.names`.
 """
 from __future__ import annotations
 
@@ -39,14 +39,14 @@ from pathlib import Path
 
 import pandas as pd
 
-from suspension import names
-from suspension.out_files import user_target, write_file
-from suspension.results import read_results, results_folder
+from suspension.core import names
+from suspension.core.out_files import user_target, write_file
+from suspension.study.store.reading import read_results, results_folder
 from suspension.analysis import contact_map, html as h
 from suspension.analysis import plots, report_effects, report_pareto
 from suspension.analysis.effects import curve_effects, curve_spread, failure_rates
 from suspension.analysis.linear_model import one_to_one
-from suspension.analysis.factors import default_responses, factor_columns, is_numeric, varying
+from suspension.analysis.columns import default_responses, factor_columns, is_numeric, varying
 from suspension.analysis.report_comfort import comfort_section
 from suspension.analysis.report_optimisation import optimisation_report
 from suspension.analysis.report_uncertainty import uncertainty_section
@@ -240,7 +240,7 @@ class _Writer:
 
 def stored_series(ts: pd.DataFrame):
     """``run_ids -> (signals, {})`` from a study's ``timeseries.parquet`` alone (no run specs)."""
-    from suspension.study.series import long_to_signals
+    from suspension.study.run.series import long_to_signals
 
     def series(run_ids):
         have = set(ts["run_id"].unique())
@@ -289,17 +289,17 @@ def write_report(results_dir, responses=None, *, objectives: dict | None = None,
         ``curves.parquet`` and ``timeseries.parquet``).
     responses : list of str, optional
         Responses to analyse; default the study's ``responses:`` (from the
-        manifest), else :func:`~suspension.analysis.factors.default_responses`.
+        manifest), else :func:`~suspension.analysis.columns.default_responses`.
     objectives : dict, optional
         Pareto objectives ``{response: "min"|"max"}``; default the first two
-        responses with a direction in :mod:`suspension.names` (see
+        responses with a direction in :mod:`suspension.core.names` (see
         :func:`~suspension.analysis.report_pareto.default_objectives`).
     timeseries_runs : dict, optional
         ``run_id -> label`` for Fig. 10/11 of a one-suspension study; default
         the lowest point with stored series.
     series : callable, optional
         ``run_ids -> (signals, specs)`` for the comparison's Fig. 10/11
-        (:func:`suspension.study.series.run_signals`); None: no such figures.
+        (:func:`suspension.study.run.series.run_signals`); None: no such figures.
     points : list of int, optional
         Design points shown in detail in the comparison (at most 4).
     reference : str, optional
@@ -374,5 +374,5 @@ class _Steps:
 
 
 def _publish(out: Path, page) -> str:
-    """Write ``out/index.html`` from a unique temporary, published with ``os.replace`` (:mod:`suspension.out_files`)."""
+    """Write ``out/index.html`` from a unique temporary, published with ``os.replace`` (:mod:`suspension.core.out_files`)."""
     return str(write_file(out / "index.html", page.render().encode("utf-8"), "report"))

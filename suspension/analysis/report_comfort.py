@@ -18,14 +18,14 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis import html as h
-from suspension.analysis.replicates import REFERENCE, replicate_summary
+from suspension.analysis.replicate_stats import REFERENCE, replicate_summary
 from suspension.analysis.spectra_plots import mean_spectra, spectra_plot
 from suspension.analysis.table import AnalysisError, describe_excluded
-from suspension.out_files import write_figure
+from suspension.core.out_files import write_figure
 
-#: Responses of the section (display names and units from suspension.names).
+#: Responses of the section (display names and units from suspension.core.names).
 COMFORT_RESPONSES = ("frame_acc_wk_rms_ms2", "frame_vdv_ms175", "tire_load_dlc", "shock_travel_max_mm")
 #: Short table headings of the design-point factors (the axes use names.label).
 _FACTOR_NAMES = {"scenario.road.class": "class", "scenario.speed_kmh": "speed [km/h]"}

@@ -7,14 +7,14 @@ the runs overlaid. Over all points: the spread of Δ % per metric.
 
 Signals come through ``series``, a callable ``run_ids -> (signals, specs)``
 the caller provides (the command reads the stored series or repeats the runs,
-see :mod:`suspension.study.series`); without it only stored series are drawn.
+see :mod:`suspension.study.run.series`); without it only stored series are drawn.
 """
 from __future__ import annotations
 
 import pandas as pd
 
 from suspension.analysis import html as h
-from suspension.analysis.compare import (BY, compare, conditions_text, default_points, delta_overview, describe_point,
+from suspension.analysis.side_by_side import (BY, compare, conditions_text, default_points, delta_overview, describe_point,
                       point_table)
 from suspension.analysis.table import AnalysisError
 

@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from suspension import names
+from suspension.core import names
 from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from suspension.analysis import html as h
 from suspension.analysis.table import OK, dedupe_shared

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis import html as h
 from suspension.analysis import plots
 from suspension.analysis.effects import interactions, level_label, main_effects

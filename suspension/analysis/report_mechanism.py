@@ -14,7 +14,7 @@ def mechanism_section(w) -> None:
     """Add the section to the report writer ``w``; a template that no longer loads becomes a note."""
     from suspension.config.scenarios import load_tire
     from suspension.config.templates import load_suspension
-    from suspension.errors import SuspensionError
+    from suspension.core.errors import SuspensionError
     from suspension.figures.mechanism import mechanism_figure
 
     members = w.study.get("suspensions") or {}

@@ -21,10 +21,10 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from suspension import names
-from suspension.delta import delta_pct
+from suspension.core import names
+from suspension.core.delta import delta_pct
 from suspension.analysis import html as h
-from suspension.out_files import write_figure
+from suspension.core.out_files import write_figure
 
 HISTORY = "optimization.json"
 

@@ -1,6 +1,6 @@
 """The report's limits and Pareto front: which rows compete, and the best of those that do.
 
-Directions come from :mod:`suspension.names` only. The study's
+Directions come from :mod:`suspension.core.names` only. The study's
 ``analysis: {constraints: ...}`` limits decide which rows may be on the front
 or be a best row; the Study section says how many rows each limit removed.
 """
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis import html as h
 from suspension.analysis import plots
 from suspension.analysis.limits import Limit, apply_limits, parse_limits

@@ -15,7 +15,7 @@ import math
 
 import pandas as pd
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis import html as h
 from suspension.analysis.table import AnalysisError, describe_excluded
 from suspension.analysis.uncertainty import SAMPLE, limits_of, paired_difference, tolerance_contributions, uncertainty_summary

@@ -1,7 +1,7 @@
 """Sobol indices and Morris elementary effects (SALib) on designs made for them.
 
 Sobol needs a ``saltelli`` design, Morris a ``morris`` one (see
-:mod:`suspension.study.salib_designs`). The table is checked to BE such a
+:mod:`suspension.study.design.salib`). The table is checked to BE such a
 design: points are ordered by ``point`` and the block structure is verified
 row by row (in a Saltelli block, ``AB_i`` differs from ``A`` in factor i only;
 in a Morris trajectory consecutive rows differ in one factor). The factor
@@ -31,8 +31,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from suspension.study.salib_designs import salib_matrix, second_order
-from suspension.analysis.factors import factor_columns, varying
+from suspension.study.design.salib import salib_matrix, second_order
+from suspension.analysis.columns import factor_columns, varying
 from suspension.analysis.table import OK, AnalysisError, mask_foreign_factors, require, split_usable, stamp
 
 _DESIGN_FOR = {"sobol": "saltelli", "morris": "morris"}

@@ -1,6 +1,6 @@
 """Acceleration spectra of replicated random-road runs: averaged per suspension, drawn with Wk.
 
-``spectra.parquet`` (``run_id, f_hz, signal, psd``, see :mod:`suspension.spectra`)
+``spectra.parquet`` (``run_id, f_hz, signal, psd``, see :mod:`suspension.signals.spectra`)
 holds one PSD per run and signal. Replicates of one design point drive
 different roads of the same class, so their PSDs are averaged (the mean of N
 Welch estimates, each already an average over segments). The figure puts both
@@ -13,13 +13,13 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from suspension import names
-from suspension.metrics import wk_response
-from suspension.spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, peak_hz
+from suspension.core import names
+from suspension.signals.metrics import wk_response
+from suspension.signals.spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, peak_hz
 from suspension.analysis.table import OK, AnalysisError, require
-from suspension.out_files import write_figure
+from suspension.core.out_files import write_figure
 
-#: The stored spectra drawn, in panel-row order (display names from suspension.names).
+#: The stored spectra drawn, in panel-row order (display names from suspension.core.names).
 SIGNALS = ("frame_ay_ms2", "wheel_ay_ms2")
 #: Which peak each signal's panel marks, and the band it is searched in [Hz].
 PEAKS = {"frame_ay_ms2": ("body", BODY_BAND_HZ), "wheel_ay_ms2": ("wheel hop", WHEEL_HOP_BAND_HZ)}

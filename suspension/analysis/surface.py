@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from suspension.analysis.factors import is_numeric, resolve_factors, varying
+from suspension.analysis.columns import is_numeric, resolve_factors, varying
 from suspension.analysis.table import AnalysisError, split_usable
 
 _LEVERAGE_ONE = 1.0 - 1e-10

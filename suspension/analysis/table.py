@@ -28,7 +28,7 @@ from typing import Any, Iterable, TypeVar
 
 import pandas as pd
 
-from suspension.errors import SuspensionError
+from suspension.core.errors import SuspensionError
 
 T = TypeVar("T", pd.DataFrame, pd.Series)
 

@@ -1,6 +1,6 @@
 """Tolerance studies: the scatter of each response, the chance of breaking a limit, and its drivers.
 
-A study with an ``uncertainty:`` block (:mod:`suspension.study.uncertainty`)
+A study with an ``uncertainty:`` block (:mod:`suspension.study.design.uncertainty`)
 has per design point a nominal row (``sample`` -1) and ``samples`` drawn rows
 (``sample`` 0..n-1), draw k the same deviates at every point (common random
 numbers). Three questions:
@@ -31,11 +31,11 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from suspension.analysis.replicates import CONFIDENCE, t_interval, welch_half_width
+from suspension.analysis.replicate_stats import CONFIDENCE, t_interval, welch_half_width
 from suspension.analysis.table import OK, AnalysisError, require, stamp
 
 if TYPE_CHECKING:
-    from suspension.study.uncertainty import Limit
+    from suspension.study.design.uncertainty import Limit
 
 SAMPLE = "sample"
 GROUP = ("point", "suspension")
@@ -46,7 +46,7 @@ PERCENTILES = (5, 50, 95)
 
 def limits_of(spec: Mapping[str, str] | Iterable[Limit] | None) -> list[Limit]:
     """Limits from ``{response: "<= X"}`` (a study's ``uncertainty.limits``) or a list of Limit objects."""
-    from suspension.study.uncertainty import Limit, parse_limit
+    from suspension.study.design.uncertainty import Limit, parse_limit
 
     if spec is None:
         return []

@@ -1,7 +1,7 @@
 """Figures of a tolerance study: ECDFs with the limits, and the inputs' contributions to the spread.
 
 Built on :class:`matplotlib.figure.Figure` like :mod:`.plots` (no pyplot
-state); labels and units from :mod:`suspension.names`.
+state); labels and units from :mod:`suspension.core.names`.
 """
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis.table import OK
 from suspension.analysis.uncertainty import SAMPLE
 

@@ -11,7 +11,7 @@ import itertools
 import pandas as pd
 
 from suspension.analysis.effects import by_keys, group_name, split_groups, factor_levels
-from suspension.analysis.factors import resolve_factors
+from suspension.analysis.columns import resolve_factors
 from suspension.analysis.table import split_usable, stamp
 
 

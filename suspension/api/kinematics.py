@@ -70,7 +70,7 @@ def describe(name: str | Path, kind: str = "suspension") -> "pd.DataFrame":
     """
     import pandas as pd
 
-    from suspension.errors import UsageError
+    from suspension.core.errors import UsageError
 
     readers = {"suspension": _suspension_keys, "scenario": _scenario_keys, "tire": _tire_keys}
     if kind not in readers:
@@ -96,7 +96,7 @@ def _scenario_keys(name: str) -> tuple[str, list[tuple]]:
     sc = load_scenario(name)
     rows = [(key, fld.unit or "-", fld.range_text(), sc.params[key], "file" if key in sc.lines else "default")
             for key, fld in SCENARIO_SCHEMA.items() if key in sc.params]
-    # The road's keys are checked by the road's own schema (suspension.road), per road kind.
+    # The road's keys are checked by the road's own schema (suspension.road.profile), per road kind.
     rows += [(key, _unit(key), "-", v, "file" if key in sc.lines else "default")
              for key, v in sc.params.items() if key.startswith("road.")]
     return f"{sc.name} ({sc.kind}) from {sc.file}", rows
@@ -123,7 +123,7 @@ def _unit(key: str) -> str:
 
 
 def _step(step_mm: float) -> None:
-    from suspension.errors import UsageError
+    from suspension.core.errors import UsageError
 
     if not step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {step_mm:g}")
@@ -153,7 +153,7 @@ def curves(*templates: str | Path | Template, step_mm: float = 1.0) -> "pd.DataF
     """
     import pandas as pd
 
-    from suspension.kinetostatic_table import curve_frame
+    from suspension.api.curve_table import curve_frame
 
     _step(step_mm)
     loaded = [t if isinstance(t, Template) else load_template(t) for t in templates]
@@ -215,7 +215,7 @@ def check(template: str | Path | Template, *, load_factor: float = 1.0, step_mm:
     """
     import pandas as pd
 
-    from suspension.errors import UsageError
+    from suspension.core.errors import UsageError
     from suspension.kinetostatics import check as feasibility, structure
 
     # Bounded: a factor of 1e308 overflows the forces to inf (and the stresses to nan).
@@ -259,7 +259,7 @@ def fit(reference: str | Path = "reference", start: str | Path = "eccentric", *,
     from suspension.config.schema import suggest
     from suspension.config.suspension_schema import SCHEMAS
     from suspension.config.writer import write_template
-    from suspension.errors import InfeasibleError, UsageError
+    from suspension.core.errors import InfeasibleError, UsageError
     from suspension.kinetostatics.fit import fit as run_fit
 
     if out is not None and Path(out).suffix not in (".yaml", ".yml"):

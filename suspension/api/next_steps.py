@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from suspension.api.study_results import Results
+from suspension.study.store.results import Results
 
 #: The paper's two headline quantities (§3): the peak wheel-centre acceleration and height above R0.
 HEADLINE = ("wheel_acc_max_ms2", "wheel_height_above_r0_max_mm")
@@ -22,8 +22,8 @@ def next_steps(study: str, results: Results) -> list[str]:
     """
     import math
 
-    from suspension import names
-    from suspension.analysis.compare import compare as compare_runs
+    from suspension.core import names
+    from suspension.analysis.side_by_side import compare as compare_runs
 
     lines = []
     runs = results.points  # every (point, suspension) row: compare matches the reference's row at each point

@@ -32,14 +32,14 @@ def export_trial(study: str | Path, trial: int, out: str | Path, results: str | 
     >>> s.export_trial("leyni", 0, "trial.yaml")
     Traceback (most recent call last):
     ...
-    suspension.errors.UsageError: leyni: not an optimisation study (it has no optimize: block)
+    suspension.core.errors.UsageError: leyni: not an optimisation study (it has no optimize: block)
     """
-    from suspension.errors import UsageError
-    from suspension.folders import user_folder
-    from suspension.safe_io import check_name
-    from suspension.study import design_check
+    from suspension.core.errors import UsageError
+    from suspension.core.folders import user_folder
+    from suspension.core.safe_io import check_name
+    from suspension.study.design import check as design_check
     from suspension.study.optimize.export import export
-    from suspension.study.store import Store
+    from suspension.study.store.store import Store
 
     spec, _ = design_check.load(str(study))
     if spec.optimize is None:

@@ -53,7 +53,7 @@ class Run:
         import pandas as pd
 
         from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
-        from suspension.study.wheel_columns import COLUMNS, of_spec
+        from suspension.study.store.wheel_columns import COLUMNS, of_spec
 
         values = {k: (math.nan if v is None else float(v)) for k, v in (self.result.get("metrics") or {}).items()}
         if "wheel" not in self.result:  # a kinetostatic solve: once per run, when first asked
@@ -182,7 +182,7 @@ def resolve_specs(templates: tuple[str | Path, ...], scenario: str | Path = "ley
     from suspension.config.runspec import match_reference_of, resolve, split_overrides
     from suspension.config.scenarios import load_scenario
     from suspension.config.templates import load_suspension
-    from suspension.errors import ConfigError, SuspensionError, UsageError
+    from suspension.core.errors import ConfigError, SuspensionError, UsageError
 
     if not templates:
         raise UsageError("simulate: name at least one suspension template")
@@ -283,12 +283,12 @@ def animate(template: str | Path, out: str | Path, scenario: str | Path = "leyni
     >>> s.animate("eccentric", "film.gif", overrides=one_bump) > 10
     True
     """
-    from suspension.errors import UsageError
+    from suspension.core.errors import UsageError
     from suspension.figures.animation import animate_run, writer_for
     from suspension.multibody.integrate import SolverFailure
     from suspension.multibody.simulate import simulate as run_model
 
-    from suspension.out_files import check_target, written
+    from suspension.core.out_files import check_target, written
 
     path = Path(out).expanduser()
     writer_for(str(path))  # a bad suffix or a missing ffmpeg fails before the run

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Iterable, TextIO
 
 from suspension.api.simulation import Run
-from suspension.api.study_results import Results, open_results
+from suspension.study.store.results import Results, open_results
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -60,9 +60,9 @@ def run_study(study: str | Path, workers: int | None = None, executor: str | Non
     """
     import warnings
 
-    from suspension.errors import RunsFailedWarning
-    from suspension.study.failures import failure_lines
-    from suspension.study.runner import run
+    from suspension.core.errors import RunsFailedWarning
+    from suspension.study.run.failures import failure_lines
+    from suspension.study.run.runner import run
 
     summary = run(str(study), executor=executor, workers=workers, scheduler=scheduler, results_dir=results,
                   force=force, retry=retry, stream=progress, oversubscribe=oversubscribe)
@@ -116,9 +116,10 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
     """
     import pandas as pd
 
-    from suspension.folders import user_folder
-    from suspension.study import design_check, plan
-    from suspension.study.store import Store
+    from suspension.core.folders import user_folder
+    from suspension.study.design import check as design_check
+    from suspension.study.run import plan
+    from suspension.study.store.store import Store
 
     spec, points = design_check.load(str(study))
     store = Store(user_folder("results", results) / spec.name)
@@ -143,8 +144,8 @@ def validate(study: str | Path, results: str | Path | None = None) -> Validation
 def _state(root: Path, file: Path) -> str:
     import hashlib
 
-    from suspension.errors import UsageError
-    from suspension.study.store import Store
+    from suspension.core.errors import UsageError
+    from suspension.study.store.store import Store
 
     try:
         store = Store(root)
@@ -173,7 +174,7 @@ def list_studies(results: str | Path | None = None) -> "pd.DataFrame":
     import pandas as pd
 
     from suspension.config.studies import study_files
-    from suspension.folders import user_folder
+    from suspension.core.folders import user_folder
 
     root = user_folder("results", results)
     return pd.DataFrame([{"study": name, "file": str(file), "state": _state(root / name, file)}
@@ -187,8 +188,8 @@ def gc(study: str | Path, results: str | Path | None = None) -> dict[str, Any]:
     >>> s.gc("leyni")["deleted"]
     0
     """
-    from suspension.folders import user_folder
-    from suspension.study.maintenance import gc as collect
+    from suspension.core.folders import user_folder
+    from suspension.api.store_maintenance import gc as collect
 
     return collect(str(study), results_dir=user_folder("results", results))
 
@@ -212,11 +213,11 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     """
     import pandas as pd
 
-    from suspension.errors import UsageError
-    from suspension.folders import user_folder
-    from suspension.out_files import check_target, write_file
-    from suspension.study.store import Store, long_form
-    from suspension.study.worker import DEFAULT_SIMULATE, load_callable
+    from suspension.core.errors import UsageError
+    from suspension.core.folders import user_folder
+    from suspension.core.out_files import check_target, write_file
+    from suspension.study.store.store import Store, long_form
+    from suspension.study.run.worker import DEFAULT_SIMULATE, load_callable
 
     store = Store(user_folder("results", results) / Path(str(study)).stem)
     if not store.stored_ids():
@@ -235,7 +236,7 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
     # A kinetostatic-only study's rows (outputs.multibody: false) are repeated as they ran: no Exudyn run.
     outputs = ((store.manifest() or {}).get("resolved_study") or {}).get("outputs") or {}
     if outputs.get("multibody", True) is False:
-        from suspension.study.kinetostatic_run import simulate as kinetostatic_simulate
+        from suspension.study.run.kinetostatic_run import simulate as kinetostatic_simulate
 
         result = kinetostatic_simulate(spec)
     else:
@@ -251,9 +252,9 @@ def rerun(study: str | Path, run_id: str, out: str | Path | None = None,
 
 
 def existing_results(study: str | Path, results: str | Path | None = None) -> Path:
-    """The results folder of a study (:func:`suspension.results.results_folder`); UsageError without a table."""
-    from suspension.errors import UsageError
-    from suspension.results import results_folder
+    """The results folder of a study (:func:`suspension.study.store.reading.results_folder`); UsageError without a table."""
+    from suspension.core.errors import UsageError
+    from suspension.study.store.reading import results_folder
 
     folder = results_folder(study, results)
     if not (folder / "runs.parquet").is_file():
@@ -265,7 +266,7 @@ def series_source(folder: Path) -> Callable[[Iterable[str]], tuple[dict, dict]]:
     """``run_ids -> (signals, specs)``: stored series, else the runs repeated (``rerun``'s cache)."""
     import pandas as pd
 
-    from suspension.study.series import run_signals, store_of
+    from suspension.study.run.series import run_signals, store_of
 
     ts_path = folder / "timeseries.parquet"
     stored = pd.read_parquet(ts_path) if ts_path.exists() else None
@@ -324,8 +325,8 @@ def compare(study: str | Path, reference: str | None = None, results: str | Path
     """
     import pandas as pd
 
-    from suspension.analysis.compare import compare as compare_runs
-    from suspension.errors import UsageError
+    from suspension.analysis.side_by_side import compare as compare_runs
+    from suspension.core.errors import UsageError
 
     folder = existing_results(study, results)
     cmp = compare_runs(pd.read_parquet(folder / "runs.parquet"), reference=reference)
@@ -358,8 +359,8 @@ def run_nightly(tag: str = "nightly", results: str | Path | None = None, baselin
     >>> [(n.name, n.executed, n.regressed) for n in night.studies]
     [('leyni', 0, False)]
     """
-    from suspension.errors import UsageError
-    from suspension.folders import user_folder
+    from suspension.core.errors import UsageError
+    from suspension.core.folders import user_folder
     from suspension.nightly import night as nights
     from suspension.nightly import summary
 
@@ -384,7 +385,7 @@ def accept_baselines(studies: list[str] | None = None, tag: str = "nightly", res
     >>> s.accept_baselines(["leyni"], executor="serial")[0].startswith("leyni: baseline of 2 rows")
     True
     """
-    from suspension.errors import UsageError
+    from suspension.core.errors import UsageError
     from suspension.nightly import night as nights
 
     if workers is not None and workers < 1:

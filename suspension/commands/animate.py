@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import sys
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 
 HELP = "draw one suspension's multibody run (linkage, tire, road) as a GIF or MP4, slow motion on the bumps"
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 
 HELP = ("joint forces, link stresses and safety factors over the travel, with link masses and inertias "
         "(exit 1 when a safety factor is below the template's structure.safety_factor_min)")
@@ -45,7 +45,7 @@ def run(args) -> int:
     print(f"\nworst safety factor {worst['safety_factor']:.2f} ({worst['link']}, {worst['mode']}, at WT "
           f"{worst['at_wt_mm']:.0f} mm): {verdict} the required > {need:g}")
     if args.out:
-        from suspension.out_files import write_file
+        from suspension.core.out_files import write_file
 
         write_file(args.out, link_table.to_csv(index=False, float_format="%.9g").encode())
     return 0 if verdict == "meets" else 1

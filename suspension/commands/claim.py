@@ -8,9 +8,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from suspension.errors import UsageError
-from suspension.out_files import check_target, write_file
-from suspension.safe_io import check_name
+from suspension.core.errors import UsageError
+from suspension.core.out_files import check_target, write_file
+from suspension.core.safe_io import check_name
 
 #: The page that holds the block, relative to a clone's root (where `suspension claim` is run).
 PAGE = "docs/explanations/paper-claim.md"
@@ -47,7 +47,7 @@ def _readme(path: Path) -> str:
 
 def run(args) -> int:
     from suspension.analysis.claim import FACTORS, MARKER, claim_table, current_block, markdown_block, replace_block
-    from suspension.results import read_results, results_folder
+    from suspension.study.store.reading import read_results, results_folder
 
     folder = results_folder(check_name(args.name, "claim: NAME"), args.results)
     if not (folder / "runs.parquet").is_file():

@@ -22,7 +22,7 @@ def print_comparison(cmp, points=None, stream=None) -> None:
     """The CLI form: an overview when there are many points, then a table and a sentence per point."""
     import pandas as pd
 
-    from suspension.analysis.compare import conditions_text, default_points, delta_overview, describe_point, point_table
+    from suspension.analysis.side_by_side import conditions_text, default_points, delta_overview, describe_point, point_table
 
     stream = stream or sys.stdout
     chosen = list(points) if points else default_points(cmp, 4)
@@ -45,7 +45,7 @@ def print_comparison(cmp, points=None, stream=None) -> None:
 
 def run(args) -> int:
     from suspension.api.studies import compare
-    from suspension.errors import UsageError
+    from suspension.core.errors import UsageError
 
     cmp = compare(args.name, args.reference, args.results)
     bad = [p for p in args.point or [] if p not in set(cmp["point"])]
@@ -54,7 +54,7 @@ def run(args) -> int:
                          f"(0 to {int(cmp['point'].max())})")
     print_comparison(cmp, args.point)
     if args.out:
-        from suspension.out_files import write_file
+        from suspension.core.out_files import write_file
 
         out = write_file(args.out, cmp.to_csv(index=False, float_format="%.10g").encode())
         print(f"wrote {out}", file=sys.stderr)

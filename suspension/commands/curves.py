@@ -4,7 +4,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 
 HELP = ("kinetostatic curves (positions, lever ratio, wheel load, wheel rate) of suspension templates, "
         "and their wheel-referenced rate, damping, frequencies and unsprung mass at sag")
@@ -22,8 +22,8 @@ def run(args) -> int:
     import pandas as pd
 
     from suspension.config.templates import load_suspension
-    from suspension.kinetostatic_table import curve_frame, drive_line, summary, wheel_line, wheel_numbers
-    from suspension.kinetostatics.compare import wheel_load_error
+    from suspension.api.curve_table import curve_frame, drive_line, summary, wheel_line, wheel_numbers
+    from suspension.kinetostatics.curve_error import wheel_load_error
 
     if not args.step_mm > 0:
         raise UsageError(f"--step-mm: must be > 0, got {args.step_mm:g}")
@@ -59,7 +59,7 @@ def run(args) -> int:
         lines.append(f"{t.name} vs {templates[0].name}: max wheel-load error {100 * err['max_rel']:.2f} % "
                      f"at WT {err['at_wt_mm']:.0f} mm, RMS {100 * err['rms_rel']:.2f} %")
     if args.out:
-        from suspension.out_files import write_file
+        from suspension.core.out_files import write_file
 
         if args.out.endswith(".csv"):
             write_file(args.out, table.to_csv(index=False, float_format="%.17g").encode())
@@ -71,7 +71,7 @@ def run(args) -> int:
     if args.plot:
         from suspension.figures.kinetostatics import curves_figure
 
-        from suspension.kinetostatic_table import chain_at_sag, drive_curves_of
+        from suspension.api.curve_table import chain_at_sag, drive_curves_of
 
         curves_figure(templates, sols, args.plot, drives=[drive_curves_of(t, s) for t, s in zip(templates, sols)],
                       chains=[chain_at_sag(t) for t in templates])

@@ -34,8 +34,8 @@ def _text(value) -> str:
 
 def _wheel(t) -> None:
     """The wheel-referenced numbers at the kinetostatic sag (damper.match against the shipped reference)."""
-    from suspension.kinetostatic_table import WHEEL_UNITS, wheel_numbers
-    from suspension.errors import InfeasibleError
+    from suspension.api.curve_table import WHEEL_UNITS, wheel_numbers
+    from suspension.core.errors import InfeasibleError
 
     print("\nat the kinetostatic sag (damper.match against the shipped reference):")
     try:

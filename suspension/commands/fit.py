@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 
 #: The fit's objectives and default bounds, as kinetostatics.fit defines them (a test holds them
 #: equal): written here so that building the CLI's help does not import numpy and scipy.

@@ -12,8 +12,8 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from suspension.folders import user_folder
-    from suspension.study.maintenance import check, gc
+    from suspension.core.folders import user_folder
+    from suspension.api.store_maintenance import check, gc
 
     if args.check:
         problems = check(args.name, results_dir=user_folder("results", args.results))

@@ -11,8 +11,8 @@ import sys
 import traceback
 from pathlib import Path
 
-from suspension.errors import UsageError
-from suspension.out_files import write_figure
+from suspension.core.errors import UsageError
+from suspension.core.out_files import write_figure
 
 HELP = "reproduce one row of a study's results (NAME RUN_ID), writing its metrics, time series and figures"
 
@@ -56,7 +56,7 @@ def run(args) -> int:
 def _plot(signals: dict, path: Path, title: str) -> None:
     from matplotlib.figure import Figure
 
-    from suspension import names
+    from suspension.core import names
 
     keys = [k for k in signals if k != "t_s"]
     fig = Figure(figsize=(8, 1.9 * len(keys) + 0.4))

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import sys
 
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 
 HELP = "run a study (a path or a name under studies/): only the runs not yet stored, in parallel"
 
@@ -41,7 +41,7 @@ def run(args) -> int:
 
     from suspension.api.next_steps import next_steps
     from suspension.api.studies import run_study
-    from suspension.errors import RunsFailedWarning
+    from suspension.core.errors import RunsFailedWarning
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RunsFailedWarning)  # printed below as lines, not as a warning

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from typing import TYPE_CHECKING
 
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -16,7 +16,7 @@ HELP = "run suspension templates in a scenario (default leyni) and print the met
 
 def shipped_scenarios() -> list[str]:
     """The scenario templates shipped with the package, by name (read from the folder, not parsed)."""
-    from suspension.folders import shipped
+    from suspension.core.folders import shipped
 
     return sorted(p.stem for p in shipped("templates", "scenarios").glob("*.yaml"))
 
@@ -55,7 +55,7 @@ def run(args) -> int:
         _print_comparison(table)
     elif not static:
         # One run: a metric per line, named for people (the CSV keeps the column names).
-        from suspension import names
+        from suspension.core import names
 
         for col in table.columns[1:]:
             value = table[col].iloc[0]
@@ -66,7 +66,7 @@ def run(args) -> int:
                                "display.float_format", "{:.4g}".format):
             print(table.to_string(index=False))
     if args.out:
-        from suspension.out_files import write_file
+        from suspension.core.out_files import write_file
 
         folder = Path(args.out).expanduser()
         write_file(folder / "metrics.csv", table.to_csv(index=False, float_format="%.10g").encode())
@@ -84,7 +84,7 @@ def run(args) -> int:
 
 def _print_comparison(table: "pd.DataFrame") -> None:
     """Two or more suspensions: the metrics side by side with Δ %, as ``suspension compare`` prints them."""
-    from suspension.analysis.compare import compare
+    from suspension.analysis.side_by_side import compare
     from suspension.commands.compare import print_comparison
 
     runs = table.assign(point=0, run_id=table["suspension"], status="ok")

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from suspension.errors import ConfigError, Problem
+from suspension.core.errors import ConfigError, Problem
 from suspension.config.templates import find
 from suspension.config.yamlio import read_text
 

@@ -6,7 +6,7 @@ when a run is resolved, so a bad one would otherwise turn every row into a
 """
 from __future__ import annotations
 
-from suspension.errors import ConfigError, Problem
+from suspension.core.errors import ConfigError, Problem
 from suspension.config.damper_curve import load_damper_curve
 from suspension.config.scenarios import load_tire
 

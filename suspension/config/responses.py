@@ -14,7 +14,7 @@ from suspension.config.schema import suggest
 from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from suspension.kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
 
-#: Responses the study driver computes beside the metrics (suspension.study.kin_error,
+#: Responses the study driver computes beside the metrics (suspension.study.store.kin_error,
 #: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``, then the chain drive's);
 #: ``runs.parquet`` has them after the metric columns.
 RESULT_COLUMNS = ("kin_max_error_pct", *WHEEL_COLUMNS, *DRIVE_COLUMNS)
@@ -23,7 +23,7 @@ KINETOSTATIC_COLUMNS = ("safety_factor_worst", "sag_travel_pct")
 
 
 def known_responses() -> list[str]:
-    from suspension.metrics import METRIC_NAMES
+    from suspension.signals.metrics import METRIC_NAMES
 
     return [*METRIC_NAMES, *RESULT_COLUMNS, *KINETOSTATIC_COLUMNS]
 

@@ -17,7 +17,7 @@ from suspension.config.templates import Template
 from suspension.config.schema import raise_if, suggest
 from suspension.config.solver import solver_settings
 from suspension.config.yamlio import parse_value as yaml_value
-from suspension.errors import ConfigError, Problem, UsageError
+from suspension.core.errors import ConfigError, Problem, UsageError
 from suspension.kinetostatics import statics
 
 

@@ -3,7 +3,7 @@
 A scenario says what the bench does (``leyni``: frame lowered to the static
 load then held and moved over a road; ``quarter_vehicle``: the same with the
 frame free vertically; ``static_sweep``: equilibrium at a list of axle loads).
-The road section is checked by ``suspension.road`` (pure numpy),
+The road section is checked by ``suspension.road.profile`` (pure numpy),
 whose problems are reported here with the scenario's file and line.
 """
 from __future__ import annotations
@@ -11,9 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-from suspension.errors import ConfigError, Problem
-from suspension.road import bump_windows_m, course_length_m, road_section
-from suspension.value_keys import value_key
+from suspension.core.errors import ConfigError, Problem
+from suspension.road.profile import bump_windows_m, course_length_m, road_section
+from suspension.core.value_keys import value_key
 from suspension.config.schema import Field, raise_if, validate
 from suspension.config.templates import apply_overrides, find
 from suspension.config.yamlio import flatten, load_yaml

@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from suspension.errors import ConfigError, Problem
+from suspension.core.errors import ConfigError, Problem
 
 _TYPE_NAMES = {float: "a number", int: "an integer", str: "a string", bool: "true or false", list: "a list"}
 #: Bounds by meaning for a key without a stated upper bound, by its unit: no part of a motorcycle,

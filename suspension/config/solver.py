@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-from suspension.errors import Problem
+from suspension.core.errors import Problem
 from suspension.config.schema import Field, raise_if, suggest, validate
 
 SOLVER_SCHEMA = {

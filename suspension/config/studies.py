@@ -11,7 +11,7 @@ A factor key addresses a value the way ``simulate --set`` does:
 ``<suspension>.<template key>`` (that suspension only), ``scenario.<key>``
 (every run) or ``solver.<key>``. This module checks the file's shape and what
 every factor and override addresses; the design itself (levels, ranges,
-expansion) is checked by :mod:`suspension.study.design_check`, which adds its problems
+expansion) is checked by :mod:`suspension.study.design.check`, which adds its problems
 to :attr:`Study.problems` so the user still sees them all at once.
 """
 from __future__ import annotations
@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from suspension.errors import ConfigError, Problem
+from suspension.core.errors import ConfigError, Problem
 from suspension.config.responses import check_responses
 from suspension.config.schema import Field, suggest, validate
 from suspension.config.study_files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
@@ -87,7 +87,7 @@ class Study:
     solver: dict[str, Any] = field(default_factory=dict)
     design: dict | None = None
     optimize: dict | None = None
-    uncertainty: dict | None = None  # its schema: suspension.study.uncertainty (design_check.load)
+    uncertainty: dict | None = None  # its schema: suspension.study.design.uncertainty (design_check.load)
     outputs: dict = field(default_factory=lambda: {"timeseries": False})
     execution: dict = field(default_factory=dict)
     tags: list[str] = field(default_factory=list)
@@ -202,8 +202,8 @@ def parse_study(name_or_path: str) -> Study:
     study.responses = check_responses(study, doc.get("responses"))
     parse_analysis(study, doc.get("analysis"))
     _design(study, doc.get("design"))
-    study.optimize = doc.get("optimize")  # its schema: suspension.study.optimize.schema (design_check.load)
-    study.uncertainty = doc.get("uncertainty")  # its schema: suspension.study.uncertainty (design_check.load)
+    study.optimize = doc.get("optimize")  # its schema: suspension.study.design.optimize_schema (design_check.load)
+    study.uncertainty = doc.get("uncertainty")  # its schema: suspension.study.design.uncertainty (design_check.load)
     return study
 
 

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from suspension import folders
-from suspension.errors import UsageError
+from suspension.core import folders
+from suspension.core.errors import UsageError
 from suspension.config.schema import suggest
 from suspension.config.templates import is_file
 

@@ -25,7 +25,7 @@ def parse_nightly(study: Any, value: object) -> None:
     if not isinstance(value, dict):
         study.problem("must be a mapping with tolerances and default", "nightly")
         return
-    from suspension.metrics import METRIC_NAMES
+    from suspension.signals.metrics import METRIC_NAMES
     from suspension.config.tolerances import gate
 
     for key in value:

@@ -1,7 +1,7 @@
 """Finding, loading and validating templates (suspensions, scenarios, tires, curves).
 
 A template is referred to by name (its file stem among the shipped
-``templates/<kind>/``, package data: see :mod:`suspension.folders`) or by
+``templates/<kind>/``, package data: see :mod:`suspension.core.folders`) or by
 path. A template copied anywhere still works: the names it uses (``extends``,
 curves, tires) always resolve to the shipped files first, then beside the file.
 """
@@ -11,8 +11,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from suspension import folders
-from suspension.errors import ConfigError, Problem
+from suspension.core import folders
+from suspension.core.errors import ConfigError, Problem
 from suspension.config.schema import raise_if, suggest, validate
 from suspension.config.suspension_schema import SCHEMAS, cross_checks
 from suspension.config.yamlio import flatten, load_yaml

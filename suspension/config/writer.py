@@ -70,6 +70,6 @@ def template_yaml(params: dict, sources: dict, *, header: str = "", default_sour
 
 def write_template(path: str | Path, params: dict, sources: dict, *, header: str = "") -> Path:
     """Write :func:`template_yaml` to ``path`` (parents created); returns the path."""
-    from suspension.out_files import write_file
+    from suspension.core.out_files import write_file
 
     return write_file(path, template_yaml(params, sources, header=header).encode("utf-8"))

@@ -26,7 +26,7 @@ from typing import Any
 
 import yaml
 
-from suspension.errors import ConfigError, Problem
+from suspension.core.errors import ConfigError, Problem
 
 _PLAIN_TAGS = {
     "tag:yaml.org,2002:str",

@@ -21,9 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from suspension import kinetostatics
-from suspension.errors import UsageError
-from suspension.names import label
-from suspension.road import build_road, bump_windows_m, road_section
+from suspension.core.errors import UsageError
+from suspension.core.names import label
+from suspension.road.profile import build_road, bump_windows_m, road_section
 from suspension.figures.mechanism import LinkageArtist, frame_points, points_at
 
 #: Playback rate of the film [frames per second of film].

@@ -4,7 +4,7 @@ Reference lines as in the paper: the road under the axle lifted by R0, the
 unloaded tire radius R0 above the flat road (where the axle would be without tire
 deflection) and R0 above the bump tops; the static axle height sits below R0
 by the tire deflection. Bump passages (the wheel centre over each bump) are
-shaded. Each suspension keeps its colour of :func:`suspension.names.colour`.
+shaded. Each suspension keeps its colour of :func:`suspension.core.names.colour`.
 
 Built on :class:`matplotlib.figure.Figure` (no pyplot state), so reports can be
 drawn from several threads or processes.
@@ -16,9 +16,9 @@ from typing import Callable
 import numpy as np
 from matplotlib.figure import Figure
 
-from suspension import names
-from suspension.road import bump_windows_m, build_road, road_section
-from suspension.out_files import write_figure
+from suspension.core import names
+from suspension.road.profile import bump_windows_m, build_road, road_section
+from suspension.core.out_files import write_figure
 
 
 def _road(scenario: dict) -> tuple[dict, list, Callable[[np.ndarray], np.ndarray] | None]:

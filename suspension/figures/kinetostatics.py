@@ -2,13 +2,13 @@
 from __future__ import annotations
 
 import matplotlib
-from suspension.out_files import write_figure
+from suspension.core.out_files import write_figure
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from suspension import names  # noqa: E402
+from suspension.core import names  # noqa: E402
 from suspension.figures.mechanism import LINKS  # noqa: E402
 
 

@@ -10,14 +10,14 @@ from __future__ import annotations
 from typing import Any
 
 import matplotlib
-from suspension.out_files import write_figure
+from suspension.core.out_files import write_figure
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from suspension import kinetostatics  # noqa: E402
-from suspension.names import label  # noqa: E402
+from suspension.core.names import label  # noqa: E402
 
 #: Links of each mechanism as pairs of point names, and what each link is. The
 #: eccentric's damper: the lower body C-H carries D, the upper body slides in

@@ -10,8 +10,8 @@ from typing import TypedDict, cast
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension.errors import InfeasibleError
-from suspension.value_keys import Memo
+from suspension.core.errors import InfeasibleError
+from suspension.core.value_keys import Memo
 from suspension.kinetostatics import eccentric, reference, statics
 from suspension.kinetostatics.feasibility import Feasibility, assess
 from suspension.kinetostatics.shock_force import HingeLaw, shock_law

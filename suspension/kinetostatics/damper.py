@@ -30,7 +30,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension.errors import InfeasibleError
+from suspension.core.errors import InfeasibleError
 
 MATCH_CHOICES = ("none", "wheel")
 

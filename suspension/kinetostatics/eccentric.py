@@ -30,8 +30,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension.errors import InfeasibleError
-from suspension.value_keys import negative_zero
+from suspension.core.errors import InfeasibleError
+from suspension.core.value_keys import negative_zero
 from suspension.kinetostatics.eccentric_loop import Loop, newton
 from suspension.kinetostatics.eccentric_scan import branch_roots
 from suspension.kinetostatics.swingarm import axle_mm, cross, norm, rotate_with_arm

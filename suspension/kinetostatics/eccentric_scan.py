@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from suspension.errors import InfeasibleError
+from suspension.core.errors import InfeasibleError
 from suspension.kinetostatics.eccentric_loop import GRID, SCAN_POINTS, STEP_RAD, Loop
 
 MAX_JUMP_RAD = np.deg2rad(20.0)

@@ -14,7 +14,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from suspension.errors import InfeasibleError
+from suspension.core.errors import InfeasibleError
 
 
 @dataclass(frozen=True)

@@ -30,9 +30,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq, differential_evolution, minimize
 
-from suspension.errors import InfeasibleError, UsageError
+from suspension.core.errors import InfeasibleError, UsageError
 from suspension.kinetostatics import check, solve
-from suspension.kinetostatics.compare import wheel_load_error
+from suspension.kinetostatics.curve_error import wheel_load_error
 from suspension.kinetostatics.loop_margin import transmission_margin_deg
 
 DEFAULT_VARY = ("geometry.CH_mm", "geometry.DH_mm", "geometry.DE_mm", "geometry.EF_mm", "geometry.FG_mm",

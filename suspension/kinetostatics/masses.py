@@ -23,7 +23,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from suspension.value_keys import Memo
+from suspension.core.value_keys import Memo
 from suspension.kinetostatics import positions
 
 #: Link tables remembered per process (:func:`link_properties`).

@@ -20,7 +20,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 import exudyn as exu
 
-from suspension.road import bump_windows_m, road_section
+from suspension.road.profile import bump_windows_m, road_section
 
 
 class SolverFailure(RuntimeError):

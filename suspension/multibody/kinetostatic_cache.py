@@ -22,7 +22,7 @@ from suspension import kinetostatics
 from suspension.kinetostatics.feasibility import Feasibility
 from suspension.kinetostatics import masses
 from suspension.kinetostatics.masses import link_properties as _link_properties
-from suspension.value_keys import value_key
+from suspension.core.value_keys import value_key
 
 #: Geometries kept per process (each entry is a few kB).
 MAX_GEOMETRIES = 256

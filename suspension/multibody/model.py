@@ -22,11 +22,11 @@ import exudyn as exu
 import exudyn.itemInterface as eii
 
 from suspension.config.runspec import RunSpec
-from suspension.errors import ConfigError
+from suspension.core.errors import ConfigError
 from suspension.multibody import kinetostatic_cache
 from suspension.multibody.bodies import Planar
 from suspension.multibody.linkages import BUILDERS
-from suspension.road import build_road, road_section
+from suspension.road.profile import build_road, road_section
 from suspension.multibody.shock import add_shock, shock_coefficients
 from suspension.multibody.tire import TireForce
 

@@ -13,9 +13,9 @@ import exudyn as exu
 
 from suspension import kinetostatics
 from suspension.config.runspec import RunSpec
-from suspension.errors import InfeasibleError
+from suspension.core.errors import InfeasibleError
 from suspension.kinetostatics import shock_law
-from suspension.metrics import compute_metrics
+from suspension.signals.metrics import compute_metrics
 from suspension.multibody import kinetostatic_cache
 from suspension.multibody.extremes import Dense, refine
 from suspension.multibody.integrate import SolverFailure, event_spans_s, quiet, run_segments, segments, settings, unique_history

@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from suspension.analysis.factors import factor_columns
-from suspension.folders import user_folder
-from suspension.errors import UsageError
-from suspension.metrics import METRIC_NAMES
+from suspension.analysis.columns import factor_columns
+from suspension.core.folders import user_folder
+from suspension.core.errors import UsageError
+from suspension.signals.metrics import METRIC_NAMES
 
 def metric_columns(df: pd.DataFrame) -> list[str]:
     return [m for m in METRIC_NAMES if m in df.columns]
@@ -59,7 +59,7 @@ def effect_accuracies(df: pd.DataFrame) -> dict[str, float]:
     value, not of an effect (a difference of means, often far smaller than
     the values it is a difference of). Metrics with no known accuracy are left out.
     """
-    from suspension import names
+    from suspension.core import names
 
     ok = df[df["status"] == "ok"]
     out = {}
@@ -75,11 +75,11 @@ def accept(name: str, table: pd.DataFrame, manifest: dict, root: Path | None = N
     """Record the current table and its effects as the baseline of study ``name``.
 
     Written only inside ``<root>/<name>/`` (a valid study name, see
-    :func:`suspension.safe_io.check_name`), never through a symlink, each file
+    :func:`suspension.core.safe_io.check_name`), never through a symlink, each file
     from an exclusive temporary; the three are published one after another
     once all are written, so a failure while writing leaves the old baseline.
     """
-    from suspension.safe_io import SafeDir, check_name
+    from suspension.core.safe_io import SafeDir, check_name
 
     folder = SafeDir(user_folder("baselines", root) / check_name(name))
     cols = [*factor_columns(table), "status", *metric_columns(table)]

@@ -10,12 +10,12 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from suspension.errors import SuspensionError, UsageError
+from suspension.core.errors import SuspensionError, UsageError
 from suspension.nightly import baseline
-from suspension.nightly.compare import Finding, compare_rankings, compare_tables
+from suspension.nightly.regression import Finding, compare_rankings, compare_tables
 from suspension.config.tolerances import gate
-from suspension.study import code_version
-from suspension.study.failures import failure_lines
+from suspension.study.store import code_version
+from suspension.study.run.failures import failure_lines
 
 
 @dataclass
@@ -43,9 +43,9 @@ def tagged_studies(tag: str, only: list[str] | None = None) -> list[Path]:
     and each must carry ``tag``: a baseline is recorded only for a study the
     nightly gate runs (UsageError otherwise).
     """
-    from suspension import folders
+    from suspension.core import folders
     from suspension.config.studies import find_study, parse_study, study_files
-    from suspension.safe_io import check_name
+    from suspension.core.safe_io import check_name
 
     if only:
         found = []
@@ -74,8 +74,9 @@ def run_study(path: Path, *, results_dir, executor, workers, scheduler, _simulat
 
     ``_simulate`` is the runner's test hook (see ``runner.run``); None = the model.
     """
-    from suspension.results import read_results
-    from suspension.study import design_check, runner
+    from suspension.study.store.reading import read_results
+    from suspension.study.design import check as design_check
+    from suspension.study.run import runner
 
     study, points = design_check.load(str(path))
     quiet = io.StringIO()  # per-run progress would drown the night's summary

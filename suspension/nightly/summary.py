@@ -6,7 +6,7 @@ import html
 import math
 from pathlib import Path
 
-from suspension.safe_io import SafeDir
+from suspension.core.safe_io import SafeDir
 from suspension.nightly.night import StudyNight
 
 

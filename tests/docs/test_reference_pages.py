@@ -38,7 +38,7 @@ def test_the_key_page_lists_every_key_describe_knows(keys_page, name, kind):
 def test_the_key_page_lists_every_study_section_solver_key_and_design_method(keys_page):
     from suspension.config.solver import SOLVER_SCHEMA
     from suspension.config.studies import DESIGN_KEYS, EXECUTION_SCHEMA, TOP_KEYS
-    from suspension.study.design import METHODS
+    from suspension.study.design.points import METHODS
 
     assert all(f"`{k}`" in keys_page for k in TOP_KEYS)
     assert all(f"`design.{k}`" in keys_page for k in DESIGN_KEYS)
@@ -74,8 +74,8 @@ def test_the_cli_page_lists_every_command_and_option():
 
 
 def test_the_metric_page_lists_every_result_column_with_its_direction():
-    from suspension.metrics import METRIC_NAMES
-    from suspension.names import RESULTS
+    from suspension.signals.metrics import METRIC_NAMES
+    from suspension.core.names import RESULTS
 
     page = generated.expand("<!-- generated: metrics-results -->")
     assert all(f"`{m}`" in page for m in METRIC_NAMES), "every metric the model computes has a row"

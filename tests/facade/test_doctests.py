@@ -15,7 +15,7 @@ import io
 import pytest
 
 MODULES = ("suspension.api.simulation", "suspension.api.kinematics", "suspension.api.studies",
-           "suspension.api.optimisation", "suspension.api.study_results", "suspension.results",
+           "suspension.api.optimisation", "suspension.study.store.results", "suspension.study.store.reading",
            "suspension.config.runspec")
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 

@@ -8,7 +8,7 @@ import pytest
 
 from suspension import load_results
 from suspension.analysis import replicate_summary
-from suspension.study import runner
+from suspension.study.run import runner
 
 STUDY = """\
 suspensions: [reference, eccentric]

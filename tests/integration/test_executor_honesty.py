@@ -11,8 +11,10 @@ import pytest
 import test_runner_support as fake
 
 from suspension import load_results
-from suspension.study import executors, runner, worker
-from suspension.study.pool import ProcessPool
+from suspension.study.run import executors
+from suspension.study.run import runner
+from suspension.study.run import worker
+from suspension.study.run.pool import ProcessPool
 
 REPO = Path(__file__).resolve().parents[2]
 #: Six fast healthy runs and one that hangs; the hang overruns timeout_s.

@@ -7,7 +7,7 @@ import pytest
 import test_runner_support as fake
 
 import suspension as s
-from suspension.study import runner
+from suspension.study.run import runner
 
 GRID = """\
 suspensions: [reference, eccentric]

@@ -20,7 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from independent_swingarm import SwingArm1DOF  # noqa: E402
 from suspension.config.scenarios import load_scenario  # noqa: E402
 from suspension.config.templates import load_suspension  # noqa: E402
-from suspension.road import build_road  # noqa: E402
+from suspension.road.profile import build_road  # noqa: E402
 from suspension.multibody.simulate import simulate  # noqa: E402
 from suspension.config.runspec import resolve  # noqa: E402
 

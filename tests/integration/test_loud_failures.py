@@ -13,7 +13,7 @@ import pytest
 
 import suspension as s
 from suspension.cli import main
-from suspension.folders import shipped
+from suspension.core.folders import shipped
 
 RETRY = "--retry failed,timeout"
 

@@ -5,8 +5,9 @@ import gc
 
 import pytest
 
-from suspension.study import design_check, plan
-from suspension.study.worker import rss_mb
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
+from suspension.study.run.worker import rss_mb
 
 pytestmark = pytest.mark.slow
 

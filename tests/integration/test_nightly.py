@@ -6,7 +6,7 @@ import shutil
 import pytest
 import test_runner_support as fake
 
-from suspension import folders
+from suspension.core import folders
 from suspension.nightly import night as nights
 from suspension.nightly import summary
 
@@ -100,8 +100,8 @@ def test_a_study_that_fails_to_run_is_a_regression_and_others_still_run(house):
 
 
 def test_bad_tolerance_in_a_study_is_reported_with_file_and_line(house):
-    from suspension.errors import ConfigError
-    from suspension.study import design_check
+    from suspension.core.errors import ConfigError
+    from suspension.study.design import check as design_check
 
     bad = house["studies"] / "tiny.yaml"
     bad.write_text(STUDY.format(template=house["template"], nightly="nightly: {tolerances: {sag_mm: 0.5N}}"))

@@ -22,9 +22,14 @@ from suspension import load_results
 from suspension.cli import main
 from suspension.config.templates import load_suspension
 from suspension.config.runspec import resolve
-from suspension.study import code_version, design_check, identity, maintenance, runner, worker
+from suspension.study.store import code_version
+from suspension.study.design import check as design_check
+from suspension.study.store import identity
+from suspension.api import store_maintenance as maintenance
+from suspension.study.run import runner
+from suspension.study.run import worker
 from suspension.study.optimize import loop
-from suspension.study.store import Store
+from suspension.study.store.store import Store
 
 STUDY = """\
 suspensions: {{base: {{template: reference}}, cand: {{template: reference}}}}
@@ -179,7 +184,7 @@ def test_validate_reports_the_trial_budget(tmp_path, capsys):
 
 DRIVER = """\
 import sys
-from suspension.study.runner import run
+from suspension.study.run.runner import run
 try:
     run(sys.argv[1], results_dir=sys.argv[2], _simulate="test_optimize_support:zdt1", executor="process", workers=2)
 except KeyboardInterrupt:

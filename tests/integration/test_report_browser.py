@@ -19,9 +19,9 @@ import pytest
 import test_runner_support as fake
 
 from suspension.analysis.report import write_report
-from suspension.folders import shipped
-from suspension.study import runner
-from suspension.study.series import run_signals, store_of
+from suspension.core.folders import shipped
+from suspension.study.run import runner
+from suspension.study.run.series import run_signals, store_of
 
 BROWSER = next((shutil.which(b) for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)),
                None)

@@ -1,7 +1,7 @@
 """The shipped studies' reports, run with the runner's test simulate (no Exudyn): labels and legends.
 
 Every figure a report draws is recorded as it is saved: each axis label must be
-a display label of :mod:`suspension.names` (never a raw column name), every
+a display label of :mod:`suspension.core.names` (never a raw column name), every
 axes says what it shows, and no legend has more than 10 entries (a legend of
 levels covers the plot; continuous factors get a colour bar instead).
 The same reports feed the headless-browser test (test_report_browser.py).
@@ -16,12 +16,12 @@ import pytest
 import test_runner_support as fake
 from matplotlib.figure import Figure
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis.report import write_report
-from suspension.folders import shipped
-from suspension.metrics import METRIC_NAMES
-from suspension.study import runner
-from suspension.study.series import run_signals, store_of
+from suspension.core.folders import shipped
+from suspension.signals.metrics import METRIC_NAMES
+from suspension.study.run import runner
+from suspension.study.run.series import run_signals, store_of
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from figure_text import texts_outside  # noqa: E402
@@ -115,7 +115,7 @@ def test_axis_labels_come_from_the_display_table_and_legends_stay_short(shipped_
                 for which in ("x", "y"):
                     if ax[which] and ax[which] not in allowed:
                         problems.append(f"{study}/{fname} axes {i}: {which} label {ax[which]!r} "
-                                        "is not from suspension.names")
+                                        "is not from suspension.core.names")
                 if ax["legend"] > 10:
                     problems.append(f"{study}/{fname} axes {i}: legend of {ax['legend']} entries")
     assert not problems, "\n".join(problems)

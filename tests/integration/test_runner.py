@@ -10,9 +10,11 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.cli import main
-from suspension.errors import UsageError
-from suspension.study import code_version, maintenance, runner
-from suspension.study.store import Store
+from suspension.core.errors import UsageError
+from suspension.study.store import code_version
+from suspension.api import store_maintenance as maintenance
+from suspension.study.run import runner
+from suspension.study.store.store import Store
 
 FAULTS = """\
 suspensions: [reference, eccentric]

@@ -9,9 +9,9 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.config.responses import RESULT_COLUMNS
-from suspension.study import runner
-from suspension.study.curve_records import QUANTITIES
-from suspension.study.store import Store
+from suspension.study.run import runner
+from suspension.study.store.curve_records import QUANTITIES
+from suspension.study.store.store import Store
 
 GEOMETRY = """\
 suspensions: [reference, eccentric]

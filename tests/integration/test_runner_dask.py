@@ -14,7 +14,7 @@ import pytest
 import test_runner_support as fake
 
 from suspension import load_results
-from suspension.study import runner
+from suspension.study.run import runner
 
 pytestmark = pytest.mark.slow
 

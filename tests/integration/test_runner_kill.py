@@ -13,8 +13,8 @@ import pytest
 import test_runner_support as fake
 
 from suspension import load_results
-from suspension.study import runner
-from suspension.study.store import Store
+from suspension.study.run import runner
+from suspension.study.store.store import Store
 
 REPO = Path(__file__).resolve().parents[2]
 STUDY = """\
@@ -30,7 +30,7 @@ import signal, sys
 # A terminal's Ctrl-C, whatever started the tests: a shell's background job (`make test &`,
 # nohup) starts its children with SIGINT ignored, and Python then keeps it ignored.
 signal.signal(signal.SIGINT, signal.default_int_handler)
-from suspension.study.runner import run
+from suspension.study.run.runner import run
 try:
     run(sys.argv[1], results_dir=sys.argv[2], _simulate="test_runner_support:simulate")
 except KeyboardInterrupt:

@@ -13,9 +13,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from suspension.errors import UsageError
-from suspension.spectra import WHEEL_HOP_BAND_HZ, peak_hz
-from suspension.study import maintenance, runner
+from suspension.core.errors import UsageError
+from suspension.signals.spectra import WHEEL_HOP_BAND_HZ, peak_hz
+from suspension.api import store_maintenance as maintenance
+from suspension.study.run import runner
 
 TARGET = "test_runner_spectra:simulate"
 STUDY = """\

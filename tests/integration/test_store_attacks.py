@@ -9,9 +9,10 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.cli import main
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 from suspension.nightly import baseline, night
-from suspension.study import maintenance, runner
+from suspension.api import store_maintenance as maintenance
+from suspension.study.run import runner
 
 STUDY = """\
 suspensions: [eccentric]

@@ -11,7 +11,7 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.cli import main
-from suspension.study import runner
+from suspension.study.run import runner
 
 LEVELS = list(range(20, 70))
 STUDY = f"""\
@@ -123,7 +123,7 @@ def test_a_symlinked_table_is_removed_itself_never_read_through_and_rebuilt(tmp_
 
 
 def test_the_reader_refuses_a_symlinked_or_truncated_table_with_one_line(tmp_path, study):
-    from suspension.errors import UsageError
+    from suspension.core.errors import UsageError
 
     table = tmp_path / "res" / "d" / "runs.parquet"
     foreign = tmp_path / "foreign.parquet"

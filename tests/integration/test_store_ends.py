@@ -9,8 +9,9 @@ import pytest
 import test_runner_support as fake
 
 from suspension.cli import main
-from suspension.errors import UsageError
-from suspension.study import index, runner
+from suspension.core.errors import UsageError
+from suspension.study.store import index
+from suspension.study.run import runner
 
 STUDY = """\
 suspensions: [eccentric]
@@ -88,7 +89,7 @@ def test_a_read_only_index_is_named_as_such_never_as_damage(tmp_path, monkeypatc
 
 def test_an_overflow_in_one_geometry_is_that_runs_failed_row_not_the_end_of_the_study(tmp_path, monkeypatch):
     from suspension import load_results
-    from suspension.study import curve_records
+    from suspension.study.store import curve_records
 
     path = tmp_path / "o.yaml"
     path.write_text(STUDY.replace("scenario.speed_kmh: [30, 35, 40, 45]",
@@ -111,7 +112,8 @@ def test_an_overflow_in_one_geometry_is_that_runs_failed_row_not_the_end_of_the_
 
 @pytest.mark.parametrize("fails", ["recv", "send"])
 def test_a_worker_whose_driver_is_gone_ends_quietly(fails, monkeypatch):
-    from suspension.study import pool, worker
+    from suspension.study.run import pool
+    from suspension.study.run import worker
 
     class Gone:  # the pipe to a driver killed by SIGTERM
         sent = 0

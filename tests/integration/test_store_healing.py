@@ -8,8 +8,9 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.cli import main
-from suspension.study import maintenance, runner
-from suspension.study.store import Store
+from suspension.api import store_maintenance as maintenance
+from suspension.study.run import runner
+from suspension.study.store.store import Store
 
 STUDY = """\
 suspensions: [eccentric]

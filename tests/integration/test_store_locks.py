@@ -11,8 +11,10 @@ import test_runner_support as fake
 
 from suspension import load_results
 from suspension.cli import main
-from suspension.errors import UsageError
-from suspension.study import index, runner, store as stores
+from suspension.core.errors import UsageError
+from suspension.study.store import index
+from suspension.study.run import runner
+from suspension.study.store import store as stores
 
 STUDY = """\
 suspensions: [eccentric]
@@ -140,7 +142,7 @@ def test_runs_finished_under_a_lock_that_outlasts_the_run_are_kept_and_stored_by
 
 
 def test_the_waits_the_readme_states():
-    from suspension.study import executors
+    from suspension.study.run import executors
 
     assert index.LOCK_WAIT_S == 30.0 and executors.SCHEDULER_TIMEOUT_S == 10.0
 

@@ -18,7 +18,7 @@ import test_optimize_support as zdt
 import test_runner_support as fake
 
 from suspension.cli import main
-from suspension.study import runner
+from suspension.study.run import runner
 from suspension.study.optimize.export import export
 
 STUDY = """\

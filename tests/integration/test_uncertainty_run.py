@@ -8,8 +8,11 @@ import pytest
 
 from suspension.kinetostatics.structure import worst_safety_factor
 from suspension.config.templates import load_suspension
-from suspension.study import design_check, kinetostatic_run, plan_cache, runner
-from suspension.study.store import Store
+from suspension.study.design import check as design_check
+from suspension.study.run import kinetostatic_run
+from suspension.study.store import plan_cache
+from suspension.study.run import runner
+from suspension.study.store.store import Store
 
 FG = "eccentric.geometry.FG_mm"
 BODY = """\

@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from suspension.analysis.compare import (SAME, compare, default_points, describe_point, point_table,
+from suspension.analysis.side_by_side import (SAME, compare, default_points, describe_point, point_table,
                                          reference_name)
 from suspension.analysis.table import AnalysisError
 from suspension.cli import main

@@ -7,9 +7,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from suspension.study.curve_records import QUANTITIES, curves_records
+from suspension.study.store.curve_records import QUANTITIES, curves_records
 from suspension.analysis.effects import curve_effects, failure_rates, interactions, main_effects
-from suspension.analysis.factors import factor_columns, response_columns
+from suspension.analysis.columns import factor_columns, response_columns
 from suspension.analysis.table import AnalysisError
 
 RATE, SPEED, FG = "eccentric.spring.rate_N_per_mm", "scenario.speed_kmh", "eccentric.geometry.FG_mm"

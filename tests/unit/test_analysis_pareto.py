@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from suspension import names
+from suspension.core import names
 from suspension.analysis.pareto import non_dominated, pareto, senses
 from suspension.analysis.table import AnalysisError
 
@@ -84,7 +84,7 @@ def test_a_list_of_responses_gives_the_exact_front_on_a_random_table():
 
 def test_a_response_without_a_direction_is_refused():
     df = runs([(1, 1)]).assign(sag_mm=30.0)
-    with pytest.raises(AnalysisError, match=r"'sag_mm' has no better direction in suspension/names.py; "
+    with pytest.raises(AnalysisError, match=r"'sag_mm' has no better direction in suspension/core/names.py; "
                                             r"give it explicitly, e.g. \{'sag_mm': 'min'\}"):
         pareto(df, ["wheel_acc_rms_ms2", "sag_mm"])
     with pytest.raises(AnalysisError, match="not one name"):

@@ -7,8 +7,8 @@ import pytest
 from scipy import stats
 
 from suspension.analysis import AnalysisError, replicate_summary
-from suspension.analysis.replicates import t_interval
-from suspension.delta import delta_pct
+from suspension.analysis.replicate_stats import t_interval
+from suspension.core.delta import delta_pct
 
 R = "frame_acc_wk_rms_ms2"
 

@@ -14,12 +14,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from suspension import names
-from suspension.study.curve_records import curves_records
+from suspension.core import names
+from suspension.study.store.curve_records import curves_records
 from suspension.analysis.report import write_report
 from suspension.commands import report as report_command
-from suspension.errors import UsageError
-from suspension.study.design import expand
+from suspension.core.errors import UsageError
+from suspension.study.design.points import expand
 
 RATE, SPEED, FG = "eccentric.spring.rate_N_per_mm", "scenario.speed_kmh", "eccentric.geometry.FG_mm"
 PNG = b"\x89PNG\r\n\x1a\n"

@@ -12,7 +12,7 @@ from SALib.analyze import sobol as salib_sobol
 
 from suspension.analysis.sensitivity import sensitivity
 from suspension.analysis.table import AnalysisError
-from suspension.study.design import METHODS, expand
+from suspension.study.design.points import METHODS, expand
 
 X = ["ishigami.x1", "ishigami.x2", "ishigami.x3"]
 BOUNDS = {n: {"low": -math.pi, "high": math.pi} for n in X}

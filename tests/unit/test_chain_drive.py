@@ -10,7 +10,7 @@ from scipy.spatial import ConvexHull
 from suspension import kinetostatics
 from suspension.cli import main
 from suspension.config.templates import load_suspension
-from suspension.kinetostatic_table import curve_frame, drive_summary
+from suspension.api.curve_table import curve_frame, drive_summary
 from suspension.kinetostatics import chain_drive as cd
 
 ORIGIN = np.zeros(2)
@@ -203,7 +203,7 @@ def test_progression_and_the_study_columns_agree_with_the_curves():
 
 
 def _eccentric_without_chain_text() -> str:
-    from suspension import folders
+    from suspension.core import folders
 
     text = folders.shipped("templates", "suspensions", "eccentric.yaml").read_text()
     lines, out, skip = text.splitlines(), [], False

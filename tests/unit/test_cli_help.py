@@ -44,7 +44,7 @@ def test_the_top_help_lists_every_command_and_the_exit_codes(capsys):
 
 def test_simulate_defaults_to_leyni_and_lists_every_shipped_scenario(capsys):
     from suspension.commands.simulate import shipped_scenarios
-    from suspension.folders import shipped
+    from suspension.core.folders import shipped
 
     text = " ".join(_help(capsys, ["simulate", "--help"]).split())
     names = shipped_scenarios()

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from suspension.study import code_version
+from suspension.study.store import code_version
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,7 @@ import pytest
 from suspension.config.scenarios import load_scenario, load_tire
 from suspension.multibody import tire as tire_module
 from suspension.multibody.tire import TireForce
-from suspension.road import build_road
+from suspension.road.profile import build_road
 
 compiled = tire_module.compiled_tire
 needs_build = pytest.mark.skipif(compiled is None, reason="package built without a C compiler")

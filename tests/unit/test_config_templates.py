@@ -7,10 +7,10 @@ from pathlib import Path
 import pytest
 
 from suspension.cli import main
-from suspension import folders
+from suspension.core import folders
 from suspension.config.templates import load_suspension
 from suspension.config.yamlio import parse_yaml
-from suspension.errors import ConfigError
+from suspension.core.errors import ConfigError
 
 BAD = Path(__file__).parents[1] / "data" / "bad_templates"
 

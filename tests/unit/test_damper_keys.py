@@ -6,10 +6,11 @@ import pytest
 from suspension.cli import main
 from suspension.config.templates import load_suspension
 from suspension.config.scenarios import load_scenario
-from suspension.errors import ConfigError
+from suspension.core.errors import ConfigError
 from suspension.kinetostatics.damper import lever_ratio_at_sag
 from suspension.config.runspec import resolve
-from suspension.study import design_check, plan
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
 
 STUDY = """\
 suspensions: [reference, eccentric]

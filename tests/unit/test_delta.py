@@ -6,8 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-import suspension.delta as delta
-from suspension.delta import delta_pct, delta_table
+import suspension.core.delta as delta
+from suspension.core.delta import delta_pct, delta_table
 
 
 def test_docstring_example_runs():

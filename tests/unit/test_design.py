@@ -1,4 +1,4 @@
-"""Unit tests for suspension.study.design (pure, fast)."""
+"""Unit tests for suspension.study.design.points (pure, fast)."""
 from __future__ import annotations
 
 import math
@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from suspension.study.design import expand, unit_sample
-from suspension.study.factors import factor_levels
-from suspension.study.replicates import replicate, road_seed  # noqa: E402
+from suspension.study.design.points import expand, unit_sample
+from suspension.study.design.factors import factor_levels
+from suspension.study.design.replicates import replicate, road_seed  # noqa: E402
 from suspension.commands.validate import design_table  # noqa: E402
 
 

@@ -22,9 +22,11 @@ import pytest
 
 from suspension import kinetostatics
 from suspension.config.templates import load_suspension
-from suspension.errors import InfeasibleError
+from suspension.core.errors import InfeasibleError
 from suspension.kinetostatics import eccentric, eccentric_loop, eccentric_scan
-from suspension.study import curve_records, design_check, plan
+from suspension.study.store import curve_records
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import frozen_eccentric_scan as frozen  # noqa: E402

@@ -8,7 +8,7 @@ from suspension import kinetostatics
 from suspension.cli import main
 from suspension.config.templates import load_suspension
 from suspension.config.writer import template_yaml, write_template
-from suspension.kinetostatics.compare import wheel_load_error
+from suspension.kinetostatics.curve_error import wheel_load_error
 from suspension.kinetostatics.fit import DEFAULT_VARY, fit, rate_change_wt_mm
 from suspension.kinetostatics.loop_margin import transmission_margin_deg
 

@@ -5,11 +5,12 @@ from pathlib import Path
 
 import pytest
 
-from suspension import folders, load_results
+from suspension import load_results
+from suspension.core import folders
 from suspension.config.studies import find_study, study_files
 from suspension.config.templates import find
-from suspension.results import read_results, results_folder
-from suspension.study.store import Store
+from suspension.study.store.reading import read_results, results_folder
+from suspension.study.store.store import Store
 
 
 def test_shipped_data_is_inside_the_package():

@@ -4,7 +4,7 @@ Every import counts, including those written inside functions: a function-local
 import hides a cycle from Python's loader, not from a reader. Edges run from
 module to module (``from .. import kinetostatics`` is an edge to
 ``suspension.kinetostatics``; ``from . import store`` inside ``suspension.study``
-to ``suspension.study.store``). The root facade ``suspension/__init__.py`` is
+to ``suspension.study.store.store``). The root facade ``suspension/__init__.py`` is
 exempt: it re-exports from every floor by design.
 """
 from __future__ import annotations
@@ -24,12 +24,12 @@ FLOORS = (
     ("suspension.api",),  # the facade's implementation, re-exported lazily by suspension/__init__.py
     ("suspension.nightly",),
     ("suspension.analysis", "suspension.figures"),
-    ("suspension.study", "suspension.results", "suspension.kinetostatic_table"),
+    ("suspension.study", "suspension.study.store.reading", "suspension.api.curve_table"),
     ("suspension.multibody",),
     ("suspension.config",),
-    ("suspension.kinetostatics", "suspension.road", "suspension.road_spec", "suspension.metrics",
-     "suspension.spectra", "suspension.errors", "suspension.folders", "suspension.safe_io", "suspension.out_files", "suspension.names", "suspension.delta",
-     "suspension.value_keys"),
+    ("suspension.kinetostatics", "suspension.road.profile", "suspension.road.spec", "suspension.signals.metrics",
+     "suspension.signals.spectra", "suspension.core.errors", "suspension.core.folders", "suspension.core.safe_io", "suspension.core.out_files", "suspension.core.names", "suspension.core.delta",
+     "suspension.core.value_keys"),
 )
 
 

@@ -10,7 +10,7 @@ import pytest
 
 from suspension.cli import main
 from suspension.config import yamlio
-from suspension.errors import ConfigError
+from suspension.core.errors import ConfigError
 
 
 def _one_line_exit_2(argv, capsys, *expected):
@@ -85,9 +85,9 @@ def test_results_that_is_a_file(tmp_path, capsys):
 
 def _fake_model(monkeypatch):
     """The serial executor runs in this process: a stand-in simulate keeps these tests fast."""
-    monkeypatch.setattr("suspension.study.worker.load_callable",
+    monkeypatch.setattr("suspension.study.run.worker.load_callable",
                         lambda target: lambda spec: {"metrics": {"sag_mm": 1.0}, "static": {}})
-    monkeypatch.setattr("suspension.study.worker_prepass.run", lambda spec: {"reason": None, "curve": None, "wheel": {}})
+    monkeypatch.setattr("suspension.study.run.worker_prepass.run", lambda spec: {"reason": None, "curve": None, "wheel": {}})
 
 
 def test_read_only_results_folder(tmp_path, capsys, monkeypatch):
@@ -115,7 +115,7 @@ def test_disk_full_while_storing_a_run(tmp_path, capsys, monkeypatch, error, say
     def full(self, items):
         raise error
 
-    monkeypatch.setattr("suspension.study.store.Store.write_many", full)
+    monkeypatch.setattr("suspension.study.store.store.Store.write_many", full)
     _one_line_exit_2(["run", "leyni", "--results", str(tmp_path / "results"), "--executor", "serial"], capsys,
                      says)
 
@@ -150,7 +150,7 @@ def test_simulate_set_is_bounded(capsys, setting, text):
 
 
 def test_bounded_roads_in_numbers():
-    from suspension.road import MAX_COURSE_M, course_length_m
+    from suspension.road.profile import MAX_COURSE_M, course_length_m
 
     base = {"kind": "bumps", "height_mm": 30, "ramp_up_mm": 50, "top_mm": 100, "ramp_down_mm": 50,
             "spacing_m": 6, "count": 4, "run_in_m": 10, "run_out_m": 10}

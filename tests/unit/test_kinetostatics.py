@@ -7,7 +7,7 @@ import pytest
 from suspension import kinetostatics
 from suspension.config.templates import load_suspension
 from suspension.kinetostatics import statics
-from suspension.kinetostatics.compare import wheel_load_error
+from suspension.kinetostatics.curve_error import wheel_load_error
 from suspension.kinetostatics.shock_force import shock_law
 
 

@@ -14,8 +14,9 @@ from suspension.config.scenarios import load_scenario
 from suspension.config.studies import DESIGN_KEYS, TOP_KEYS
 from suspension.config.suspension_schema import SCHEMAS
 from suspension.config.templates import load_suspension
-from suspension.errors import SuspensionError
-from suspension.study import design_check, plan
+from suspension.core.errors import SuspensionError
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
 
 # Keys the loaders know, so that generated documents reach past the unknown-key check.
 _KEYS = sorted({*TOP_KEYS, *DESIGN_KEYS, "factors", "template", "set", "eccentric", "reference", "leyni",

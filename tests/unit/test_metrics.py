@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from suspension.metrics import (
+from suspension.signals.metrics import (
     METRIC_NAMES, METRIC_UNITS, compute_metrics, mtvv, rms, vdv, wk_filter, wk_response,
 )
 

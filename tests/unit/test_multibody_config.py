@@ -6,7 +6,7 @@ from suspension.config.damper_curve import load_damper_curve
 from suspension.kinetostatics.shock_force import hinge_coefficients, hinge_eval
 from suspension.config.scenarios import load_scenario
 from suspension.config.templates import load_suspension
-from suspension.errors import ConfigError, UsageError
+from suspension.core.errors import ConfigError, UsageError
 from suspension.config.runspec import apply_set, resolve
 from suspension.config.solver import SOLVER_SCHEMA
 

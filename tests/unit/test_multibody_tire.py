@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from suspension.config.scenarios import load_tire
-from suspension.road import build_road
+from suspension.road.profile import build_road
 from suspension.multibody.tire import TireForce, cam_envelope, cam_height_exact
 
 BUMPS = {"kind": "bumps", "height_mm": 30.0, "ramp_up_mm": 50.0, "top_mm": 100.0, "ramp_down_mm": 50.0,
@@ -74,7 +74,7 @@ def test_single_point_follows_the_road_vertically(tire_p):
 
 def _leyni_road():
     from suspension.config.scenarios import load_scenario
-    from suspension.road import bump_windows_m
+    from suspension.road.profile import bump_windows_m
     road = load_scenario("leyni").road
     return road, build_road(road), bump_windows_m(road)
 

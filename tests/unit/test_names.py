@@ -3,15 +3,15 @@ from __future__ import annotations
 
 import pytest
 
-from suspension import names
+from suspension.core import names
 from suspension.config.responses import RESULT_COLUMNS
-from suspension.metrics import METRIC_NAMES, METRIC_UNITS
-from suspension.study.curve_records import QUANTITIES
+from suspension.signals.metrics import METRIC_NAMES, METRIC_UNITS
+from suspension.study.store.curve_records import QUANTITIES
 
 
 def test_every_metric_result_signal_and_curve_quantity_has_an_entry():
     for col in (*METRIC_NAMES, *RESULT_COLUMNS):
-        assert col in names.RESULTS, f"{col}: no display name (add it to suspension.names.RESULTS)"
+        assert col in names.RESULTS, f"{col}: no display name (add it to suspension.core.names.RESULTS)"
     for sig in ("t_s", "wheel_y_mm", "wheel_ay_ms2", "tire_fz_N", "shock_length_mm", "frame_ay_ms2"):
         assert sig in names.SIGNALS
     for q in ("wt_mm", *QUANTITIES):

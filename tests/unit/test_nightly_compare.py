@@ -6,7 +6,7 @@ import math
 import pandas as pd
 import pytest
 
-from suspension.nightly.compare import compare_rankings, compare_tables
+from suspension.nightly.regression import compare_rankings, compare_tables
 from suspension.config.tolerances import Tolerance, gate, parse
 
 
@@ -83,7 +83,7 @@ def test_ranking_swap_counts_only_beyond_tolerance():
 
 
 def test_summary_digest_names_each_metric_once_with_its_largest_move():
-    from suspension.nightly.compare import Finding
+    from suspension.nightly.regression import Finding
     from suspension.nightly.summary import digest
 
     found = [Finding("metric", "p1", "sag_mm", "10", "11", True, "0.5"),

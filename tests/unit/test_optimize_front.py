@@ -6,9 +6,9 @@ import math
 import numpy as np
 import optuna
 
-from suspension.study.optimize.constraints import delta_pct, violation
+from suspension.study.design.constraints import delta_pct, violation
 from suspension.study.optimize.front import Front
-from suspension.study.optimize.schema import Constraint, Quantity
+from suspension.study.design.optimize_schema import Constraint, Quantity
 
 
 def test_running_front_equals_optunas_best_trials():

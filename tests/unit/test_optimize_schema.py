@@ -4,9 +4,9 @@ from __future__ import annotations
 import pytest
 
 from suspension.cli import main
-from suspension.errors import ConfigError
-from suspension.study import design_check
-from suspension.study.optimize import schema
+from suspension.core.errors import ConfigError
+from suspension.study.design import check as design_check
+from suspension.study.design import optimize_schema as schema
 
 HEAD = "suspensions: [reference, eccentric]\nscenario: leyni\n"
 GOOD = """\

@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from suspension import folders, kinetostatics
+from suspension import kinetostatics
+from suspension.core import folders
 from suspension.config.templates import load_suspension
 from suspension.config.yamlio import load_yaml
 from suspension.kinetostatics import chain_drive

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import threading
 
-from suspension.study.plan_cache import Recorder
+from suspension.study.store.plan_cache import Recorder
 
 
 def test_reads_of_other_threads_are_not_plan_inputs(tmp_path):
@@ -23,7 +23,7 @@ def test_reads_of_other_threads_are_not_plan_inputs(tmp_path):
 def test_kernel_files_are_never_plan_inputs(tmp_path):
     # /proc/PID/statm, read for a memory figure while planning, changes by itself and
     # made the stored plan look stale after a Dask test had run in the same process.
-    from suspension.study.plan_cache import is_input
+    from suspension.study.store.plan_cache import is_input
 
     (tmp_path / "t.yaml").write_text("a: 1\n")
     assert is_input(str(tmp_path / "t.yaml"))

@@ -15,8 +15,12 @@ import pytest
 
 from suspension.config import runspec
 from suspension.config.scenarios import scenario_overrider
-from suspension.errors import ConfigError
-from suspension.study import code_version, design_check, identity, plan, spec_codec
+from suspension.core.errors import ConfigError
+from suspension.study.store import code_version
+from suspension.study.design import check as design_check
+from suspension.study.store import identity
+from suspension.study.run import plan
+from suspension.study.store import codec as spec_codec
 
 # Geometry, the reference's spring (which damper.match: wheel reads), speed, road, a tire
 # override (which changes the kit) and the solver: every part of a kit's key varies.
@@ -135,7 +139,7 @@ def _without_chain(text: str) -> str:
 
 def test_chain_keys_absent_keep_run_ids(tmp_path, fixed_versions):
     """The chain keys are optional without defaults: a template without them has the spec, and ids, of before."""
-    from suspension import folders
+    from suspension.core import folders
 
     study = STUDY
     for name in ("reference", "eccentric"):

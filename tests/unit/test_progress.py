@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import io
 
-from suspension.study import progress as progress_module
-from suspension.study.progress import Progress
+from suspension.study.run import progress as progress_module
+from suspension.study.run.progress import Progress
 
 
 def test_first_run_the_early_line_then_every_ten_percent():

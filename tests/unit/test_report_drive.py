@@ -35,8 +35,8 @@ def test_ride_responses_leave_out_the_chain_drive_own_columns():
 
 def test_an_optimiser_constraint_reads_the_chain_drive_columns():
     """They live in the record's wheel columns: a constraint on them read NaN (met) before."""
-    from suspension.study.optimize import constraints as cons
-    from suspension.study.optimize.schema import Constraint, Quantity
+    from suspension.study.design import constraints as cons
+    from suspension.study.design.optimize_schema import Constraint, Quantity
 
     record = {"status": "ok", "metrics": {"wheel_acc_max_ms2": 120.0}, "prepass": {"sag_travel_pct": 50.0},
               "wheel": {"anti_squat_sag_pct": 58.0, "lever_ratio_sag": 2.3}}

@@ -4,8 +4,8 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy import signal
 
-from suspension.errors import ConfigError
-from suspension.road import (
+from suspension.core.errors import ConfigError
+from suspension.road.profile import (
     Road, build_road, bump_windows_m, course_length_m, iso8608_gd_m3,
 )
 
@@ -283,7 +283,7 @@ def _band_levels(road, cls):
 
 @pytest.mark.parametrize("cls", ["A", "B", "C"])
 def test_shipped_random_roads_match_their_class_psd(cls):
-    from suspension.study.replicates import road_seed
+    from suspension.study.design.replicates import road_seed
     spec = _shipped_road(cls)
     assert spec["class"] == cls and spec["length_m"] >= 200.0
     levels = np.array([_band_levels(build_road({**spec, "seed": road_seed(spec["seed"], k)}), cls)

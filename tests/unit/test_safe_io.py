@@ -5,8 +5,8 @@ import os
 
 import pytest
 
-from suspension.errors import UsageError
-from suspension.safe_io import SafeDir, check_name
+from suspension.core.errors import UsageError
+from suspension.core.safe_io import SafeDir, check_name
 
 
 @pytest.mark.parametrize("name", ["..", ".", "", ".hidden", "-x", "a/b", "a b", "é", "x" * 121])

@@ -8,8 +8,8 @@ import time
 import pytest
 
 from suspension.cli import main
-from suspension.errors import UsageError
-from suspension.study import executors
+from suspension.core.errors import UsageError
+from suspension.study.run import executors
 
 #: The greeting a dask scheduler (distributed 2024) sends on connect, as captured from `dask scheduler`.
 DASK_GREETING = (b":\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x00\x00\x00\x00*\x00\x00\x00\x00\x00\x00\x00"

@@ -4,7 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from suspension import kinetostatics
-from suspension.study import design_check, plan
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
 
 
 def test_eccentric_sobol_mostly_assembles():

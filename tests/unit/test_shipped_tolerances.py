@@ -10,7 +10,10 @@ from pathlib import Path
 
 import pytest
 
-from suspension.study import curve_records, design_check, kin_error, plan
+from suspension.study.store import curve_records
+from suspension.study.design import check as design_check
+from suspension.study.store import kin_error
+from suspension.study.run import plan
 
 PAGE = Path(__file__).resolve().parents[2] / "docs" / "explanations" / "tolerances.md"
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from suspension.spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, acceleration_psd, peak_hz
+from suspension.signals.spectra import BODY_BAND_HZ, WHEEL_HOP_BAND_HZ, acceleration_psd, peak_hz
 
 
 def signals(duration_s=24.0, fs_hz=1000.0):

@@ -6,9 +6,9 @@ from pathlib import Path
 import pytest
 
 from suspension.cli import main
-from suspension import folders
-from suspension.errors import ConfigError
-from suspension.study import design_check
+from suspension.core import folders
+from suspension.core.errors import ConfigError
+from suspension.study.design import check as design_check
 
 BAD = Path(__file__).parents[1] / "data" / "bad_studies"
 

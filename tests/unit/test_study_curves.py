@@ -9,9 +9,10 @@ import pytest
 
 from suspension import kinetostatics
 from suspension.config.templates import load_suspension
-from suspension.kinetostatics.compare import wheel_load_error
-from suspension.study import curve_records as curves, kin_error
-from suspension.study.store import Store
+from suspension.kinetostatics.curve_error import wheel_load_error
+from suspension.study.store import curve_records as curves
+from suspension.study.store import kin_error
+from suspension.study.store.store import Store
 
 ECC = load_suspension("eccentric").params
 REF = load_suspension("reference").params
@@ -105,7 +106,7 @@ def test_store_compacts_curves_per_row_and_never_for_infeasible_runs(tmp_path):
 def test_curve_columns_match_curves_records():
     import pandas as pd
 
-    from suspension.study.curve_records import COLUMNS, curve_columns, curves_records
+    from suspension.study.store.curve_records import COLUMNS, curve_columns, curves_records
 
     curve = {"wt_mm": [0.0, 2.0, 4.0], "lever_ratio": [2.0, 2.1, 2.2], "wheel_load_N": [700.0, 760.0, 830.0],
              "wheel_rate_N_per_mm": [30.0, 31.0, 33.0]}

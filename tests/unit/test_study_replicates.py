@@ -4,9 +4,11 @@ from __future__ import annotations
 import pytest
 
 from suspension.cli import main
-from suspension.errors import ConfigError
-from suspension.study import design_check, identity, plan
-from suspension.study.replicates import road_seed
+from suspension.core.errors import ConfigError
+from suspension.study.design import check as design_check
+from suspension.study.store import identity
+from suspension.study.run import plan
+from suspension.study.design.replicates import road_seed
 
 ROAD = """\
 kind: leyni

@@ -5,7 +5,10 @@ import json
 
 from hypothesis import given, settings, strategies as st
 
-from suspension.study import code_version, design_check, identity, plan
+from suspension.study.store import code_version
+from suspension.study.design import check as design_check
+from suspension.study.store import identity
+from suspension.study.run import plan
 
 
 def write(tmp_path, text: str, name: str = "s.yaml"):
@@ -122,7 +125,8 @@ def test_run_id_is_the_hash_of_the_documented_payload():
     import hashlib
     import json
 
-    from suspension.study import code_version, identity as specs
+    from suspension.study.store import code_version
+    from suspension.study.store import identity as specs
 
     def plain(run_spec, simulate=None):
         named = {k: v for k, v in run_spec.items() if k != "suspension"}  # a label, not hashed

@@ -7,9 +7,9 @@ import pytest
 
 from suspension import load_results
 from suspension.config.responses import RESULT_COLUMNS
-from suspension.errors import UsageError
-from suspension.metrics import METRIC_NAMES
-from suspension.study.store import Store
+from suspension.core.errors import UsageError
+from suspension.signals.metrics import METRIC_NAMES
+from suspension.study.store.store import Store
 
 
 def record(run_id, status="ok", **metrics):
@@ -128,7 +128,7 @@ def test_spec_parts_are_stored_once_and_read_back_equal(tmp_path):
     import json
     import zlib
 
-    from suspension.study import spec_codec
+    from suspension.study.store import codec as spec_codec
 
     store = Store(tmp_path / "x")
     specs = {f"r{i}": _spec(10.0 + i) for i in range(5)}

@@ -75,7 +75,8 @@ def test_bad_uncertainty_messages(name, capsys, tmp_path, monkeypatch):
 
 
 def test_the_shipped_tolerance_study_is_valid():
-    from suspension.study import design_check, uncertainty
+    from suspension.study.design import check as design_check
+    from suspension.study.design import uncertainty
 
     study, points = design_check.load("eccentric_tolerances")
     u = uncertainty.require(study)

@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from suspension.study import design_check, plan, uncertainty_plan
+from suspension.study.design import check as design_check
+from suspension.study.run import plan
+from suspension.study.design import uncertainty_plan
 
 FG = "eccentric.geometry.FG_mm"
 RATE = "eccentric.spring.rate_N_per_mm"

@@ -1,7 +1,7 @@
 """By-value keys: 1, 1.0 and True stay apart, and nothing with a -0.0 in it is remembered."""
 from __future__ import annotations
 
-from suspension.value_keys import negative_zero, value_key
+from suspension.core.value_keys import negative_zero, value_key
 
 
 def test_negative_zero_is_found_among_equal_zeros_of_other_types():
@@ -19,7 +19,7 @@ def test_keys_keep_types_apart_and_refuse_negative_zero():
 
 
 def test_memo_remembers_by_value_starts_over_at_its_limit_and_never_keys_a_negative_zero():
-    from suspension.value_keys import Memo
+    from suspension.core.value_keys import Memo
 
     calls = []
     memo = Memo(2)

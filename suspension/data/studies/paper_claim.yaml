@@ -16,7 +16,7 @@
 #   eccentric damper: the same curve (the paper), `match: wheel` (the reference's damping at
 #     the wheel, k = LR_ecc / LR_ref at sag), or the same curve x 1.5.
 # `suspension claim` turns the table into the README block between <!-- paper_claim -->
-# markers (Delta % by suspension.delta against the reference at the same point, the
+# markers (Delta % by suspension.core.delta against the reference at the same point, the
 # refitted pair's WL error from the stored curves, and the road-holding responses).
 description: The paper's -13 % / -7 % claim against the unknowns that decide it (damper, rate change, unsprung mass, bump).
 suspensions: [reference, eccentric]

@@ -3,11 +3,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from suspension.study.optimize import loop, schema
+from suspension.study.optimize import loop
+from suspension.study.design import optimize_schema as schema
 
 if TYPE_CHECKING:
     from suspension.config.studies import Study
-    from suspension.study.store import Store
+    from suspension.study.store.store import Store
 
 
 def budget_lines(study: Study, store: Store) -> list[str]:

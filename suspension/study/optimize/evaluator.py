@@ -11,12 +11,14 @@ import math
 import time
 from typing import Any, Iterator
 
-from suspension.errors import UsageError
+from suspension.core.errors import UsageError
 from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
-from suspension.study import code_version, kin_error, wheel_columns
-from suspension.study.worker import Task, base_record
-from suspension.study.optimize import constraints as cons
-from suspension.study.optimize import prepass
+from suspension.study.store import code_version
+from suspension.study.store import kin_error
+from suspension.study.store import wheel_columns
+from suspension.study.run.worker import Task, base_record
+from suspension.study.design import constraints as cons
+from suspension.study.optimize import screen as prepass
 
 #: Longest a finished run waits for its commit to the run index (s).
 COMMIT_S = 0.2

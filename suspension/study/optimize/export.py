@@ -15,10 +15,11 @@ from pathlib import Path
 from suspension.config.templates import shipped
 from suspension.config.writer import emit, yaml_scalar
 from suspension.config.yamlio import unflatten
-from suspension.errors import UsageError
-from suspension.out_files import check_target, write_file
-from suspension.study.store import Store
-from suspension.study.optimize import loop, schema
+from suspension.core.errors import UsageError
+from suspension.core.out_files import check_target, write_file
+from suspension.study.store.store import Store
+from suspension.study.optimize import loop
+from suspension.study.design import optimize_schema as schema
 
 if TYPE_CHECKING:
     from suspension.config.studies import Study

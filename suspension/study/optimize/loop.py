@@ -32,17 +32,19 @@ import math
 import time
 from dataclasses import replace
 
-from suspension.errors import UsageError
-from suspension.study import kin_error, plan
-from suspension.study.optimize import constraints as cons
-from suspension.study.optimize import sampler, schema
+from suspension.core.errors import UsageError
+from suspension.study.store import kin_error
+from suspension.study.run import plan
+from suspension.study.design import constraints as cons
+from suspension.study.optimize import sampler
+from suspension.study.design import optimize_schema as schema
 from suspension.study.optimize.evaluator import Evaluator
 from suspension.study.optimize.front import Front
 from suspension.study.optimize.progress import TrialProgress
 
 if TYPE_CHECKING:
     from suspension.config.studies import Study
-    from suspension.study.store import Store
+    from suspension.study.store.store import Store
 
 HISTORY = "optimization.json"
 #: Front members whose time series are kept for the report (the extremes and the knee).

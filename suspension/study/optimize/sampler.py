@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any, Callable, Literal, Mapping, Sequence
 if TYPE_CHECKING:
     import optuna
 
-    from suspension.study.optimize.schema import Optimization
+    from suspension.study.design.optimize_schema import Optimization
 
 
 def create(opt: Optimization) -> optuna.Study:
