@@ -48,7 +48,7 @@ except ImportError:  # a tree from before the move of runspec into config
 import suspension
 assert suspension.__file__.startswith(tree), suspension.__file__
 try:  # a tree from before the compiled tire law has none
-    from suspension.multibody.tire import compiled_tire
+    from suspension.tire.law import compiled_tire
 except ImportError:
     compiled_tire = None
 out = {"compiled_tire": compiled_tire is not None}

@@ -32,7 +32,7 @@ def _errors_pct(run: dict, ref: dict) -> dict:
 
 def main(argv=None) -> int:
     from suspension.config.runspec import resolve
-    from suspension.config.study_scenario import load_scenario_with
+    from suspension.config.study.scenario import load_scenario_with
     from suspension.config.templates import load_suspension
     from suspension.multibody.accuracy import finer, metric_errors
     from suspension.multibody.simulate import simulate

@@ -1,6 +1,6 @@
 """The key reference, written from the schema objects the loaders validate against.
 
-Every table row is a :class:`suspension.config.schema.Field` (or, for the study
+Every table row is a :class:`suspension.core.fields.Field` (or, for the study
 file's own sections, a name the parser accepts), so the page lists exactly the
 keys ``suspension describe`` and ``suspension validate`` know. A section key
 the parser accepts but this module has no meaning for fails the build
@@ -158,7 +158,7 @@ def solver_section() -> str:
 
 
 def study_section() -> str:
-    from suspension.config.studies import DESIGN_KEYS, EXECUTION_SCHEMA, OUTPUTS_SCHEMA, TOP_KEYS
+    from suspension.config.study.parse import DESIGN_KEYS, EXECUTION_SCHEMA, OUTPUTS_SCHEMA, TOP_KEYS
     from suspension.study.design.points import METHODS
     from suspension.study.design.optimize_schema import KEYS as OPTIMIZE_KEYS
     from suspension.study.design.uncertainty import KEYS as UNCERTAINTY_KEYS

@@ -142,7 +142,7 @@ def wheel_numbers(template: Template, match_reference: dict | None = None) -> di
 
     ``match_reference``: the params ``damper.match: wheel`` copies (None: the shipped reference).
     """
-    from suspension.config.damper_curve import load_damper_curve
+    from suspension.damper.curve_file import load_damper_curve
     from suspension.config.scenarios import load_tire
     from suspension.kinetostatics.wheel_referenced import wheel_quantities
     from suspension.config.runspec import damper_match_k

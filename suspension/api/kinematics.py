@@ -105,7 +105,7 @@ def _scenario_keys(name: str) -> tuple[str, list[tuple]]:
 def _tire_keys(name: str) -> tuple[str, list[tuple]]:
     from suspension.config.scenarios import TIRE_SCHEMA, load_tire
     from suspension.config.templates import find
-    from suspension.config.yamlio import flatten, load_yaml
+    from suspension.core.yamlio import flatten, load_yaml
 
     path = find(name, "tires")
     stem, values = load_tire(name)
@@ -256,7 +256,7 @@ def fit(reference: str | Path = "reference", start: str | Path = "eccentric", *,
     >>> r.feasible, r.vary
     (True, ('geometry.FG_mm',))
     """
-    from suspension.config.schema import suggest
+    from suspension.core.fields import suggest
     from suspension.config.suspension_schema import SCHEMAS
     from suspension.config.writer import write_template
     from suspension.core.errors import InfeasibleError, UsageError

@@ -15,7 +15,7 @@ from suspension.study.run import plan as plans
 from suspension.study.store.store import Store
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 
 def gc(study_ref: str | Path | tuple[Study, list[dict]], *, results_dir: str | Path | None = None, _simulate: str | None = None) -> dict:

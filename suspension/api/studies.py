@@ -173,7 +173,7 @@ def list_studies(results: str | Path | None = None) -> "pd.DataFrame":
     """
     import pandas as pd
 
-    from suspension.config.studies import study_files
+    from suspension.config.study.parse import study_files
     from suspension.core.folders import user_folder
 
     root = user_folder("results", results)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from suspension.config.schema import suggest
+from suspension.core.fields import suggest
 
 from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from suspension.kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS

@@ -11,12 +11,12 @@ from __future__ import annotations
 import json
 from typing import Any, Iterable, Mapping, TypedDict
 
-from suspension.config.damper_curve import load_damper_curve
+from suspension.damper.curve_file import load_damper_curve
 from suspension.config.scenarios import Scenario, load_tire
 from suspension.config.templates import Template
-from suspension.config.schema import raise_if, suggest
+from suspension.core.fields import raise_if, suggest
 from suspension.config.solver import solver_settings
-from suspension.config.yamlio import parse_value as yaml_value
+from suspension.core.yamlio import parse_value as yaml_value
 from suspension.core.errors import ConfigError, Problem, UsageError
 from suspension.kinetostatics import statics
 
@@ -135,7 +135,7 @@ _MATCH_K_MAX = 1024
 
 def damper_match_k(params: dict, match_reference: dict | None = None) -> float:
     """k of ``damper.match`` (kinetostatics.damper.match_k), the shipped reference standing in for None."""
-    from suspension.kinetostatics.damper import match_k
+    from suspension.kinetostatics.damper_match import match_k
 
     if params.get("damper.match", "none") != "wheel":
         return match_k(params, None)

@@ -14,9 +14,9 @@ from typing import Any, Callable
 from suspension.core.errors import ConfigError, Problem
 from suspension.road.profile import bump_windows_m, course_length_m, road_section
 from suspension.core.value_keys import value_key
-from suspension.config.schema import Field, raise_if, validate
+from suspension.core.fields import Field, raise_if, validate
 from suspension.config.templates import apply_overrides, find
-from suspension.config.yamlio import flatten, load_yaml
+from suspension.core.yamlio import flatten, load_yaml
 
 KINDS = ("leyni", "quarter_vehicle", "static_sweep")
 #: The flat road a bench needs before the first obstacle, whatever the speed.

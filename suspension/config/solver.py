@@ -8,7 +8,7 @@ from __future__ import annotations
 from typing import Any, Mapping
 
 from suspension.core.errors import Problem
-from suspension.config.schema import Field, raise_if, suggest, validate
+from suspension.core.fields import Field, raise_if, suggest, validate
 
 SOLVER_SCHEMA = {
     # 8 ms between obstacles: the peaks are all on the obstacles, where bump_step_s holds, and

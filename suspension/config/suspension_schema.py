@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from suspension.config.schema import Field
+from suspension.core.fields import Field
 
 _POS: dict[str, Any] = dict(low=0.0, low_open=True)
 _NONNEG: dict[str, Any] = dict(low=0.0)

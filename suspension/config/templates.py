@@ -13,9 +13,9 @@ from typing import Any, Mapping
 
 from suspension.core import folders
 from suspension.core.errors import ConfigError, Problem
-from suspension.config.schema import raise_if, suggest, validate
+from suspension.core.fields import raise_if, suggest, validate
 from suspension.config.suspension_schema import SCHEMAS, cross_checks
-from suspension.config.yamlio import flatten, load_yaml
+from suspension.core.yamlio import flatten, load_yaml
 
 @dataclass
 class Template:

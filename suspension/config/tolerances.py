@@ -80,7 +80,7 @@ def gate(spec: dict | None, metrics: Collection[str]) -> tuple[dict[str, Toleran
     out = {m: default for m in metrics}
     for metric, text in (spec.get("tolerances") or {}).items():
         if metric not in out:
-            from suspension.config.schema import suggest
+            from suspension.core.fields import suggest
 
             problems.append((f"nightly.tolerances.{metric}", f"unknown metric{suggest(metric, list(out))}"))
             continue

@@ -13,7 +13,7 @@ import re
 from pathlib import Path
 
 from suspension.config.suspension_schema import SCHEMAS
-from suspension.config.yamlio import unflatten
+from suspension.core.yamlio import unflatten
 
 DECIMALS = 6
 _TOP_LEVEL_FIRST = ("kind", "description")

@@ -26,7 +26,7 @@ import math
 import numpy as np
 
 from suspension.kinetostatics import positions, statics, travel_span_mm
-from suspension.kinetostatics.damper import at_sag, effective_curve, low_speed_slopes_N_s_per_m
+from suspension.kinetostatics.damper_match import at_sag, effective_curve, low_speed_slopes_N_s_per_m
 from suspension.kinetostatics.masses import SHOCK_LOWER_SHARE, link_properties
 
 #: Result columns, in the order the tables show them.

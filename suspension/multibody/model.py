@@ -28,7 +28,7 @@ from suspension.multibody.bodies import Planar
 from suspension.multibody.linkages import BUILDERS
 from suspension.road.profile import build_road, road_section
 from suspension.multibody.shock import add_shock, shock_coefficients
-from suspension.multibody.tire import TireForce
+from suspension.tire.law import TireForce
 
 G_M_PER_S2 = 9.81
 OVT = exu.OutputVariableType

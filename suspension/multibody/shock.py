@@ -25,7 +25,7 @@ else:
 
 from suspension.kinetostatics.shock_force import hinge_coefficients
 from suspension.kinetostatics import shock_law
-from suspension.kinetostatics.damper import effective_curve
+from suspension.kinetostatics.damper_match import effective_curve
 
 # A hinge sum's coefficients (a, b, knots, slope changes): f(x) = a + b x + sum c_i max(x - k_i, 0).
 Hinge = tuple[float, float, tuple, tuple]

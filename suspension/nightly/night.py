@@ -44,7 +44,7 @@ def tagged_studies(tag: str, only: list[str] | None = None) -> list[Path]:
     nightly gate runs (UsageError otherwise).
     """
     from suspension.core import folders
-    from suspension.config.studies import find_study, parse_study, study_files
+    from suspension.config.study.parse import find_study, parse_study, study_files
     from suspension.core.safe_io import check_name
 
     if only:

@@ -7,7 +7,7 @@ import pytest
 pytest.importorskip("exudyn")
 
 from suspension import kinetostatics  # noqa: E402
-from suspension.config.damper_curve import load_damper_curve  # noqa: E402
+from suspension.damper.curve_file import load_damper_curve  # noqa: E402
 from suspension.config.scenarios import load_scenario  # noqa: E402
 from suspension.config.templates import load_suspension  # noqa: E402
 from suspension.kinetostatics import statics  # noqa: E402

@@ -4,7 +4,7 @@ from __future__ import annotations
 import pytest
 
 from suspension.cli import main
-from suspension.config.schema import Field
+from suspension.core.fields import Field
 from suspension.config.suspension_schema import SCHEMAS
 
 
@@ -22,7 +22,7 @@ def study(tmp_path, text: str) -> str:
 
 
 def test_every_number_key_of_a_template_has_an_upper_bound():
-    from suspension.config.schema import PHYSICAL_LIMITS
+    from suspension.core.fields import PHYSICAL_LIMITS
 
     for kind, schema in SCHEMAS.items():
         for key, f in schema.items():

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from suspension.config.scenarios import load_scenario, load_tire
-from suspension.multibody import tire as tire_module
-from suspension.multibody.tire import TireForce
+from suspension.tire import law as tire_module
+from suspension.tire.law import TireForce
 from suspension.road.profile import build_road
 
 compiled = tire_module.compiled_tire

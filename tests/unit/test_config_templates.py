@@ -9,7 +9,7 @@ import pytest
 from suspension.cli import main
 from suspension.core import folders
 from suspension.config.templates import load_suspension
-from suspension.config.yamlio import parse_yaml
+from suspension.core.yamlio import parse_yaml
 from suspension.core.errors import ConfigError
 
 BAD = Path(__file__).parents[1] / "data" / "bad_templates"

@@ -7,7 +7,7 @@ from suspension.cli import main
 from suspension.config.templates import load_suspension
 from suspension.config.scenarios import load_scenario
 from suspension.core.errors import ConfigError
-from suspension.kinetostatics.damper import lever_ratio_at_sag
+from suspension.kinetostatics.damper_match import lever_ratio_at_sag
 from suspension.config.runspec import resolve
 from suspension.study.design import check as design_check
 from suspension.study.run import plan

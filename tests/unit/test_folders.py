@@ -7,7 +7,7 @@ import pytest
 
 from suspension import load_results
 from suspension.core import folders
-from suspension.config.studies import find_study, study_files
+from suspension.config.study.parse import find_study, study_files
 from suspension.config.templates import find
 from suspension.study.store.reading import read_results, results_folder
 from suspension.study.store.store import Store

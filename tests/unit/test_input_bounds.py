@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from suspension.cli import main
-from suspension.config import yamlio
+from suspension.core import yamlio
 from suspension.core.errors import ConfigError
 
 

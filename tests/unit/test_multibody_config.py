@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from suspension.config.damper_curve import load_damper_curve
+from suspension.damper.curve_file import load_damper_curve
 from suspension.kinetostatics.shock_force import hinge_coefficients, hinge_eval
 from suspension.config.scenarios import load_scenario
 from suspension.config.templates import load_suspension

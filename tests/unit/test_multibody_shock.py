@@ -5,7 +5,7 @@ import pytest
 exu = pytest.importorskip("exudyn")
 import exudyn.itemInterface as eii  # noqa: E402
 
-from suspension.config.damper_curve import load_damper_curve  # noqa: E402
+from suspension.damper.curve_file import load_damper_curve  # noqa: E402
 from suspension.config.templates import load_suspension  # noqa: E402
 from suspension.kinetostatics import shock_law  # noqa: E402
 from suspension.multibody.shock import add_shock, shock_coefficients  # noqa: E402

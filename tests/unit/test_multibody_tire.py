@@ -6,7 +6,7 @@ import pytest
 
 from suspension.config.scenarios import load_tire
 from suspension.road.profile import build_road
-from suspension.multibody.tire import TireForce, cam_envelope, cam_height_exact
+from suspension.tire.law import TireForce, cam_envelope, cam_height_exact
 
 BUMPS = {"kind": "bumps", "height_mm": 30.0, "ramp_up_mm": 50.0, "top_mm": 100.0, "ramp_down_mm": 50.0,
          "spacing_m": 6.0, "count": 2, "run_in_m": 2.0, "run_out_m": 2.0}

@@ -9,7 +9,7 @@ import pytest
 from suspension import kinetostatics
 from suspension.core import folders
 from suspension.config.templates import load_suspension
-from suspension.config.yamlio import load_yaml
+from suspension.core.yamlio import load_yaml
 from suspension.kinetostatics import chain_drive
 from suspension.kinetostatics.pivot_move import moved_pivot
 

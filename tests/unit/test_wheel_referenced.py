@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from suspension import kinetostatics
-from suspension.config.damper_curve import load_damper_curve
+from suspension.damper.curve_file import load_damper_curve
 from suspension.config.templates import load_suspension
 from suspension.kinetostatics import statics
-from suspension.kinetostatics.damper import effective_curve, low_speed_slopes_N_s_per_m, match_k
+from suspension.kinetostatics.damper_match import effective_curve, low_speed_slopes_N_s_per_m, match_k
 from suspension.kinetostatics.wheel_referenced import (COLUMNS, kinetic_energy_J, quarter_car_freqs_hz,
                                                        unsprung_mass_eff_kg, wheel_quantities)
 

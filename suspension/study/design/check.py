@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from suspension.config.studies import Study, parse_study, raise_problems
+from suspension.config.study.parse import Study, parse_study, raise_problems
 from suspension.study.design import points as design
 from suspension.study.design import factors
 from suspension.study.run import kinetostatic_run
@@ -128,7 +128,7 @@ def _too_large(study: Study, spec: dict) -> bool:
 
 
 def _check(value, typ, **kw) -> str | None:
-    from suspension.config.schema import Field
+    from suspension.core.fields import Field
 
     return Field(typ, **kw).check(value)
 

@@ -30,12 +30,12 @@ from dataclasses import dataclass
 
 from suspension.config.limits import FORMS, split_limit
 from suspension.config.responses import known_responses
-from suspension.config.schema import suggest
-from suspension.config.study_sections import section_int
+from suspension.core.fields import suggest
+from suspension.config.study.sections import section_int
 from suspension.study.design.constraints import COLUMNS as PREPASS_COLUMNS
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 KEYS = ("variables", "objectives", "constraints", "trials", "seed", "sampler", "population", "batch")
 SAMPLERS = ("nsga2", "tpe", "random")

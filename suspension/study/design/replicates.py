@@ -8,7 +8,7 @@ import numpy as np
 from suspension.study.design.factors import is_int, plain
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 
 def road_seed(base_seed: int, replicate_k: int) -> int:
@@ -70,7 +70,7 @@ def check(study: Study) -> None:
     is an input error, not N copies. A factor on the road seed would fight the
     replicates for it, so it is one too.
     """
-    from suspension.config.schema import Field
+    from suspension.core.fields import Field
 
     n = count(study)
     if n is None:

@@ -42,11 +42,11 @@ import math
 import re
 from dataclasses import dataclass
 
-from suspension.config.schema import suggest
-from suspension.config.study_sections import section_int
+from suspension.core.fields import suggest
+from suspension.config.study.sections import section_int
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 KEYS = ("samples", "seed", "method", "inputs", "limits")
 METHODS = ("sobol", "random")

@@ -18,7 +18,7 @@ from suspension.study.design.points import unit_sample
 from suspension.study.design.uncertainty import WIDTH_PREFIX, Uncertainty, require
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 #: Row key carrying (table factors, {suspension or "scenario": reason}) from :func:`planned` to :func:`finish`.
 DRAW = "_uncertainty_draw"

@@ -7,7 +7,7 @@ from suspension.study.optimize import loop
 from suspension.study.design import optimize_schema as schema
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
     from suspension.study.store.store import Store
 
 

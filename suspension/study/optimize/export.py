@@ -14,7 +14,7 @@ from pathlib import Path
 
 from suspension.config.templates import shipped
 from suspension.config.writer import emit, yaml_scalar
-from suspension.config.yamlio import unflatten
+from suspension.core.yamlio import unflatten
 from suspension.core.errors import UsageError
 from suspension.core.out_files import check_target, write_file
 from suspension.study.store.store import Store
@@ -22,7 +22,7 @@ from suspension.study.optimize import loop
 from suspension.study.design import optimize_schema as schema
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 
 def trial_template(study: Study, store: Store, number: int) -> tuple[str, str]:

@@ -43,7 +43,7 @@ from suspension.study.optimize.front import Front
 from suspension.study.optimize.progress import TrialProgress
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
     from suspension.study.store.store import Store
 
 HISTORY = "optimization.json"

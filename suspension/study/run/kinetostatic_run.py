@@ -29,7 +29,7 @@ import hashlib
 from suspension.study.store import code_version
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 MODULE = f"{code_version.PACKAGE}.study.kinetostatic_run"
 _PREFIX = "simulate_v"

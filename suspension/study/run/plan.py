@@ -12,7 +12,7 @@ from typing import Iterator
 import json
 from dataclasses import replace
 
-from suspension.config.studies import Study
+from suspension.config.study.parse import Study
 from suspension.config.suspension_schema import cross_checks
 from suspension.core.errors import ConfigError, InfeasibleError
 from suspension.study.design import replicates

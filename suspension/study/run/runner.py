@@ -41,7 +41,7 @@ from suspension.study.store.tables import PlanColumns
 from suspension.study.run.worker import RunRecord, Task, base_record
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
 
 #: Statuses ``--retry`` can ask for.
 RETRYABLE = frozenset({"failed", "timeout"})

@@ -27,7 +27,7 @@ import numpy as np
 from suspension.study.store import curve_records as run_curves
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
     from suspension.config.templates import Template
 
 COLUMN = "kin_max_error_pct"  # one of config.responses.RESULT_COLUMNS

@@ -29,7 +29,7 @@ from pathlib import Path
 from suspension.study.store import code_version
 
 if TYPE_CHECKING:
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
     from suspension.study.store.store import Store
     from suspension.study.store.tables import PlanColumns
 

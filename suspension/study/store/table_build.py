@@ -13,7 +13,7 @@ from suspension.study.store.store import Store
 if TYPE_CHECKING:
     import pandas as pd
 
-    from suspension.config.studies import Study
+    from suspension.config.study.parse import Study
     from suspension.study.store.tables import PlanColumns
 
 #: Part of the tables' fingerprint: bump when the table layout changes.

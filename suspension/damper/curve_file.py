@@ -18,7 +18,7 @@ import numpy as np
 
 from suspension.core.errors import ConfigError, Problem
 from suspension.config.templates import find
-from suspension.config.yamlio import read_text
+from suspension.core.yamlio import read_text
 
 COLUMNS = ("velocity_m_per_s", "force_N")
 

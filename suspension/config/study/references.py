@@ -7,7 +7,7 @@ when a run is resolved, so a bad one would otherwise turn every row into a
 from __future__ import annotations
 
 from suspension.core.errors import ConfigError, Problem
-from suspension.config.damper_curve import load_damper_curve
+from suspension.damper.curve_file import load_damper_curve
 from suspension.config.scenarios import load_tire
 
 #: Template keys that name another file, which must load and pass its own schema.

@@ -8,7 +8,7 @@ from __future__ import annotations
 from typing import Any
 
 from suspension.config.limits import FORMS, number, split_limit
-from suspension.config.schema import suggest
+from suspension.core.fields import suggest
 
 
 def parse_tags(study: Any, value: object) -> None:

@@ -24,14 +24,14 @@ from typing import TYPE_CHECKING, Any
 
 from suspension.core.errors import ConfigError, Problem
 from suspension.config.responses import check_responses
-from suspension.config.schema import Field, suggest, validate
-from suspension.config.study_files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
-from suspension.config.study_scenario import NOT_FACTORS, load_scenario_with, scenario_keys
-from suspension.config.study_sections import parse_analysis, parse_nightly, parse_tags
+from suspension.core.fields import Field, suggest, validate
+from suspension.config.study.files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
+from suspension.config.study.scenario import NOT_FACTORS, load_scenario_with, scenario_keys
+from suspension.config.study.sections import parse_analysis, parse_nightly, parse_tags
 from suspension.config.suspension_schema import SCHEMAS
-from suspension.config.references import FILE_KEYS, referenced_files
+from suspension.config.study.references import FILE_KEYS, referenced_files
 from suspension.config.templates import Template, is_file, load_suspension
-from suspension.config.yamlio import flatten, load_yaml, without_echoes
+from suspension.core.yamlio import flatten, load_yaml, without_echoes
 
 if TYPE_CHECKING:
     from suspension.config.scenarios import Scenario

@@ -5,7 +5,7 @@ from pathlib import Path
 
 from suspension.core import folders
 from suspension.core.errors import UsageError
-from suspension.config.schema import suggest
+from suspension.core.fields import suggest
 from suspension.config.templates import is_file
 
 
