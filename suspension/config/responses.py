@@ -12,6 +12,7 @@ from suspension.core.fields import suggest
 from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
 from suspension.kinetostatics.wheel_referenced import COLUMNS as WHEEL_COLUMNS
 
+from typing import Any
 #: Responses the study driver computes beside the metrics (suspension.study.store.kin_error,
 #: .wheel_columns, whose first is the kinetostatic sag ``sag_kin_mm``, then the chain drive's);
 #: ``runs.parquet`` has them after the metric columns.
@@ -26,7 +27,7 @@ def known_responses() -> list[str]:
     return [*METRIC_NAMES, *RESULT_COLUMNS, *KINETOSTATIC_COLUMNS]
 
 
-def check_responses(study, value) -> list[str]:
+def check_responses(study: Any, value: object) -> list[str]:
     """The validated list (problems added to ``study``); [] when absent."""
     if value is None:
         return []

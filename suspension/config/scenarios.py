@@ -9,7 +9,7 @@ whose problems are reported here with the scenario's file and line.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 from suspension.core.errors import ConfigError, Problem
 from suspension.road.profile import bump_windows_m, course_length_m, road_section
@@ -73,14 +73,14 @@ def load_scenario(name_or_path: str, overrides: dict | None = None, override_whe
     return scenario_overrider(name_or_path, override_where)(overrides)
 
 
-def scenario_overrider(name_or_path: str, override_where: str = "--set"):
+def scenario_overrider(name_or_path: str, override_where: str = "--set") -> Callable[[dict | None], Scenario]:
     """The scenario file read and checked once: a function ``overrides -> Scenario``.
 
     For a design that sets scenario keys at every point: each call checks only
     the overridden keys, then the cross-checks of the whole (they depend on
     the new values), with the same messages :func:`load_scenario` gives.
-    Reading and validating the file per point cost ~2 ms of a study's ~3 ms
-    planning per row.
+    Reading and validating the file per point was most of a study's planning
+    cost per row.
     """
     path = find_template(name_or_path, "scenarios")
     doc = load_yaml(path)
@@ -135,7 +135,8 @@ def _course(road: dict, courses: dict | None) -> tuple[float, list]:
     return length_m, windows
 
 
-def _cross_checks(v: dict, where, courses: dict | None = None) -> list[Problem]:
+def _cross_checks(v: dict, where: Callable[[str | None], tuple[str | None, int | None, str | None]],
+                  courses: dict | None = None) -> list[Problem]:
     kind = v["kind"]
     road = road_section(v)
     if kind == "static_sweep":

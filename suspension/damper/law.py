@@ -26,11 +26,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 MATCH_CHOICES = ("none", "wheel")
 
 
-def effective_curve(velocity_m_per_s, force_N, scale: float = 1.0, match_k: float = 1.0) -> dict:
+def effective_curve(velocity_m_per_s: ArrayLike, force_N: ArrayLike, scale: float = 1.0,
+                    match_k: float = 1.0) -> dict:
     """Points of G(v) = scale * k * F(k v) from the points of F.
 
     Parameters
@@ -54,7 +56,7 @@ def effective_curve(velocity_m_per_s, force_N, scale: float = 1.0, match_k: floa
     return {"velocity_m_per_s": v.tolist(), "force_N": f.tolist()}
 
 
-def low_speed_slopes_N_s_per_m(velocity_m_per_s, force_N) -> tuple[float, float]:
+def low_speed_slopes_N_s_per_m(velocity_m_per_s: ArrayLike, force_N: ArrayLike) -> tuple[float, float]:
     """(bump, rebound) slopes of a piecewise-linear curve just above and just below v = 0.
 
     Returns

@@ -8,14 +8,14 @@ the ring-down tail after it (``event_tail_s``: the free wheel-hop oscillation, n
 contact event, where a lift-off ends by landing between steps and its edge is
 found by root-finding), ``step_s`` between and after the obstacles, and
 ``rest_step_s`` before the first one: there the bench rolls on the flat road in the
-static equilibrium it started from, so no step size changes the solution (a Leyni
-run spends 0.78 s of its 2.8 s there). One solver is initialised once and stepped
+static equilibrium it started from, so no step size changes the solution (and a
+bench's run-in is a large share of its simulated time). One solver is initialised once and stepped
 through the segments, so sensor histories and the integrator state carry over.
 """
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 import exudyn as exu
@@ -59,7 +59,8 @@ def settings(solver: dict, *, end_s: float = 1.0) -> "exu.SimulationSettings":
     ss.staticSolver.newton.relativeTolerance = 1e-9
     ss.staticSolver.newton.absoluteTolerance = 1e-8
     ss.staticSolver.newton.maxIterations = 50
-    ss.linearSolverType = exu.LinearSolverType.EXUdense  # ~20 coordinates: dense is fastest
+    # linearSolverType is Exudyn's deprecated alias of linearSolver.solverType (same setting).
+    ss.linearSolver.solverType = exu.LinearSolverType.EXUdense  # ~20 coordinates: dense is fastest
     return ss
 
 
@@ -110,7 +111,7 @@ def _cam_reach_m(tire: dict, road: dict) -> float:
     return 0.5 * tire["contact.cam_spacing_m"] + u
 
 
-def segments(spans, end_s: float, step_s: float, fine_s: float, sample_s: float,
+def segments(spans: Iterable[tuple[float, float, float]], end_s: float, step_s: float, fine_s: float, sample_s: float,
              rest_s: float | None = None, tail_s: float | None = None) -> list[tuple[float, float]]:
     """[(segment end time, step)] covering [0, end_s].
 
@@ -161,9 +162,10 @@ def segments(spans, end_s: float, step_s: float, fine_s: float, sample_s: float,
     return out
 
 
-def run_segments(mbs, ss, plan) -> dict:
+def run_segments(mbs: exu.MainSystem, ss: exu.SimulationSettings, plan: Sequence[tuple[float, float]]) -> dict:
     """Integrate with generalized-alpha through ``plan``; returns solver statistics."""
-    solver = exu.MainSolverImplicitSecondOrder()
+    # Any: Exudyn's stubs declare this class's methods without ``self``, so mypy miscounts every call.
+    solver: Any = exu.MainSolverImplicitSecondOrder()
     ss.timeIntegration.endTime = plan[-1][0]
     ss.timeIntegration.numberOfSteps = max(1, int(round(plan[0][0] / plan[0][1])))
     try:

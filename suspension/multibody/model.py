@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 import exudyn as exu
@@ -54,14 +54,14 @@ class Model:
     parts_mass_kg: float = 0.0
     frame_mass_kg: float = 0.0
 
-    def node(self, name):
+    def node(self, name: str) -> Any:
         return self.planar.bodies[name]["node"]
 
     def axle_local_m(self) -> list:
         """The axle B in the swing arm's body coordinates (the wheel's centre rides there)."""
         return self.planar.local("swingarm", self.points_m["B"])
 
-    def axle_position_m(self, configuration=exu.ConfigurationType.Current):
+    def axle_position_m(self, configuration: exu.ConfigurationType = exu.ConfigurationType.Current) -> np.ndarray:
         """(x, y) of the wheel centre B [m]."""
         arm = self.planar.bodies["swingarm"]["object"]
         return self.mbs.GetObjectOutputBody(arm, OVT.Position, localPosition=self.axle_local_m(),
@@ -82,7 +82,7 @@ def world_points(params: dict, wt_mm: float, frame_y_m: float) -> dict:
 
 
 @contextmanager
-def freeing_systems():
+def freeing_systems() -> Iterator[None]:
     """Empty every system built inside the block when it ends (``SystemContainer.Reset``).
 
     A system holds our Python user functions, and they hold the model that
@@ -133,7 +133,8 @@ def build(spec: RunSpec, *, wt0_mm: float, frame_y_m: float, mode: str = "bench"
     l_ext = kinetostatic_cache.positions_mm(p, 0.0)[1] / 1000.0
     spring, damper = shock_coefficients(p, spec["damper_curve"], sc.get("model.damper_enabled", True) if bench else False,
                                         spec.get("damper_match_k", 1.0))
-    o_shock, handle = add_shock(mbs, *mech["shock_markers"], l_ext, spring, damper)
+    lower_eye, upper_eye = mech["shock_markers"]
+    o_shock, handle = add_shock(mbs, lower_eye, upper_eye, l_ext, spring, damper)
     model = Model(SC, mbs, pl, spec, frame_y_m, pts, l_ext, spring, damper, holds=holds, keep=[handle],
                   loop_markers=mech["loop"])
     model.parts_mass_kg = sum(b["mass"] for n, b in pl.bodies.items() if n != "frame")

@@ -25,6 +25,8 @@ Formula (Pacejka, pure longitudinal slip), proportional to the normal load.
 """
 from __future__ import annotations
 
+from typing import Any, Sequence
+
 import hashlib
 import math
 from functools import lru_cache
@@ -32,6 +34,7 @@ from pathlib import Path
 from types import ModuleType
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 compiled_tire: ModuleType | None
 try:
@@ -80,7 +83,7 @@ def _cam_dg(u, a, c):
     return -np.sign(u) / a * r ** (c - 1.0) * (1.0 - r ** c) ** (1.0 / c - 1.0)
 
 
-def cam_height_exact(x_m, y_m, xc: float, a: float, b: float, c: float) -> float:
+def cam_height_exact(x_m: np.ndarray, y_m: np.ndarray, xc: float, a: float, b: float, c: float) -> float:
     """Height of one cam's base (centre height - b) resting on the road at ``xc``.
 
     Reference implementation by brute force over a dense sampling of the cam
@@ -91,7 +94,8 @@ def cam_height_exact(x_m, y_m, xc: float, a: float, b: float, c: float) -> float
     return float(np.max(road + b * _cam_g(xs - xc, a, c)) - b)
 
 
-def cam_envelope(x_m: np.ndarray, y_m: np.ndarray, xc: np.ndarray, a: float, b: float, c: float):
+def cam_envelope(x_m: np.ndarray, y_m: np.ndarray, xc: np.ndarray, a: float, b: float,
+                 c: float) -> tuple[np.ndarray, np.ndarray]:
     """Cam base height w(xc) and its derivative dw/dxc for an array of cam positions.
 
     w(xc) = max over road points x in the cam window of road(x) + b g(x - xc) - b.
@@ -149,7 +153,7 @@ def _tables(x_key: tuple, y_key: tuple, model: str, a: float, b: float, c: float
         wr, _ = cam_envelope(x_m, y_m, grid - 0.5 * ls, a, b, c)
         w, s = 0.5 * (wf + wr), (wf - wr) / ls
     w.flags.writeable = s.flags.writeable = False  # shared by every tire on this road
-    # Lists of Python floats for the solver's scalar law (numpy scalars are ~10x slower per
+    # Lists of Python floats for the solver's scalar law (numpy scalars are far slower per
     # operation), arrays for the vectorised post-processing: both once per road.
     return float(grid[0]), w.tolist(), s.tolist(), w, s
 
@@ -210,7 +214,7 @@ class TireForce:
     moving = _Switch("The road moves under the wheel at the bench speed (off in statics).")
     slip_on = _Switch("The Magic Formula's longitudinal force is on (off in statics).")
 
-    def road_at(self, X: float):
+    def road_at(self, X: float) -> tuple[float, float, float, float]:
         """Effective height w [m], slope s [-], dw/dX [-] and ds/dX [1/m] at road position X.
 
         Linear between the table's grid points, the derivatives each cell's difference
@@ -228,11 +232,13 @@ class TireForce:
         dw, ds = self.w[i + 1] - w0, self.s[i + 1] - s0
         return w0 + f * dw, s0 + f * ds, dw * self.inv_dx, ds * self.inv_dx
 
-    def force(self, t, x, y, vx, vy, wz):
+    def force(self, t: float, x: float, y: float, vx: float, vy: float,
+              wz: float) -> tuple[float, float, float, float, float]:
         """(Fx, Fy, Mz, Fn, rho): road force on the wheel (world), torque, normal load, deflection."""
         return self._law(t, x, y, vx, vy, wz)
 
-    def force_array(self, t, x, y, vx, vy, wz):
+    def force_array(self, t: ArrayLike, x: ArrayLike, y: ArrayLike, vx: ArrayLike, vy: ArrayLike,
+                    wz: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`force` for arrays of states (post-processing: signals, peaks, lift-off).
 
         The same law, vectorised; the solver calls the scalar one (tests keep both equal).
@@ -277,7 +283,8 @@ class TireForce:
         """Spin rate wz [rad/s] (negative = rolling forward) for zero slip."""
         return -v_x / (self.r0 - rho / 3.0)
 
-    def user_function(self, arm_com_m, axle_local_m, *, python: bool = False):
+    def user_function(self, arm_com_m: Sequence[float], axle_local_m: Sequence[float], *,
+                      python: bool = False) -> Any:
         """The force user function of an ``ObjectGenericODE2`` on the swing arm's node and the wheel's spin.
 
         The wheel's centre B rides on the arm (``linkages``): Exudyn passes the arm
@@ -286,8 +293,8 @@ class TireForce:
         ``axle_local_m`` in the arm's body coordinates. The road force (Fx, Fy) acts at
         B, so the arm gets it and its moment about the arm's centre of mass; the
         rolling torque Mz acts on the spin. Two short lists cross from C++ per call
-        instead of a connector's twelve arguments (two 6x6 and two 3x3 matrices):
-        ~3x cheaper a call. Compiled unless ``python`` (or the build had no compiler).
+        instead of a connector's twelve arguments (two 6x6 and two 3x3 matrices),
+        which makes each call cheaper. Compiled unless ``python`` (or the build had no compiler).
         """
         x0, y0 = float(arm_com_m[0]), float(arm_com_m[1])
         ax, ay = float(axle_local_m[0]), float(axle_local_m[1])
@@ -314,7 +321,7 @@ class TireForce:
 def _scalar_law(tire: TireForce):
     """:meth:`TireForce.force` as one closure over the tire's constants.
 
-    The solver calls it several times a step (it was ~40 % of a Leyni run), so
+    The solver calls it several times a step (a large share of a bench run), so
     the table look-up and the Magic Formula are written out inline on local
     names: no attribute look-ups or nested calls. Only ``moving`` and ``slip_on``
     are read at call time (the simulation switches them after statics). The

@@ -20,7 +20,7 @@ import hashlib
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from suspension.core.errors import ConfigError, Problem
 from suspension.config.responses import check_responses
@@ -33,6 +33,9 @@ from suspension.config.study.references import FILE_KEYS, referenced_files
 from suspension.config.templates import Template, load_suspension
 from suspension.core.folders import is_file
 from suspension.core.yamlio import flatten, load_yaml, without_echoes
+
+if TYPE_CHECKING:
+    from suspension.config.scenarios import Scenario
 
 TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
             "nightly", "responses", "optimize", "analysis", "uncertainty")
@@ -113,7 +116,7 @@ class Study:
             return SCHEMAS[self.failed_kinds[head]].get(rest)
         return None
 
-    def check_value(self, factor: str, value) -> str | None:
+    def check_value(self, factor: str, value: object) -> str | None:
         """Why ``value`` is not allowed for ``factor``, or None (the templates' own checks)."""
         fld = self.field_of(factor)
         if fld is not None:
@@ -133,7 +136,7 @@ class Study:
             return "; ".join(p.message for p in err.problems)
         return None
 
-    def scenario_with(self, overrides: dict):
+    def scenario_with(self, overrides: dict) -> Scenario:
         """The study's scenario with ``overrides`` on top of its own (flat keys, no 'scenario.').
 
         The scenario file is read and checked once per study, then only the

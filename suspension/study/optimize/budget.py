@@ -3,9 +3,15 @@ from __future__ import annotations
 
 from suspension.study.optimize import loop
 from suspension.study.design import optimize_schema as schema
+from typing import TYPE_CHECKING
 
 
-def budget_lines(study, store) -> list[str]:
+if TYPE_CHECKING:
+    from suspension.config.study.parse import Study
+    from suspension.study.store.store import Store
+
+
+def budget_lines(study: Study, store: Store) -> list[str]:
     """Lines: the budget (trials, batches, reference runs, stored trials), then one per variable and goal."""
     opt = schema.require(study)
     stored = len(loop.read_history(store).get("trials", []))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Any
+from typing import Any, Iterator
 
 from suspension.core.errors import UsageError
 from suspension.kinetostatics.chain_drive import COLUMNS as DRIVE_COLUMNS
@@ -69,7 +69,7 @@ class Evaluator:
         by_task = {record["run_id"]: prepass.from_record(record) for record in self.pool_run(tasks)}
         return [by_task[t["run_id"]] for t in tasks]
 
-    def pool_run(self, tasks: list[dict]):
+    def pool_run(self, tasks: list[dict]) -> Iterator[dict]:
         if not self.started:
             self.pool.start(self.simulate)
             self.started = True
@@ -140,7 +140,7 @@ class Evaluator:
             record["metrics"] = {**record["metrics"], **{c: values[c] for c in prepass.COLUMNS}}
             record["wheel"] = wheel
             arrived.append((record, rows[first]))
-            # Committed when the last commit is COMMIT_S old (a ~0.3 s run: each at once), as the runner
+            # Committed when the last commit is COMMIT_S old (a slow run: each at once), as the runner
             # does: a kill -9 loses only what arrived since, and fast runs share a transaction.
             if time.monotonic() - last >= COMMIT_S:
                 self._keep(arrived)

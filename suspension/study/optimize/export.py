@@ -8,6 +8,8 @@ rounded one of ``config.writer``): a rounded value would be another design.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from pathlib import Path
 
 from suspension.core.folders import shipped_names
@@ -19,8 +21,11 @@ from suspension.study.store.store import Store
 from suspension.study.optimize import loop
 from suspension.study.design import optimize_schema as schema
 
+if TYPE_CHECKING:
+    from suspension.config.study.parse import Study
 
-def trial_template(study, store: Store, number: int) -> tuple[str, str]:
+
+def trial_template(study: Study, store: Store, number: int) -> tuple[str, str]:
     """(YAML text, run_id) of trial ``number`` of ``study`` stored in ``store``."""
     opt = schema.require(study)
     trials = {t["trial"]: t for t in loop.read_history(store).get("trials", [])}
@@ -49,7 +54,7 @@ def trial_template(study, store: Store, number: int) -> tuple[str, str]:
     return "\n".join(lines) + "\n", run_id
 
 
-def export(study, store: Store, number: int, out: str | Path) -> str:
+def export(study: Study, store: Store, number: int, out: str | Path) -> str:
     """Write trial ``number`` to ``out``; returns its run_id."""
     check_target(out)  # refused before the store is read: a device, FIFO, symlink, the store's own files
     text, run_id = trial_template(study, store, number)

@@ -25,11 +25,14 @@ templates, code): the history is replaced from there on, and the line says so.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any, Callable, TextIO
+
 import json
 import math
 import sys
 import time
 from dataclasses import replace
+from pathlib import Path
 
 from suspension.core.errors import UsageError
 from suspension.study.store import kin_error
@@ -41,12 +44,16 @@ from suspension.study.optimize.evaluator import Evaluator
 from suspension.study.optimize.front import Front
 from suspension.study.run.progress import TrialProgress
 
+if TYPE_CHECKING:
+    from suspension.config.study.parse import Study
+    from suspension.study.store.store import Store
+
 HISTORY = "optimization.json"
 #: Front members whose time series are kept for the report (the extremes and the knee).
 BEST = 3
 
 
-def read_history(store) -> dict:
+def read_history(store: Store) -> dict:
     try:
         data = store.dir.read_bytes(HISTORY)
         return json.loads(data) if data is not None else {}
@@ -54,7 +61,7 @@ def read_history(store) -> dict:
         return {}
 
 
-def reference_rows(study, opt, simulate) -> list[dict]:
+def reference_rows(study: Study, opt: schema.Optimization, simulate: str | None) -> list[dict]:
     """Rows of the suspensions the variables do not address, run once (point and trial -1)."""
     others = {n: m for n, m in study.members.items() if n != opt.member}
     rows = plan.plan(replace(study, members=others), [{}], simulate)
@@ -63,7 +70,8 @@ def reference_rows(study, opt, simulate) -> list[dict]:
     return rows
 
 
-def trial_row(design_study, values: dict, number: int, simulate, memo: dict | None = None) -> dict:
+def trial_row(design_study: Study, values: dict, number: int, simulate: str | None,
+              memo: dict | None = None) -> dict:
     """The planned row of trial ``number`` with variable values ``values`` (study keys)."""
     row = next(plan.iter_plan(design_study, [values], simulate, memo))
     row.update(point=number, trial=number)
@@ -79,7 +87,7 @@ def row_values(record: dict) -> dict:
     return {**(record.get("wheel") or {}), **record.get("metrics", {}), **record.get("prepass", {})}
 
 
-def judge(opt, record: dict, reference: dict, params: dict) -> dict:
+def judge(opt: schema.Optimization, record: dict, reference: dict, params: dict) -> dict:
     """What the sampler is told about one trial: state, objective values, violations, feasibility."""
     status = record["status"]
     values = row_values(record)
@@ -98,9 +106,9 @@ def judge(opt, record: dict, reference: dict, params: dict) -> dict:
             "feasible": all(v <= 0 for v in violations)}
 
 
-def run_study(study, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
-              results_dir=None, force: bool = False, stream=None, oversubscribe: bool = False,
-              simulate: str | None = None) -> dict:
+def run_study(study: Study, *, executor: str | None = None, workers: int | None = None,
+              scheduler: str | None = None, results_dir: str | Path | None = None, force: bool = False,
+              stream: TextIO | None = None, oversubscribe: bool = False, simulate: str | None = None) -> dict:
     """Run an ``optimize:`` study on the runner's session (store, lock, executor); return the summary.
 
     Heals the store, asks and tells the trials (:func:`run`), then writes the
@@ -112,7 +120,8 @@ def run_study(study, *, executor: str | None = None, workers: int | None = None,
         return _run_locked(study, pool, store, force=force, simulate=simulate, stream=stream, exec_name=exec_name)
 
 
-def _run_locked(study, pool, store, *, force, simulate, stream, exec_name) -> dict:
+def _run_locked(study: Study, pool: Any, store: Store, *, force: bool, simulate: str | None, stream: TextIO,
+                exec_name: str) -> dict:
     started = runner.now()
     for text in store.heal():
         print(text, file=stream)
@@ -128,7 +137,8 @@ def _run_locked(study, pool, store, *, force, simulate, stream, exec_name) -> di
     return summary
 
 
-def run(study, pool, store, *, force: bool = False, simulate: str | None = None, stream=None) -> dict:
+def run(study: Study, pool: Any, store: Store, *, force: bool = False, simulate: str | None = None,
+        stream: TextIO | None = None) -> dict:
     """Run (or resume) the optimisation of ``study``; returns the runner's summary dict."""
     opt = schema.require(study)
     t0 = time.monotonic()
@@ -249,13 +259,13 @@ def _keep_signals(ev: Evaluator, rows: list[dict]) -> None:
         ev.store.write({**stored, "signals": record.get("signals")}, spec)
 
 
-def write_history(store, opt, ref_rows, trials, front, best, encoded: list | None = None) -> None:
+def write_history(store: Store, opt: schema.Optimization, ref_rows: list[dict], trials: list[dict], front: list[int],
+                  best: list[int], encoded: list | None = None) -> None:
     """Write ``optimization.json``: the study's settings, the front, the best designs and every trial.
 
     ``encoded`` (kept by the caller from batch to batch) holds the JSON of the
     trials already written: a told trial never changes, and encoding the whole
-    history after every batch made the history quadratic in the trials (0.25 ms
-    a trial at 3000 random trials, batches of 16). The text is what
+    history after every batch made the history quadratic in the trials. The text is what
     ``json.dumps(doc)`` writes, with the trials last.
     """
     encoded = [] if encoded is None else encoded
@@ -309,7 +319,7 @@ def _summary(study, ev, ref_rows, trials, table, interrupted, t0, front, store) 
     }
 
 
-def kept_run_ids(study, store, simulate: str | None = None) -> set[str]:
+def kept_run_ids(study: Study, store: Store, simulate: str | None = None) -> set[str]:
     """What ``gc`` keeps of an optimisation: the reference rows and every trial in the stored history."""
     opt = schema.require(study)
     history = read_history(store)

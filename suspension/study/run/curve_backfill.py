@@ -7,9 +7,14 @@ from __future__ import annotations
 
 from suspension.study.store import curve_records
 from suspension.study.run.plan import PLAN_CACHE
+from typing import TYPE_CHECKING
 
 
-def fill_curve(store, run_id: str, row: dict, solved: dict) -> None:
+if TYPE_CHECKING:
+    from suspension.study.store.store import Store
+
+
+def fill_curve(store: Store, run_id: str, row: dict, solved: dict) -> None:
     """Store the curves of a planned, stored run that lacks them; ``solved`` keeps each geometry's (bounded)."""
     params = curve_records.params_of(row)
     key = curve_records.geometry_key(params)

@@ -7,8 +7,8 @@ driver's pre-pass, as for every study), the wheel-referenced columns at sag
 :mod:`.wheel_columns`) and, from this module's run on the workers,
 ``safety_factor_worst`` (the weakest link's safety factor over the travel,
 :func:`suspension.kinetostatics.structure.worst_safety_factor`). The multibody
-metrics are NaN. A worker spends ~70 ms on a draw instead of a multibody run's ~240 ms
-(``bench/tolerance.py``); the driver's pre-pass and wheel columns (~80 ms) are the same either way.
+metrics are NaN. A draw costs a worker a fraction of a multibody run (``bench/tolerance.py``
+measures it); the driver's pre-pass and wheel columns are the same either way.
 
 Identity: the workers run :func:`simulate` under the target name
 ``suspension.study.run.kinetostatic_run:simulate_v<digest>``, where the digest
@@ -21,10 +21,15 @@ with that error instead of storing numbers under the wrong id.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import functools
 import hashlib
 
 from suspension.study.store import code_version
+
+if TYPE_CHECKING:
+    from suspension.config.study.parse import Study
 
 MODULE = f"{code_version.PACKAGE}.study.run.kinetostatic_run"
 _PREFIX = "simulate_v"
@@ -40,7 +45,7 @@ def code_digest() -> str:
     return h.hexdigest()[:16]
 
 
-def target(study) -> str | None:
+def target(study: Study) -> str | None:
     """The simulate target of a kinetostatic-only study (None: the multibody model)."""
     if study.outputs.get("multibody", True):
         return None

@@ -7,6 +7,8 @@ scenario) carries its status instead of a spec.
 """
 from __future__ import annotations
 
+from typing import Iterator
+
 import json
 from dataclasses import replace
 
@@ -55,7 +57,8 @@ def plan(study: Study, points: list[dict], simulate: str | None = None) -> list[
     return list(iter_plan(study, points, simulate))
 
 
-def iter_plan(study: Study, points, simulate: str | None = None, memo: dict | None = None):
+def iter_plan(study: Study, points: list[dict], simulate: str | None = None,
+              memo: dict | None = None) -> Iterator[dict]:
     """One row per (point, [replicate,] suspension), in point-major order, one at a time.
 
     A generator, so that a study of a million runs is planned without holding
@@ -116,7 +119,7 @@ class _Kits:
     """The suspension kits of one plan (``config.runspec.resolve_kit``), each resolved and encoded once.
 
     A sweep over scenario keys changes only a spec's ``scenario``: its kit
-    (params, damper curve, tire, solver: ~0.2 ms to resolve and encode) is
+    (params, damper curve, tire, solver: the costly part to resolve and encode) is
     shared, by reference, by every spec of that suspension and tire, and its
     entries' run_id texts are computed once (``identity.entry_texts``). Keyed
     by the suspension's own key (name, overrides, solver, and the reference's

@@ -18,7 +18,7 @@ import socket
 import sys
 import time
 from pathlib import Path
-from typing import Generator, Iterable, Iterator, TextIO
+from typing import TYPE_CHECKING, Generator, Iterable, Iterator, TextIO
 
 from suspension.core.errors import UsageError
 from suspension.core.safe_io import check_name
@@ -41,6 +41,9 @@ from suspension.study.store.store import Store
 from suspension.study.store.tables import PlanColumns
 from suspension.study.run.worker import RunRecord, Task, base_record
 
+if TYPE_CHECKING:
+    from suspension.config.study.parse import Study
+
 #: Statuses ``--retry`` can ask for.
 RETRYABLE = frozenset({"failed", "timeout"})
 #: Commit the records in hand when the last commit is this old (s) or this many wait.
@@ -49,14 +52,15 @@ BATCH_S, BATCH_RUNS = 0.2, 256
 PLANNING_LINE_S = 1.0
 
 
-def factor_names(study, points: list[dict]) -> list[str]:
+def factor_names(study: Study, points: list[dict]) -> list[str]:
     """Factor columns, named as in the study, in file order (then a tolerance study's inputs)."""
     return list(dict.fromkeys([*(k for p in points for k in p), *uncertainty_plan.input_columns(study)]))
 
 
-def run(study_ref, *, executor: str | None = None, workers: int | None = None, scheduler: str | None = None,
+def run(study_ref: str | Path | tuple, *, executor: str | None = None, workers: int | None = None,
+        scheduler: str | None = None,
         results_dir: str | Path | None = None, force: bool = False, retry: Iterable[str] | str = (),
-        stream=None, oversubscribe: bool = False, _simulate: str | None = None) -> dict:
+        stream: TextIO | None = None, oversubscribe: bool = False, _simulate: str | None = None) -> dict:
     """Run a design study (a name, a path, or what :func:`load` gives); return the summary.
 
     ``retry`` names stored statuses to run again (``failed``, ``timeout``);
@@ -80,7 +84,7 @@ def run(study_ref, *, executor: str | None = None, workers: int | None = None, s
                            stream, exec_name, inputs)
 
 
-def load(study_ref) -> tuple:
+def load(study_ref: str | Path | tuple) -> tuple[Study, list[dict], set | None]:
     """(study, points, input files) of a name, a path, a ``(Study, points)`` pair or this triple.
 
     The input files (what the plan cache checks) are known only when the
@@ -91,7 +95,8 @@ def load(study_ref) -> tuple:
             study, points = design_check.load(str(study_ref))
         return study, points, inputs
     if len(study_ref) == 3:
-        return tuple(study_ref)
+        study, points, inputs = study_ref
+        return study, points, inputs
     study, points = study_ref
     return study, points, None
 
@@ -199,7 +204,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
     interrupted, refused = False, None
     try:
         if todo:
-            # Workers start (spawn, import Exudyn: ~1 s) while the driver runs the pre-pass.
+            # Workers start (spawn, import Exudyn: slow) while the driver runs the pre-pass.
             pool.start(simulate, todo)
         inflight: dict = {}  # the stored spec of each run handed out and not yet back: a few per worker
         tasks = _tasks(spool, simulate, store, batch, (timeseries, spectra), limit, inflight)
@@ -244,7 +249,7 @@ def _run_locked(study, points, pool, store: Store, force, retry, simulate, strea
 class _Batch:
     """Records on their way to the store: committed together, then counted.
 
-    A commit per record costs ~0.1-0.6 ms; the batch is committed when the
+    A commit per record would cost a disk sync each; the batch is committed when the
     last commit is :data:`BATCH_S` old (slow runs: each at once) or holds
     :data:`BATCH_RUNS`. Progress counts a run only after its commit, so every
     run shown as finished survives a kill -9 of the driver.
@@ -300,7 +305,7 @@ def _tasks(spool: Spool, simulate, store, batch: _Batch, outputs: tuple[bool, bo
             batch.add(base_record(stub, row["status"], row["error"]), blob, row["wheel"])
             continue
         inflight[row["run_id"]] = blob
-        # The spec's JSON text, from its stored form: the worker decodes it (the driver would spend ~0.1 ms a run).
+        # The spec's JSON text, from its stored form: the worker decodes it (in parallel, not the driver per run).
         yield {"run_id": row["run_id"], "spec_blob": spec_codec.wire(blob, store.part_text, wired), "expect": expect,
                "simulate": simulate, "prepass": True,
                "timeseries": timeseries, "spectra": spectra, "timeout_s": limit}

@@ -8,6 +8,8 @@ where ``suspension rerun`` writes too, so it is computed once.
 """
 from __future__ import annotations
 
+from typing import Iterable
+
 from pathlib import Path
 
 import numpy as np
@@ -32,7 +34,7 @@ def _signals_frame(run_id: str, signals: dict) -> pd.DataFrame:
                          "value": np.concatenate([np.asarray(signals[k], dtype=float) for k in keys])})
 
 
-def run_signals(store: Store, run_ids, timeseries: pd.DataFrame | None = None,
+def run_signals(store: Store, run_ids: Iterable[str], timeseries: pd.DataFrame | None = None,
                 simulate: str | None = None) -> tuple[dict, dict]:
     """Signals and specs of ``run_ids``: stored, cached from a rerun, or repeated now.
 
@@ -62,7 +64,7 @@ def run_signals(store: Store, run_ids, timeseries: pd.DataFrame | None = None,
             continue
         specs[run_id] = spec
         cache = store.root / "rerun" / run_id / "timeseries.parquet"
-        if run_id in have:
+        if timeseries is not None and run_id in have:
             signals[run_id] = long_to_signals(timeseries[timeseries["run_id"] == run_id])
         elif cache.is_file():
             signals[run_id] = long_to_signals(pd.read_parquet(cache))

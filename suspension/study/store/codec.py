@@ -10,12 +10,14 @@ non-text keys, so the decoded spec equals the planned one):
   digest of their text, a newline, and the JSON object of the other entries. The index keeps each part's text once (a sweep shares one
   suspension's params, ~2 kB, across all its runs), so a run's record is
   ~0.6 kB instead of ~1.5 kB compressed; encoding costs a lookup of texts
-  remembered by value instead of JSON and zlib of the whole spec (~0.25 ms).
+  remembered by value instead of JSON and zlib of the whole spec.
 
 Index records written before parts existed are zlib-compressed JSON (first
 byte ``x``); :func:`decode` reads them too.
 """
 from __future__ import annotations
+
+from typing import Any, Callable
 
 import hashlib
 import json
@@ -30,7 +32,7 @@ SHARED, PART_CHARS = frozenset({"params", "damper_curve", "tire", "solver"}), 16
 _TEXTS: dict = {}
 
 
-def json_default(value):
+def json_default(value: Any) -> Any:
     """Arrays (anything with ``tolist``) as lists; anything else is not plain data."""
     if hasattr(value, "tolist"):
         return value.tolist()
@@ -41,7 +43,7 @@ def json_default(value):
 _ENCODER = json.JSONEncoder(default=json_default, allow_nan=True)
 
 
-def dumps(value) -> str:
+def dumps(value: Any) -> str:
     return _ENCODER.encode(value)
 
 
@@ -108,7 +110,7 @@ def part_digests(blob: bytes) -> dict[str, str]:
     return json.loads(blob[1:blob.index(b"\n")])
 
 
-def wire(blob: bytes, part_text, memo: dict | None = None) -> bytes:
+def wire(blob: bytes, part_text: Callable[[str], str], memo: dict | None = None) -> bytes:
     """The spec's JSON text from its stored form; ``part_text(digest)`` gives a part's text (KeyError if lost).
 
     ``memo``: a dict the caller keeps while wiring many specs (bounded here):

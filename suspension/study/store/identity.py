@@ -25,7 +25,7 @@ _FLOAT_LISTS: dict = {}
 _FLAT_DICTS: dict = {}
 
 
-def canonical(value):
+def canonical(value: Any) -> Any:
     """JSON-able form in which equal values are equal text (30 and 30.0 alike)."""
     if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
         value = value.tolist()
@@ -113,7 +113,7 @@ _TEXTS: dict = {}
 def _freeze(value):
     """A hashable, type-tagged copy of plain data (1, 1.0 and True stay apart), or None if not plain."""
     if isinstance(value, dict):
-        items = []
+        items: list[tuple] = []
         for k, v in value.items():
             t = type(v)
             if t in SCALAR_TYPES:
@@ -132,8 +132,8 @@ def _freeze(value):
             if negative_zero(value):
                 return None
             return ("l", tuple(types), tuple((type(v), v) for v in value) if len(types) > 1 else tuple(value))
-        items = tuple(_freeze(v) for v in value)
-        return None if any(i is None for i in items) else ("n", items)
+        frozen = tuple(_freeze(v) for v in value)
+        return None if any(i is None for i in frozen) else ("n", frozen)
     if type(value) in SCALAR_TYPES and not is_negative_zero(value):
         return (type(value), value)
     return None
@@ -142,7 +142,7 @@ def _freeze(value):
 _str_text = json.encoder.encode_basestring_ascii  # what json.dumps does with a str (ensure_ascii), in C
 
 
-def scalar_text(v) -> str:
+def scalar_text(v: Any) -> str:
     """``json.dumps(canonical(v))`` of one scalar, without building the canonical form."""
     t = type(v)
     if t is float:
@@ -172,7 +172,7 @@ def _key_order(keys: tuple) -> list:
 
 
 _STR = frozenset({str})
-#: A flat table up to this many entries is written afresh (~5 us), never remembered: a
+#: A flat table up to this many entries is written afresh (cheap at that size), never remembered: a
 #: sweep's scenario is new in every run, and a key for the cache cost as much as the text.
 _SMALL_FLAT = 32
 

@@ -3,11 +3,10 @@
 One row per finished run (its record and its spec); kinetostatic curves once
 per distinct curve, referenced by each run that has it (a speed sweep of one
 geometry stores one curve, not one per run). Why SQLite rather than a JSON fragment per run
-(the store before issue 11), measured on this 2-core machine under load
-(``bench/scale.py``, 20 000 records): writing a fragment (mkstemp, write,
-rename) cost ~1.1 ms per run and re-reading all of them 10.6 s; an SQLite
-insert ~0.6 ms (autocommit; far less batched) and reading all back 2.9 s,
-one file instead of 10^6 in one folder. Size: ~2.2 kB per record of the
+(the earlier store; ``bench/scale.py`` measures both at 20 000 records): writing a
+fragment (mkstemp, write, rename) costs more per run than an SQLite insert (and a
+batched insert far less), re-reading every fragment several times more than reading
+the index back, and the index is one file instead of 10^6 in one folder. Size: ~2.2 kB per record of the
 ``scale`` bench (its wheel columns ~0.5 kB, its scenario ~0.5 kB, the rest of
 its spec ~0.3 kB, metrics; pages are not full), down from ~4.2 kB when every
 record held its whole spec compressed (~1.5 kB), which made a record
@@ -30,11 +29,14 @@ import math
 import os
 import sqlite3
 import zlib
-from typing import Sequence
+from typing import TYPE_CHECKING, Iterable, Sequence
 
 from suspension.core.errors import UsageError
 from suspension.study.store import codec as spec_codec
 from suspension.study.store.index_lock import IndexLocked, is_lock_error, locked_message  # noqa: F401 -- a lock is not damage
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 FILE = "index.sqlite"
 #: ``rejected``: an optimisation trial that breaks a cheap constraint (see .optimize.loop).
@@ -234,7 +236,7 @@ class RunIndex:
         return dict(zip([d[0] for d in cur.description], row)) if row is not None else None
 
     @_writes
-    def delete(self, run_ids) -> None:
+    def delete(self, run_ids: Iterable[str]) -> None:
         """Forget runs (and which curves they had); a curve no run refers to any more goes too."""
         ids = [(i,) for i in run_ids]
         with self.db:
@@ -247,7 +249,7 @@ class RunIndex:
     def metric_names(self) -> list[str]:
         return sorted(n for (n,) in self.db.execute("SELECT name FROM metric_names"))
 
-    def records_frame(self, metrics: list[str], wheel: Sequence[str] = ()):
+    def records_frame(self, metrics: list[str], wheel: Sequence[str] = ()) -> pd.DataFrame:
         """Every stored run as a DataFrame: run_id, status, error, wall_s, ``metrics`` and ``wheel``.
 
         ``wheel`` columns come from the record's ``wheel`` entry (.wheel_columns).
@@ -272,11 +274,11 @@ class RunIndex:
     def unparsable(self, specs: bool = True) -> list[str]:
         """run_ids whose stored record is not whole (metrics, static or wheel not a JSON object, bad status).
 
-        SQLite screens every row in C (``json_valid``: ~1 s per million rows,
-        so every ``run`` can afford it) and Python decides on the few it
+        SQLite screens every row in C (``json_valid``, cheap enough that every
+        ``run`` can afford it) and Python decides on the few it
         flags (SQLite's JSON has no NaN, which ``static`` may hold).
         ``specs`` also decompresses and parses every stored spec in Python
-        (~0.1 ms a row), which only ``rerun`` reads: ``gc --check`` does, ``run`` not.
+        (Python's cost per row), which only ``rerun`` reads: ``gc --check`` does, ``run`` not.
         """
         objects = " AND ".join(f"CASE WHEN json_valid({c}) THEN json_type({c}) END IS 'object'"
                                for c in ("metrics", "static", "wheel"))
@@ -329,7 +331,7 @@ class RunIndex:
         return bad
 
     @_writes
-    def forget_curve_refs(self, digests) -> None:
+    def forget_curve_refs(self, digests: Iterable[str]) -> None:
         """Drop the runs' references to curves that are not stored: the runner computes them again."""
         with self.db:
             self.db.execute("BEGIN")
@@ -337,7 +339,7 @@ class RunIndex:
             self._bump()
 
     @_writes
-    def delete_curves(self, digests) -> None:
+    def delete_curves(self, digests: Iterable[str]) -> None:
         """Forget curves; the runs that had them get them computed again (the runner's first pass)."""
         ds = [(d,) for d in digests]
         with self.db:
@@ -364,7 +366,7 @@ class RunIndex:
         return row[0] if row else None
 
     @_writes
-    def reset_meta(self, keys) -> None:
+    def reset_meta(self, keys: Iterable[str]) -> None:
         """Forget junk meta values and every fingerprint with them: the plan cache and tables are rebuilt."""
         with self.db:
             self.db.execute("BEGIN")

@@ -11,6 +11,8 @@ must never run code.
 """
 from __future__ import annotations
 
+from typing import Any
+
 import base64
 import json
 import os
@@ -60,7 +62,7 @@ def name() -> str:
     return f"{FOLDER}/{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}-{secrets.token_hex(3)}.json"
 
 
-def take(store, committed: list | None = None) -> list[str]:
+def take(store: Any, committed: list | None = None) -> list[str]:
     """Commit the spool files in ``store``'s ``pending/`` and delete them; one line per file.
 
     ``committed``: the records stored are appended to it (the runner counts

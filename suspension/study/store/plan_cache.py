@@ -1,7 +1,6 @@
 """A study's planned table columns, kept while nothing they were made from changed.
 
-Planning resolves every row's spec and hashes it (~1-4 ms a row on a busy
-2-core machine), so re-planning a finished 100 000-row study would take
+Planning resolves every row's spec and hashes it (milliseconds a row), so re-planning a finished 100 000-row study would take
 minutes just to find that every run is cached. The plan's columns (run_id,
 point, suspension, replicate, factors) are therefore stored beside the index
 (``plan.parquet``) with a fingerprint of everything the plan was made from:
@@ -18,6 +17,8 @@ A re-run whose fingerprint matches reads the columns instead of planning.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import hashlib
 import json
 import os
@@ -26,6 +27,11 @@ import threading
 from pathlib import Path
 
 from suspension.study.store import code_version
+
+if TYPE_CHECKING:
+    from suspension.config.study.parse import Study
+    from suspension.study.store.store import Store
+    from suspension.study.store.tables import PlanColumns
 
 PLAN_FILE = "plan.parquet"
 
@@ -68,7 +74,7 @@ def _source_digest() -> str:
     return h.hexdigest()
 
 
-def fingerprint(study, files: list[str], simulate: str | None) -> str:
+def fingerprint(study: Study, files: list[str], simulate: str | None) -> str:
     """Digest of everything a plan depends on (see module doc); ``files`` as recorded."""
     from suspension.core import folders
 
@@ -102,7 +108,7 @@ def is_input(path: str) -> bool:
             and not path.startswith(("/proc/", "/sys/", "/dev/")) and os.path.isfile(path))
 
 
-def load(store, study, simulate):
+def load(store: Store, study: Study, simulate: str | None) -> tuple[PlanColumns | None, str | None]:
     """The stored plan columns if their fingerprint still holds, else None; (columns, fingerprint)."""
     from suspension.study.store.tables import PlanColumns
 
@@ -132,7 +138,7 @@ def load(store, study, simulate):
     return plan, stored_fp
 
 
-def save(store, study, simulate, plan, files: set) -> str | None:
+def save(store: Store, study: Study, simulate: str | None, plan: PlanColumns, files: set) -> str | None:
     """Store the plan's columns and fingerprint; the fingerprint (None if the columns cannot be stored)."""
     inputs = sorted(p for p in files if is_input(p) and not p.startswith(str(store.root.absolute())))
     fp = fingerprint(study, inputs, simulate)

@@ -32,6 +32,8 @@ appear in the tables; :meth:`Store.gc` deletes them.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Iterable, Iterator
+
 import fcntl
 import hashlib
 import json
@@ -41,6 +43,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from suspension.core.errors import UsageError
+from suspension.core.safe_io import SafeDir, check_name
 from suspension.study.store import damage
 from suspension.study.store import index as run_index
 from suspension.study.store import pending
@@ -51,6 +54,9 @@ from suspension.study.store.index import STATUSES  # noqa: F401 -- the statuses 
 from suspension.study.store.part_files import long_form, spectra_form
 from suspension.study.store.files import SPECTRA_DIR, TS_DIR
 from suspension.study.store.tables import REPLICATE_COLUMNS  # noqa: F401
+if TYPE_CHECKING:
+    import pandas as pd
+    from suspension.study.store.tables import PlanColumns
 
 #: The per-run parts beside the index: (folder, what check/heal call an unreadable one).
 PARTS = ((TS_DIR, "time series"), (SPECTRA_DIR, "spectra"))
@@ -86,7 +92,7 @@ class Store(StoreFiles):
 
     # --- locking -----------------------------------------------------------
     @contextmanager
-    def lock(self):
+    def lock(self) -> Iterator[None]:
         """Hold the study's lock; a second run of the same study is refused at once.
 
         ``flock``: the kernel drops it when its holder dies, so a study killed
@@ -297,8 +303,8 @@ class Store(StoreFiles):
         return self.index.curve_run_ids()
 
     # --- tables ------------------------------------------------------------
-    def compact(self, rows, factors: list[str], timeseries: bool, results: dict | None = None,
-                spectra: bool = False):
+    def compact(self, rows: PlanColumns | Iterable[dict], factors: list[str], timeseries: bool,
+                results: dict | None = None, spectra: bool = False) -> pd.DataFrame:
         """Rewrite the tables from the index for ``rows`` (the current design); see .tables."""
         from suspension.study.store.tables import PlanColumns, compact
 

@@ -10,11 +10,14 @@ memory: at 100 000 rows it has 25.8 million.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any, Iterable
 
 from suspension.config.responses import RESULT_COLUMNS
 from suspension.signals.metrics import METRIC_NAMES
 
 from suspension.study.store.files import SPECTRA_DIR, TS_DIR, StoreFiles
+if TYPE_CHECKING:
+    import pandas as pd
 
 #: Table rows per row group of curves.parquet (~0.5 M long rows, ~25 MB in memory).
 CHUNK_ROWS = 2000
@@ -61,13 +64,13 @@ class PlanColumns:
             self.values[f].append(factors.get(f))
 
     @classmethod
-    def of(cls, rows) -> "PlanColumns":
+    def of(cls, rows: Iterable[dict]) -> "PlanColumns":
         out = cls()
         for row in rows:
             out.add(row)
         return out
 
-    def frame(self, factors: list[str]):
+    def frame(self, factors: list[str]) -> pd.DataFrame:
         import pandas as pd
 
         data = {**self.cols, **self.replicated}
@@ -76,7 +79,7 @@ class PlanColumns:
 
 
 def compact(store: StoreFiles, plan: PlanColumns, factors: list[str], timeseries: bool, results: dict,
-            spectra: bool = False):
+            spectra: bool = False) -> pd.DataFrame:
     """Rewrite the study's tables for the rows of ``plan`` that have a stored run; return runs.
 
     ``store``'s runs are committed (the store flushes before it calls this).
