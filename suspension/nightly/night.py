@@ -79,6 +79,9 @@ def run_study(path: Path, *, results_dir, executor, workers, scheduler, _simulat
     from suspension.study.run import runner
 
     study, points = design_check.load(str(path))
+    if study.optimize is not None:  # its trials are asked afresh: no fixed design points to compare
+        raise UsageError(f"{path}: an optimisation has no fixed design points to compare night to night; "
+                         "drop it from the nightly (tag it off) and run it with `suspension run`")
     quiet = io.StringIO()  # per-run progress would drown the night's summary
     summary = runner.run((study, points), executor=executor, workers=workers, scheduler=scheduler,
                          results_dir=results_dir, stream=quiet, _simulate=_simulate)

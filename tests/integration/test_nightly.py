@@ -137,3 +137,13 @@ def test_failed_runs_are_a_regression_even_without_a_baseline(house):
     assert "Runs that failed" in summary.markdown([r], "2026-12-22", "abc..def")
     again, = _night(house)  # cached failures are still failures
     assert again.executed == 0 and again.regressed
+
+
+def test_an_optimisation_in_the_nightly_is_refused_by_name(tmp_path):
+    from suspension.core.errors import UsageError
+    from suspension.nightly.night import run_study
+
+    path = folders.shipped("studies", "eccentric_optimum.yaml")
+    with pytest.raises(UsageError, match=r"eccentric_optimum.yaml: an optimisation has no fixed design points"):
+        run_study(path, results_dir=tmp_path, executor="serial", workers=1, scheduler=None)
+    assert not any(tmp_path.iterdir())  # refused before anything was written
