@@ -158,7 +158,7 @@ def solver_section() -> str:
 
 
 def study_section() -> str:
-    from suspension.config.study.parse import DESIGN_KEYS, EXECUTION_SCHEMA, OUTPUTS_SCHEMA, TOP_KEYS
+    from suspension.config.study.keys import DESIGN_KEYS, EXECUTION_SCHEMA, OUTPUTS_SCHEMA, TOP_KEYS
     from suspension.study.design.points import METHODS
     from suspension.study.design.optimize_schema import KEYS as OPTIMIZE_KEYS
     from suspension.study.design.uncertainty import KEYS as UNCERTAINTY_KEYS

@@ -9,7 +9,7 @@ HELP = "run a study (a path or a name under studies/): only the runs not yet sto
 
 
 def positive_int(text: str) -> int:
-    from suspension.config.study.parse import MAX_WORKERS
+    from suspension.config.study.keys import MAX_WORKERS
 
     shown = text if len(text) <= 20 else text[:17] + "..."
     try:

@@ -37,7 +37,7 @@ def test_the_key_page_lists_every_key_describe_knows(keys_page, name, kind):
 
 def test_the_key_page_lists_every_study_section_solver_key_and_design_method(keys_page):
     from suspension.config.solver import SOLVER_SCHEMA
-    from suspension.config.study.parse import DESIGN_KEYS, EXECUTION_SCHEMA, TOP_KEYS
+    from suspension.config.study.keys import DESIGN_KEYS, EXECUTION_SCHEMA, TOP_KEYS
     from suspension.study.design.points import METHODS
 
     assert all(f"`{k}`" in keys_page for k in TOP_KEYS)

@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from suspension.config.scenarios import load_scenario
-from suspension.config.study.parse import DESIGN_KEYS, TOP_KEYS
+from suspension.config.study.keys import DESIGN_KEYS, TOP_KEYS
 from suspension.config.suspension_schema import SCHEMAS
 from suspension.config.templates import load_suspension
 from suspension.core.errors import SuspensionError

@@ -34,32 +34,13 @@ from suspension.config.templates import Template, load_suspension
 from suspension.core.folders import is_file
 from suspension.core.yamlio import flatten, load_yaml, without_echoes
 
+from suspension.config.study.keys import (DESIGN_KEYS, EXECUTION_SCHEMA, OUTPUTS_SCHEMA, RESERVED, TOP_KEYS,
+                                            solver_key, solver_schema)
+
 if TYPE_CHECKING:
     from suspension.config.scenarios import Scenario
 
-TOP_KEYS = ("description", "suspensions", "scenario", "solver", "design", "outputs", "execution", "tags",
-            "nightly", "responses", "optimize", "analysis", "uncertainty")
-#: Sensitivity-design options (study/design/salib.py) and replicates (study/design/replicates.py) included.
-DESIGN_KEYS = ("method", "seed", "samples", "factors", "rows", "calc_second_order", "trajectories", "levels",
-               "replicates")
-RESERVED = ("scenario", "solver")
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_-]*$")
-
-#: Most workers a study may ask for (local executors also cap at the CPUs).
-MAX_WORKERS = 1024
-OUTPUTS_SCHEMA = {"timeseries": Field(bool, required=False, default=False, doc="store the signals of every run"),
-                  "spectra": Field(bool, required=False, default=False,
-                                   doc="store the frame and wheel acceleration PSDs of every run"),
-                  "multibody": Field(bool, required=False, default=True,
-                                     doc="false: kinetostatic responses only, no Exudyn run (study.kinetostatic_run)")}
-EXECUTION_SCHEMA = {
-    "workers": Field(int, low=1, high=MAX_WORKERS, required=False,
-                     doc="worker processes (default and cap: the number of CPUs, see --oversubscribe)"),
-    "max_runs": Field(int, low=1, high=10**9, required=False,
-                      doc="refuse a design with more rows than this (default 1 000 000)"),
-    "timeout_s": Field(float, "s", low=0.0, low_open=True, required=False, doc="wall-time limit of one run"),
-    "executor": Field(str, choices=("serial", "process", "dask"), required=False, doc="default executor"),
-}
 
 
 @dataclass
@@ -109,7 +90,7 @@ class Study:
         """The schema Field a factor addresses (None for scenario keys: see check_value)."""
         head, _, rest = factor.partition(".")
         if head == "solver":
-            return solver_schema().get(_solver_key(rest))
+            return solver_schema().get(solver_key(rest))
         if head in self.members:
             return SCHEMAS[self.members[head].template.kind].get(rest)
         if head in self.failed_kinds:
@@ -157,17 +138,6 @@ def line_of(key: str, lines: dict[str, int]) -> int | None:
             return lines[key]
         key = re.sub(r"(\.[^.]*|\[\d+\])$", "", key) if ("." in key or "[" in key) else ""
     return None
-
-
-def solver_schema() -> dict[str, Field]:
-    """Solver keys without their ``solver.`` prefix (from :data:`.solver.SOLVER_SCHEMA`)."""
-    from suspension.config.solver import SOLVER_SCHEMA
-
-    return {_solver_key(k): f for k, f in SOLVER_SCHEMA.items()}
-
-
-def _solver_key(key: str) -> str:
-    return key[len("solver."):] if key.startswith("solver.") else key
 
 
 def parse_study(name_or_path: str) -> Study:
