@@ -49,4 +49,5 @@ design:
     - {scenario.road.ramp_mm: 50.0, reference.spring.rate_change_mm: 60.5, reference.spring.rate2_N_per_mm: 154.8, reference.spring.preload_mm: 16.9, eccentric.masses.wheel_kg: 17.7, eccentric.damper.match: wheel, eccentric.damper.scale: 1.0}
     - {scenario.road.ramp_mm: 50.0, reference.spring.rate_change_mm: 60.5, reference.spring.rate2_N_per_mm: 154.8, reference.spring.preload_mm: 16.9, eccentric.masses.wheel_kg: 17.7, eccentric.damper.match: none, eccentric.damper.scale: 1.5}
 execution: {timeout_s: 900}
-responses: [wheel_height_above_r0_max_mm, wheel_rise_max_mm, wheel_acc_max_ms2, tire_load_min_N, tire_load_dlc, liftoff_s]
+# The paper does not say which acceleration peak its 7 % is: |a|, the upward and the downward one.
+responses: [wheel_height_above_r0_max_mm, wheel_rise_max_mm, wheel_acc_max_ms2, wheel_acc_up_max_ms2, wheel_acc_down_max_ms2, spring_rate2_travel_max_mm, tire_load_min_N, tire_load_dlc, liftoff_s]

@@ -62,6 +62,9 @@ def _point_factors(summary: pd.DataFrame) -> list[str]:
 def comfort_table(summary: pd.DataFrame, reference: str = REFERENCE) -> pd.DataFrame:
     """One row per design point: each suspension's mean ± CI half width, paired and unpaired Δ %."""
     factors = _point_factors(summary)
+    # With more than one suspension against the reference (e.g. the eccentric as shipped and with its
+    # damping matched at the wheel) each Δ column names its suspension; with one, the short heading.
+    others = sorted(set(summary["suspension"].astype(str)) - {reference})
     rows = []
     for _, g in summary.groupby(factors or ["point"], sort=True):
         first = g.iloc[0]
@@ -70,29 +73,38 @@ def comfort_table(summary: pd.DataFrame, reference: str = REFERENCE) -> pd.DataF
             row[f"{r.suspension} mean ± CI"] = _pm(r.mean, r.ci_low, r.ci_high)
             row[f"{r.suspension} n (failed)"] = f"{r.n} ({r.n_failed})"
             if r.suspension != reference:
-                row["Δ % paired ± CI"] = _pct(r.delta_pct, r.delta_ci_low_pct, r.delta_ci_high_pct)
+                who = f"{r.suspension} " if len(others) > 1 else ""
+                row[f"{who}Δ % paired ± CI"] = _pct(r.delta_pct, r.delta_ci_low_pct, r.delta_ci_high_pct)
                 half = r.delta_unpaired_half_pct
-                row["Δ % unpaired ± CI"] = _pct(r.delta_unpaired_pct, r.delta_unpaired_pct - half,
-                                               r.delta_unpaired_pct + half)
-                row["pairs (lost)"] = f"{r.n_pairs} ({r.pairs_lost})"
+                row[f"{who}Δ % unpaired ± CI"] = _pct(r.delta_unpaired_pct, r.delta_unpaired_pct - half,
+                                                     r.delta_unpaired_pct + half)
+                row[f"{who}pairs (lost)"] = f"{r.n_pairs} ({r.pairs_lost})"
         rows.append(row)
     return pd.DataFrame(rows)
 
 
 def delta_plot(summaries: dict, path, reference: str = REFERENCE) -> str:
     """Paired Δ % ± CI per response (one panel each) against speed, a line per road class."""
-    fig = Figure(figsize=(4.4 * len(summaries), 3.6))
+    fig = Figure(figsize=(4.4 * len(summaries), 4.0))
     for i, (response, s) in enumerate(summaries.items()):
         ax = fig.add_subplot(1, len(summaries), i + 1)
         d = s[s["suspension"] != reference]
         x_col = "scenario.speed_kmh" if "scenario.speed_kmh" in d.columns else "point"
-        groups = d.groupby("scenario.road.class") if "scenario.road.class" in d.columns else [("", d)]
-        for j, (cls, g) in enumerate(groups):
+        others = sorted(set(d["suspension"].astype(str)))
+        lines = []  # (suspension, class, rows): one line per suspension and road class
+        for k, susp in enumerate(others):
+            ds = d[d["suspension"].astype(str) == susp]
+            groups = ds.groupby("scenario.road.class") if "scenario.road.class" in ds.columns else [("", ds)]
+            lines += [(k, susp, cls, g) for cls, g in groups]
+        for j, (k, susp, cls, g) in enumerate(lines):
             g = g.sort_values(x_col)
-            x = g[x_col].to_numpy(dtype=float) + (j - 1) * 1.2   # side by side, not on top
+            x = g[x_col].to_numpy(dtype=float) + (j - (len(lines) - 1) / 2) * 1.2   # side by side, not on top
             err = np.vstack([g["delta_pct"] - g["delta_ci_low_pct"], g["delta_ci_high_pct"] - g["delta_pct"]])
-            ax.errorbar(x, g["delta_pct"], yerr=err, marker="o", ms=4, capsize=3, lw=1,
-                        label=f"class {cls}" if cls != "" else None)
+            label = " ".join(p for p in (susp if len(others) > 1 else "", f"class {cls}" if cls != "" else "") if p)
+            # the same colour per class, one marker and line style per suspension
+            ax.errorbar(x, g["delta_pct"], yerr=err, marker="os^"[k % 3], ms=4, capsize=3, lw=1,
+                        ls=("-", "--", ":")[k % 3], color=f"C{j % (len(lines) // len(others) or 1)}",
+                        label=label or None)
         ax.axhline(0.0, color="0.4", lw=0.8)
         ax.set_title(names.name(response), fontsize=9)
         ax.set_xlabel(names.label(x_col), fontsize=8)
@@ -100,10 +112,12 @@ def delta_plot(summaries: dict, path, reference: str = REFERENCE) -> str:
             ax.set_ylabel(names.label("delta_paired_pct"), fontsize=8)
         ax.tick_params(labelsize=7)
         ax.grid(alpha=0.3)
-        if i == 0 and "scenario.road.class" in d.columns:
-            ax.legend(fontsize=7)
+    handles, labels = fig.axes[0].get_legend_handles_labels() if fig.axes else ([], [])
+    if labels:  # under the panels, not over the data
+        fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), fontsize=7, frameon=False)
     fig.suptitle(f"Each suspension against the {reference} on the same roads (negative: lower)", fontsize=10)
-    fig.tight_layout()
+    rows = -(-len(labels) // 6) if labels else 0
+    fig.tight_layout(rect=(0.0, 0.06 * rows, 1.0, 1.0))
     write_figure(fig, path, 90)
     return str(path)
 

@@ -74,9 +74,24 @@ RESULTS: dict[str, Quantity] = {
     "wheel_rise_max_mm": _m("Peak wheel-centre rise above static", "mm", "lower", mm=_D),
     "wheel_height_above_r0_max_mm": _m("Peak wheel-centre height above R0", "mm", "lower", mm=_D),
     "wheel_height_p2p_mm": _m("Wheel-centre height, peak to peak", "mm", "lower", mm=_D),
+    # The absolute peak is the larger of the two signed ones below (y up). Both are positive
+    # magnitudes, so "lower" is better for all three; on a bump crest the downward one is the
+    # larger. The paper's "acceleration ~7 % lower" does not say which of the three it is.
     "wheel_acc_max_ms2": _m("Peak wheel-centre acceleration", "m/s²", "lower", rel=_F),
+    # The upward peak converges more slowly with the step than the others: against a 1e-4 s
+    # obstacle step sampled at 10 kHz it is 0.44 % high on leyni_sharp and quarter_vehicle
+    # (0.19 % on leyni), so 0.5 %, not the 0.2 % of the other accelerations.
+    "wheel_acc_up_max_ms2": _m("Peak upward wheel-centre acceleration", "m/s²", "lower", rel=0.005),
+    "wheel_acc_down_max_ms2": _m("Peak downward wheel-centre acceleration", "m/s²", "lower", rel=_F),
     "wheel_acc_rms_ms2": _m("RMS wheel-centre acceleration", "m/s²", "lower", rel=_F),
     "shock_travel_max_mm": _m("Peak shock travel", "mm", None, mm=_D),
+    # A dual-rate spring (the reference): how deep and how long a run is on the second rate, in
+    # shock compression past spring.rate_change_mm (the unit the rate change is given in; the
+    # reference's shock is nearly proportional to the wheel, WT ~ 2.2 x). 0 when the run never
+    # gets there; NaN for a single-rate spring (the metric does not apply). No better direction:
+    # they say which part of the spring a run tests, not how good it is.
+    "spring_rate2_travel_max_mm": _m("Shock travel into the spring's second rate", "mm", None, mm=_D),
+    "spring_rate2_time_s": _m("Time on the spring's second rate", "s", None, mm=0.001),
     "tire_load_min_N": _m("Minimum tire load", "N", "higher", rel=_F),
     "tire_load_min_ratio": _m("Minimum tire load over static load", "", "higher", rel=_F),
     "tire_load_max_N": _m("Peak tire load", "N", "lower", rel=_F),

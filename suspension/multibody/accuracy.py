@@ -33,7 +33,8 @@ def finer(solver: dict, factor: float = 10.0) -> dict:
 #: The reference run of ``metric_errors``: obstacle step and output rate.
 REFERENCE_BUMP_STEP_S, REFERENCE_SAMPLE_HZ = 1e-4, 10000.0
 #: Peak metrics compared relatively by ``metric_errors``.
-PEAK_METRICS = ("tire_load_max_N", "wheel_acc_max_ms2", "wheel_height_max_mm", "wheel_rise_max_mm")
+PEAK_METRICS = ("tire_load_max_N", "wheel_acc_max_ms2", "wheel_acc_up_max_ms2", "wheel_acc_down_max_ms2",
+                "wheel_height_max_mm", "wheel_rise_max_mm")
 
 
 def reference_solver(solver: dict) -> dict:

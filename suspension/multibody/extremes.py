@@ -141,7 +141,8 @@ def refine(dense: Dense, fz_at: Callable[..., np.ndarray], samples: dict) -> dic
     Returns
     -------
     dict
-        ``wheel_y_max_mm``, ``wheel_y_min_mm``, ``wheel_ay_absmax_ms2``, ``tire_fz_max_N``,
+        ``wheel_y_max_mm``, ``wheel_y_min_mm``, ``wheel_ay_absmax_ms2``, ``wheel_ay_max_ms2``
+        and ``wheel_ay_min_ms2`` (the signed extremes, y up), ``tire_fz_max_N``,
         ``tire_fz_min_N`` and ``liftoff_intervals_s`` (list of (start, end) [s]; a lift-off
         still going on at the end of the run ends there).
     """
@@ -154,18 +155,32 @@ def refine(dense: Dense, fz_at: Callable[..., np.ndarray], samples: dict) -> dic
     def y_mm(tt):
         return 1000.0 * dense.state(tt)[1]
 
-    def ay_abs(tt):
-        return np.abs(dense.state(tt)[5])
+    def ay(tt):
+        return dense.state(tt)[5]
 
-    fz_s, y_s, ay_s = samples["tire_fz_N"], samples["wheel_y_mm"], np.abs(samples["wheel_ay_ms2"])
+    def ay_abs(tt):
+        return np.abs(ay(tt))
+
+    fz_s, ay_signed = samples["tire_fz_N"], np.asarray(samples["wheel_ay_ms2"], float)
+    y_s, ay_s = samples["wheel_y_mm"], np.abs(ay_signed)
     out: dict[str, Any] = {
         "wheel_y_max_mm": max(_refined_max(y_mm, dense, _candidates(ts, y_s)), float(np.max(y_s))),
         "wheel_y_min_mm": -max(_refined_max(lambda tt: -y_mm(tt), dense, _candidates(ts, -y_s)), -float(np.min(y_s))),
         "wheel_ay_absmax_ms2": max(_refined_max(ay_abs, dense, _candidates(ts, ay_s)), float(np.max(ay_s))),
+        "wheel_ay_max_ms2": max(_refined_max(ay, dense, _candidates(ts, ay_signed)), float(np.max(ay_signed))),
+        "wheel_ay_min_ms2": -max(_refined_max(lambda tt: -ay(tt), dense, _candidates(ts, -ay_signed)),
+                                 -float(np.min(ay_signed))),
         "tire_fz_max_N": max(_refined_max(fz, dense, _candidates(ts, fz_s)), float(np.max(fz_s))),
     }
     out["liftoff_intervals_s"] = _liftoffs(dense, fz)
-    out["wheel_ay_absmax_ms2"] = max(out["wheel_ay_absmax_ms2"], _flight_edge_acc(dense, out["liftoff_intervals_s"]))
+    edges = _flight_edge_acc(dense, out["liftoff_intervals_s"])
+    if edges:
+        out["wheel_ay_absmax_ms2"] = max(out["wheel_ay_absmax_ms2"], max(abs(a) for a in edges))
+        out["wheel_ay_max_ms2"] = max(out["wheel_ay_max_ms2"], max(edges))
+        out["wheel_ay_min_ms2"] = min(out["wheel_ay_min_ms2"], min(edges))
+    # The signed peaks search more candidates (every local peak near each sign's own top), so
+    # the absolute peak takes them too: it is the larger of the two by construction.
+    out["wheel_ay_absmax_ms2"] = max(out["wheel_ay_absmax_ms2"], out["wheel_ay_max_ms2"], -out["wheel_ay_min_ms2"])
     if out["liftoff_intervals_s"] or np.min(fz_s) <= 0.0:
         out["tire_fz_min_N"] = 0.0
     else:
@@ -173,15 +188,15 @@ def refine(dense: Dense, fz_at: Callable[..., np.ndarray], samples: dict) -> dic
     return out
 
 
-def _flight_edge_acc(dense: Dense, intervals) -> float:
-    """Largest |acceleration| at the ends of the lift-offs, from the flight side.
+def _flight_edge_acc(dense: Dense, intervals) -> list[float]:
+    """The vertical acceleration (signed) at the ends of the lift-offs, from the flight side.
 
     The wheel's acceleration peaks where the tire lets go: there it has a kink (the
     load falls to zero), which a step straddling it rounds off. In flight the motion
     is smooth, so the steps inside the interval, extrapolated back to its ends
     (quadratic through the three nearest), give the value at the kink.
     """
-    best = 0.0
+    values = []
     for t0, t1 in intervals:
         inside = np.flatnonzero((dense.t > t0) & (dense.t < t1))
         if inside.size == 0:
@@ -189,8 +204,8 @@ def _flight_edge_acc(dense: Dense, intervals) -> float:
         for edge, idx in ((t0, inside[:3]), (t1, inside[-3:])):
             tk, ak = dense.t[idx], dense.a[idx, 1]
             coef = np.polyfit(tk - edge, ak, idx.size - 1)
-            best = max(best, abs(float(coef[-1])))
-    return best
+            values.append(float(coef[-1]))
+    return values
 
 
 def _liftoffs(dense: Dense, fz) -> list[tuple[float, float]]:

@@ -26,8 +26,12 @@ METRIC_UNITS: dict[str, str] = {
     "wheel_rise_max_mm": "mm",
     "wheel_height_p2p_mm": "mm",
     "wheel_acc_max_ms2": "m/s^2",
+    "wheel_acc_up_max_ms2": "m/s^2",
+    "wheel_acc_down_max_ms2": "m/s^2",
     "wheel_acc_rms_ms2": "m/s^2",
     "shock_travel_max_mm": "mm",
+    "spring_rate2_travel_max_mm": "mm",
+    "spring_rate2_time_s": "s",
     "tire_load_min_N": "N",
     "tire_load_min_ratio": "1",
     "tire_load_max_N": "N",
@@ -187,24 +191,47 @@ def _take_signals(signals: dict, names) -> dict[str, np.ndarray]:
     return out
 
 
+def intervals_at_or_below_zero(t_s: ArrayLike, f: ArrayLike) -> list[tuple[float, float]]:
+    """Intervals where the sampled ``f`` is <= 0, each crossing of 0 placed linearly.
+
+    An interval still open at either end of the record ends there.
+    """
+    t, f = np.asarray(t_s, float), np.asarray(f, float)
+    below = f <= 0.0
+    edges = []
+    for k in np.flatnonzero(below[1:] != below[:-1]):
+        f0, f1 = f[k], f[k + 1]
+        frac = f0 / (f0 - f1) if f0 != f1 else 0.0
+        edges.append(float(t[k] + frac * (t[k + 1] - t[k])))
+    if below[0]:
+        edges.insert(0, float(t[0]))
+    if len(edges) % 2:
+        edges.append(float(t[-1]))
+    return list(zip(edges[::2], edges[1::2]))
+
+
 def liftoff_intervals_s(t_s: ArrayLike, fz_N: ArrayLike) -> list[tuple[float, float]]:
     """Intervals with no tire load, from samples: each crossing of Fz = 0 placed linearly.
 
     A fallback for signals without a solver history (see ``compute_metrics``'s
     ``extremes``); an interval still open at either end of the record ends there.
     """
-    t, fz = np.asarray(t_s, float), np.asarray(fz_N, float)
-    off = fz <= 0.0
-    edges = []
-    for k in np.flatnonzero(off[1:] != off[:-1]):
-        f0, f1 = fz[k], fz[k + 1]
-        frac = f0 / (f0 - f1) if f0 != f1 else 0.0
-        edges.append(float(t[k] + frac * (t[k + 1] - t[k])))
-    if off[0]:
-        edges.insert(0, float(t[0]))
-    if len(edges) % 2:
-        edges.append(float(t[-1]))
-    return list(zip(edges[::2], edges[1::2]))
+    return intervals_at_or_below_zero(t_s, fz_N)
+
+
+def _second_rate(t_s, compression_mm, rate_change_mm) -> tuple[float, float]:
+    """(deepest compression past the rate change [mm], time spent at or past it [s]).
+
+    The spring is on its second rate from ``rate_change_mm`` on (the stiffer side at the
+    knot, as ``HingeLaw.rate_N_per_mm``); both are 0 when the run never gets there, and
+    NaN when the spring has one rate (``rate_change_mm`` None or NaN): the metric does
+    not apply, so a mean over suspensions skips it instead of counting a 0.
+    """
+    if rate_change_mm is None or not math.isfinite(float(rate_change_mm)):
+        return math.nan, math.nan
+    past = compression_mm - float(rate_change_mm)
+    spans = intervals_at_or_below_zero(t_s, -past)
+    return max(float(np.max(past)), 0.0), float(sum(b - a for a, b in spans))
 
 
 def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
@@ -221,14 +248,17 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
     static : dict
         ``sag_mm``, ``shock_length_extended_mm`` (eye to eye, fully extended),
         ``tire_fz_static_N`` and, optionally, ``tire_radius_mm`` (the unloaded radius R0:
-        the paper's Fig. 10 road reference line; without it that metric is NaN).
+        the paper's Fig. 10 road reference line; without it that metric is NaN) and
+        ``spring_rate_change_mm`` (the shock compression where a dual-rate spring changes
+        rate; absent, None or NaN for a single-rate spring: the second-rate metrics are NaN).
     scenario_kind : str
         Frame-comfort metrics apply only to ``"quarter_vehicle"``; elsewhere
         (the Leyni bench drives the frame) they are NaN.
     extremes : dict, optional
         Peaks read from the solution between output samples (see
         ``suspension.multibody.extremes.refine``): ``wheel_y_max_mm``, ``wheel_y_min_mm``,
-        ``wheel_ay_absmax_ms2``, ``tire_fz_max_N``, ``tire_fz_min_N`` and
+        ``wheel_ay_absmax_ms2``, ``wheel_ay_max_ms2`` and ``wheel_ay_min_ms2`` (signed, y up),
+        ``tire_fz_max_N``, ``tire_fz_min_N`` and
         ``liftoff_intervals_s``. Without it peaks are read at the samples and lift-off
         edges placed linearly between them.
 
@@ -240,7 +270,11 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
         peak less R0, ``wheel_rise_max_mm`` less the static height, ``wheel_height_p2p_mm``
         its peak-to-peak. ``liftoff_s`` is the total time without tire load over the run,
         ``liftoff_max_s`` the longest single interval. ``tire_load_min_ratio`` is
-        ``tire_load_min_N`` over the static tire load.
+        ``tire_load_min_N`` over the static tire load. ``wheel_acc_up_max_ms2`` is the
+        largest upward wheel-centre acceleration and ``wheel_acc_down_max_ms2`` the largest
+        downward one, both as positive magnitudes (``wheel_acc_max_ms2`` is the larger of
+        the two). ``spring_rate2_travel_max_mm`` is the deepest shock compression past a
+        dual-rate spring's rate change, ``spring_rate2_time_s`` the time spent at or past it.
     """
     quarter = scenario_kind == QUARTER_VEHICLE
     names = _SIGNALS_ALWAYS + (("frame_ay_ms2",) if quarter else ())
@@ -255,9 +289,12 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
     ex = extremes or {
         "wheel_y_max_mm": float(np.max(wheel_y_mm)), "wheel_y_min_mm": float(np.min(wheel_y_mm)),
         "wheel_ay_absmax_ms2": float(np.max(np.abs(sig["wheel_ay_ms2"]))),
+        "wheel_ay_max_ms2": float(np.max(sig["wheel_ay_ms2"])), "wheel_ay_min_ms2": float(np.min(sig["wheel_ay_ms2"])),
         "tire_fz_max_N": float(np.max(fz_N)), "tire_fz_min_N": float(np.min(fz_N)),
         "liftoff_intervals_s": liftoff_intervals_s(sig["t_s"], fz_N)}
     lifts = [b - a for a, b in ex["liftoff_intervals_s"]]
+    compression_mm = static["shock_length_extended_mm"] - sig["shock_length_mm"]
+    rate2_mm, rate2_s = _second_rate(sig["t_s"], compression_mm, static.get("spring_rate_change_mm"))
 
     out = dict.fromkeys(METRIC_NAMES, math.nan)
     out.update({
@@ -267,9 +304,13 @@ def compute_metrics(signals: dict, *, static: dict, scenario_kind: str,
         "wheel_rise_max_mm": float(ex["wheel_y_max_mm"] - wheel_y_mm[0]),
         "wheel_height_p2p_mm": float(ex["wheel_y_max_mm"] - ex["wheel_y_min_mm"]),
         "wheel_acc_max_ms2": float(ex["wheel_ay_absmax_ms2"]),
+        # y is up: the upward peak is the largest ay, the downward one the largest -ay
+        "wheel_acc_up_max_ms2": max(float(ex["wheel_ay_max_ms2"]), 0.0),
+        "wheel_acc_down_max_ms2": max(-float(ex["wheel_ay_min_ms2"]), 0.0),
         "wheel_acc_rms_ms2": rms(sig["wheel_ay_ms2"]),
-        "shock_travel_max_mm": float(static["shock_length_extended_mm"]
-                                     - np.min(sig["shock_length_mm"])),
+        "shock_travel_max_mm": float(np.max(compression_mm)),
+        "spring_rate2_travel_max_mm": rate2_mm,
+        "spring_rate2_time_s": rate2_s,
         "tire_load_min_N": float(ex["tire_fz_min_N"]),
         # the contact criterion of the Leyni bench (>= 0.15, README) in the static load's units
         "tire_load_min_ratio": float(ex["tire_fz_min_N"] / static["tire_fz_static_N"]),

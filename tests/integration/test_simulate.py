@@ -59,6 +59,16 @@ def test_leyni_run(leyni, name):
     # (>= 15 % of the static load; 0.241 / 0.248 at 400 mm ramps, docs/explanations/paper-claim.md, "the contact map")
     assert m["liftoff_s"] == 0.0 and m["tire_load_min_ratio"] >= 0.15
     assert math.isnan(m["frame_vdv_ms175"])  # frame driven on the bench: n/a, not 0
+    # the absolute peak is the larger signed one, each at least what the samples show
+    ay = sig["wheel_ay_ms2"]
+    assert m["wheel_acc_max_ms2"] == max(m["wheel_acc_up_max_ms2"], m["wheel_acc_down_max_ms2"])
+    assert m["wheel_acc_up_max_ms2"] >= ay.max() > 0.99 * m["wheel_acc_up_max_ms2"]
+    assert m["wheel_acc_down_max_ms2"] >= -ay.min() > 0.99 * m["wheel_acc_down_max_ms2"]
+    # the shipped reference never reaches its rate change on leyni; the eccentric has one rate
+    if name == "reference":
+        assert m["spring_rate2_travel_max_mm"] == 0.0 and m["spring_rate2_time_s"] == 0.0
+    else:
+        assert math.isnan(m["spring_rate2_travel_max_mm"]) and math.isnan(m["spring_rate2_time_s"])
     assert np.all(np.diff(sig["t_s"]) == pytest.approx(1e-3))
     # four bumps: four separate peaks of the wheel height
     peaks = np.flatnonzero(np.diff((sig["wheel_y_mm"] > sig["wheel_y_mm"][0] + 15.0).astype(int)) == 1)
@@ -228,6 +238,20 @@ def test_peaks_and_liftoff_do_not_depend_on_the_output_rate(name):
     res, ref = simulate(spec), simulate({**spec, "solver": reference_solver(spec["solver"])})
     err = metric_errors(res, ref)
     assert err["liftoff_count"] == 4  # leyni_sharp's 50 mm ramps throw the wheel at every bump
-    assert err["worst_peak_rel"] <= 0.003, err
+    # the upward peak converges more slowly with the step: 0.44 % off on this bench at the
+    # default step, within the 0.5 % names.py gives it
+    assert err["wheel_acc_up_max_ms2_rel"] <= 0.005, err
+    others = {k: v for k, v in err.items() if k.endswith("_rel") and k not in ("wheel_acc_up_max_ms2_rel", "worst_peak_rel")}
+    assert max(others.values()) <= 0.003, err
     assert err["liftoff_edge_s"] <= 2e-4, err
     assert res["metrics"]["liftoff_max_s"] == pytest.approx(max(b - a for a, b in res["extremes"]["liftoff_intervals_s"]))
+
+
+def test_second_rate_depth_is_the_shock_travel_past_the_rate_change():
+    """paper_claim's refitted reference (rate change at 60.5 mm) goes past it on leyni."""
+    over = {"spring.rate_change_mm": 60.5, "spring.rate2_N_per_mm": 154.8, "spring.preload_mm": 16.9}
+    m = simulate(resolve(load_suspension("reference", over), load_scenario("leyni")))["metrics"]
+    assert m["spring_rate2_travel_max_mm"] == pytest.approx(m["shock_travel_max_mm"] - 60.5, abs=1e-9)
+    assert 0.0 < m["spring_rate2_travel_max_mm"] < 5.0
+    # four bumps, each a few hundredths of a second past the rate change
+    assert 0.0 < m["spring_rate2_time_s"] < 4 * 0.05

@@ -48,3 +48,26 @@ def test_a_peak_between_steps_and_a_liftoff_are_found():
     assert len(out["liftoff_intervals_s"]) == 1
     assert np.allclose(out["liftoff_intervals_s"], edges, atol=1e-6)
     assert out["tire_fz_min_N"] == 0.0
+
+
+def test_signed_acceleration_peaks_between_steps():
+    """ay = 5 - 0.01 w^2 sin(w t + 0.4): upward peak 5 + 0.01 w^2, downward 0.01 w^2 - 5.
+
+    Steps of 1 ms miss either peak by up to ~1e-3 of it; the refined peaks must hold 1e-4.
+    """
+    t = np.arange(0.0, 0.2, 1e-3)
+    w = 2 * np.pi * 7.0
+    def y(s): return 0.01 * np.sin(w * s + 0.4) + 2.5 * s * s
+    def vy(s): return 0.01 * w * np.cos(w * s + 0.4) + 5.0 * s
+    def ay(s): return -0.01 * w * w * np.sin(w * s + 0.4) + 5.0
+    d = _dense(y, vy, ay, t)
+
+    def fz_at(tt, x, yy, vx, vyy, wz):  # always in contact: no lift-off edge to read
+        return np.full(np.shape(tt), 1000.0)
+
+    samples = {"t_s": t, "wheel_y_mm": 1000 * y(t), "wheel_ay_ms2": ay(t), "tire_fz_N": fz_at(t, 0, 0, 0, 0, 0)}
+    out = refine(d, fz_at, samples)
+    amp = 0.01 * w * w
+    assert out["wheel_ay_max_ms2"] == pytest.approx(amp + 5.0, rel=1e-4)
+    assert out["wheel_ay_min_ms2"] == pytest.approx(5.0 - amp, rel=1e-4)
+    assert out["wheel_ay_absmax_ms2"] == max(out["wheel_ay_max_ms2"], -out["wheel_ay_min_ms2"])

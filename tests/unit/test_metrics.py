@@ -103,6 +103,47 @@ def test_compute_metrics_values():
         assert math.isnan(m[name])
 
 
+def test_upward_and_downward_peaks_are_told_apart():
+    """y is up: a +30 spike is the upward peak, a -70 one the downward (as a magnitude)."""
+    sig = synthetic_signals()
+    sig["wheel_ay_ms2"] = np.zeros(sig["t_s"].size)
+    sig["wheel_ay_ms2"][[700, 2300]] = 30.0, -70.0
+    m = compute_metrics(sig, static=STATIC, scenario_kind="leyni")
+    assert (m["wheel_acc_up_max_ms2"], m["wheel_acc_down_max_ms2"], m["wheel_acc_max_ms2"]) == (30.0, 70.0, 70.0)
+    sig["wheel_ay_ms2"] = -sig["wheel_ay_ms2"]  # mirrored: the two swap, |a| stays
+    m = compute_metrics(sig, static=STATIC, scenario_kind="leyni")
+    assert (m["wheel_acc_up_max_ms2"], m["wheel_acc_down_max_ms2"], m["wheel_acc_max_ms2"]) == (70.0, 30.0, 70.0)
+    sig["wheel_ay_ms2"] = np.full(sig["t_s"].size, -9.81)  # never upward: 0, not a negative "peak"
+    assert compute_metrics(sig, static=STATIC, scenario_kind="leyni")["wheel_acc_up_max_ms2"] == 0.0
+
+
+def _rate2(rate_change_mm):
+    """Second-rate metrics of a shock compressed 60 + 10 sin(2 pi t) mm for 4 s."""
+    sig = synthetic_signals()
+    compression = 60.0 + 10.0 * np.sin(2 * np.pi * sig["t_s"])
+    sig["shock_length_mm"] = STATIC["shock_length_extended_mm"] - compression
+    m = compute_metrics(sig, static={**STATIC, "spring_rate_change_mm": rate_change_mm}, scenario_kind="leyni")
+    return m["spring_rate2_travel_max_mm"], m["spring_rate2_time_s"]
+
+
+def test_second_rate_depth_and_time():
+    # past 65 mm where sin >= 0.5: 1/3 of each of the 4 periods, at most 5 mm deep (t = 0.25 s is a sample)
+    depth, time_s = _rate2(65.0)
+    assert depth == pytest.approx(5.0, abs=1e-9)
+    # the crossings placed linearly between 1 ms samples: off by ~1e-7 s each on this sine
+    assert time_s == pytest.approx(4.0 / 3.0, abs=1e-5)
+    assert _rate2(80.0) == (0.0, 0.0)  # never reached: zero, the run did not get there
+    assert _rate2(60.0)[1] == pytest.approx(2.0, abs=1e-5)  # half of every period
+
+
+@pytest.mark.parametrize("rate_change", [None, math.nan])
+def test_second_rate_is_nan_for_a_single_rate_spring(rate_change):
+    assert all(math.isnan(v) for v in _rate2(rate_change))
+    sig = synthetic_signals()
+    m = compute_metrics(sig, static=STATIC, scenario_kind="leyni")  # no key at all: the same
+    assert math.isnan(m["spring_rate2_travel_max_mm"]) and math.isnan(m["spring_rate2_time_s"])
+
+
 def test_liftoff_total_and_longest_interval():
     sig = synthetic_signals()
     fz = sig["tire_fz_N"]
@@ -117,9 +158,11 @@ def test_liftoff_total_and_longest_interval():
 def test_extremes_from_the_solver_win_over_the_samples():
     sig = synthetic_signals()
     ex = {"wheel_y_max_mm": 334.0, "wheel_y_min_mm": 300.0, "wheel_ay_absmax_ms2": 99.0, "tire_fz_max_N": 6200.0,
+          "wheel_ay_max_ms2": 41.0, "wheel_ay_min_ms2": -99.0,
           "tire_fz_min_N": 0.0, "liftoff_intervals_s": [(1.0, 1.25), (2.0, 2.5)]}
     m = compute_metrics(sig, static=STATIC, scenario_kind="leyni", extremes=ex)
     assert (m["wheel_height_max_mm"], m["wheel_acc_max_ms2"], m["tire_load_max_N"]) == (334.0, 99.0, 6200.0)
+    assert (m["wheel_acc_up_max_ms2"], m["wheel_acc_down_max_ms2"]) == (41.0, 99.0)
     assert m["wheel_rise_max_mm"] == pytest.approx(334.0 - sig["wheel_y_mm"][0])
     assert m["wheel_height_p2p_mm"] == 34.0 and m["wheel_height_above_r0_max_mm"] == 14.0
     assert m["liftoff_s"] == 0.75 and m["liftoff_max_s"] == 0.5
@@ -183,4 +226,4 @@ def test_unequal_lengths_and_missing_static_rejected():
 def test_units_cover_names():
     assert tuple(METRIC_UNITS) == METRIC_NAMES
     assert METRIC_UNITS["frame_vdv_ms175"] == "m/s^1.75"
-    assert len(set(METRIC_NAMES)) == 17
+    assert len(set(METRIC_NAMES)) == 21

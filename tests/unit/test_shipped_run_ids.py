@@ -21,13 +21,16 @@ from suspension.core.folders import shipped
 
 #: study name -> (number of rows, sha256 of their run_ids one a line in plan order).
 PINNED = {
-    "comfort_random_road": (180, "6470041b7d69b8449c05a4c8d7678a7d2689b942a6d49aa837392540d42c83e8"),
+    # + the eccentric with damper.match: wheel (90 rows); the 180 rows of the two others kept their ids
+    # (6470041b... over those rows alone).
+    "comfort_random_road": (270, "6e9401931f1636a60e34b45392cad0b9c5b75f9fc9927adfe89b522a22b9558b"),
     "contact_map": (90, "fcad359cc72a4a5f2a6f0e1b73f60df9acf01b06d58069c22e6fa2c4f17ad811"),
     "eccentric_geometry_lhs": (64, "499631ea5c34b239bfd960982fca34bcf4222a6bc1d522420e399265330073ee"),
     "eccentric_sobol": (256, "cb5428734c873db3d8b957fcc896e1101113269e547b1b841681fab0a807576b"),
     "eccentric_sobol_10k": (9216, "14794be0b24d82ec65287d6055fd7b86ce7d4b5f040f328a167fea18cd637ab4"),
     "eccentric_tolerances": (1542, "d8da6c0d9515c1b63281772c9ad548869351d40a2e89c9a440182d4bf3301a91"),
     "leyni": (2, "41d9b5c964459da4829fe3f25cfd13a9e87146f79138789f5fcd64c65d034871"),
+    "quarter_vehicle_comfort": (3, "f22156280834dc8adc353b2766d8578265b5ac00207048e4bc81f0c3ddcd9dbd"),
     "paper_claim": (48, "04912ebe1c2c89ac25ac9b0d3b461372fe3c254204f6f0e37189426b49051ef0"),
     "speed_sweep": (12, "05f970fec7c892265ac3f86120d567308b35a4ee99ec15c100201822226ac8e7"),
     "spring_rate_speed": (54, "d1e6356f9adb29a278044143d8c447bff8f88cfa8a005b33816a64b44eaf6613"),

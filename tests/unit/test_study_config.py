@@ -126,7 +126,8 @@ def test_validate_reports_the_same(capsys):
 
 
 @pytest.mark.parametrize("name", ["leyni", "spring_rate_speed", "eccentric_geometry_lhs", "speed_sweep",
-                                  "eccentric_sobol", "contact_map", "swingarm_pivot", "eccentric_sobol_10k"])
+                                  "eccentric_sobol", "contact_map", "swingarm_pivot", "eccentric_sobol_10k",
+                                  "comfort_random_road", "quarter_vehicle_comfort"])
 def test_shipped_studies_are_valid(name):
     study, points = design_check.load(name)
     assert Path(study.file).resolve() == (folders.shipped("studies") / f"{name}.yaml").resolve()
