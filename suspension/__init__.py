@@ -38,6 +38,7 @@ _EXPORTS = {
     "SuspensionError": "suspension.core.errors", "UsageError": "suspension.core.errors",
     "ConfigError": "suspension.core.errors", "InfeasibleError": "suspension.core.errors",
     "RunsFailedWarning": "suspension.core.errors",
+    "SolverFailure": "suspension.multibody.integrate",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
@@ -51,6 +52,7 @@ if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ im
     from suspension.study.store.results import Results, open_results
     from suspension.core.errors import ConfigError, InfeasibleError, RunsFailedWarning, SuspensionError, UsageError
     from suspension.study.store.reading import load_results
+    from suspension.multibody.integrate import SolverFailure
 
 
 def __getattr__(name: str) -> Any:

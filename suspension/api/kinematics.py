@@ -122,6 +122,26 @@ def _unit(key: str) -> str:
     return "-"
 
 
+def wheel_at_sag(template: str | Path | Template) -> dict[str, float]:
+    """The wheel-referenced numbers at the kinetostatic sag: rate, damping, natural frequencies, masses.
+
+    With the template's own tire and damper; ``damper.match`` against the shipped
+    reference. Units are in the names (and :data:`suspension.api.curve_table.WHEEL_UNITS`).
+
+    Raises
+    ------
+    InfeasibleError
+        The template has no sag (the spring cannot hold the static load within the travel).
+
+    >>> from suspension.api.kinematics import wheel_at_sag
+    >>> round(wheel_at_sag("eccentric")["lever_ratio_sag"], 2) > 0
+    True
+    """
+    from suspension.api.curve_table import wheel_numbers
+
+    return wheel_numbers(template if isinstance(template, Template) else load_template(template))
+
+
 def _step(step_mm: float) -> None:
     from suspension.core.errors import UsageError
 
@@ -191,6 +211,52 @@ class Check:
     def required(self) -> float:
         """The template's required safety factor (``structure.safety_factor_min``, default 3)."""
         return float(self.template.params.get("structure.safety_factor_min", 3.0))
+
+    @property
+    def meets(self) -> bool:
+        """Whether the worst safety factor is above :attr:`required` (``suspension check`` exits 1 when not)."""
+        return bool(self.worst["safety_factor"] > self.required)
+
+    def lines(self) -> list[str]:
+        """What ``suspension check`` prints, each item one ``print``: material, load case, tables, verdict.
+
+        >>> import suspension as s
+        >>> s.check("eccentric").lines()[-1].startswith("\\nworst safety factor")
+        True
+        """
+        import pandas as pd
+
+        t, p, joints = self.template, self.template.params, self.joints.to_dict("records")
+        lines = [f"{t.name} ({t.kind}): {p['material.name']}, E {p['material.E_MPa']:g} MPa, yield "
+                 f"{p['material.yield_MPa']:g} MPa, density {p['material.density_kg_per_m3']:g} kg/m^3",
+                 f"load case: at every WT the wheel load the spring holds there, x {self.load_factor:g}; largest "
+                 f"{self.load_factor * max(r['max_force_N'] for r in joints if r['joint'] == 'B'):.0f} N at the axle "
+                 f"(full bump); links massless; safety factor = yield / max stress, or Euler load / compression"]
+        with pd.option_context("display.max_rows", None, "display.max_columns", None, "display.width", 220):
+            lines += ["\njoints (force on 'link' from 'other', magnitude):",
+                      self.joints.drop(columns=["sag_mm"]).to_string(index=False, float_format=lambda v: f"{v:.1f}"),
+                      "\nlinks (cg in frame coordinates at full extension; inertia about the cg):",
+                      self.links.to_string(index=False, formatters=_LINK_FORMATS)]
+        if not self.feasibility.feasible:  # forces still computed: the loop closes, but a user should know
+            lines.append(f"\nnote: outside the feasibility limits at WT {self.feasibility.wt_mm:.0f} mm: "
+                         f"{self.feasibility.reason}")
+        worst = self.worst
+        lines.append(f"\nworst safety factor {worst['safety_factor']:.2f} ({worst['link']}, {worst['mode']}, at WT "
+                     f"{worst['at_wt_mm']:.0f} mm): {'meets' if self.meets else 'FAILS'} the required > "
+                     f"{self.required:g}")
+        return lines
+
+    def write_links(self, path: str | Path) -> Path:
+        """Write the per-link table to a CSV file (not a symlink, device or store file); the path written."""
+        from suspension.core.out_files import write_file
+
+        return write_file(path, self.links.to_csv(index=False, float_format="%.9g").encode())
+
+
+#: How :meth:`Check.lines` shows the per-link table's columns.
+_LINK_FORMATS = {"mass_kg": "{:.4f}".format, "inertia_kg_m2": "{:.3e}".format, "cg_x_mm": "{:.1f}".format,
+                 "cg_y_mm": "{:.1f}".format, "max_force_N": "{:.0f}".format, "max_stress_MPa": "{:.1f}".format,
+                 "safety_factor": "{:.2f}".format, "at_wt_mm": "{:.0f}".format}
 
 
 def check(template: str | Path | Template, *, load_factor: float = 1.0, step_mm: float = 1.0) -> Check:

@@ -10,7 +10,7 @@ import math
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterator, Mapping, TextIO
+from typing import TYPE_CHECKING, Any, Iterator, Mapping, Sequence, TextIO
 
 from suspension.config.runspec import RunSpec
 
@@ -114,6 +114,52 @@ class Run:
             return self.sweep
         return pd.DataFrame([{"suspension": self.name, **self.metrics.to_dict()}])
 
+    def plot_signals(self, path: str | Path, title: str | None = None) -> str:
+        """Draw every signal against time, one panel each, into a PNG (what ``suspension rerun --plot`` writes).
+
+        Parameters
+        ----------
+        path : str or Path
+            The image file (not a symlink, a device or a file of a study's store).
+        title : str, optional
+            Default: the suspension, the scenario and its speed, and a rerun's stored run_id.
+
+        Returns
+        -------
+        str
+            The path written.
+
+        >>> import suspension as s
+        >>> s.simulate("eccentric").plot_signals("signals.png").endswith("signals.png")
+        True
+        """
+        from matplotlib.figure import Figure
+
+        from suspension.core import names
+        from suspension.core.errors import UsageError
+        from suspension.core.out_files import write_figure
+
+        signals = self.result.get("signals") or {}
+        keys = [k for k in signals if k != "t_s"]
+        if not keys:
+            raise UsageError(f"{self.name}: the run has no signals to draw (a static sweep?)")
+        if title is None:
+            spec: Mapping[str, Any] = self.spec
+            title = (f"{spec.get('suspension', 'run')}, {spec.get('scenario_name', 'scenario')} at "
+                     f"{spec['scenario'].get('speed_kmh', float('nan')):g} km/h")
+            if "stored" in self.result:
+                title += f" (run {self.result['stored']['run_id'][:8]})"
+        fig = Figure(figsize=(8, 1.9 * len(keys) + 0.4))
+        axes = fig.subplots(len(keys), 1, sharex=True, squeeze=False)
+        for ax, key in zip(axes[:, 0], keys):
+            ax.plot(signals["t_s"], signals[key], lw=0.8)
+            ax.set_ylabel(names.label(key), fontsize=7)
+            ax.grid(alpha=0.3)
+        axes[-1, 0].set_xlabel(names.label("t_s"))
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout()
+        return write_figure(fig, path, 120)
+
 
 class Runs:
     """Several suspensions run in one scenario; indexable by name or position.
@@ -161,8 +207,80 @@ class Runs:
         return pd.concat([r.timeseries.assign(suspension=r.name)[["suspension", "t_s", "signal", "value"]]
                           for r in self._runs], ignore_index=True)
 
+    @property
+    def static_sweep(self) -> bool:
+        """Whether the scenario is a static sweep (equilibria over the travel: no motion, no signals)."""
+        return bool(self._runs) and self._runs[0].spec["scenario"]["kind"] == "static_sweep"
+
+    def lines(self) -> list[str]:
+        """What ``suspension simulate`` prints, each item one ``print``.
+
+        One suspension: a metric per line, named for people (NaN, a metric that
+        does not apply to the scenario, left out). Several: the metrics side by
+        side with Δ % against the first, as ``suspension compare`` prints them.
+        A static sweep: its table.
+
+        >>> import suspension as s
+        >>> s.Runs([s.simulate("eccentric")]).lines()[0].split()[:3]
+        ['Static', 'sag,', 'multibody']
+        """
+        import pandas as pd
+
+        table = self.metrics
+        if self.static_sweep:
+            with pd.option_context("display.max_columns", None, "display.width", 250,
+                                   "display.float_format", "{:.4g}".format):
+                return [table.to_string(index=False)]
+        if len(self) > 1:
+            from suspension.analysis.side_by_side import compare
+            from suspension.api.comparison import comparison_lines
+
+            return comparison_lines(compare(table.assign(point=0, run_id=table["suspension"], status="ok")))
+        from suspension.core import names
+
+        return [f"{names.label(col):<45} {value:.4g}" for col in table.columns[1:]
+                if (value := table[col].iloc[0]) == value]  # NaN: the metric does not apply to this scenario
+
+    def write(self, folder: str | Path) -> list[Path]:
+        """Write ``folder/metrics.csv`` and (unless a static sweep) ``folder/timeseries.parquet``; the paths written.
+
+        >>> import suspension as s
+        >>> [p.name for p in s.Runs([s.simulate("eccentric")]).write("out")]
+        ['metrics.csv', 'timeseries.parquet']
+        """
+        from suspension.core.out_files import write_file
+
+        out = Path(folder).expanduser()
+        written = [write_file(out / "metrics.csv", self.metrics.to_csv(index=False, float_format="%.10g").encode())]
+        if not self.static_sweep:
+            written.append(write_file(out / "timeseries.parquet", self.timeseries.to_parquet(index=False)))
+        return written
+
+    def figures(self, folder: str | Path) -> list[str]:
+        """Write the paper's Fig. 10 and Fig. 11 (wheel-centre height and acceleration) into ``folder``; their paths.
+
+        A static sweep has no motion to draw: nothing is written.
+        """
+        if self.static_sweep:
+            return []
+        from suspension.figures.dynamics import dynamics_figures
+
+        return dynamics_figures({r.name: r.result for r in self._runs}, {r.name: r.spec for r in self._runs},
+                                Path(folder).expanduser())
+
     def __repr__(self) -> str:
         return f"Runs({', '.join(self.names)})"
+
+
+def parse_overrides(assignments: Sequence[str] | None) -> dict[str, Any]:
+    """``["KEY=VALUE", ...]`` (``--set``) as the ``overrides`` of :func:`simulate`, each value read as YAML.
+
+    >>> parse_overrides(["scenario.speed_kmh=60", "eccentric.damper.match=wheel"])
+    {'scenario.speed_kmh': 60, 'eccentric.damper.match': 'wheel'}
+    """
+    from suspension.config.runspec import parse_assignments
+
+    return parse_assignments(list(assignments or ()))
 
 
 def address(name: str | Path) -> str:

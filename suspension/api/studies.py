@@ -123,6 +123,32 @@ class Validation:
                 f"suspensions ({', '.join(self.suspensions)}) = {self.rows} rows, {self.runs} distinct runs"
                 f"{known}; {self.stored} already stored")
 
+    @property
+    def details(self) -> list[str]:
+        """The lines below :attr:`line`: an optimisation's problem, else the design table (:func:`design_table`)."""
+        return self.budget[1:] or design_table(self.design)
+
+
+def _cell(value: Any) -> str:
+    """Compact text of one table cell (``%g`` keeps floats short)."""
+    return format(value, "g") if isinstance(value, float) else str(value)
+
+
+def design_table(points: list[dict[str, Any]]) -> list[str]:
+    """Tab-separated header + one line per point, for logs and dry runs.
+
+    Columns are ``point`` then every factor in first-seen order; a factor a
+    point lacks (ragged ``list`` rows) shows as empty.
+
+    >>> design_table([{"a": 1, "b": 0.5}, {"a": 2}])
+    ['point\\ta\\tb', '0\\t1\\t0.5', '1\\t2\\t']
+    """
+    names = list(dict.fromkeys(k for p in points for k in p))
+    lines = ["\t".join(["point", *names])]
+    for i, p in enumerate(points):
+        lines.append("\t".join([str(i), *(_cell(p[n]) if n in p else "" for n in names)]))
+    return lines
+
 
 def validate(study: str | Path, results: str | Path | None = None) -> Validation:
     """Check a study file and plan its runs; runs nothing, writes nothing.

@@ -1,13 +1,13 @@
 """suspension animate: a multibody run of one suspension drawn as a film (GIF or MP4)."""
 from __future__ import annotations
 
+import argparse
 import sys
-from suspension.core.errors import UsageError
 
 HELP = "draw one suspension's multibody run (linkage, tire, road) as a GIF or MP4, slow motion on the bumps"
 
 
-def add_arguments(p) -> None:
+def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("suspension", metavar="NAME_OR_PATH", help="a suspension template: a shipped name or a path")
     p.add_argument("--scenario", default="leyni", help="scenario template (default leyni)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -17,12 +17,11 @@ def add_arguments(p) -> None:
                    help="real time throughout (a bump passage then gets about one frame)")
 
 
-def run(args) -> int:
-    from suspension.api.simulation import animate
-    from suspension.config.runspec import parse_assignments
-    from suspension.multibody.integrate import SolverFailure
+def run(args: argparse.Namespace) -> int:
+    from suspension import SolverFailure
+    from suspension.api.simulation import animate, parse_overrides
 
-    overrides = parse_assignments(args.set)
+    overrides = parse_overrides(args.set)
     try:
         frames = animate(args.suspension, args.out, args.scenario, overrides, slow_motion=not args.no_slow_motion,
                          where="--set")

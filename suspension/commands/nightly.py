@@ -1,6 +1,7 @@
 """suspension nightly: run tagged studies incrementally and gate them against baselines."""
 from __future__ import annotations
 
+import argparse
 import sys
 
 from suspension.commands.run import positive_int
@@ -8,7 +9,7 @@ from suspension.commands.run import positive_int
 HELP = "run every tagged study incrementally and compare it with its accepted baseline (exit 1 on regression)"
 
 
-def add_arguments(p) -> None:
+def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--tag", default="nightly", help="run the studies carrying this tag (default: nightly)")
     p.add_argument("--results", metavar="DIR", help="results folder (default: $SUSPENSION_RESULTS, else ./results)")
     p.add_argument("--accept", nargs="*", metavar="STUDY",
@@ -19,7 +20,7 @@ def add_arguments(p) -> None:
     p.add_argument("--scheduler", metavar="ADDR", help="Dask scheduler address, e.g. tcp://HOST:8786")
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     from suspension.api.studies import accept_baselines, run_nightly
 
     if args.accept is not None:

@@ -1,11 +1,13 @@
 """suspension report: the analyses of a study's results as one self-contained HTML file."""
 from __future__ import annotations
 
+import argparse
+
 HELP = ("write results/NAME/report/index.html, one file: the suspensions compared, main effects, "
         "surfaces, sensitivity, Pareto, curves")
 
 
-def add_arguments(p) -> None:
+def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("name", metavar="NAME", help="study name (results/NAME) or a results folder")
     p.add_argument("--response", action="append", metavar="R",
                    help="response column to analyse (repeatable; default: the main ride/road metrics)")
@@ -18,7 +20,7 @@ def add_arguments(p) -> None:
                    help="folder holding the study results (default: $SUSPENSION_RESULTS, else ./results)")
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     # Imported here so the CLI starts without pandas/matplotlib for other commands.
     from suspension.api.studies import report
 

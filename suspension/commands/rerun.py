@@ -6,18 +6,18 @@ with the full traceback if it fails, whatever the study file says today.
 """
 from __future__ import annotations
 
+import argparse
 import math
 import sys
 import traceback
 from pathlib import Path
 
 from suspension.core.errors import UsageError
-from suspension.core.out_files import write_figure
 
 HELP = "reproduce one row of a study's results (NAME RUN_ID), writing its metrics, time series and figures"
 
 
-def add_arguments(p) -> None:
+def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("name", metavar="NAME", help="study name: results/NAME/")
     p.add_argument("run_id", metavar="RUN_ID", help="the run_id of the row (a unique prefix is enough)")
     p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME/rerun/RUN_ID/)")
@@ -25,7 +25,7 @@ def add_arguments(p) -> None:
     p.add_argument("--results", metavar="DIR", help="results folder (default: $SUSPENSION_RESULTS, else ./results)")
 
 
-def run(args) -> int:
+def run(args: argparse.Namespace) -> int:
     from suspension.api.studies import rerun
 
     try:
@@ -43,29 +43,7 @@ def run(args) -> int:
     for key, value in metrics.items():
         before = record["metrics"].get(key, math.nan)
         print(f"{key.ljust(width)}  {value:12.6g}  (stored {before:.6g})")
-    signals = again.result.get("signals") or {}
-    if args.plot and signals:
-        spec = again.spec
-        _plot(signals, out / "signals.png",
-              f"{spec.get('suspension', 'run')}, {spec.get('scenario_name', 'scenario')} at "
-              f"{spec['scenario'].get('speed_kmh', float('nan')):g} km/h (run {record['run_id'][:8]})")
+    if args.plot and again.result.get("signals"):
+        again.plot_signals(out / "signals.png")
     print(f"wrote {out}", file=sys.stderr)
     return 0
-
-
-def _plot(signals: dict, path: Path, title: str) -> None:
-    from matplotlib.figure import Figure
-
-    from suspension.core import names
-
-    keys = [k for k in signals if k != "t_s"]
-    fig = Figure(figsize=(8, 1.9 * len(keys) + 0.4))
-    axes = fig.subplots(len(keys), 1, sharex=True, squeeze=False)
-    for ax, key in zip(axes[:, 0], keys):
-        ax.plot(signals["t_s"], signals[key], lw=0.8)
-        ax.set_ylabel(names.label(key), fontsize=7)
-        ax.grid(alpha=0.3)
-    axes[-1, 0].set_xlabel(names.label("t_s"))
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
-    write_figure(fig, path, 120)

@@ -1,27 +1,30 @@
 """suspension run: execute a study, skipping every run already stored."""
 from __future__ import annotations
 
+import argparse
 import sys
+import warnings
 
-from suspension.core.errors import UsageError
+from suspension.api.choices import max_workers
+from suspension.core.errors import RunsFailedWarning, UsageError
 
 HELP = "run a study (a path or a name under studies/): only the runs not yet stored, in parallel"
 
 
 def positive_int(text: str) -> int:
-    from suspension.config.study.keys import MAX_WORKERS
-
+    """``--workers``: an integer from 1 to the studies' limit (argparse calls it on the text)."""
+    limit = max_workers()
     shown = text if len(text) <= 20 else text[:17] + "..."
     try:
         value = int(text) if len(text) <= 12 else None
     except ValueError:
         value = None
-    if value is None or not 1 <= value <= MAX_WORKERS:
-        raise UsageError(f"--workers: must be an integer from 1 to {MAX_WORKERS}, got '{shown}'")
+    if value is None or not 1 <= value <= limit:
+        raise UsageError(f"--workers: must be an integer from 1 to {limit}, got '{shown}'")
     return value
 
 
-def add_arguments(p) -> None:
+def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("study", metavar="STUDY", help="studies/NAME.yaml, any path, or NAME")
     p.add_argument("--workers", type=positive_int, help="worker processes (default: execution.workers, else CPUs)")
     p.add_argument("--executor", choices=("serial", "process", "dask"),
@@ -36,12 +39,9 @@ def add_arguments(p) -> None:
                         "runs again by itself when timeout_s was raised)")
 
 
-def run(args) -> int:
-    import warnings
-
+def run(args: argparse.Namespace) -> int:
     from suspension.api.next_steps import next_steps
     from suspension.api.studies import run_study
-    from suspension.core.errors import RunsFailedWarning
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RunsFailedWarning)  # printed below as lines, not as a warning

@@ -15,8 +15,9 @@ import io
 import pytest
 
 MODULES = ("suspension.api.simulation", "suspension.api.kinematics", "suspension.api.studies",
-           "suspension.api.optimisation", "suspension.study.store.results", "suspension.study.store.reading",
-           "suspension.config.runspec")
+           "suspension.api.optimisation", "suspension.api.comparison", "suspension.api.curve_report",
+           "suspension.api.fit_report", "suspension.api.claim", "suspension.api.choices",
+           "suspension.study.store.results", "suspension.study.store.reading", "suspension.config.runspec")
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 

@@ -1,7 +1,6 @@
 """The suspensions side by side: Δ % against the reference at the same point, verdicts, CLI."""
 from __future__ import annotations
 
-import io
 import math
 
 import numpy as np
@@ -11,8 +10,8 @@ import pytest
 from suspension.analysis.side_by_side import (SAME, compare, default_points, describe_point, point_table,
                                          reference_name)
 from suspension.analysis.table import AnalysisError
+from suspension.api.comparison import comparison_lines
 from suspension.cli import main
-from suspension.commands.compare import print_comparison
 
 SPEED = "scenario.speed_kmh"
 
@@ -88,15 +87,13 @@ def test_cli_prints_the_table_and_refuses_an_unknown_point(tmp_path, capsys):
     assert main(["compare", "nothing_here", "--results", str(tmp_path)]) == 2
 
 
-def test_print_comparison_shows_an_overview_for_many_points():
+def test_the_comparison_text_shows_an_overview_for_many_points():
     rows = []
     for p in range(6):
         for s, v in (("reference", 10.0), ("eccentric", 11.0)):
             rows.append({"run_id": f"{s}{p}", "point": p, "suspension": s, SPEED: p, "wheel_acc_max_ms2": v,
                          "status": "ok"})
-    buf = io.StringIO()
-    print_comparison(compare(pd.DataFrame(rows)), stream=buf)
-    text = buf.getvalue()
+    text = "\n".join(comparison_lines(compare(pd.DataFrame(rows))))
     assert text.startswith("Δ % over all compared points") and "+10.0 %" in text
     assert math.isclose(compare(pd.DataFrame(rows))["delta_pct"].iloc[0], 10.0)
 

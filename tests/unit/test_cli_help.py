@@ -43,11 +43,11 @@ def test_the_top_help_lists_every_command_and_the_exit_codes(capsys):
 
 
 def test_simulate_defaults_to_leyni_and_lists_every_shipped_scenario(capsys):
-    from suspension.commands.simulate import shipped_scenarios
+    from suspension.api.choices import scenario_names
     from suspension.core.folders import shipped
 
     text = " ".join(_help(capsys, ["simulate", "--help"]).split())
-    names = shipped_scenarios()
+    names = scenario_names()
     assert names == sorted(p.stem for p in shipped("templates", "scenarios").glob("*.yaml"))
     assert {"leyni", "random_road_a", "static_sweep"} <= set(names)
     for name in names:

@@ -11,7 +11,7 @@ from hypothesis import given, settings, strategies as st
 from suspension.study.design.points import expand, unit_sample
 from suspension.study.design.factors import factor_levels
 from suspension.study.design.replicates import replicate, road_seed  # noqa: E402
-from suspension.commands.validate import design_table  # noqa: E402
+from suspension.api.studies import design_table  # noqa: E402
 
 
 def sampled(method, factors, n=16, seed=1):
