@@ -10,6 +10,7 @@ exempt: it re-exports from every floor by design.
 from __future__ import annotations
 
 import ast
+import sys
 from pathlib import Path
 
 import suspension
@@ -197,6 +198,75 @@ def test_only_multibody_imports_exudyn():
                           and any((getattr(n, "module", None) or a.name).split(".")[0] == "exudyn" for a in n.names)
                           for n in ast.walk(ast.parse(path.read_text(encoding="utf-8")))))
     assert [m for m in users if not m.startswith("suspension.multibody")] == []
+
+
+#: What a command may import from the package: the facade (``suspension``), its implementation, the
+#: errors it raises, and the other commands. A command parses its arguments and calls the facade;
+#: what it computes, loads, writes or draws is the facade's, where a Python user gets it too.
+COMMAND_IMPORTS = ("suspension.api", "suspension.core.errors", "suspension.commands")
+#: Packages beyond the standard library a command may import, and only inside a function: to
+#: print (pandas' display options) or to name what it catches. At module level, nothing but the
+#: standard library: building the parser for ``--help`` must stay light.
+COMMAND_LOCAL = frozenset({"pandas", "exudyn", "optuna", "matplotlib"})
+
+
+def command_import_problems(name: str, text: str, targets: set[str]) -> list[str]:
+    """What command module ``name`` imports beyond the rules; ``targets``: its edges (:func:`module_edges`)."""
+    problems = [f"{name} -> {t}" for t in sorted(targets)
+                if t != ROOT and not any(t == p or t.startswith(p + ".") for p in COMMAND_IMPORTS)]
+
+    def walk(node: ast.AST, local: bool) -> None:
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, ast.Import):
+                tops = [a.name.split(".")[0] for a in child.names]
+            elif isinstance(child, ast.ImportFrom) and not child.level:
+                tops = [(child.module or "").split(".")[0]]
+            else:
+                tops = []
+            for top in tops:
+                if top != ROOT and top not in sys.stdlib_module_names and not (local and top in COMMAND_LOCAL):
+                    problems.append(f"{name} -> {top}" + ("" if local else " (at module level)"))
+            walk(child, local or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)))
+
+    walk(ast.parse(text), False)
+    return problems
+
+
+def test_commands_import_only_the_facade():
+    found = [problem for m, (path, _) in sorted(MODS.items()) if m.startswith("suspension.commands")
+             for problem in command_import_problems(m, path.read_text(encoding="utf-8"), EDGES[m])]
+    assert found == []
+
+
+def test_the_checker_sees_a_command_reaching_past_the_facade():
+    mods = {"suspension": (None, True), "suspension.commands": (None, True), "suspension.commands.x": (None, False),
+            "suspension.commands.y": (None, False), "suspension.api": (None, True),
+            "suspension.api.kinematics": (None, False), "suspension.config": (None, True),
+            "suspension.config.templates": (None, False), "suspension.core": (None, True),
+            "suspension.core.errors": (None, False), "suspension.core.out_files": (None, False)}
+    text = ("import sys\nimport pandas\nfrom suspension.core.errors import UsageError\n"
+            "from suspension.core.out_files import write_file\n"
+            "def run(args):\n    import pandas as pd\n    import numpy.linalg\n    from suspension import simulate\n"
+            "    from suspension.api.kinematics import check\n    from . import y\n"
+            "    from suspension.config.templates import load_suspension\n")
+    edges, _ = module_edges("suspension.commands.x", False, text, mods)
+    assert command_import_problems("suspension.commands.x", text, edges) == [
+        "suspension.commands.x -> suspension.config.templates", "suspension.commands.x -> suspension.core.out_files",
+        "suspension.commands.x -> pandas (at module level)", "suspension.commands.x -> numpy"]
+
+
+def test_every_command_function_is_annotated():
+    missing = []
+    for m, (path, _) in sorted(MODS.items()):
+        if not m.startswith("suspension.commands"):
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                a = node.args
+                params = [*a.posonlyargs, *a.args, *a.kwonlyargs, *(p for p in (a.vararg, a.kwarg) if p)]
+                if node.returns is None or any(p.annotation is None for p in params):
+                    missing.append(f"{m}.{node.name}")
+    assert missing == []
 
 
 def test_the_checker_sees_local_relative_imports_cycles_and_private_names():
