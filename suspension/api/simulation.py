@@ -217,8 +217,8 @@ class Runs:
 
         One suspension: a metric per line, named for people (NaN, a metric that
         does not apply to the scenario, left out). Several: the metrics side by
-        side with Δ % against the first, as ``suspension compare`` prints them.
-        A static sweep: its table.
+        side with Δ % against ``reference`` (else the first), as ``suspension
+        compare`` prints them. A static sweep: its table.
 
         >>> import suspension as s
         >>> s.Runs([s.simulate("eccentric")]).lines()[0].split()[:3]
