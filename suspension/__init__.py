@@ -21,17 +21,17 @@ __version__ = "0.1.0"
 
 #: Public name -> module that defines it (imported on first use).
 _EXPORTS = {
-    "simulate": "suspension.api.simulation", "Run": "suspension.api.simulation",
+    "simulate": "suspension.api.simulation", "Run": "suspension.api.runs",
     "animate": "suspension.api.simulation",
-    "Runs": "suspension.api.simulation",
+    "Runs": "suspension.api.runs",
     "load_template": "suspension.api.kinematics", "describe": "suspension.api.kinematics",
     "curves": "suspension.api.kinematics", "check": "suspension.api.kinematics",
     "fit": "suspension.api.kinematics", "Check": "suspension.api.kinematics",
     "run_study": "suspension.api.studies", "validate": "suspension.api.studies",
     "list_studies": "suspension.api.studies", "gc": "suspension.api.studies",
     "rerun": "suspension.api.studies", "report": "suspension.api.studies", "compare": "suspension.api.studies",
-    "run_nightly": "suspension.api.studies", "accept_baselines": "suspension.api.studies",
-    "Validation": "suspension.api.studies", "Night": "suspension.api.studies",
+    "run_nightly": "suspension.api.nightly_gate", "accept_baselines": "suspension.api.nightly_gate",
+    "Validation": "suspension.api.studies", "Night": "suspension.api.nightly_gate",
     "export_trial": "suspension.api.optimisation",
     "open_results": "suspension.study.store.results", "Results": "suspension.study.store.results",
     "load_results": "suspension.study.store.reading",
@@ -46,9 +46,10 @@ __all__ = sorted(_EXPORTS) + ["__version__"]
 if TYPE_CHECKING:  # what type checkers and IDEs see; at run time __getattr__ imports lazily
     from suspension.api.kinematics import Check, check, curves, describe, fit, load_template
     from suspension.api.optimisation import export_trial
-    from suspension.api.simulation import Run, Runs, animate, simulate
-    from suspension.api.studies import (Night, Validation, accept_baselines, compare, gc, list_studies, report, rerun,
-                              run_nightly, run_study, validate)
+    from suspension.api.runs import Run, Runs
+    from suspension.api.simulation import animate, simulate
+    from suspension.api.nightly_gate import Night, accept_baselines, run_nightly
+    from suspension.api.studies import Validation, compare, gc, list_studies, report, rerun, run_study, validate
     from suspension.study.store.results import Results, open_results
     from suspension.core.errors import ConfigError, InfeasibleError, RunsFailedWarning, SuspensionError, UsageError
     from suspension.study.store.reading import load_results

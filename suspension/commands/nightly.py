@@ -21,7 +21,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from suspension.api.studies import accept_baselines, run_nightly
+    from suspension.api.nightly_gate import accept_baselines, run_nightly
 
     if args.accept is not None:
         for line in accept_baselines(args.accept or None, args.tag, args.results, args.baselines, args.executor,

@@ -23,7 +23,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from suspension import SolverFailure
-    from suspension.api.simulation import Runs, parse_overrides, simulate
+    from suspension.api.runs import Runs
+    from suspension.api.simulation import parse_overrides, simulate
 
     if args.plot and not args.out:
         raise UsageError("--plot: needs --out DIR (the figures are written there)")

@@ -14,7 +14,8 @@ import io
 
 import pytest
 
-MODULES = ("suspension.api.simulation", "suspension.api.kinematics", "suspension.api.studies",
+MODULES = ("suspension.api.simulation", "suspension.api.runs", "suspension.api.kinematics", "suspension.api.studies",
+           "suspension.api.nightly_gate",
            "suspension.api.optimisation", "suspension.api.comparison", "suspension.api.curve_report",
            "suspension.api.fit_report", "suspension.api.claim", "suspension.api.choices",
            "suspension.study.store.results", "suspension.study.store.reading", "suspension.config.runspec")
