@@ -1,15 +1,19 @@
 """Benchmark of geometry sweeps against speed sweeps (issue 24).
 
 1. 192 eccentric runs over 192 distinct geometries (FG 8.6-9.0 mm, CH 56.7-57.3 mm,
-   Latin hypercube) against 192 runs of one geometry at 192 speeds, alternating twice,
+   Latin hypercube) against 192 runs of one geometry at 192 speeds, alternating five times,
    process pool of 2 workers: wall ratio of the medians (goal <= 1.15x) and time to
    the first line of output (goal <= 2 s), after one warm-up;
 2. one ``simulate`` of a new eccentric geometry against one of a geometry seen
    before (CPU time, median), and the kinetostatic work of a new geometry alone
    (feasibility, sag, start positions, link table: goal <= 3 ms); with
    ``--against DIR`` (a source tree of another commit, e.g. ``git archive PARENT |
-   tar -x -C DIR``) the same in that tree, alternating child processes so that
-   both see the same load (goal: a repeated geometry no slower than there);
+   tar -x -C DIR`` and a copy of ``suspension/multibody/compiled_tire*.so``, which
+   git archive leaves out) the same in that tree, alternating child processes so
+   that both see the same load (goal: a repeated geometry no slower than there;
+   CPU times of child processes scatter by tens of % on a shared machine, and
+   ``bench/callgrind_sweeps.py`` / ``bench/callgrind_kinetostatics.py`` count
+   instructions instead);
 3. a Saltelli study over Table 1's seven variables (the ``eccentric_sobol`` box,
    ``studies/eccentric_sobol_10k.yaml``: 1024 samples, 9216 runs) and its report,
    wall time (goal <= 5 min on 2 idle cores). ``--saltelli-samples N`` runs it with
@@ -136,7 +140,7 @@ def _study(folder: Path, text: str, name: str) -> str:
     return str(path)
 
 
-def sweeps(rounds: int = 2) -> None:
+def sweeps(rounds: int = 5) -> None:
     """The two sweeps alternating, ``rounds`` times each, speed first (the first study after the warm-up runs slower)."""
     from suspension.study.run import runner
 

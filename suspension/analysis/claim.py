@@ -153,7 +153,7 @@ def replace_block(text: str, block: str, marker: str = MARKER) -> str:
 
 
 def current_block(text: str, marker: str = MARKER) -> str:
-    """What stands between the two markers now (ValueError unless there are exactly two)."""
+    """What stands between the two ``marker`` lines now (ValueError unless there are exactly two)."""
     parts = text.split(marker)
     if len(parts) != 3:
         raise ValueError(f"expected two {marker} markers, found {len(parts) - 1}")

@@ -245,7 +245,8 @@ def failure_rates(df: pd.DataFrame, factors: str | Iterable[str] | None = None, 
 
 
 def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
-                  runs: pd.DataFrame | None = None, by: str | None = "suspension") -> pd.DataFrame:
+                  runs: pd.DataFrame | None = None, by: str | None = "suspension",
+                  max_levels: int | None = None) -> pd.DataFrame:
     """Mean kinetostatic curve per factor level (e.g. WL/WT per spring rate).
 
     Parameters
@@ -263,6 +264,10 @@ def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
         that have no curves (by status: an infeasible geometry has none).
     by : str or None
         Split column, default ``suspension`` (ignored when it is the factor).
+    max_levels : int, optional
+        A numeric factor with more distinct values (a sampled design's) is cut
+        into this many ranges of about equal run counts, each level the mean of
+        its range's values (``attrs["binned"]``: the number of ranges).
 
     Returns
     -------
@@ -282,7 +287,8 @@ def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
     excluded: dict[str, int] = {}
     if runs is not None:
         require(runs, ["run_id", "status"])
-        lacking = runs[~runs["run_id"].isin(cur["run_id"])].drop_duplicates("run_id")
+        # isin over the curves' distinct ids: an arrow string isin loops in Python over the values it looks up
+        lacking = runs[~runs["run_id"].isin(cur["run_id"].unique())].drop_duplicates("run_id")
         for s, n in lacking["status"].astype(str).value_counts(sort=False).items():
             excluded[f"no curves: status={s}"] = int(n)
     if factor not in cur.columns or (by is not None and by not in cur.columns):
@@ -301,10 +307,18 @@ def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
     if missing.any():
         excluded["missing value (curve points)"] = int(missing.sum())
         cur = cur[~missing]
+    binned = 0
+    if (max_levels is not None and pd.api.types.is_numeric_dtype(cur[factor])
+            and cur[factor].nunique() > max_levels):
+        per_run = cur.drop_duplicates("run_id")[["run_id", factor]]
+        ranges = pd.qcut(per_run[factor], max_levels, duplicates="drop")
+        centre = per_run.groupby(ranges, observed=True)[factor].transform("mean")
+        cur = cur.assign(**{factor: cur["run_id"].map(dict(zip(per_run["run_id"], centre)))})
+        binned = int(ranges.nunique())
     g = cur.groupby(by_keys(by) + [factor, "wt_mm"], sort=True)["value"]
     out = g.agg(mean="mean", std="std", count="count").reset_index().rename(columns={factor: "level"})
     return stamp(out, excluded, int(cur["run_id"].nunique()), factor=factor, quantity=quantity,
-                 unit="runs", not_applicable=not_applicable)
+                 unit="runs", not_applicable=not_applicable, binned=binned)
 
 
 def curve_spread(ceff: pd.DataFrame) -> float:

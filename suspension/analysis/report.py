@@ -58,6 +58,8 @@ BY = "suspension"
 #: A curve gap below this share of the curves' range is round-off: the factor changes no curve.
 NO_EFFECT = 1e-9
 _SAMPLED = ("latin_hypercube", "sobol", "random")
+#: Most curves drawn per factor: a sampled factor's thousands of values are cut into ranges.
+CURVE_LEVELS = 8
 
 
 class _Writer:
@@ -208,7 +210,7 @@ class _Writer:
                     break
         for f in [g for g in geometric if g not in together] or [BY]:
             def one(f=f):
-                ce = curve_effects(curves, f, "wheel_load_N", runs=self.runs)
+                ce = curve_effects(curves, f, "wheel_load_N", runs=self.runs, max_levels=CURVE_LEVELS)
                 if f != BY and curve_spread(ce) < NO_EFFECT:
                     no_effect.append(names.name(f))
                     return
@@ -216,7 +218,9 @@ class _Writer:
                 s.append(h.heading(f"Wheel load against wheel travel, by {names.name(f)}"
                                    + (f" (= {', '.join(also)}: they move together)" if also else "")))
                 self.figure(s, f"curves_wheel_load_{f}", plots.curves_plot, ce)
-                s.append(h.para(describe_excluded(ce.attrs), "note"))
+                binned = (f"Mean curve of each of {ce.attrs['binned']} ranges of {names.name(f)} with about "
+                          "equal run counts (its colour: the range's mean value); " if ce.attrs["binned"] else "")
+                s.append(h.para(binned + describe_excluded(ce.attrs), "note"))
             self.guarded(s, f"WL/WT by {names.name(f)}", one)
         if no_effect:
             s.append(h.para("No effect on the wheel load curve (the same curve at every level, not drawn): "

@@ -21,6 +21,8 @@ from suspension.analysis.table import OK, dedupe_shared
 
 X = "anti_squat_sag_pct"
 BY = "suspension"
+#: Most rows of the per-run table (a study of thousands of runs lists its extremes).
+MAX_RUN_ROWS = 40
 #: Ride responses shown when the study names none besides the chain drive's.
 DEFAULT_RIDE = ("wheel_height_above_r0_max_mm", "wheel_acc_max_ms2", "tire_load_min_N")
 
@@ -61,12 +63,16 @@ def drive_plot(used: pd.DataFrame, ride: list[str], path) -> str:
     for i, r in enumerate(ride):
         ax = fig.add_subplot(rows, cols, i + 1)
         for key, g in used.groupby(BY, sort=True):
-            ax.plot(g[X], g[r], "o", color=names.colour(key), label=str(key), ms=5, alpha=0.8)
+            # thousands of runs (a sampled study): small faint points, so that their density shows
+            ms, alpha = (5, 0.8) if len(used) <= 500 else (1.5, 0.25)
+            ax.plot(g[X], g[r], "o", color=names.colour(key), label=str(key), ms=ms, alpha=alpha, mew=0)
         ax.axvline(100.0, color="0.6", lw=0.8, ls="--")
         ax.set(xlabel=names.label(X), ylabel=names.label(r))
         ax.grid(True, alpha=0.3)
         if i == 0:
-            ax.legend(fontsize=8)
+            for handle in ax.legend(fontsize=8).legend_handles:  # a legend's point stays readable
+                if handle is not None:
+                    handle.set(alpha=1.0, markersize=5)
     import textwrap
 
     # wrapped to the figure's width (about 11 characters an inch at this size), never clipped
@@ -98,4 +104,11 @@ def drive_section(w) -> None:
     s.append(h.table(drive_table(used, ride)))
     cols = [c for c in ("point", BY, *DRIVE_COLUMNS, *ride) if c in used.columns]
     s.append(h.heading("Per run"))
-    s.append(h.table(used[cols].sort_values([BY, X]).rename(columns=names.label)))
+    rows = used[cols].sort_values([BY, X])
+    if len(rows) > MAX_RUN_ROWS:  # a sampled study's thousands of runs are the figure's, not a table's
+        half = MAX_RUN_ROWS // 2
+        s.append(h.para(f"{len(rows)} runs: the {half} of lowest and the {half} of highest anti-squat of each "
+                        "suspension are listed; every run's values are in runs.parquet.", "note"))
+        rows = pd.concat([g.iloc[list(range(min(half, len(g)))) + list(range(max(half, len(g) - half), len(g)))]
+                          for _, g in rows.groupby(BY, sort=True)])
+    s.append(h.table(rows.rename(columns=names.label)))

@@ -106,6 +106,12 @@ def _group_inputs(g: pd.DataFrame, response: str, names: list[str], n_points: in
     return x, y, excluded
 
 
+#: SALib's Sobol analysis draws its bootstrap from the unseeded global generator when its seed is
+#: falsy: with this wrapper's default seed 0 the intervals changed from one call to the next (a
+#: report's, a docs block's). Seed 0 is passed to it as this fixed seed instead.
+_SOBOL_SEED_FOR_0 = 2**31 - 1
+
+
 def _analyse(method, names, x, y, step, second, levels, conf_level, num_resamples, seed):
     from SALib.analyze import morris as morris_analyze
     from SALib.analyze import sobol as sobol_analyze
@@ -114,7 +120,7 @@ def _analyse(method, names, x, y, step, second, levels, conf_level, num_resample
                "bounds": [[float(np.nanmin(x[:, j])), float(np.nanmax(x[:, j]))] for j in range(len(names))]}
     if method == "sobol":
         si = sobol_analyze.analyze(problem, y, calc_second_order=second, conf_level=conf_level,
-                                   num_resamples=num_resamples, seed=seed)
+                                   num_resamples=num_resamples, seed=seed or _SOBOL_SEED_FOR_0)
         out = pd.DataFrame({"factor": names, "S1": si["S1"], "S1_conf": si["S1_conf"],
                             "ST": si["ST"], "ST_conf": si["ST_conf"]})
         s2 = pd.DataFrame(si["S2"], index=names, columns=names) if second else None

@@ -9,7 +9,9 @@ README's paragraph on what the comparison shows between two ``<!-- paper_claim:s
 lines. A comfort study (a free frame with the reference, the eccentric and
 ``eccentric_match_wheel``): its table in ``docs/explanations/ride-comfort.md`` between
 ``<!-- comfort:NAME -->`` lines and the README's sentence between
-``<!-- comfort:NAME:summary -->`` lines. Each table's numbers are kept in
+``<!-- comfort:NAME:summary -->`` lines. A Saltelli study (``eccentric_sobol_10k``): what
+drives its responses, in ``docs/explanations/studies.md`` between two ``<!-- sobol_claim -->``
+lines. Each table's numbers are kept in
 ``claims/NAME.csv``, and a test compares every block with what that table gives.
 Light at import: the CLI reads the page names for its help.
 """
@@ -29,6 +31,7 @@ if TYPE_CHECKING:
 PAGE = "docs/explanations/paper-claim.md"
 MODEL_PAGE = "docs/explanations/model.md"
 COMFORT_PAGE = "docs/explanations/ride-comfort.md"
+SOBOL_PAGE = "docs/explanations/studies.md"
 FRONT = "README.md"
 #: Largest page read (a docs page is text of some kilobytes; a bigger file is not one).
 MAX_PAGE_BYTES = 4 * 1024 * 1024
@@ -127,8 +130,8 @@ def claim(study: str = "paper_claim", results: str | Path | None = None, page: s
         if not check:
             check_target(Path(page).expanduser(), "claim: --page")
     csv = Path(table).expanduser() if table else Path("claims") / f"{study}.csv"
-    runs = read_results(folder)[0]
-    default_page, numbers, page_blocks, front_blocks, others = _blocks(study, folder, runs)
+    runs, manifest = read_results(folder)[:2]
+    default_page, numbers, page_blocks, front_blocks, others = _blocks(study, folder, runs, manifest or {})
     main = Path(page or default_page).expanduser()
     # (path, blocks, required, option): the main page must exist and hold its table's markers;
     # the README (at its default place) and the other pages are left out when absent
@@ -198,13 +201,19 @@ def _markers(path: Path, text: str, blocks: dict[str, str], required: bool, note
     return kept
 
 
-def _blocks(name: str, folder: Path, runs: "pd.DataFrame") -> tuple[str, "pd.DataFrame", dict[str, str],
-                                                                      dict[str, str], dict[str, Any]]:
+def _blocks(name: str, folder: Path, runs: "pd.DataFrame", manifest: dict) -> tuple[
+        str, "pd.DataFrame", dict[str, str], dict[str, str], dict[str, Any]]:
     """(default page, the table, its page blocks, its front blocks, other pages' blocks), for the study's kind.
 
     Blocks are by marker; the other pages (a page of the docs beside the main one) by path.
     """
     from suspension.analysis import claim, comfort_claim, contact_claim, contact_map
+
+    study = manifest.get("resolved_study", manifest.get("study"))
+    study = study if isinstance(study, dict) else {}
+    design = study.get("design") or {}
+    if design.get("method") == "saltelli":
+        return _sobol_blocks(name, folder, runs, design, list(study.get("responses") or []))
 
     missing = [f for f in claim.FACTORS if f not in runs.columns]
     if not missing and {"reference", "eccentric"} <= set(runs["suspension"]):
@@ -230,3 +239,25 @@ def _blocks(name: str, folder: Path, runs: "pd.DataFrame") -> tuple[str, "pd.Dat
                      f"speed) nor a comfort study (frame comfort of reference, eccentric and {comfort_claim.MATCHED}); "
                      "claim reads studies made like studies/paper_claim.yaml, contact_map.yaml or "
                      "quarter_vehicle_comfort.yaml")
+
+
+def _sobol_blocks(name: str, folder: Path, runs: "pd.DataFrame", design: dict,
+                  responses: list[str]) -> tuple[str, "pd.DataFrame", dict[str, str], dict[str, str], dict[str, Any]]:
+    """A Saltelli study's Sobol table (kept to 6 significant digits, as the block reads it) and its block."""
+    import io
+
+    import pandas as pd
+
+    from suspension.analysis import sobol_claim
+    from suspension.analysis.table import AnalysisError
+
+    if not responses:
+        raise UsageError(f"claim: {folder}: the manifest names no responses to analyse")
+    try:
+        table = sobol_claim.sobol_table(runs, design, responses)
+    except AnalysisError as err:
+        raise UsageError(f"claim: {folder}: {err}") from None
+    # The block is made from the numbers as claims/NAME.csv keeps them, so the test reading the
+    # file back gets the very block.
+    table = pd.read_csv(io.StringIO(table.to_csv(index=False, float_format="%.6g")))
+    return SOBOL_PAGE, table, {sobol_claim.MARKER: sobol_claim.markdown_block(table, name)}, {}, {}

@@ -4,7 +4,8 @@ Which blocks a study has, and on which pages, is :mod:`suspension.api.claim`'s: 
 paper_claim study's table and findings on ``docs/explanations/paper-claim.md``
 (``--page``; ``--readme`` is its older name) and its paragraph in the README
 (``--front``), a contact map's table and findings, a comfort study's table on
-``docs/explanations/ride-comfort.md`` and its README sentence. Each table's numbers
+``docs/explanations/ride-comfort.md`` and its README sentence, a Saltelli study's Sobol
+block on ``docs/explanations/studies.md``. Each table's numbers
 are kept in ``claims/NAME.csv`` in the current folder, and a test compares every
 block with what that table gives.
 """
@@ -12,12 +13,12 @@ from __future__ import annotations
 
 import argparse
 
-from suspension.api.claim import COMFORT_PAGE, FRONT, PAGE
+from suspension.api.claim import COMFORT_PAGE, FRONT, PAGE, SOBOL_PAGE
 from suspension.core.errors import UsageError
 
 HELP = ("rewrite the docs' result blocks of a study (paper_claim: the table and findings on the docs page and "
         "the README's paragraph; contact_map: its table and findings; a comfort study: its table and the README's "
-        "sentence) and its table, claims/NAME.csv, from results/NAME; --all: every study with a claims/NAME.csv")
+        "sentence; a Saltelli study: its Sobol block on the studies page) and its table, claims/NAME.csv, from results/NAME; --all: every study with a claims/NAME.csv")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -27,7 +28,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="folder holding the study results (default: $SUSPENSION_RESULTS, else ./results)")
     p.add_argument("--page", "--readme", dest="page", metavar="FILE",
                    help=f"file with the table's markers (default {PAGE} for paper_claim, {COMFORT_PAGE} for a "
-                        "comfort study)")
+                        f"comfort study, {SOBOL_PAGE} for a Saltelli study)")
     p.add_argument("--front", default=FRONT, metavar="FILE",
                    help=f"file with the summary's two markers (default {FRONT})")
     p.add_argument("--table", metavar="FILE.csv",

@@ -76,5 +76,10 @@ class Memo:
             self._entries[key] = compute()
         return self._entries[key]
 
+    def peek(self, value, extra=None):
+        """What :meth:`get` remembers for ``value`` (and ``extra``), or None, computing nothing."""
+        key = value_key(value)
+        return None if key is None else self._entries.get((key, extra))
+
     def clear(self) -> None:
         self._entries.clear()

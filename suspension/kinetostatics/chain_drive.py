@@ -232,23 +232,42 @@ def drive_quantities(params: dict, tire: dict, sag_mm: float, step_mm: float = 2
     dict
         Floats keyed by :data:`COLUMNS`. Raises InfeasibleError when the loop does not close.
     """
-    from suspension.kinetostatics import solve
-
     travel = float(params["travel.wheel_travel_mm"])
     n = max(int(math.ceil(travel / step_mm - 1e-9)), 1)
     grid = np.linspace(0.0, travel, n + 1)
-    at = np.append(grid, sag_mm if math.isfinite(sag_mm) else 0.0)
-    sol = solve(params, at)
+    lever, axle = _on_travel(params, grid, sag_mm if math.isfinite(sag_mm) else 0.0)
     out = dict.fromkeys(COLUMNS, math.nan)
-    out["progression_pct"] = progression_pct(sol["lever_ratio"][:-1])
+    out["progression_pct"] = progression_pct(lever)
     if not has_chain(params):
         return out
-    curves = drive_curves(params, sol["points"]["B"], loaded_radius_mm(params, tire))
+    curves = drive_curves(params, axle, loaded_radius_mm(params, tire))
     over = curves["anti_squat_pct"][:-1]
     out.update(anti_squat_sag_pct=float(curves["anti_squat_pct"][-1]) if math.isfinite(sag_mm) else math.nan,
                anti_squat_min_pct=float(np.min(over)), anti_squat_max_pct=float(np.max(over)),
                chain_growth_max_mm=float(np.max(curves["chain_growth_mm"][:-1])))
     return out
+
+def _on_travel(params: dict, grid: np.ndarray, wt_mm: float) -> tuple[np.ndarray, np.ndarray]:
+    """The lever ratio on ``grid`` and the axle on ``grid`` and at ``wt_mm`` (its last row).
+
+    From the feasibility check's solve and the sag's when they hold these WTs
+    (a study run's pre-pass has solved both; the axle is a function of the WT
+    alone), else one solve of them all. InfeasibleError when the loop does not close.
+    """
+    from suspension.kinetostatics import axle_on_grid, check_with_curves, sag_solution, solve
+
+    checked = check_with_curves(params)[1]
+    part = None if checked is None else axle_on_grid(checked, grid)
+    if part is not None:
+        sag, at_sag = sag_solution(params)
+        if wt_mm == 0.0:
+            return part[0], np.concatenate([part[1], part[1][:1]])
+        if at_sag is not None and sag == wt_mm:
+            b = at_sag["points"]["B"]
+            return part[0], np.concatenate([part[1], b])
+    sol = solve(params, np.append(grid, wt_mm))
+    return sol["lever_ratio"][:-1], sol["points"]["B"]
+
 
 __all__ = ["KEYS", "COLUMNS", "CURVE_COLUMNS", "has_chain", "pitch_radius_mm", "tension_run_mm",
            "open_belt_length_mm", "squat_point_mm", "anti_squat_pct", "progression_pct", "loaded_radius_mm",

@@ -19,11 +19,13 @@ from suspension.damper.law import MATCH_CHOICES
 
 def at_sag(params: dict) -> tuple[float, KinematicSolution]:
     """(sag WT in mm, ``solve`` at the sag) of a suspension; InfeasibleError without a sag."""
-    from suspension.kinetostatics import sag_mm, solve, travel_span_mm
+    from suspension.kinetostatics import sag_solution, solve, travel_span_mm
 
-    sag = sag_mm(params)
+    sag, sol = sag_solution(params)
     if not math.isfinite(sag):
         raise InfeasibleError("no static sag within the travel (the full travel does not carry the static load)")
+    if sol is not None:  # the solve that found the sag (read-only arrays)
+        return sag, sol
     # Finite: the sag's solve over the whole travel closed, so the sag's own solve follows its coarse curve.
     return sag, solve(params, [sag], span_mm=travel_span_mm(params))
 

@@ -33,7 +33,7 @@ from numpy.typing import ArrayLike
 from suspension.core.errors import InfeasibleError
 from suspension.core.value_keys import negative_zero
 from suspension.kinetostatics.eccentric_loop import Loop, newton
-from suspension.kinetostatics.eccentric_scan import branch_roots
+from suspension.kinetostatics.eccentric_scan import both_ways_roots, branch_roots
 from suspension.kinetostatics.swingarm import axle_mm, cross, norm, rotate_with_arm
 
 _COARSE_STEP_MM = 5.0
@@ -74,10 +74,9 @@ def _coarse_rows(loop: Loop, lo: float, hi: float) -> tuple[np.ndarray, np.ndarr
     down = np.linspace(0.0, lo, max(2, int(np.ceil(-lo / _COARSE_STEP_MM)) + 1))[1:] if lo < 0 else np.empty(0)
     if hi == 0.0 and not down.size:  # full extension alone (the link table's): two equal rows, one root
         return up, np.repeat(branch_roots(loop, up[:1]), 2)
-    psi_up = branch_roots(loop, up)
     if not down.size:
-        return up, psi_up
-    psi_dn = branch_roots(loop, np.concatenate([[0.0], down]), first=float(psi_up[0]))[1:]
+        return up, branch_roots(loop, up)
+    psi_up, psi_dn = both_ways_roots(loop, up, down)
     return np.concatenate([down[::-1], up]), np.concatenate([psi_dn[::-1], psi_up])
 
 
@@ -102,7 +101,7 @@ def _start(seeds: tuple, wt: np.ndarray) -> np.ndarray:
     wt_c, psi_c, slope = seeds
     if slope is None:
         return np.interp(wt, wt_c, psi_c)
-    j = np.clip(np.searchsorted(wt_c, wt) - 1, 0, wt_c.size - 2)
+    j = np.minimum(np.maximum(np.searchsorted(wt_c, wt) - 1, 0), wt_c.size - 2)
     h = wt_c[j + 1] - wt_c[j]
     t = np.divide(wt - wt_c[j], h, out=np.zeros_like(wt), where=h > 0)  # the span [0, 0] has two rows at 0
     t2, t3 = t * t, t * t * t
@@ -141,6 +140,13 @@ def _coarse(loop: Loop, lo: float, hi: float) -> tuple:
     return hit
 
 
+def _xy(x, y) -> np.ndarray:
+    """``np.stack([x, y], axis=-1)`` of two 1-D arrays, without its general machinery."""
+    out = np.empty((x.size, 2))
+    out[:, 0], out[:, 1] = x, y
+    return out
+
+
 def forget() -> None:
     """Forget every remembered coarse curve (tests, benchmarks of a first solve)."""
     _MEMO.clear()
@@ -159,25 +165,25 @@ def solve(p: dict, wt_mm: np.ndarray, span_mm: tuple[float, float] | None = None
     seeds = _coarse(loop, float(min(wt.min(), lo, 0.0)), float(max(wt.max(), hi, 0.0)))
     cx, cy, dcx, dcy = loop.c(wo)
     psi, s, ok = newton(loop, cx, cy, _start(seeds, wt))
-    if not np.all(ok):
+    if not ok.all():
         raise InfeasibleError("the eccentric loop does not close", float(wt[~ok][0]))
     sin_mu = loop.sin_transmission(s)
-    if np.any(np.sign(sin_mu) != loop.branch):
+    if (np.sign(sin_mu) != loop.branch).any():
         raise InfeasibleError("the loop passes a dead point (branch change)",
                               float(wt[np.sign(sin_mu) != loop.branch][0]))
     ux, uy, length = s["ux"], s["uy"], s["length"]
     l_dwo = -(ux * dcx + uy * dcy)
     l_dpsi = ux * s["dgx"] + uy * s["dgy"]
-    c = np.stack([cx, cy], axis=-1)
+    c = _xy(cx, cy)
     f = np.array([loop.fx, loop.fy])
-    pts = {"C": c, "D": np.stack([s["dx"], s["dy"]], axis=-1), "E": np.stack([s["ex"], s["ey"]], axis=-1),
-           "F": np.broadcast_to(f, c.shape), "G": np.stack([s["gx"], s["gy"]], axis=-1),
-           "H": c + loop.ch * np.stack([ux, uy], axis=-1), "B": axle_mm(loop.arm, wo)}
+    pts = {"C": c, "D": _xy(s["dx"], s["dy"]), "E": _xy(s["ex"], s["ey"]),
+           "F": np.broadcast_to(f, c.shape), "G": _xy(s["gx"], s["gy"]),
+           "H": c + loop.ch * _xy(ux, uy), "B": axle_mm(loop.arm, wo)}
     return {
         "wo_mm": wo,
         "points": pts,
         "psi_rad": psi,
         "shock_length_mm": length,
         "dl_dwo": l_dwo - l_dpsi * loop.d_residual_dwo(s, dcx, dcy) / s["slope"],
-        "transmission_deg": np.rad2deg(np.arcsin(np.clip(np.abs(sin_mu), 0, 1))),
+        "transmission_deg": np.rad2deg(np.arcsin(np.minimum(np.abs(sin_mu), 1.0))),
     }

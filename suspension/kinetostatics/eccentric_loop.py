@@ -116,14 +116,15 @@ def newton(loop: Loop, cx: np.ndarray, cy: np.ndarray, psi: np.ndarray,
     that last step: psi is then the root to within it, and the state in hand
     is psi's (one evaluation fewer than re-evaluating after it).
     """
-    for _ in range(iterations):
-        s = loop.state(cx, cy, psi)
-        with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for _ in range(iterations):
+            s = loop.state(cx, cy, psi)
             step = s["residual"] / s["slope"]
-        step = np.where(np.isfinite(step), np.clip(step, -0.2, 0.2), 0.0)
-        if np.all(np.abs(step) < NEWTON_TOL_RAD):
-            break
-        psi = psi - step
-    else:
-        s = loop.state(cx, cy, psi)
+            # minimum/maximum: np.clip's value, without its Python wrapper (these solves are tiny and many)
+            step = np.where(np.isfinite(step), np.minimum(np.maximum(step, -0.2), 0.2), 0.0)
+            if (np.abs(step) < NEWTON_TOL_RAD).all():
+                break
+            psi = psi - step
+        else:
+            s = loop.state(cx, cy, psi)
     return psi, s, (np.abs(s["residual"]) < 1e-9) & np.isfinite(psi)

@@ -35,6 +35,20 @@ def branch_roots(loop: Loop, wt_c: np.ndarray, first: float | None = None) -> np
     return psi if psi is not None else scanned_roots(loop, wt_c, GRID)
 
 
+def both_ways_roots(loop: Loop, up, down) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`branch_roots` of ``up`` (from WT 0 up) and of ``[0, *down]`` (from WT 0 down, without row 0).
+
+    One windowed evaluation for both chains when it vouches for them (the
+    same roots as two calls: each row is computed on its own); else the two
+    calls, in which the full scan words any failure.
+    """
+    psi = windowed_roots(loop, up, down=down)
+    if psi is not None:
+        return psi[:up.size], psi[up.size:]
+    psi_up = branch_roots(loop, up)
+    return psi_up, branch_roots(loop, np.concatenate([[0.0], down]), first=float(psi_up[0]))[1:]
+
+
 def _on_branch_cells(loop: Loop, cx, cy, k):
     """Sign changes of the residual between neighbouring grid nodes ``k`` (rows, nodes) of each row of C.
 
@@ -52,7 +66,8 @@ def _on_branch_cells(loop: Loop, cx, cy, k):
     return rows, cand, on_branch
 
 
-def windowed_roots(loop: Loop, wt_c: np.ndarray, first: float | None = None) -> np.ndarray | None:
+def windowed_roots(loop: Loop, wt_c: np.ndarray, first: float | None = None,
+                   down: np.ndarray | None = None) -> np.ndarray | None:
     """The full scan's roots, from a fraction of its residuals; None where it cannot vouch for them.
 
     The scan follows, from WT row to WT row, the branch's closure nearest the
@@ -68,15 +83,22 @@ def windowed_roots(loop: Loop, wt_c: np.ndarray, first: float | None = None) -> 
     (full extension) is scanned whole, as its first closure on the branch
     defines the branch. Anything else (a dead point near, a loop that does not
     close, two closures in one cell of the coarse scan) goes to the full scan.
+
+    ``down``: WTs below ``wt_c[0]`` (descending), followed from row 0 as a
+    second chain in the same evaluations (a geometry's span starts just below
+    full extension); then the roots of ``[*wt_c, *down]`` come back. Every row
+    is computed on its own, so each chain's roots are those of a call of its own.
     """
-    cx, cy, _, _ = loop.c(loop.wo0 + wt_c)
+    up_n = wt_c.size
+    rows_wt = wt_c if down is None or not len(down) else np.concatenate([wt_c, down])
+    cx, cy, _, _ = loop.c(loop.wo0 + rows_wt)
     if first is None:
         rows, cand, on = _on_branch_cells(loop, cx[:1], cy[:1], _ALL_NODES)
         if not np.any(on):
             return None
         first = cand[on][0]
     psi0 = first
-    if wt_c.size == 1:
+    if rows_wt.size == 1:
         return np.array([psi0])
     cx, cy = cx[1:], cy[1:]
     n = cx.size
@@ -85,18 +107,25 @@ def windowed_roots(loop: Loop, wt_c: np.ndarray, first: float | None = None) -> 
     rows, cand = rows[on], cand[on]
     if rows.size != n or np.any(rows != np.arange(n)):
         return None
-    centre = np.concatenate([[psi0], cand[:-1]])  # row i's window is about row i-1's root
+    # Row i's window is about the previous row's root of its chain (row 0's for each chain's first).
+    chains = (slice(0, up_n - 1), slice(up_n - 1, n))
+    centre = np.concatenate([np.concatenate([[psi0], cand[c][:-1]]) for c in chains if c.stop > c.start])
     k0 = np.rint((centre - GRID[0]) / STEP_RAD).astype(int)
     rows, cand, on = _on_branch_cells(loop, cx, cy, k0[:, None] + _WINDOW_OFFSETS[None, :])
     rows, cand = rows[on], cand[on]
     if rows.size != n or np.any(rows != np.arange(n)):
         return None
-    gap = np.angle(np.exp(1j * np.diff(np.concatenate([[psi0], cand]))))
-    psi = psi0 + np.concatenate([[0.0], np.cumsum(gap)])
-    missed = np.angle(np.exp(1j * (psi[:-1] - centre)))
-    if np.any(np.abs(gap) > MAX_JUMP_RAD) or np.any(np.abs(missed) > np.deg2rad(_PREDICTION_DEG)):
-        return None
-    return psi
+    out = [np.array([psi0])]
+    for c in chains:
+        if c.stop <= c.start:
+            continue
+        gap = np.angle(np.exp(1j * np.diff(np.concatenate([[psi0], cand[c]]))))
+        psi = psi0 + np.concatenate([[0.0], np.cumsum(gap)])
+        missed = np.angle(np.exp(1j * (psi[:-1] - centre[c])))
+        if np.any(np.abs(gap) > MAX_JUMP_RAD) or np.any(np.abs(missed) > np.deg2rad(_PREDICTION_DEG)):
+            return None
+        out.append(psi[1:])
+    return np.concatenate(out)
 
 
 def scanned_roots(loop: Loop, wt_c: np.ndarray, psi_grid: np.ndarray) -> np.ndarray:

@@ -14,7 +14,7 @@ so no caller can change a cached entry. Parameters that cannot be hashed
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Any, Callable
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
@@ -67,8 +67,14 @@ def _positions(params: dict, wt_mm: float) -> tuple[dict, float]:
     # A geometry that closes over its travel is solved on the full travel's coarse curve,
     # the one its feasibility check and sag scanned (one scan a geometry); one that does
     # not on its own, as kinetostatics.positions would.
+    # At the sag, the solve that found it has them (the same numbers as solving the sag's WT again).
     span = kinetostatics.travel_span_mm(params) if feasibility(params).feasible else None
-    sol = kinetostatics.positions(params, [wt_mm], span)
+    known = kinetostatics.known_sag_solution(params) if span is not None else None
+    sol: Mapping[str, Any]
+    if known is not None and known[1] is not None and known[0] == wt_mm:
+        sol = known[1]
+    else:
+        sol = kinetostatics.positions(params, [wt_mm], span)
     return _frozen({k: v[0] for k, v in sol["points"].items()}), float(sol["shock_length_mm"][0])
 
 

@@ -152,3 +152,23 @@ def test_shared_runs_counted_once():
     ecc = me[(me.factor == RATE)].set_index("level")
     assert ecc.loc[100.0, "count"] == 2 and ecc.loc[100.0, "mean"] == pytest.approx(10.0 + 45.0)
     assert failure_rates(df).set_index(["factor", "level"]).loc[(RATE, 80.0), "n"] == 2
+
+
+def test_curve_effects_cut_a_sampled_factor_into_equal_count_ranges():
+    """40 runs, 40 distinct values: 4 ranges of 10 runs, each level its runs' mean value and mean curve."""
+    rng = np.random.default_rng(2)
+    values = rng.uniform(0.0, 1.0, 40)
+    wt = np.array([0.0, 1.0, 2.0])
+    rows = [{"run_id": f"r{i}", "point": i, "suspension": "eccentric", "wt_mm": w, "quantity": "wheel_load_N",
+             "value": 100.0 * v + w} for i, v in enumerate(values) for w in wt]
+    runs = pd.DataFrame({"run_id": [f"r{i}" for i in range(40)], "status": "ok", "x": values,
+                         "suspension": "eccentric"})
+    ce = curve_effects(pd.DataFrame(rows), "x", "wheel_load_N", runs=runs, max_levels=4)
+    assert ce.attrs["binned"] == 4 and ce["level"].nunique() == 4 and set(ce["count"]) == {10}
+    order = np.sort(values)
+    for k, level in enumerate(sorted(ce["level"].unique())):
+        members = order[10 * k:10 * (k + 1)]
+        assert level == pytest.approx(members.mean(), rel=1e-12)
+        at = ce[ce["level"] == level].sort_values("wt_mm")["mean"].to_numpy()
+        assert at == pytest.approx(100.0 * members.mean() + wt, rel=1e-12)
+    assert curve_effects(pd.DataFrame(rows), "x", "wheel_load_N", runs=runs).attrs["binned"] == 0
