@@ -73,6 +73,7 @@ def test_report_table_names_each_suspensions_delta():
     assert table.loc[0, "reference mean ± CI"].startswith("1.10")
 
 
+@pytest.mark.slow  # whole `suspension claim` processes: seconds each; run by `make test-slow` in CI
 def test_cli_writes_the_comfort_blocks_then_check_passes(tmp_path):
     folder = tmp_path / "res" / "comfy"
     folder.mkdir(parents=True)
@@ -97,6 +98,7 @@ def test_cli_writes_the_comfort_blocks_then_check_passes(tmp_path):
     assert r.stderr.strip().count("\n") == 0 and page.read_text() == "no markers\n"
 
 
+@pytest.mark.slow  # whole `suspension claim` processes: seconds each; run by `make test-slow` in CI
 def test_claim_all_checks_every_study_with_a_table(tmp_path):
     """--all: every claims/NAME.csv's study against its default pages; one stale block is exit 1."""
     for name in ("comfy", "cosy"):

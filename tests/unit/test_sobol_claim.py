@@ -77,6 +77,7 @@ def test_table_and_block_rank_ishigamis_factors(tmp_path):
         sobol_table(runs, {"method": "sobol"}, ["wheel_acc_max_ms2"])
 
 
+@pytest.mark.slow  # whole `suspension claim` processes: seconds each; run by `make test-slow` in CI
 def test_cli_writes_the_sobol_block_then_check_passes(tmp_path):
     _study(tmp_path / "res" / "ishi")
     page = tmp_path / PAGE  # a Saltelli study's default --page, relative to the folder the command runs in
@@ -96,6 +97,7 @@ def test_cli_writes_the_sobol_block_then_check_passes(tmp_path):
     assert r.stderr.strip().count("\n") == 0
 
 
+@pytest.mark.slow  # whole `suspension claim` processes: seconds each; run by `make test-slow` in CI
 def test_sobol_intervals_are_the_same_in_every_process(tmp_path):
     """SALib leaves a seed of 0 unseeded; the wrapper's default 0 must still give one answer."""
     _study(tmp_path / "s")
