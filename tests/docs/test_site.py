@@ -50,8 +50,9 @@ def site(tmp_path_factory) -> Path:
 @pytest.mark.slow
 def test_api_pages_hold_the_facade_and_the_analysis(site):
     facade = (site / "api" / "facade.html").read_text(encoding="utf-8")
-    for name in ("simulation.simulate", "studies.run_study", "study_results.open_results", "results.load_results"):
-        assert f'id="suspension.api.{name}"' in facade or f'id="suspension.{name}"' in facade, name
+    for name in ("api.simulation.simulate", "api.studies.run_study", "study.store.results.open_results",
+                 "study.store.reading.load_results", "api.nightly_gate.run_nightly"):
+        assert f'id="suspension.{name}"' in facade, name
     analysis = (site / "api" / "analysis.html").read_text(encoding="utf-8")
     for name in ("main_effects", "pareto.pareto", "sensitivity.sensitivity", "interactions", "fit_surface",
                  "replicate_summary", "anova", "uncertainty_summary", "tolerance_contributions", "paired_difference"):
