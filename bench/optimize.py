@@ -66,8 +66,6 @@ def per_trial_ms(sampler_name: str, trials: int) -> tuple[float, float]:
     from suspension.api.studies import execute
     from suspension.study.optimize import screen as prepass
     from suspension.core.folders import shipped
-    from suspension.study.run import runner
-    from suspension.study.design import optimize_schema as schema
 
     with tempfile.TemporaryDirectory() as tmp:
         text = shipped("studies", "eccentric_optimum.yaml").read_text()

@@ -16,7 +16,6 @@ import numpy as np
 import pandas as pd
 
 from suspension.core import names
-from suspension.analysis.limits import apply_limits
 from suspension.analysis.limits import Limit, apply_limits
 from suspension.analysis.table import AnalysisError, split_usable, stamp
 

@@ -8,13 +8,10 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Mapping, Sequence, TextIO
+from typing import Any, Mapping, Sequence, TextIO
 
 from suspension.api.runs import Run, Runs
 from suspension.config.runspec import RunSpec
-
-if TYPE_CHECKING:  # pandas only when a table is asked for
-    import pandas as pd
 
 
 def parse_overrides(assignments: Sequence[str] | None) -> dict[str, Any]:

@@ -11,10 +11,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from suspension.core import folders
 from suspension.core.folders import find_template
 from suspension.core.errors import ConfigError, Problem
-from suspension.core.fields import raise_if, validate
 from suspension.core.fields import raise_if, suggest, validate
 from suspension.config.suspension_schema import SCHEMAS, cross_checks
 from suspension.core.yamlio import flatten, load_yaml

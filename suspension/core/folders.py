@@ -24,7 +24,6 @@ from pathlib import Path
 
 from suspension.core.errors import ConfigError, UsageError
 from suspension.core.fields import suggest
-from suspension.core.errors import UsageError
 
 #: The user's folders and the environment variable that may name each.
 USER_FOLDERS = {"studies": None, "results": "SUSPENSION_RESULTS", "baselines": None}

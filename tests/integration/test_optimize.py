@@ -27,7 +27,6 @@ from suspension.study.design import check as design_check
 from suspension.study.store import identity
 from suspension.api import store_maintenance as maintenance
 from suspension.api.studies import execute
-from suspension.study.run import runner
 from suspension.study.run import worker
 from suspension.study.optimize import loop
 from suspension.study.store.store import Store

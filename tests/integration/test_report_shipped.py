@@ -21,7 +21,6 @@ from suspension.analysis.report import write_report
 from suspension.core.folders import shipped
 from suspension.signals.metrics import METRIC_NAMES
 from suspension.api.studies import execute
-from suspension.study.run import runner
 from suspension.study.run.series import run_signals, store_of
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))

@@ -19,7 +19,6 @@ import test_runner_support as fake
 
 from suspension.cli import main
 from suspension.api.studies import execute
-from suspension.study.run import runner
 from suspension.study.optimize.export import export
 
 STUDY = """\

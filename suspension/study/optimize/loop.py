@@ -25,7 +25,7 @@ templates, code): the history is replaced from there on, and the line says so.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Callable, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 import json
 import math

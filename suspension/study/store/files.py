@@ -46,6 +46,10 @@ class StoreFiles:
                                  f"`suspension run` moves it aside and runs the study again") from None
         return self._index
 
+    def has_index(self) -> bool:
+        """Whether the run index exists (open, or a file on disk): asking never creates it."""
+        return self._index is not None or self.index_path.is_file()
+
     def close(self) -> None:
         if self._index is not None:
             self._index.close()

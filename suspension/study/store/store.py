@@ -43,7 +43,6 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from suspension.core.errors import UsageError
-from suspension.core.safe_io import SafeDir, check_name
 from suspension.study.store import damage
 from suspension.study.store import index as run_index
 from suspension.study.store import pending
@@ -123,13 +122,13 @@ class Store(StoreFiles):
             os.close(fd)
 
     def stored_ids(self) -> set[str]:
-        if self._index is None and not self.index_path.is_file():
+        if not self.has_index():
             return set()
         return self.index.ids()
 
     def statuses(self) -> dict[str, tuple[str, float | None]]:
         """``{run_id: (status, timeout_s)}`` of every stored run."""
-        if self._index is None and not self.index_path.is_file():
+        if not self.has_index():
             return {}
         return self.index.statuses()
 
@@ -250,7 +249,7 @@ class Store(StoreFiles):
 
     def read(self, run_id: str) -> dict:
         try:
-            rec = self.index.get(run_id) if (self._index is not None or self.index_path.is_file()) else None
+            rec = self.index.get(run_id) if self.has_index() else None
         except (KeyError, ValueError):  # a lost spec part or an unreadable spec (gc --check lists them)
             raise UsageError(f"{self.root}: run {run_id}: its stored spec is unreadable; "
                              f"`suspension gc --check` lists such records") from None
@@ -292,13 +291,13 @@ class Store(StoreFiles):
 
     def read_curves(self, run_id: str) -> dict | None:
         self.flush()
-        if self._index is None and not self.index_path.is_file():
+        if not self.has_index():
             return None
         return self.index.run_curve(run_id)
 
     def curves_ids(self) -> set[str]:
         self.flush()
-        if self._index is None and not self.index_path.is_file():
+        if not self.has_index():
             return set()
         return self.index.curve_run_ids()
 

@@ -10,7 +10,7 @@ memory: at 100 000 rows it has 25.8 million.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Iterable
 
 from suspension.config.responses import RESULT_COLUMNS
 from suspension.signals.metrics import METRIC_NAMES
