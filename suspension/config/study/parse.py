@@ -27,7 +27,7 @@ from suspension.config.responses import check_responses
 from suspension.core.fields import Field, suggest, validate
 from suspension.config.study.files import find_study, study_files  # noqa: F401 -- where studies are found, re-exported
 from suspension.config.study.scenario import NOT_FACTORS, load_scenario_with, scenario_keys
-from suspension.config.study.sections import parse_analysis, parse_nightly, parse_tags
+from suspension.config.study.sections import keyed_block, parse_analysis, parse_nightly, parse_tags
 from suspension.config.suspension_schema import SCHEMAS
 from suspension.config.study.references import FILE_KEYS, referenced_files
 from suspension.config.templates import Template, load_suspension
@@ -315,12 +315,8 @@ def _design(study: Study, value) -> None:
     """Shape of ``design`` and what each factor addresses; levels are spec.py's job."""
     if value is None:
         return
-    if not isinstance(value, dict):
-        study.problem("must be a mapping with method, factors, ...", "design")
+    if keyed_block(study, value, "design", DESIGN_KEYS, "method, factors, ...") is None:
         return
-    for key in value:
-        if key not in DESIGN_KEYS:
-            study.problem(f"unknown key{suggest(key, list(DESIGN_KEYS))}", f"design.{key}")
     factors = value.get("factors")
     if factors is not None and not isinstance(factors, dict):
         study.problem("must be a mapping of factor -> levels", "design.factors")

@@ -5,10 +5,25 @@ and sets its attribute, like the sections :mod:`.studies` parses itself.
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Sequence
 
 from suspension.config.limits import FORMS, number, split_limit
 from suspension.core.fields import suggest
+
+
+def keyed_block(study: Any, value: object, section: str, keys: Sequence[str], shape: str) -> dict | None:
+    """``value`` when it is a mapping, each key outside ``keys`` reported with a suggestion; else None.
+
+    A block that is not a mapping is one problem, "must be a mapping with ``shape``";
+    its keys are then not looked at.
+    """
+    if not isinstance(value, dict):
+        study.problem(f"must be a mapping with {shape}", section)
+        return None
+    for key in value:
+        if key not in keys:
+            study.problem(f"unknown key{suggest(str(key), list(keys))}", f"{section}.{key}")
+    return value
 
 
 def parse_tags(study: Any, value: object) -> None:
@@ -22,21 +37,18 @@ def parse_nightly(study: Any, value: object) -> None:
     """The nightly gate's tolerances: ``{tolerances: {metric: '1%' | '0.5mm'}, default: '0.5%'}``."""
     if value is None:
         return
-    if not isinstance(value, dict):
-        study.problem("must be a mapping with tolerances and default", "nightly")
+    block = keyed_block(study, value, "nightly", ("tolerances", "default"), "tolerances and default")
+    if block is None:
         return
     from suspension.signals.metrics import METRIC_NAMES
     from suspension.config.tolerances import gate
 
-    for key in value:
-        if key not in ("tolerances", "default"):
-            study.problem(f"unknown key{suggest(key, ['tolerances', 'default'])}", f"nightly.{key}")
-    if not isinstance(value.get("tolerances", {}), dict):
+    if not isinstance(block.get("tolerances", {}), dict):
         study.problem("must be a mapping of metric to tolerance", "nightly.tolerances")
         return
-    for key, message in gate(value, METRIC_NAMES)[1]:
+    for key, message in gate(block, METRIC_NAMES)[1]:
         study.problem(message, key)
-    study.nightly = dict(value)
+    study.nightly = dict(block)
 
 
 #: Most limits an ``analysis:`` block may hold (each is a pass over the table).

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 from suspension.config.limits import FORMS, split_limit
 from suspension.config.responses import known_responses
 from suspension.core.fields import suggest
-from suspension.config.study.sections import section_int
+from suspension.config.study.sections import keyed_block, section_int
 from suspension.study.design.constraints import COLUMNS as PREPASS_COLUMNS
 
 if TYPE_CHECKING:
@@ -110,12 +110,8 @@ def parse(study: Study) -> Optimization | None:
     before = len(study.problems)
     if study.design is not None:
         study.problem("a study has design: or optimize:, not both", "optimize")
-    if not isinstance(value, dict):
-        study.problem("must be a mapping with variables, objectives, trials, seed, ...", "optimize")
+    if keyed_block(study, value, "optimize", KEYS, "variables, objectives, trials, seed, ...") is None:
         return None
-    for key in value:
-        if key not in KEYS:
-            study.problem(f"unknown key{suggest(key, list(KEYS))}", f"optimize.{key}")
     member, variables = _variables(study, value.get("variables"))
     objectives = _objectives(study, value.get("objectives"))
     constraints = _constraints(study, value.get("constraints") or {}, member)

@@ -43,7 +43,7 @@ import re
 from dataclasses import dataclass
 
 from suspension.core.fields import suggest
-from suspension.config.study.sections import section_int
+from suspension.config.study.sections import keyed_block, section_int
 
 if TYPE_CHECKING:
     from suspension.config.study.parse import Study
@@ -112,12 +112,8 @@ def parse(study: Study, max_runs: int | None = None) -> Uncertainty | None:
     if value is None:
         return None
     before = len(study.problems)
-    if not isinstance(value, dict):
-        study.problem("must be a mapping with samples, seed, method, inputs, limits", "uncertainty")
+    if keyed_block(study, value, "uncertainty", KEYS, "samples, seed, method, inputs, limits") is None:
         return None
-    for key in value:
-        if key not in KEYS:
-            study.problem(f"unknown key{suggest(str(key), list(KEYS))}", f"uncertainty.{key}")
     # A missing or bad count is reported and taken as its lowest value, so that the rest still checks.
     samples = section_int(study, value, "samples", 1, MAX_SAMPLES, "uncertainty") or 1
     seed = section_int(study, value, "seed", 0, 2**32 - 1, "uncertainty") or 0
