@@ -158,15 +158,11 @@ def refine(dense: Dense, fz_at: Callable[..., np.ndarray], samples: dict) -> dic
     def ay(tt):
         return dense.state(tt)[5]
 
-    def ay_abs(tt):
-        return np.abs(ay(tt))
-
     fz_s, ay_signed = samples["tire_fz_N"], np.asarray(samples["wheel_ay_ms2"], float)
-    y_s, ay_s = samples["wheel_y_mm"], np.abs(ay_signed)
+    y_s = samples["wheel_y_mm"]
     out: dict[str, Any] = {
         "wheel_y_max_mm": max(_refined_max(y_mm, dense, _candidates(ts, y_s)), float(np.max(y_s))),
         "wheel_y_min_mm": -max(_refined_max(lambda tt: -y_mm(tt), dense, _candidates(ts, -y_s)), -float(np.min(y_s))),
-        "wheel_ay_absmax_ms2": max(_refined_max(ay_abs, dense, _candidates(ts, ay_s)), float(np.max(ay_s))),
         "wheel_ay_max_ms2": max(_refined_max(ay, dense, _candidates(ts, ay_signed)), float(np.max(ay_signed))),
         "wheel_ay_min_ms2": -max(_refined_max(lambda tt: -ay(tt), dense, _candidates(ts, -ay_signed)),
                                  -float(np.min(ay_signed))),
@@ -175,12 +171,11 @@ def refine(dense: Dense, fz_at: Callable[..., np.ndarray], samples: dict) -> dic
     out["liftoff_intervals_s"] = _liftoffs(dense, fz)
     edges = _flight_edge_acc(dense, out["liftoff_intervals_s"])
     if edges:
-        out["wheel_ay_absmax_ms2"] = max(out["wheel_ay_absmax_ms2"], max(abs(a) for a in edges))
         out["wheel_ay_max_ms2"] = max(out["wheel_ay_max_ms2"], max(edges))
         out["wheel_ay_min_ms2"] = min(out["wheel_ay_min_ms2"], min(edges))
-    # The signed peaks search more candidates (every local peak near each sign's own top), so
-    # the absolute peak takes them too: it is the larger of the two by construction.
-    out["wheel_ay_absmax_ms2"] = max(out["wheel_ay_absmax_ms2"], out["wheel_ay_max_ms2"], -out["wheel_ay_min_ms2"])
+    # |a| peaks where a does or where -a does: the larger of the two signed peaks, each refined
+    # over every local peak near its own top (one search fewer than refining |a| as well).
+    out["wheel_ay_absmax_ms2"] = max(out["wheel_ay_max_ms2"], -out["wheel_ay_min_ms2"])
     if out["liftoff_intervals_s"] or np.min(fz_s) <= 0.0:
         out["tire_fz_min_N"] = 0.0
     else:
