@@ -41,7 +41,7 @@ import pandas as pd
 
 from suspension.core import names
 from suspension.core.out_files import user_target, write_file
-from suspension.study.store.reading import read_results, results_folder
+from suspension.study.store.reading import read_results, resolved_study, results_folder
 from suspension.analysis import contact_map, html as h
 from suspension.analysis import plots, report_effects, report_pareto
 from suspension.analysis.effects import curve_effects, curve_spread, failure_rates
@@ -67,9 +67,7 @@ class _Writer:
 
     def __init__(self, out: Path, runs: pd.DataFrame, manifest: dict, responses: list[str]):
         self.out, self.runs, self.responses = out, runs, responses
-        # The resolved study: under "resolved_study" (the store), or "study" itself when a dict.
-        study = manifest.get("resolved_study", manifest.get("study"))
-        self.study = study if isinstance(study, dict) else {}
+        self.study = resolved_study(manifest)
         self.design = self.study.get("design") or {}
         self.method = self.design.get("method", "full_factorial")
         self.runs = runs = mask_foreign_factors(runs)

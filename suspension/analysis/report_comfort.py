@@ -96,6 +96,7 @@ def delta_plot(summaries: dict, path, reference: str = REFERENCE) -> str:
             ds = d[d["suspension"].astype(str) == susp]
             groups = ds.groupby("scenario.road.class") if "scenario.road.class" in ds.columns else [("", ds)]
             lines += [(k, susp, cls, g) for cls, g in groups]
+        classes = sorted({cls for _, _, cls, _ in lines})  # one colour per class, whichever suspension has it
         for j, (k, susp, cls, g) in enumerate(lines):
             g = g.sort_values(x_col)
             x = g[x_col].to_numpy(dtype=float) + (j - (len(lines) - 1) / 2) * 1.2   # side by side, not on top
@@ -103,7 +104,7 @@ def delta_plot(summaries: dict, path, reference: str = REFERENCE) -> str:
             label = " ".join(p for p in (susp if len(others) > 1 else "", f"class {cls}" if cls != "" else "") if p)
             # the same colour per class, one marker and line style per suspension
             ax.errorbar(x, g["delta_pct"], yerr=err, marker="os^"[k % 3], ms=4, capsize=3, lw=1,
-                        ls=("-", "--", ":")[k % 3], color=f"C{j % (len(lines) // len(others) or 1)}",
+                        ls=("-", "--", ":")[k % 3], color=f"C{classes.index(cls)}",
                         label=label or None)
         ax.axhline(0.0, color="0.4", lw=0.8)
         ax.set_title(names.name(response), fontsize=9)

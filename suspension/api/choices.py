@@ -13,9 +13,9 @@ def scenario_names() -> list[str]:
     >>> {"leyni", "static_sweep"} <= set(scenario_names())
     True
     """
-    from suspension.core.folders import shipped
+    from suspension.core.folders import shipped_names
 
-    return sorted(p.stem for p in shipped("templates", "scenarios").glob("*.yaml"))
+    return shipped_names("scenarios")
 
 
 def max_workers() -> int:

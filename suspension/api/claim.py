@@ -125,10 +125,13 @@ def claim(study: str = "paper_claim", results: str | Path | None = None, page: s
     folder = results_folder(check_name(study, "claim: NAME"), results)
     if not (folder / "runs.parquet").is_file():
         raise UsageError(f"claim: no results at {folder / 'runs.parquet'}; run `suspension run {study}` first")
+    texts: dict[Path, str] = {}   # by resolved path: two options naming one file read and write it once
+    given: dict[Path, Path] = {}   # the path as given, which is what is checked and written
     if page is not None:  # a page given is judged before any result is read
-        _page_text(Path(page).expanduser())
+        path = Path(page).expanduser()
+        texts[path.resolve()], given[path.resolve()] = _page_text(path), path
         if not check:
-            check_target(Path(page).expanduser(), "claim: --page")
+            check_target(path, "claim: --page")
     csv = Path(table).expanduser() if table else Path("claims") / f"{study}.csv"
     runs, manifest = read_results(folder)[:2]
     default_page, numbers, page_blocks, front_blocks, others = _blocks(study, folder, runs, manifest or {})
@@ -137,8 +140,6 @@ def claim(study: str = "paper_claim", results: str | Path | None = None, page: s
     # the README (at its default place) and the other pages are left out when absent
     pages = [(main, page_blocks, True, "--page"), (Path(front).expanduser(), front_blocks, front != FRONT, "--front")]
     pages += [(Path(path), blocks, False, "") for path, blocks in others.items()]
-    texts: dict[Path, str] = {}   # by resolved path: two options naming one file read and write it once
-    given: dict[Path, Path] = {}   # the path as given, which is what is checked and written
     wanted: dict[Path, dict[str, str]] = {}
     for path, blocks, required, option in pages:
         if not blocks:
@@ -209,8 +210,9 @@ def _blocks(name: str, folder: Path, runs: "pd.DataFrame", manifest: dict) -> tu
     """
     from suspension.analysis import claim, comfort_claim, contact_claim, contact_map
 
-    study = manifest.get("resolved_study", manifest.get("study"))
-    study = study if isinstance(study, dict) else {}
+    from suspension.study.store.reading import resolved_study
+
+    study = resolved_study(manifest)
     design = study.get("design") or {}
     if design.get("method") == "saltelli":
         return _sobol_blocks(name, folder, runs, design, list(study.get("responses") or []))

@@ -254,7 +254,7 @@ def _signals(model, end_s: float, sample_hz: float):
         "tire_deflection_static_mm": float(1000.0 * forces[0, 4]),
         "tire_radius_mm": 1000.0 * tire.r0,
         # where a dual-rate spring changes rate (shock compression); NaN: one rate, nothing to reach
-        "spring_rate_change_mm": float(p["spring.rate_change_mm"]) if p["kind"] == "reference" else math.nan,
+        "spring_rate_change_mm": float(p.get("spring.rate_change_mm", math.nan)),
         "frame_mass_kg": float(model.frame_mass_kg),
         "parts_mass_kg": float(model.parts_mass_kg),
     }

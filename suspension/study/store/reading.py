@@ -118,3 +118,10 @@ def read_results(name_or_path: str | Path, results_dir: str | Path | None = None
     optional = [_table(folder / n) if (folder / n).is_file() else None
                 for n in ("curves.parquet", "timeseries.parquet")]
     return _table(runs_path), manifest, optional[0], optional[1]
+
+
+def resolved_study(manifest: dict | None) -> dict:
+    """The study a manifest was made from: ``resolved_study`` (the store's), else ``study`` when a mapping, else {}."""
+    manifest = manifest or {}
+    study = manifest.get("resolved_study", manifest.get("study"))
+    return study if isinstance(study, dict) else {}
