@@ -308,13 +308,12 @@ def curve_effects(curves: pd.DataFrame, factor: str, quantity: str,
         excluded["missing value (curve points)"] = int(missing.sum())
         cur = cur[~missing]
     binned = 0
-    if (max_levels is not None and pd.api.types.is_numeric_dtype(cur[factor])
-            and cur[factor].nunique() > max_levels):
+    if max_levels is not None:
         per_run = cur.drop_duplicates("run_id")[["run_id", factor]]
-        ranges = pd.qcut(per_run[factor], max_levels, duplicates="drop")
-        centre = per_run.groupby(ranges, observed=True)[factor].transform("mean")
-        cur = cur.assign(**{factor: cur["run_id"].map(dict(zip(per_run["run_id"], centre)))})
-        binned = int(ranges.nunique())
+        centre, was_binned = _levels(per_run[factor], max_levels, max_levels)  # each run's range's mean
+        if was_binned:
+            cur = cur.assign(**{factor: cur["run_id"].map(dict(zip(per_run["run_id"], centre)))})
+            binned = int(centre.nunique())
     g = cur.groupby(by_keys(by) + [factor, "wt_mm"], sort=True)["value"]
     out = g.agg(mean="mean", std="std", count="count").reset_index().rename(columns={factor: "level"})
     return stamp(out, excluded, int(cur["run_id"].nunique()), factor=factor, quantity=quantity,
