@@ -108,9 +108,11 @@ def curve_report(templates: Sequence[str | Path | Template], step_mm: float = 1.
                      f"{drive_line(s)}")
     reference = match_reference_of(loaded)
     lines += [wheel_line(t, wheel_numbers(t, reference)) for t in loaded]
-    for t in loaded[1:]:
+    for t, sol in zip(loaded[1:], sols[1:]):
         common = _common_grid(loaded[0], t, step_mm)
-        err = wheel_load_error(kinetostatics.solve(loaded[0].params, common), kinetostatics.solve(t.params, common))
+        # the curves solved above, where the common grid is theirs (equal travels); else solved on it
+        first = kinetostatics.on_grid(sols[0], common) or kinetostatics.solve(loaded[0].params, common)
+        err = wheel_load_error(first, kinetostatics.on_grid(sol, common) or kinetostatics.solve(t.params, common))
         lines.append(f"{t.name} vs {loaded[0].name}: max wheel-load error {100 * err['max_rel']:.2f} % "
                      f"at WT {err['at_wt_mm']:.0f} mm, RMS {100 * err['rms_rel']:.2f} %")
     return CurveReport(loaded, sols, pd.concat(frames, ignore_index=True), lines)
